@@ -1,0 +1,75 @@
+"""What both CLIs share: scene arguments, config overrides, logging and the one-line error contract."""
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+import sys
+from collections.abc import Callable
+
+from ..config import Config
+from ..errors import RoomPainterError
+
+log = logging.getLogger("roompainter")
+
+
+def add_scene_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("scene", nargs="?", default=None,
+                   help="scene file (.glb .gltf .obj .ply, or a 3D-FRONT house .json); default: the sample room")
+    p.add_argument("--up", choices=["auto", "y", "z"], default=None, help="the file's up axis (default: detect)")
+    p.add_argument("--scale", type=float, default=None, help="multiply coordinates (e.g. 0.01 for centimetres)")
+    p.add_argument("--split-components", action="store_true",
+                   help="split a single mesh into connected components")
+    p.add_argument("--room", default=None, help="3D-FRONT room instance id")
+    p.add_argument("--future-dir", default=None, help="3D-FUTURE models folder (<jid>/raw_model.obj)")
+
+
+def add_config_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--config", default=None, help="config file (.json or .toml), any subset of keys")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a config value, e.g. --set rigs.global_.views=8 (repeatable)")
+
+
+def build_config(args: argparse.Namespace) -> Config:
+    cfg = Config.load(args.config) if getattr(args, "config", None) else Config()
+    cfg.override(getattr(args, "overrides", []) or [])
+    if getattr(args, "up", None):
+        cfg.scene.up = args.up
+    if getattr(args, "scale", None) is not None:
+        cfg.scene.scale = args.scale
+    if getattr(args, "split_components", False):
+        cfg.scene.split_components = True
+    return cfg
+
+
+def load_scene_from_args(args: argparse.Namespace, cfg: Config):
+    from ..scene import load_scene
+
+    scene = load_scene(args.scene, cfg.scene, room=getattr(args, "room", None),
+                       future_dir=getattr(args, "future_dir", None))
+    for w in scene.warnings:
+        log.warning("%s", w)
+    return scene
+
+
+def setup_logging(quiet: bool = False) -> None:
+    logging.basicConfig(format="roompainter: %(message)s", level=logging.ERROR if quiet else logging.INFO,
+                        stream=sys.stderr)
+
+
+def run_cli(fn: Callable[[], int]) -> int:
+    """Run a CLI body: RoomPainterError and bad input become one stderr line and a non-zero exit."""
+    try:
+        return fn() or 0
+    except RoomPainterError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return e.exit_code
+    except KeyboardInterrupt:
+        print("interrupted; finished work is kept in the run folder", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
+    except MemoryError:
+        print("error: out of memory; lower --res or atlas.max_size", file=sys.stderr)
+        return 3

@@ -1,0 +1,258 @@
+"""One configuration tree for every parameter of RoomPainter, with the paper's values as defaults.
+
+The tree is a set of plain dataclasses. It loads from a JSON or TOML file (any subset of keys), takes
+``section.key=value`` overrides from the command line, and is saved as JSON with every run, so a run folder
+always says exactly which parameters produced it.
+
+Units: lengths in metres, angles in degrees (converted to radians where cameras are built), timesteps as
+fractions of T (the number of training timesteps, 1000 for Stable Diffusion).
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import tomllib
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .errors import ConfigError
+
+
+@dataclass
+class SceneConfig:
+    """How a scene file is read."""
+
+    up: str = "auto"              # "auto", "y" or "z": the source file's up axis
+    scale: float = 1.0            # multiplies every coordinate (e.g. 0.01 for centimetres)
+    split_components: bool = False  # a single mesh with no nodes/groups is split into connected components
+    # Extra regular expressions (matched case-insensitively against node names) that mark room-frame parts,
+    # on top of the built-in 3D-FRONT names (WallInner, Floor, Ceiling, Door, ...).
+    room_frame_names: list[str] = field(default_factory=list)
+    # When no node name marks a room frame: an instance whose horizontal footprint covers at least this
+    # fraction of the scene's footprint (a floor or ceiling slab) is taken as room frame. 0 disables it.
+    frame_footprint_fraction: float = 0.8
+
+
+@dataclass
+class AtlasConfig:
+    """UV unwrapping (xatlas) and texture sizes; one atlas (texture) per instance."""
+
+    texels_per_metre: float = 256.0   # texel-density target: texture side grows with sqrt(surface area)
+    min_size: int = 128               # texture side bounds, texels
+    max_size: int = 2048
+    size_multiple: int = 64           # texture sides are rounded up to a multiple of this
+    padding: int = 4                  # gutter between charts, texels
+    keep_existing_uvs: bool = False   # keep the file's UVs when they are valid (inside [0, 1], no zero-area faces)
+    cache: bool = True                # unwrap results cached on disk, keyed by mesh content
+    cache_dir: str = ""               # "" = $ROOMPAINTER_CACHE or ~/.cache/roompainter
+
+
+@dataclass
+class GlobalRigConfig:
+    """Stage 1 (MVIS): cameras on a circle around the room centre, looking at the centre."""
+
+    views: int = 6
+    radius_fraction: float = 0.5      # circle radius = this x the room's shortest horizontal axis
+    fov_deg: float = 60.0             # vertical field of view
+    height_fraction: float = 0.5      # camera height between floor (0) and ceiling (1)
+    neighbours: int = 1               # related views on each side (left and right neighbour)
+
+
+@dataclass
+class RoomRigConfig:
+    """Stage 2 (MVRS) for the room frame: the global placement with more views and a wider FOV."""
+
+    views: int = 12
+    radius_fraction: float = 0.5
+    fov_deg: float = 80.0
+    height_fraction: float = 0.5
+
+
+@dataclass
+class FurnitureRigConfig:
+    """Stage 2 (MVRS) for one furniture piece: views around it, looking at its centre."""
+
+    views: int = 9
+    distance_factor: float = 0.95     # camera distance = this x the bounding-box diagonal
+    fov_deg: float = 60.0
+    ring_elevation_deg: float = 25.0  # all views but the top ones sit on a ring at this elevation
+    top_views: int = 1                # views looking down on the piece
+    top_elevation_deg: float = 70.0
+    max_fov_deg: float = 100.0        # a camera moved closer (to stay inside the room) widens up to this
+
+
+@dataclass
+class RigsConfig:
+    global_: GlobalRigConfig = field(default_factory=GlobalRigConfig)
+    room: RoomRigConfig = field(default_factory=RoomRigConfig)
+    furniture: FurnitureRigConfig = field(default_factory=FurnitureRigConfig)
+    wall_margin: float = 0.05         # cameras stay this far inside the room's bounds, metres
+    near: float = 0.02                # clip planes, metres
+    far: float = 100.0
+
+
+@dataclass
+class RenderConfig:
+    res: int = 512                    # view resolution, pixels (square); the paper's SDXL views are 1024
+    backend: str = "gl"               # "gl" (moderngl/EGL) or "torch" (the pure-torch reference rasterizer)
+    device: str = "auto"              # torch device the buffers are returned on: auto = cuda if available
+
+
+@dataclass
+class TextureConfig:
+    """Back-projection, dynamic merge and seam padding."""
+
+    exp_start: float = 1.0            # dynamic-merge exponent at the first sampling step ...
+    exp_end: float = 6.0              # ... rising linearly to this at the last
+    gamma: float = 1e-6               # keeps the merge finite where no view sees a texel
+    depth_tolerance: float = 0.01     # a texel is visible when |z_texel - z_buffer| <= this x z_buffer
+    pad_radius: int = 8               # unpainted texels this close (texels) to painted ones are filled
+    background: tuple[float, float, float] = (0.0, 0.0, 0.0)  # colour where no texture is painted
+
+
+@dataclass
+class PhaseConfig:
+    """Phase boundaries over t, as fractions of T, from the paper's supplement (A.3 and A.4)."""
+
+    first_end: float                  # T..first_end: plain (MVIS) or RePaint (MVRS)
+    integrate_end: float = 0.5        # first_end..integrate_end: texture integration every step
+    alternate_end: float = 0.3        # integrate_end..alternate_end: every other step; then plain to 0
+
+
+@dataclass
+class SamplerConfig:
+    steps: int = 50
+    train_timesteps: int = 1000
+    guidance_start: float = 10.0      # classifier-free guidance, linear over the steps
+    guidance_end: float = 7.0
+    controlnet_scale: float = 1.0
+    mvis: PhaseConfig = field(default_factory=lambda: PhaseConfig(first_end=0.9))
+    mvrs: PhaseConfig = field(default_factory=lambda: PhaseConfig(first_end=0.8))
+    sigma: float = 0.01               # an instance covering more than this share of a view's pixels is named
+    negative_prompt: str = ""
+    chunk: int = 8                    # views per UNet batch (x2 for guidance): bounds memory
+    attention: bool = True            # related-view attention (--no-attn turns it off)
+    use_mvis: bool = True             # --no-mvis: sample views independently, merge at the end
+    use_mvrs: bool = True             # --no-mvrs: stage 1 only
+
+
+@dataclass
+class ModelConfig:
+    name: str = "auto"                # auto, sdxl, sdxl-small, sd15, tiny, sdxl-random, or a local folder
+    dtype: str = "auto"               # auto = bf16 on CUDA, fp32 on CPU
+    fp16_fix_vae: bool = False
+
+
+@dataclass
+class Config:
+    prompt: str = "A Chinese style bedroom"
+    seed: int = 0
+    scene: SceneConfig = field(default_factory=SceneConfig)
+    atlas: AtlasConfig = field(default_factory=AtlasConfig)
+    rigs: RigsConfig = field(default_factory=RigsConfig)
+    render: RenderConfig = field(default_factory=RenderConfig)
+    texture: TextureConfig = field(default_factory=TextureConfig)
+    sampler: SamplerConfig = field(default_factory=SamplerConfig)
+    model: ModelConfig = field(default_factory=ModelConfig)
+
+    # -- serialisation -------------------------------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        return _to_dict(self)
+
+    def save(self, path: str | Path) -> None:
+        Path(path).write_text(json.dumps(self.to_dict(), indent=2) + "\n")
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "Config":
+        cfg = cls()
+        _update(cfg, data, "")
+        return cfg
+
+    @classmethod
+    def load(cls, path: str | Path) -> "Config":
+        path = Path(path)
+        try:
+            text = path.read_text()
+        except OSError as e:
+            raise ConfigError(f"{path}: cannot read config ({e.strerror})") from None
+        try:
+            data = tomllib.loads(text) if path.suffix == ".toml" else json.loads(text)
+        except (ValueError, tomllib.TOMLDecodeError) as e:
+            raise ConfigError(f"{path}: not valid {'TOML' if path.suffix == '.toml' else 'JSON'} ({e})") from None
+        return cls.from_dict(data)
+
+    def override(self, assignments: list[str]) -> "Config":
+        """Apply ``section.key=value`` strings in place (``rigs.global_.views=8``); returns self."""
+        for a in assignments:
+            if "=" not in a:
+                raise ConfigError(f"override '{a}' is not of the form section.key=value")
+            key, value = a.split("=", 1)
+            *parents, leaf = key.strip().split(".")
+            node: Any = self
+            for p in parents:
+                p = _field_name(node, p, key)
+                node = getattr(node, p)
+            leaf = _field_name(node, leaf, key)
+            ftype = _field_types(type(node))[leaf]
+            setattr(node, leaf, _coerce(value, ftype, key))
+        return self
+
+
+def _field_name(node: Any, name: str, full: str) -> str:
+    names = {f.name for f in dataclasses.fields(node)} if dataclasses.is_dataclass(node) else set()
+    for cand in (name, name + "_", name.replace("-", "_")):
+        if cand in names:
+            return cand
+    raise ConfigError(f"unknown config key '{full}'")
+
+
+def _field_types(cls: type) -> dict[str, Any]:
+    return typing.get_type_hints(cls)
+
+
+def _coerce(text: str, ftype: Any, key: str) -> Any:
+    origin = typing.get_origin(ftype)
+    try:
+        if ftype is bool:
+            low = text.strip().lower()
+            if low not in ("1", "0", "true", "false", "yes", "no", "on", "off"):
+                raise ValueError(text)
+            return low in ("1", "true", "yes", "on")
+        if ftype in (int, float, str):
+            return ftype(text)
+        if origin in (list, tuple):
+            value = json.loads(text) if text.strip().startswith("[") else [v for v in text.split(",") if v]
+            (inner, *_) = typing.get_args(ftype) or (str,)
+            value = [inner(v) for v in value]
+            return tuple(value) if origin is tuple else value
+    except (ValueError, TypeError):
+        raise ConfigError(f"config key '{key}': cannot read '{text}' as {getattr(ftype, '__name__', ftype)}") from None
+    raise ConfigError(f"config key '{key}' is a section, not a value")
+
+
+def _to_dict(obj: Any) -> Any:
+    if dataclasses.is_dataclass(obj):
+        return {f.name: _to_dict(getattr(obj, f.name)) for f in dataclasses.fields(obj)}
+    if isinstance(obj, (list, tuple)):
+        return [_to_dict(v) for v in obj]
+    return obj
+
+
+def _update(node: Any, data: dict[str, Any], prefix: str) -> None:
+    types = _field_types(type(node))
+    for k, v in data.items():
+        name = _field_name(node, k, prefix + k)
+        cur = getattr(node, name)
+        if dataclasses.is_dataclass(cur):
+            if not isinstance(v, dict):
+                raise ConfigError(f"config key '{prefix}{k}' is a section; give it a table/object")
+            _update(cur, v, f"{prefix}{name}.")
+        else:
+            ftype = types[name]
+            if typing.get_origin(ftype) is tuple:
+                v = tuple(v)
+            elif ftype is float and isinstance(v, int):
+                v = float(v)
+            setattr(node, name, v)

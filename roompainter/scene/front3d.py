@@ -1,0 +1,157 @@
+"""3D-FRONT house JSON -> Scene, with furniture from a 3D-FUTURE models folder (or boxes where it is missing).
+
+The house JSON has ``furniture`` (uid, jid, title, size/bbox), ``mesh`` (uid, type, xyz, faces, normal, uv)
+and ``scene.room[]`` whose ``children`` place them with ``pos``, ``rot`` (quaternion x, y, z, w) and
+``scale``. 3D-FRONT is Y up, in metres.
+"""
+from __future__ import annotations
+
+import json
+import logging
+from pathlib import Path
+
+import numpy as np
+
+from ..config import SceneConfig
+from ..errors import SceneError
+from .categories import parse_name
+from .load import build_scene
+from .model import Scene
+
+log = logging.getLogger("roompainter")
+
+
+class RoomListError(SceneError):
+    """No --room was given: the message lists the rooms."""
+
+
+def _quat_to_matrix(q) -> np.ndarray:
+    x, y, z, w = (float(c) for c in q)
+    n = np.sqrt(x * x + y * y + z * z + w * w) or 1.0
+    x, y, z, w = x / n, y / n, z / n, w / n
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def _box(size) -> tuple[np.ndarray, np.ndarray]:
+    """An axis-aligned box of `size` (x, y, z metres) standing on y = 0, centred in x and z, outward faces."""
+    import trimesh
+
+    sx, sy, sz = (max(float(s), 1e-3) for s in size)
+    b = trimesh.creation.box(extents=(sx, sy, sz))
+    v = np.asarray(b.vertices) + [0.0, sy / 2, 0.0]
+    return v, np.asarray(b.faces)
+
+
+def _safe_model_path(future_dir: Path, jid: str, house: Path) -> Path:
+    if not jid or Path(jid).is_absolute() or ".." in Path(jid).parts or "\\" in jid:
+        raise SceneError(f"{house}: furniture jid '{jid}' would escape the models folder {future_dir}")
+    p = (future_dir / jid / "raw_model.obj").resolve()
+    root = future_dir.resolve()
+    if root not in p.parents:
+        raise SceneError(f"{house}: furniture jid '{jid}' would escape the models folder {future_dir}")
+    return p
+
+
+def _model_categories(future_dir: Path | None) -> dict[str, str]:
+    """jid -> category from 3D-FUTURE's model_info.json (in the folder or its parent), if present."""
+    if future_dir is None:
+        return {}
+    for cand in (future_dir / "model_info.json", future_dir.parent / "model_info.json"):
+        if cand.exists():
+            try:
+                info = json.loads(cand.read_text())
+                return {m["model_id"]: str(m.get("category") or m.get("super-category") or "").lower()
+                        for m in info if "model_id" in m}
+            except (ValueError, KeyError, TypeError):
+                log.warning("%s: unreadable model_info.json, categories come from the house file", cand)
+    return {}
+
+
+def _read_obj(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    import trimesh
+
+    m = trimesh.load(str(path), force="mesh", process=False)
+    return np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int64)
+
+
+def load_front3d(path: Path, room: str | None, future_dir: str | Path | None, cfg: SceneConfig) -> Scene:
+    try:
+        house = json.loads(Path(path).read_text())
+    except (OSError, ValueError) as e:
+        raise SceneError(f"{path}: not a readable JSON file ({e})") from None
+    if not isinstance(house, dict) or "scene" not in house or "room" not in house.get("scene", {}):
+        raise SceneError(f"{path}: not a 3D-FRONT house (no scene.room list)")
+    rooms = house["scene"]["room"]
+    ids = [r.get("instanceid", "?") for r in rooms]
+    if room is None:
+        listing = ", ".join(f"{r.get('instanceid', '?')} ({len(r.get('children', []))} parts)" for r in rooms)
+        raise RoomListError(f"{path}: choose a room with --room ID; rooms: {listing}")
+    match = [r for r in rooms if r.get("instanceid") == room]
+    if not match:
+        raise SceneError(f"{path}: no room '{room}' (rooms: {', '.join(ids)})")
+    rm = match[0]
+    fdir = Path(future_dir) if future_dir else None
+    meshes = {m["uid"]: m for m in house.get("mesh", []) if "uid" in m}
+    furn = {f["uid"]: f for f in house.get("furniture", []) if "uid" in f}
+    cats_by_jid = _model_categories(fdir)
+
+    parts, categories, frame_flags, fronts, replaced = [], {}, {}, {}, []
+    seen: dict[str, int] = {}
+    for k, child in enumerate(rm.get("children", [])):
+        ref = child.get("ref")
+        rot = _quat_to_matrix(child.get("rot", [0, 0, 0, 1]))
+        scale = np.asarray(child.get("scale", [1, 1, 1]), dtype=np.float64)
+        pos = np.asarray(child.get("pos", [0, 0, 0]), dtype=np.float64)
+        if ref in meshes:
+            m = meshes[ref]
+            v = np.asarray(m.get("xyz", []), dtype=np.float64).reshape(-1, 3)
+            f = np.asarray(m.get("faces", []), dtype=np.int64).reshape(-1, 3)
+            mtype = str(m.get("type", "Mesh"))
+            name = f"{mtype}_{ref}/{k}"
+            v = (v * scale) @ rot.T + pos
+            parts.append((name, v, f, None, None))
+            cat, is_frame = parse_name(mtype)
+            frame_flags[name] = is_frame
+            categories[name] = cat
+        elif ref in furn:
+            item = furn[ref]
+            jid = str(item.get("jid", ""))
+            title = str(item.get("title") or item.get("category") or "object")
+            cat = cats_by_jid.get(jid) or parse_name(title)[0]
+            seen[cat] = seen.get(cat, 0) + 1
+            name = cat if seen[cat] == 1 else f"{cat}#{seen[cat]}"
+            v = f = None
+            if fdir is not None:
+                mp = _safe_model_path(fdir, jid, path)
+                if mp.exists():
+                    v, f = _read_obj(mp)
+            if v is None:
+                size = item.get("bbox") or item.get("size") or [0.5, 0.5, 0.5]
+                v, f = _box(size)
+                replaced.append(cat)
+            v = (v * scale) @ rot.T + pos
+            parts.append((name, v, f, None, None))
+            categories[name] = cat
+            frame_flags[name] = False
+            # 3D-FUTURE models face +Z in their own frame.
+            fr = rot @ np.array([0.0, 0.0, 1.0])
+            fr[1] = 0.0
+            if np.linalg.norm(fr) > 1e-6:
+                fronts[name] = (fr / np.linalg.norm(fr)).astype(np.float32)
+    if not parts:
+        raise SceneError(f"{path}: room '{room}' has no meshes or furniture")
+    if replaced:
+        where = "no --future-dir given" if fdir is None else f"missing in {fdir}"
+        log.warning("3D-FRONT: %d furniture model(s) %s, replaced by boxes: %s", len(replaced), where,
+                    ", ".join(sorted(set(replaced))))
+    # 3D-FRONT is Y up by definition: no detection.
+    cfg2 = SceneConfig(**{**cfg.__dict__, "up": "y" if cfg.up == "auto" else cfg.up})
+    scene = build_scene(parts, cfg2, source=str(path), categories=categories, frame_flags=frame_flags,
+                        fronts=fronts)
+    if replaced:
+        scene.warnings.append(f"{len(replaced)} furniture model(s) replaced by boxes")
+    return scene

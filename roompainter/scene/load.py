@@ -1,0 +1,268 @@
+"""Read GLB/glTF/OBJ/PLY files (and 3D-FRONT house JSON, via `front3d`) into a `Scene`.
+
+Every path ends in `build_scene`, which cleans meshes (drops degenerate faces, rejects NaN/inf), merges the
+room-frame parts into one instance, converts the source's up axis to Y, applies the scale and names
+categories.
+"""
+from __future__ import annotations
+
+import logging
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from ..config import SceneConfig
+from ..errors import SceneError
+from .categories import parse_name
+from .model import Instance, Scene
+
+log = logging.getLogger("roompainter")
+
+MESH_FORMATS = {".glb": "glb", ".gltf": "gltf", ".obj": "obj", ".ply": "ply"}
+FORMATS = sorted(MESH_FORMATS) + [".json"]
+
+# A raw part before cleaning: (node name, vertices (V,3), faces (F,3), normals (V,3)|None, uv (V,2)|None)
+Part = tuple[str, np.ndarray, np.ndarray, "np.ndarray | None", "np.ndarray | None"]
+
+
+def load_scene(path: str | Path | None = None, cfg: SceneConfig | None = None, *, room: str | None = None,
+               future_dir: str | Path | None = None) -> Scene:
+    """Load a scene file, or the built-in sample room when `path` is None.
+
+    Args:
+        path: .glb/.gltf/.obj/.ply, or a 3D-FRONT house .json.
+        cfg: up axis, scale, component splitting, extra room-frame names.
+        room: 3D-FRONT room instance id (required for .json).
+        future_dir: 3D-FUTURE models folder for 3D-FRONT furniture.
+    Raises:
+        SceneError: with a one-line message naming the file/node and what is wrong.
+    """
+    cfg = cfg or SceneConfig()
+    if path is None:
+        from .sample import sample_room
+        return sample_room()
+    path = Path(path)
+    if not path.exists():
+        raise SceneError(f"{path}: no such file")
+    if path.is_dir():
+        raise SceneError(f"{path}: is a folder, not a scene file")
+    ext = path.suffix.lower()
+    if ext == ".json":
+        from .front3d import load_front3d
+        return load_front3d(path, room=room, future_dir=future_dir, cfg=cfg)
+    if ext not in MESH_FORMATS:
+        raise SceneError(f"{path}: unknown format '{ext or path.name}' (expected one of {', '.join(FORMATS)})")
+    parts = _read_trimesh(path, MESH_FORMATS[ext], cfg)
+    scene = build_scene(parts, cfg, source=str(path), default_up="y")
+    # Names that say nothing ("mesh20-geometry") get the file's name instead ("chair_model.obj" -> "chair").
+    stem_cat, _ = parse_name(path.stem)
+    for inst in scene.furniture:
+        if inst.category == "object" and stem_cat != "object":
+            inst.category = stem_cat
+    return scene
+
+
+def _read_trimesh(path: Path, file_type: str, cfg: SceneConfig) -> list[Part]:
+    import trimesh
+
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            logging.getLogger("trimesh").setLevel(logging.ERROR)
+            kw = {"split_object": True, "group_material": False} if file_type == "obj" else {}
+            loaded = trimesh.load(str(path), file_type=file_type, force="scene", process=False, **kw)
+    except Exception as e:  # trimesh raises many types for malformed files
+        msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise SceneError(f"{path}: cannot read {file_type.upper()} file ({msg[:200]})") from None
+
+    parts: list[Part] = []
+    for node in loaded.graph.nodes_geometry:
+        transform, geom_name = loaded.graph[node]
+        geom = loaded.geometry.get(geom_name)
+        if geom is None:
+            continue
+        if not isinstance(geom, trimesh.Trimesh):
+            if len(getattr(geom, "vertices", [])) and file_type == "ply":
+                raise SceneError(f"{path}: node '{node}' is a point cloud with no faces")
+            continue
+        v = np.asarray(geom.vertices, dtype=np.float64)
+        f = np.asarray(geom.faces, dtype=np.int64).reshape(-1, 3)
+        uv = None
+        vis = geom.visual
+        if getattr(vis, "kind", None) == "texture" and getattr(vis, "uv", None) is not None \
+                and len(vis.uv) == len(v):
+            uv = np.asarray(vis.uv, dtype=np.float32)
+        # Normals only when the file had them (trimesh would otherwise invent smooth ones across hard edges).
+        normals = geom._cache.cache.get("vertex_normals")
+        normals = None if normals is None or len(normals) != len(v) else np.asarray(normals, dtype=np.float64)
+        # Apply the node transform (positions affine, normals by the inverse transpose).
+        v = v @ transform[:3, :3].T + transform[:3, 3]
+        if normals is not None:
+            nm = np.linalg.inv(transform[:3, :3]).T
+            normals = normals @ nm.T
+        parts.append((str(node), v, f, normals, uv))
+    if not parts:
+        if loaded.geometry:
+            raise SceneError(f"{path}: the file holds no triangle meshes (only points or lines)")
+        raise SceneError(f"{path}: empty scene (no meshes)")
+    return parts
+
+
+def detect_up(parts: list[Part], default: str = "y") -> str:
+    """Guess the source up axis ("y" or "z") from geometry.
+
+    Rooms are wider than tall: when the scene is room-sized (its largest extent over 2.5 m) the up axis is
+    the one of Y and Z with the smaller extent. For a single object there is no such cue, and the format's
+    convention (`default`) holds; pass --up to say otherwise.
+    """
+    finite = [p[1][np.isfinite(p[1]).all(1)] for p in parts if len(p[1])]
+    if not finite:
+        return default
+    allv = np.concatenate(finite)
+    ext = allv.max(0) - allv.min(0)
+    if ext.max() > 2.5 and abs(ext[1] - ext[2]) > 0.1 * ext.max():
+        return "y" if ext[1] < ext[2] else "z"
+    return default
+
+
+def _z_to_y(a: np.ndarray) -> np.ndarray:
+    """Rotate -90 degrees about X: (x, y, z) -> (x, z, -y); Z-up becomes Y-up, handedness kept."""
+    return np.stack([a[:, 0], a[:, 2], -a[:, 1]], axis=1)
+
+
+def clean_part(name: str, v: np.ndarray, f: np.ndarray, source: str) -> tuple[np.ndarray, np.ndarray]:
+    """Reject NaN/inf vertices; drop degenerate and out-of-range faces. Returns (vertices, faces)."""
+    if len(v) and not np.isfinite(v).all():
+        raise SceneError(f"{source}: node '{name}' has NaN or infinite vertex coordinates")
+    f = np.asarray(f, dtype=np.int64).reshape(-1, 3)
+    if len(f):
+        bad_idx = (f < 0) | (f >= len(v))
+        if bad_idx.any():
+            raise SceneError(f"{source}: node '{name}' has face indices outside its {len(v)} vertices")
+        repeated = (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
+        tri = v[f]
+        area2 = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+        scale = max(float(np.abs(v).max()), 1e-9)
+        f = f[~repeated & (area2 > 1e-12 * scale * scale)]
+    return v, f
+
+
+def build_scene(parts: list[Part], cfg: SceneConfig, source: str, default_up: str = "y",
+                categories: dict[str, str] | None = None, frame_flags: dict[str, bool] | None = None,
+                fronts: dict[str, np.ndarray] | None = None) -> Scene:
+    """Turn raw parts into a Scene: clean, orient, scale, categorise and merge the room frame.
+
+    `categories` / `frame_flags` / `fronts` override the name rules per part name (3D-FRONT knows them).
+    """
+    if cfg.up not in ("auto", "y", "z"):
+        raise SceneError(f"{source}: up axis must be auto, y or z (got '{cfg.up}')")
+    up = detect_up(parts, default_up) if cfg.up == "auto" else cfg.up
+    warn: list[str] = []
+    cleaned = []
+    empty = []
+    for name, v, f, n, uv in parts:
+        v, f2 = clean_part(name, v, f, source)
+        if len(f2) == 0:
+            empty.append(name)
+            continue
+        if len(f2) < len(f):
+            log.debug("%s: node '%s': dropped %d degenerate faces", source, name, len(f) - len(f2))
+        cleaned.append((name, v, f2, n, uv))
+    if not cleaned:
+        which = f"node '{empty[0]}'" if len(empty) == 1 else f"{len(empty)} nodes"
+        raise SceneError(f"{source}: {which}: mesh has no faces")
+    if cfg.split_components and len(cleaned) == 1:
+        cleaned = _split_part(*cleaned[0])
+    if empty:
+        warn.append(f"{source}: skipped {len(empty)} node(s) with no faces: {', '.join(empty[:5])}")
+
+    frame_parts, furniture = [], []
+    used: dict[str, int] = {}
+    for name, v, f, n, uv in cleaned:
+        v = v * cfg.scale
+        if up == "z":
+            v = _z_to_y(v)
+            n = _z_to_y(n) if n is not None else None
+        if n is not None:
+            ln = np.linalg.norm(n, axis=1, keepdims=True)
+            n = np.where(ln > 1e-12, n / np.maximum(ln, 1e-12), 0.0)
+            if not np.isfinite(n).all() or (ln < 1e-12).any():
+                n = None  # unusable normals: fall back to computed ones
+        cat, is_frame = parse_name(name, cfg.room_frame_names)
+        if categories and name in categories:
+            cat = categories[name]
+        if frame_flags and name in frame_flags:
+            is_frame = frame_flags[name]
+        inst = Instance(name=name, category=cat, vertices=v.astype(np.float32), faces=f.astype(np.int32),
+                        is_room_frame=is_frame,
+                        normals=None if n is None else n.astype(np.float32),
+                        uv=None if uv is None else uv.astype(np.float32),
+                        front=None if not fronts or name not in fronts else fronts[name])
+        (frame_parts if is_frame else furniture).append(inst)
+
+    if not frame_parts and cfg.frame_footprint_fraction > 0 and len(furniture) > 1:
+        frame_parts, furniture = _frame_by_footprint(furniture, cfg.frame_footprint_fraction)
+    instances = []
+    if frame_parts:
+        instances.append(merge_instances(frame_parts, "room_frame", "room", is_room_frame=True))
+    else:
+        warn.append(f"{source}: no room frame (walls, floor, ceiling) found; painting furniture only")
+    for inst in furniture:
+        base = inst.name
+        if base in used:
+            used[base] += 1
+            inst.name = f"{base}#{used[base]}"
+        else:
+            used[base] = 1
+        instances.append(inst)
+    scene = Scene(instances=instances, up=up, source=source, warnings=warn)
+    return scene
+
+
+def _frame_by_footprint(insts: list[Instance], fraction: float) -> tuple[list[Instance], list[Instance]]:
+    """Floor/ceiling slabs cover (almost) the whole footprint of a room: take those as room frame."""
+    lo = np.min([i.bbox[0] for i in insts], 0)
+    hi = np.max([i.bbox[1] for i in insts], 0)
+    total = (hi[0] - lo[0]) * (hi[2] - lo[2])
+    if total <= 0:
+        return [], insts
+    frame, rest = [], []
+    for i in insts:
+        b = i.bbox
+        ex = b[1] - b[0]
+        cover = ex[0] * ex[2] / total
+        slab = ex[1] <= 0.1 * min(ex[0], ex[2])  # thin and flat: a floor or ceiling, not a counter top
+        (frame if cover >= fraction and slab else rest).append(i)
+    if not rest:  # everything is that big: no cue at all
+        return [], insts
+    for i in frame:
+        i.is_room_frame = True
+        i.category = "room"
+    return frame, rest
+
+
+def merge_instances(parts: list[Instance], name: str, category: str, is_room_frame: bool) -> Instance:
+    """Concatenate several instances into one (normals and UVs kept only if every part has them)."""
+    offs = np.cumsum([0] + [len(p.vertices) for p in parts[:-1]])
+    v = np.concatenate([p.vertices for p in parts])
+    f = np.concatenate([p.faces + o for p, o in zip(parts, offs)]).astype(np.int32)
+    n = np.concatenate([p.normals for p in parts]) if all(p.normals is not None for p in parts) else None
+    uv = np.concatenate([p.uv for p in parts]) if all(p.uv is not None for p in parts) else None
+    return Instance(name=name, category=category, vertices=v, faces=f, is_room_frame=is_room_frame,
+                    normals=n, uv=uv)
+
+
+def _split_part(name: str, v: np.ndarray, f: np.ndarray, n, uv) -> list:
+    """Split one raw part into its connected components (faces sharing vertices)."""
+    import trimesh
+
+    mesh = trimesh.Trimesh(v, f, process=False)
+    labels = trimesh.graph.connected_component_labels(mesh.face_adjacency, node_count=len(f))
+    out = []
+    for k in np.unique(labels):
+        fsel = f[labels == k]
+        used, inv = np.unique(fsel, return_inverse=True)
+        out.append((f"{name}_{k:03d}", v[used], inv.reshape(-1, 3), None if n is None else n[used],
+                    None if uv is None else uv[used]))
+    return out

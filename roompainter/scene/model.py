@@ -1,0 +1,137 @@
+"""The scene model: a `Scene` is a list of `Instance`s, each a triangle mesh in world metres, Y up."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+ROOM_FRAME = "room_frame"
+FURNITURE = "furniture"
+
+
+@dataclass
+class Instance:
+    """One object of the room.
+
+    Attributes:
+        name: unique within the scene.
+        category: words fit for a prompt ("king-size bed", "night table", "room").
+        vertices: (V, 3) float32, world metres, Y up.
+        faces: (F, 3) int32 indices into `vertices`, counter-clockwise seen from the front side.
+        is_room_frame: walls, floor, ceiling, doors, windows... merged into one instance.
+        normals: (V, 3) float32 unit shading normals, or None (face normals are used then).
+        uv: (V, 2) float32 in [0, 1], OpenGL convention (v = 0 is the bottom row of the texture), or None
+            before unwrapping.
+        texture_size: side of the square texture (texels) once an atlas is made, else None.
+        front: (3,) unit horizontal vector the piece faces, when the source says so (3D-FRONT), else None.
+    """
+
+    name: str
+    category: str
+    vertices: np.ndarray
+    faces: np.ndarray
+    is_room_frame: bool = False
+    normals: np.ndarray | None = None
+    uv: np.ndarray | None = None
+    texture_size: int | None = None
+    front: np.ndarray | None = None
+
+    @property
+    def kind(self) -> str:
+        return ROOM_FRAME if self.is_room_frame else FURNITURE
+
+    @property
+    def triangles(self) -> int:
+        return int(len(self.faces))
+
+    @property
+    def bbox(self) -> np.ndarray:
+        """(2, 3) min and max corner, metres."""
+        return np.stack([self.vertices.min(0), self.vertices.max(0)])
+
+    @property
+    def center(self) -> np.ndarray:
+        return self.bbox.mean(0)
+
+    @property
+    def diagonal(self) -> float:
+        b = self.bbox
+        return float(np.linalg.norm(b[1] - b[0]))
+
+    @property
+    def face_normals(self) -> np.ndarray:
+        """(F, 3) unit normals from the winding."""
+        v = self.vertices[self.faces]
+        n = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+        return (n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-20)).astype(np.float32)
+
+    @property
+    def face_areas(self) -> np.ndarray:
+        """(F,) triangle areas, square metres."""
+        v = self.vertices[self.faces].astype(np.float64)
+        return 0.5 * np.linalg.norm(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]), axis=1)
+
+    @property
+    def area(self) -> float:
+        return float(self.face_areas.sum())
+
+
+@dataclass
+class Scene:
+    """A room: its instances (id = position in the list) and where it came from.
+
+    Attributes:
+        instances: the instances; an instance's id in every buffer is its index here.
+        up: the source file's up axis ("y" or "z"); coordinates here are always Y up.
+        source: the file it was read from, or "sample".
+    """
+
+    instances: list[Instance]
+    up: str = "y"
+    source: str = ""
+    warnings: list[str] = field(default_factory=list)
+
+    def __len__(self) -> int:
+        return len(self.instances)
+
+    def __iter__(self):
+        return iter(self.instances)
+
+    @property
+    def names(self) -> list[str]:
+        return [i.name for i in self.instances]
+
+    def index(self, name: str) -> int:
+        for k, inst in enumerate(self.instances):
+            if inst.name == name:
+                return k
+        raise KeyError(name)
+
+    @property
+    def room_frame(self) -> Instance | None:
+        return next((i for i in self.instances if i.is_room_frame), None)
+
+    @property
+    def furniture(self) -> list[Instance]:
+        return [i for i in self.instances if not i.is_room_frame]
+
+    @property
+    def bounds(self) -> np.ndarray:
+        """(2, 3) min and max corner of the whole scene, metres."""
+        return np.stack([np.min([i.bbox[0] for i in self.instances], 0),
+                         np.max([i.bbox[1] for i in self.instances], 0)])
+
+    @property
+    def room_bounds(self) -> np.ndarray:
+        """(2, 3) the room frame's bounds (the scene's when there is no room frame)."""
+        rf = self.room_frame
+        return rf.bbox if rf is not None else self.bounds
+
+    @property
+    def triangles(self) -> int:
+        return sum(i.triangles for i in self.instances)
+
+    @property
+    def face_offsets(self) -> np.ndarray:
+        """(K + 1,) int64: instance k owns global faces face_offsets[k] : face_offsets[k + 1]."""
+        return np.concatenate([[0], np.cumsum([i.triangles for i in self.instances])]).astype(np.int64)
