@@ -11,11 +11,12 @@ import numpy as np
 from .model import Instance, Scene
 
 W, D, H = 4.0, 4.5, 2.8          # room width (x), depth (z), height (y)
-CELL = 0.25                      # room-frame grid cell, metres
+CELL = 0.25                      # room-frame grid cell along the floor, metres
+WALL_ROWS = 14                   # wall cells up the height (0.2 m): openings sit on cell boundaries
 FURNITURE_EDGE = 0.12            # furniture boxes are subdivided to edges at most this long
 WALL_T = 0.15                    # wall thickness shown in the door and window reveals
-DOOR = (0.6, 1.5, 0.0, 2.1)      # along-wall x0, x1, height y0, y1 (wall z = +D/2)
-WINDOW = (-1.4, 0.4, 0.9, 2.1)   # along-wall z0, z1, height y0, y1 (wall x = +W/2)
+DOOR = (0.5, 1.5, 0.0, 2.0)      # along-wall x0, x1, height y0, y1 (wall z = +D/2), on the cell grid
+WINDOW = (-1.5, 0.5, 1.0, 2.0)   # along-wall z0, z1, height y0, y1 (wall x = +W/2), on the cell grid
 
 
 def _grid_quad(origin, u, v, nu: int, nv: int, skip=None) -> tuple[np.ndarray, np.ndarray]:
@@ -94,11 +95,11 @@ def _room_frame() -> tuple[np.ndarray, np.ndarray]:
     parts = [
         _grid_quad((x0, 0, z0), Z * D, X * W, _cells(D), _cells(W)),              # floor, normal +y
         _grid_quad((x0, H, z0), X * W, Z * D, _cells(W), _cells(D)),              # ceiling, normal -y
-        _grid_quad((x0, 0, z0), X * W, Y * H, _cells(W), _cells(H)),              # north wall (z0), +z
-        _grid_quad((x0, 0, z1), Y * H, X * W, _cells(H), _cells(W),              # south wall (z1), -z
+        _grid_quad((x0, 0, z0), X * W, Y * H, _cells(W), WALL_ROWS),              # north wall (z0), +z
+        _grid_quad((x0, 0, z1), Y * H, X * W, WALL_ROWS, _cells(W),              # south wall (z1), -z
                    skip=lambda s, t: dx0 < x0 + t * W < dx1 and dy0 < s * H < dy1),
-        _grid_quad((x0, 0, z0), Y * H, Z * D, _cells(H), _cells(D)),              # west wall (x0), +x
-        _grid_quad((x1, 0, z0), Z * D, Y * H, _cells(D), _cells(H),              # east wall (x1), -x
+        _grid_quad((x0, 0, z0), Y * H, Z * D, WALL_ROWS, _cells(D)),              # west wall (x0), +x
+        _grid_quad((x1, 0, z0), Z * D, Y * H, _cells(D), WALL_ROWS,              # east wall (x1), -x
                    skip=lambda s, t: wz0 < z0 + s * D < wz1 and wy0 < t * H < wy1),
     ]
     # Door reveal (jambs and lintel, facing into the opening) and the door leaf, recessed by the wall thickness.
@@ -107,6 +108,7 @@ def _room_frame() -> tuple[np.ndarray, np.ndarray]:
         _grid_quad((dx0, dy0, z1), Y * (dy1 - dy0), Z * t, _cells(dy1 - dy0), 1),        # left jamb, +x
         _grid_quad((dx1, dy0, z1), Z * t, Y * (dy1 - dy0), 1, _cells(dy1 - dy0)),        # right jamb, -x
         _grid_quad((dx0, dy1, z1), X * (dx1 - dx0), Z * t, _cells(dx1 - dx0), 1),        # lintel, -y
+        _grid_quad((dx0, dy0, z1), Z * t, X * (dx1 - dx0), 1, _cells(dx1 - dx0)),        # threshold, +y
         _grid_quad((dx0, dy0, z1 + t), Y * (dy1 - dy0), X * (dx1 - dx0), _cells(dy1 - dy0),
                    _cells(dx1 - dx0)),                                                    # door leaf, -z
     ]
@@ -193,3 +195,20 @@ def sample_room() -> Scene:
                           is_room_frame=rf, front=None if fr is None else np.asarray(fr, np.float32))
                  for n, c, rf, (v, f), fr in pieces]
     return Scene(instances=instances, up="y", source="sample")
+
+
+def dense_room(max_edge: float = 0.05) -> Scene:
+    """The sample room with every triangle subdivided until no edge is longer than `max_edge` metres.
+
+    For benchmarks: 0.05 gives about 250,000 triangles, 0.025 about 1,000,000.
+    """
+    import trimesh
+
+    base = sample_room()
+    insts = []
+    for inst in base.instances:
+        v, f = trimesh.remesh.subdivide_to_size(inst.vertices.astype(np.float64), inst.faces, max_edge=max_edge,
+                                                max_iter=20)
+        insts.append(Instance(name=inst.name, category=inst.category, vertices=v.astype(np.float32),
+                              faces=f.astype(np.int32), is_room_frame=inst.is_room_frame, front=inst.front))
+    return Scene(instances=insts, up="y", source=f"sample (dense, max edge {max_edge} m)")

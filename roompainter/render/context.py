@@ -1,0 +1,95 @@
+"""The one place an OpenGL context is made: headless EGL through moderngl.
+
+On a CUDA machine the EGL device that drives the same GPU as torch is chosen (EGL enumerates devices in
+its own order, not CUDA's; EGL_CUDA_DEVICE_NV tells which is which). ROOMPAINTER_EGL_DEVICE=<index>
+overrides the choice. Without CUDA, Mesa's software renderer (llvmpipe) is used.
+"""
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+import logging
+import os
+
+from ..errors import RenderError
+
+log = logging.getLogger("roompainter")
+_CONTEXTS: dict[int | None, object] = {}
+
+EGL_HELP = ("install the EGL runtime (Debian/Ubuntu: apt-get install libegl1 libgl1-mesa-dri libegl-mesa0; "
+            "on NVIDIA machines the driver's libEGL_nvidia), or use --backend torch")
+
+
+def _egl_device_for_cuda(cuda_index: int) -> int | None:
+    """EGL device index whose EGL_CUDA_DEVICE_NV equals `cuda_index`, or None when it cannot be told."""
+    try:
+        lib = ctypes.CDLL(ctypes.util.find_library("EGL") or "libEGL.so.1")
+        get_proc = lib.eglGetProcAddress
+        get_proc.restype = ctypes.c_void_p
+        get_proc.argtypes = [ctypes.c_char_p]
+        q_devices_p = get_proc(b"eglQueryDevicesEXT")
+        q_attrib_p = get_proc(b"eglQueryDeviceAttribEXT")
+        if not q_devices_p or not q_attrib_p:
+            return None
+        q_devices = ctypes.CFUNCTYPE(ctypes.c_uint, ctypes.c_int, ctypes.POINTER(ctypes.c_void_p),
+                                     ctypes.POINTER(ctypes.c_int))(q_devices_p)
+        q_attrib = ctypes.CFUNCTYPE(ctypes.c_uint, ctypes.c_void_p, ctypes.c_int,
+                                    ctypes.POINTER(ctypes.c_long))(q_attrib_p)
+        n = ctypes.c_int(0)
+        devs = (ctypes.c_void_p * 16)()
+        if not q_devices(16, devs, ctypes.byref(n)):
+            return None
+        EGL_CUDA_DEVICE_NV = 0x323A
+        for i in range(n.value):
+            val = ctypes.c_long(-1)
+            if q_attrib(devs[i], EGL_CUDA_DEVICE_NV, ctypes.byref(val)) and val.value == cuda_index:
+                return i
+    except (OSError, AttributeError):
+        return None
+    return None
+
+
+def choose_egl_device(torch_device: str | None = None) -> int | None:
+    """EGL device index for a torch device string ("cuda:1"), from the environment override or NVIDIA's
+    CUDA attribute; None means EGL's default (Mesa on a machine without a GPU)."""
+    env = os.environ.get("ROOMPAINTER_EGL_DEVICE")
+    if env not in (None, ""):
+        return int(env)
+    if torch_device and str(torch_device).startswith("cuda"):
+        idx = int(str(torch_device).split(":")[1]) if ":" in str(torch_device) else 0
+        return _egl_device_for_cuda(idx)
+    return None
+
+
+def get_context(torch_device: str | None = None):
+    """A cached standalone moderngl context on EGL (one per EGL device).
+
+    Raises:
+        RenderError: naming the missing library or package when EGL cannot start.
+    """
+    dev = choose_egl_device(torch_device)
+    if dev in _CONTEXTS:
+        return _CONTEXTS[dev]
+    try:
+        import moderngl
+    except ImportError as e:
+        raise RenderError(f"moderngl is not installed ({e}); pip install moderngl, or use --backend torch") from None
+    if ctypes.util.find_library("EGL") is None and not os.path.exists("/usr/lib/x86_64-linux-gnu/libEGL.so.1"):
+        raise RenderError(f"libEGL.so.1 not found: {EGL_HELP}")
+    kw = {"standalone": True, "backend": "egl", "require": 330}
+    if dev is not None:
+        kw["device_index"] = dev
+    try:
+        ctx = moderngl.create_context(**kw)
+    except Exception as e:  # glcontext raises plain Exceptions with the EGL error text
+        msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise RenderError(f"EGL could not start ({msg}): {EGL_HELP}") from None
+    _CONTEXTS[dev] = ctx
+    log.debug("EGL context: %s / %s", ctx.info.get("GL_VENDOR"), ctx.info.get("GL_RENDERER"))
+    return ctx
+
+
+def context_info(ctx) -> dict:
+    return {"vendor": ctx.info.get("GL_VENDOR"), "renderer": ctx.info.get("GL_RENDERER"),
+            "version": ctx.info.get("GL_VERSION"), "max_texture_size": int(ctx.info.get("GL_MAX_TEXTURE_SIZE", 0)),
+            "egl_device": os.environ.get("ROOMPAINTER_EGL_DEVICE", "default")}

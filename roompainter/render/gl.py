@@ -1,0 +1,201 @@
+"""The GL rasterizer: G-buffers and texel maps from the GLSL passes in shaders/, read back as torch tensors.
+
+The whole scene is one vertex/index buffer and one draw call, so gl_PrimitiveID is the global face id.
+Geometry is uploaded once per rasterizer; each view costs one background pass, one geometry pass and the
+read-back of three targets into preallocated (pinned, on CUDA) host memory.
+"""
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+import moderngl
+import numpy as np
+import torch
+
+from ..cameras import Camera
+from ..scene.model import Scene
+from .buffers import GBuffers, PackedGeometry, TexelMap
+from .context import get_context
+
+_FLIP_Y = np.diag([1.0, -1.0, 1.0, 1.0])
+
+
+def shader_source(name: str) -> str:
+    """Text of shaders/<name>, from the installed package or, in a source checkout, the top-level folder."""
+    try:
+        return resources.files("roompainter.shaders").joinpath(name).read_text()
+    except (ModuleNotFoundError, FileNotFoundError):
+        return (Path(__file__).resolve().parents[2] / "shaders" / name).read_text()
+
+
+def _f4(m: np.ndarray) -> bytes:
+    return np.ascontiguousarray(m.T, dtype=np.float32).tobytes()  # GLSL matrices are column-major
+
+
+class GLRasterizer:
+    """G-buffers, texel maps and the GL context for one scene.
+
+    Args:
+        scene: the (unwrapped) scene; instance ids are list positions.
+        device: torch device the buffers are returned on.
+    """
+
+    backend = "gl"
+
+    def __init__(self, scene: Scene, device: str | torch.device = "cpu"):
+        self.scene = scene
+        self.device = torch.device(device)
+        self.ctx = get_context(str(self.device))
+        self.geom = PackedGeometry.from_scene(scene)
+        ctx = self.ctx
+        g = self.geom
+        self._prog = ctx.program(vertex_shader=shader_source("gbuffer.vert"),
+                                 fragment_shader=shader_source("gbuffer.frag"))
+        self._bg = ctx.program(vertex_shader=shader_source("background.vert"),
+                               fragment_shader=shader_source("background.frag"))
+        self._vbo_p = ctx.buffer(g.positions.tobytes())
+        self._vbo_n = ctx.buffer(g.normals.tobytes())
+        self._vbo_uv = ctx.buffer(g.uv.tobytes())
+        self._vbo_i = ctx.buffer(g.vertex_instance.astype(np.int32).tobytes())
+        self._ibo = ctx.buffer(g.faces.astype(np.uint32).tobytes())
+        self._vao = ctx.vertex_array(self._prog, [(self._vbo_p, "3f", "in_position"),
+                                                  (self._vbo_n, "3f", "in_normal"),
+                                                  (self._vbo_uv, "2f", "in_uv"),
+                                                  (self._vbo_i, "i", "in_instance")],
+                                     index_buffer=self._ibo, index_element_size=4)
+        self._bg_vao = ctx.vertex_array(self._bg, [])
+        self._fbo = None
+        self._fbo_size = None
+
+    # -- view-space G-buffers ------------------------------------------------------------------------------
+    def _framebuffer(self, w: int, h: int):
+        if self._fbo_size != (w, h):
+            if self._fbo is not None:
+                self._fbo.release()
+            ctx = self.ctx
+            self._tex = [ctx.texture((w, h), 4, dtype="f4"), ctx.texture((w, h), 2, dtype="i4"),
+                         ctx.texture((w, h), 4, dtype="f4")]
+            for t in self._tex:
+                t.filter = (0x2600, 0x2600)  # GL_NEAREST: no filtering of ids or UVs
+            self._depth = ctx.depth_renderbuffer((w, h))
+            self._fbo = ctx.framebuffer(color_attachments=self._tex, depth_attachment=self._depth)
+            self._fbo_size = (w, h)
+        return self._fbo
+
+    def gbuffers(self, cameras: list[Camera]) -> GBuffers:
+        """Render every camera (all of one size). Returns GBuffers of shape (N, H, W) on `self.device`."""
+        if not cameras:
+            raise ValueError("no cameras")
+        w, h = cameras[0].width, cameras[0].height
+        n = len(cameras)
+        pin = self.device.type == "cuda"
+        geo = torch.empty((n, h, w, 4), dtype=torch.float32, pin_memory=pin)
+        ids = torch.empty((n, h, w, 2), dtype=torch.int32, pin_memory=pin)
+        nrm = torch.empty((n, h, w, 4), dtype=torch.float32, pin_memory=pin)
+        geo_np, ids_np, nrm_np = geo.numpy(), ids.numpy(), nrm.numpy()
+        fbo = self._framebuffer(w, h)
+        ctx = self.ctx
+        fbo.use()
+        fbo.viewport = (0, 0, w, h)
+        for k, cam in enumerate(cameras):
+            if (cam.width, cam.height) != (w, h):
+                raise ValueError("all cameras of one call must have the same image size")
+            ctx.disable(moderngl.DEPTH_TEST)  # the background pass writes every pixel of every target
+            self._bg_vao.render(mode=0x0004, vertices=3)
+            ctx.enable(moderngl.DEPTH_TEST)
+            self._depth_clear(fbo)
+            self._prog["u_view"].write(_f4(cam.view_matrix()))
+            # Flipping y in clip space puts the image's top row at framebuffer row 0, so the read-back needs
+            # no flip; winding flips too, which is harmless since nothing is culled.
+            self._prog["u_proj"].write(_f4(_FLIP_Y @ cam.projection_matrix()))
+            self._prog["u_eye"].value = tuple(float(x) for x in cam.eye)
+            self._vao.render(mode=0x0004)
+            # glGetTexImage on the attachments is several times faster than glReadPixels on llvmpipe.
+            self._tex[0].read_into(geo_np[k])
+            self._tex[1].read_into(ids_np[k])
+            self._tex[2].read_into(nrm_np[k])
+        dev = self.device
+        geo, ids, nrm = (t.to(dev, non_blocking=True) for t in (geo, ids, nrm))
+        face = ids[..., 0]
+        return GBuffers(depth=geo[..., 0], normal=nrm[..., :3], similarity=geo[..., 1], instance=ids[..., 1],
+                        face=face, uv=geo[..., 2:4], mask=face >= 0)
+
+    def _depth_clear(self, fbo) -> None:
+        # Clear only the depth attachment: colour writes masked so the background pass's values stay.
+        ctx = self.ctx
+        mask = fbo.color_mask
+        fbo.color_mask = [(False, False, False, False)] * 3
+        fbo.clear(depth=1.0)
+        fbo.color_mask = mask
+
+    # -- UV space ------------------------------------------------------------------------------------------
+    def texel_maps(self) -> list[TexelMap]:
+        """One TexelMap per instance that has an atlas (instance.texture_size set)."""
+        ctx = self.ctx
+        prog = ctx.program(vertex_shader=shader_source("uvspace.vert"), fragment_shader=shader_source("uvspace.frag"))
+        clear = ctx.program(vertex_shader=shader_source("background.vert"),
+                            fragment_shader=shader_source("uvclear.frag"))
+        clear_vao = ctx.vertex_array(clear, [])
+        g = self.geom
+        offsets = self.scene.face_offsets
+        out = []
+        for k, inst in enumerate(self.scene.instances):
+            if not inst.texture_size:
+                continue
+            T = int(inst.texture_size)
+            f = g.faces[offsets[k]:offsets[k + 1]]
+            face_ids = np.arange(offsets[k], offsets[k + 1], dtype=np.int32)
+            tri_idx = f.reshape(-1)
+            edge_idx = f[:, [0, 1, 1, 2, 2, 0]].reshape(-1)
+            maps = []
+            for idx, fid, mode in ((tri_idx, np.repeat(face_ids, 3), 0x0004),
+                                   (edge_idx, np.repeat(face_ids, 6), 0x0001)):
+                bufs = [ctx.buffer(g.positions[idx].tobytes()), ctx.buffer(g.normals[idx].tobytes()),
+                        ctx.buffer(g.uv[idx].tobytes()), ctx.buffer(fid.astype(np.int32).tobytes())]
+                vao = ctx.vertex_array(prog, [(bufs[0], "3f", "in_position"), (bufs[1], "3f", "in_normal"),
+                                              (bufs[2], "2f", "in_uv"), (bufs[3], "i", "in_face")])
+                maps.append((vao, mode, bufs))
+            tex = [ctx.texture((T, T), 4, dtype="f4"), ctx.texture((T, T), 4, dtype="f4"),
+                   ctx.texture((T, T), 1, dtype="i4")]
+            fbo = ctx.framebuffer(color_attachments=tex)
+            fbo.use()
+            fbo.viewport = (0, 0, T, T)
+            ctx.disable(moderngl.DEPTH_TEST)
+            clear_vao.render(mode=0x0004, vertices=3)
+            # Triangles first, then their edges as 1-texel lines: a line marks every texel it crosses, so
+            # charts thinner than a texel still get texels (a cheap conservative coverage).
+            tri_vao, _, _ = maps[0]
+            line_vao, _, _ = maps[1]
+            line_vao.render(mode=0x0001)
+            tri_vao.render(mode=0x0004)
+            pos = np.empty((T, T, 4), np.float32)
+            nrm = np.empty((T, T, 4), np.float32)
+            fid = np.empty((T, T), np.int32)
+            tex[0].read_into(pos)
+            tex[1].read_into(nrm)
+            tex[2].read_into(fid)
+            for vao, _, bufs in maps:
+                vao.release()
+                for b in bufs:
+                    b.release()
+            fbo.release()
+            for t in tex:
+                t.release()
+            # GL rows run bottom-up in UV space (v = 0 first): flip to row 0 = top of the texture.
+            pos_t = torch.from_numpy(np.ascontiguousarray(pos[::-1, :, :3]))
+            nrm_t = torch.from_numpy(np.ascontiguousarray(nrm[::-1, :, :3]))
+            fid_t = torch.from_numpy(np.ascontiguousarray(fid[::-1]))
+            out.append(TexelMap(k, pos_t.to(self.device), nrm_t.to(self.device), fid_t.to(self.device),
+                                (fid_t >= 0).to(self.device)))
+        clear_vao.release()
+        prog.release()
+        clear.release()
+        return out
+
+    def release(self) -> None:
+        for obj in (self._vao, self._bg_vao, self._vbo_p, self._vbo_n, self._vbo_uv, self._vbo_i, self._ibo,
+                    self._prog, self._bg):
+            obj.release()
+        if self._fbo is not None:
+            self._fbo.release()

@@ -1,0 +1,26 @@
+#version 330
+// G-buffer pass, vertex stage: world -> clip. u_proj already flips y so that row 0 of the read-back
+// framebuffer is the top of the image.
+uniform mat4 u_view;
+uniform mat4 u_proj;
+
+in vec3 in_position;
+in vec3 in_normal;
+in vec2 in_uv;
+in int in_instance;
+
+out vec3 v_position;
+out vec3 v_normal;
+out vec2 v_uv;
+out float v_depth;
+flat out int v_instance;
+
+void main() {
+    vec4 p_view = u_view * vec4(in_position, 1.0);
+    v_position = in_position;
+    v_normal = in_normal;
+    v_uv = in_uv;
+    v_depth = -p_view.z;  // linear depth in metres, positive in front of the camera
+    v_instance = in_instance;
+    gl_Position = u_proj * p_view;
+}
