@@ -154,15 +154,16 @@ def ray_hit_distance(origin: np.ndarray, d: np.ndarray, tris: np.ndarray) -> flo
     return float(t[hit].min()) if hit.any() else float("inf")
 
 
-class _FrameOccluder:
-    """Ray casts against the room frame so cameras never end up behind a wall (rooms need not be boxes)."""
+class _Occluder:
+    """Ray casts against the scene so that cameras never end up behind a wall or inside a piece of furniture
+    (rooms need not be boxes)."""
 
-    def __init__(self, scene: Scene):
-        rf = scene.room_frame
-        self.tris = None if rf is None else rf.vertices[rf.faces].astype(np.float64)
+    def __init__(self, scene: Scene, exclude: str | None = None):
+        tris = [i.vertices[i.faces].astype(np.float64) for i in scene.instances if i.name != exclude]
+        self.tris = np.concatenate(tris) if tris else None
 
     def free_distance(self, origin: np.ndarray, d: np.ndarray, dist: float, margin: float) -> float:
-        """Distance (<= dist) one can travel from `origin` along unit `d` before `margin` from a frame face."""
+        """Distance (<= dist) one can travel from `origin` along unit `d` and stay `margin` short of any face."""
         if self.tris is None:
             return dist
         hit = ray_hit_distance(np.asarray(origin, np.float64), np.asarray(d, np.float64), self.tris)
@@ -191,7 +192,7 @@ def _circle_rig(scene: Scene, views: int, radius_fraction: float, fov_deg: float
     ext = b[1] - b[0]
     radius = radius_fraction * min(ext[0], ext[2])
     height = b[0, 1] + height_fraction * ext[1]
-    occ = _FrameOccluder(scene)
+    occ = _Occluder(scene)
     target = np.array([center[0], height, center[2]])
     cams = []
     for k in range(views):
@@ -252,7 +253,7 @@ def furniture_rig(scene: Scene, inst: Instance, cfg: RigsConfig | None = None, r
         a = base_az + 2 * np.pi * k / max(n_top, 1)
         dirs.append((a, np.radians(fc.top_elevation_deg)))
     bounds = scene.room_bounds if scene.room_frame is not None else None
-    occ = _FrameOccluder(scene)
+    occ = _Occluder(scene, exclude=inst.name)
     cams = []
     for a, e in dirs:
         d = np.array([np.cos(e) * np.sin(a), np.sin(e), np.cos(e) * np.cos(a)])

@@ -123,9 +123,13 @@ class Scene:
 
     @property
     def room_bounds(self) -> np.ndarray:
-        """(2, 3) the room frame's bounds (the scene's when there is no room frame)."""
+        """(2, 3) the room's extent: the room frame's floor plan (the scene's when there is no room frame),
+        and the height of the whole scene (a room frame may be a bare floor slab)."""
         rf = self.room_frame
-        return rf.bbox if rf is not None else self.bounds
+        b = (rf.bbox if rf is not None else self.bounds).copy()
+        sb = self.bounds
+        b[0, 1], b[1, 1] = min(b[0, 1], sb[0, 1]), max(b[1, 1], sb[1, 1])
+        return b
 
     @property
     def triangles(self) -> int:

@@ -1,0 +1,168 @@
+"""`roompainter-gl`: look at what the renderer makes (info, render-buffers, roundtrip, view)."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from .common import add_config_args, add_scene_args, build_config, load_scene_from_args, run_cli, setup_logging
+
+
+def _info(args) -> int:
+    from ..render.context import context_info, get_context
+
+    setup_logging()
+    import torch
+
+    dev = "cuda" if torch.cuda.is_available() else "cpu"
+    info = context_info(get_context(dev))
+    info["torch_device"] = dev
+    if args.json:
+        print(json.dumps(info))
+    else:
+        for k, v in info.items():
+            print(f"{k:>17}: {v}")
+    return 0
+
+
+def _rig(scene, cfg, args):
+    from ..cameras import furniture_rig, global_rig, room_rig
+    from ..errors import RoomPainterError
+
+    res = args.res
+    if args.rig == "global":
+        rig = global_rig(scene, cfg.rigs, res)
+    elif args.rig == "room":
+        rig = room_rig(scene, cfg.rigs, res)
+    else:
+        name = args.instance or (scene.furniture[0].name if scene.furniture else None)
+        if name is None:
+            raise RoomPainterError(f"{scene.source}: no furniture to aim the furniture rig at")
+        try:
+            inst = scene.instances[scene.index(name)]
+        except KeyError:
+            raise RoomPainterError(f"{scene.source}: no instance '{name}' (instances: "
+                                   f"{', '.join(scene.names)})") from None
+        rig = furniture_rig(scene, inst, cfg.rigs, res)
+    if args.views:
+        rig.cameras = rig.cameras[:args.views]
+        rig.related = [[j for j in r if j < args.views] for r in rig.related[:args.views]]
+    return rig
+
+
+def _render_buffers(args) -> int:
+    import numpy as np
+
+    from ..atlas import unwrap_scene
+    from ..imaging import (contact_sheet, depth_picture, instance_picture, normal_picture, save_png,
+                           uv_picture)
+    from ..render import make_rasterizer
+
+    setup_logging(args.quiet)
+    cfg = build_config(args)
+    scene = unwrap_scene(load_scene_from_args(args, cfg), cfg.atlas)
+    rig = _rig(scene, cfg, args)
+    rast = make_rasterizer(scene, args.backend, "cpu")
+    gb = rast.gbuffers(rig.cameras).numpy()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    k = len(scene)
+    names = np.array(scene.names)
+    np.savez_compressed(out / "buffers.npz", depth=gb["depth"], normal=gb["normal"], similarity=gb["similarity"],
+                        instance=gb["instance"].astype(np.int32), face=gb["face"].astype(np.int32),
+                        uv=gb["uv"], mask=gb["mask"].astype(bool), instance_names=names,
+                        eye=np.stack([c.eye for c in rig.cameras]).astype(np.float32),
+                        target=np.stack([c.target for c in rig.cameras]).astype(np.float32),
+                        fov_y=np.array([c.fov_y for c in rig.cameras], np.float32))
+    rows, labels = [], []
+    for n in range(len(rig)):
+        m = gb["mask"][n]
+        pics = {"depth": depth_picture(gb["depth"][n], m), "normal": normal_picture(gb["normal"][n], m),
+                "similarity": gb["similarity"][n], "instance": instance_picture(gb["instance"][n], k),
+                "uv": uv_picture(gb["uv"][n], m), "mask": m.astype(np.float32)}
+        for key, pic in pics.items():
+            save_png(out / f"view{n:02d}_{key}.png", pic)
+        rows.append(list(pics.values()))
+        labels.append(f"view {n}")
+    title = (f"{Path(scene.source).name if scene.source != 'sample' else 'sample room'}: {args.rig} rig, "
+             f"{len(rig)} views, {args.res}px, backend {args.backend}")
+    save_png(out / "contact.png", contact_sheet(rows, labels, ["depth", "normal", "similarity", "instance",
+                                                               "uv", "mask"], title=title))
+    if not args.quiet:
+        print(f"wrote {len(rig)} views to {out} (buffers.npz, contact.png, view*_*.png)")
+    return 0
+
+
+def _roundtrip(args) -> int:
+    from ..texture.roundtrip import roundtrip
+
+    setup_logging(args.quiet or args.json)
+    cfg = build_config(args)
+    scene = load_scene_from_args(args, cfg)
+    res = roundtrip(scene, cfg, res=args.res, texture_size=args.texture_size, backend=args.backend)
+    if args.json:
+        print(json.dumps(res))
+    else:
+        print(f"round trip on {res['views']} views at {res['res']} px, textures {res['texture_size']}^2 "
+              f"({res['backend']}):")
+        print(f"  mean abs error over painted texels: {res['mae']:.5f} (1/255 = {1 / 255:.5f})")
+        print(f"  painted: {100 * res['painted_fraction']:.1f}% of valid texels")
+        print(f"  painted but hidden from every view: {res['hidden_painted']} (must be 0)")
+    return 0 if res["hidden_painted"] == 0 else 1
+
+
+def _view(args) -> int:
+    from ..viewer import run_viewer
+
+    setup_logging()
+    return run_viewer(args)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="roompainter-gl", description="Debug the GL renderer and its buffers.")
+    sub = ap.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("info", help="GL vendor, renderer, version, device and max texture size")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_info)
+
+    p = sub.add_parser("render-buffers", help="render G-buffers of a rig to PNGs, contact.png and buffers.npz")
+    add_scene_args(p)
+    add_config_args(p)
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--rig", choices=["global", "room", "furniture"], default="global")
+    p.add_argument("--instance", default=None, help="furniture rig: the instance to look at (default: first)")
+    p.add_argument("--views", type=int, default=None, help="only the first N views")
+    p.add_argument("--res", type=int, default=512, help="view resolution, pixels")
+    p.add_argument("--backend", choices=["gl", "torch"], default="gl")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=_render_buffers)
+
+    p = sub.add_parser("roundtrip", help="paint a pattern, render, back-project, merge and compare")
+    add_scene_args(p)
+    add_config_args(p)
+    p.add_argument("--res", type=int, default=512, help="view resolution, pixels")
+    p.add_argument("--texture-size", type=int, default=1024, help="side of every atlas, texels")
+    p.add_argument("--backend", choices=["gl", "torch"], default="gl")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=_roundtrip)
+
+    p = sub.add_parser("view", help="interactive window: orbit/walk, switch buffers (needs a display)")
+    p.add_argument("target", nargs="?", default=None, help="scene file or run folder (default: sample room)")
+    p.add_argument("--res", type=int, default=768, help="window size, pixels")
+    p.add_argument("--frames", type=int, default=0, help="quit after N frames (0 = run until closed)")
+    p.add_argument("--screenshot", default=None, help="save the last frame to this PNG")
+    p.set_defaults(func=_view)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = build_parser()
+    args = ap.parse_args(argv)
+    return run_cli(lambda: args.func(args))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

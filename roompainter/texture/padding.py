@@ -1,0 +1,73 @@
+"""Seam padding: fill texels outside charts (and unpainted texels next to painted ones) from painted
+neighbours, so that bilinear sampling at chart borders never pulls in black.
+
+Push-pull, per atlas, in torch: the painted texels are averaged down a pyramid (push), then every level
+fills its holes from the coarser one (pull). Each hole takes the colour of the nearest painted texels, blended
+smoothly, and the whole atlas is covered in O(T^2) work with no per-texel loop.
+"""
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+
+from ..render.texturing import TextureSet
+
+
+def push_pull(color: torch.Tensor, alpha: torch.Tensor) -> torch.Tensor:
+    """Fill a texture's holes from its known texels.
+
+    Args:
+        color: (T, T, C) values; alpha: (T, T) float weights in [0, 1] (1 = known).
+    Returns:
+        (T, T, C) with every texel filled (unchanged where alpha is 1); zeros if nothing is known.
+    """
+    t = color.shape[0]
+    size = 1 << max(0, (t - 1).bit_length())
+    c = color.permute(2, 0, 1).unsqueeze(0)                        # (1, C, T, T)
+    a = alpha[None, None].to(c.dtype)
+    if size != t:
+        c = F.pad(c, (0, size - t, 0, size - t))
+        a = F.pad(a, (0, size - t, 0, size - t))
+    levels = [(c * a, a)]
+    while levels[-1][1].shape[-1] > 1:
+        pc, pa = levels[-1]
+        levels.append((F.avg_pool2d(pc, 2), F.avg_pool2d(pa, 2)))
+    pc, pa = levels[-1]
+    filled = pc / pa.clamp_min(1e-12)
+    for pc, pa in reversed(levels[:-1]):
+        up = F.interpolate(filled, scale_factor=2, mode="bilinear", align_corners=False)
+        known = pc / pa.clamp_min(1e-12)
+        # Fully known texels keep their value; partly known ones (coarse averages) blend with the coarser fill.
+        w = (pa * 1.0).clamp(0, 1)
+        filled = known * w + up * (1 - w)
+    return filled[0, :, :t, :t].permute(1, 2, 0).contiguous()
+
+
+def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tensor, radius: int) -> TextureSet:
+    """Seam-pad every atlas.
+
+    Texels outside charts (not `valid`) are all filled; valid texels that are not `painted` are filled only
+    within `radius` texels of a painted one (holes further in stay unpainted: stage 2 repaints them).
+
+    Args:
+        textures: the textures; valid, painted: (sum T^2,) bool.
+    Returns:
+        a new TextureSet; painted texels unchanged.
+    """
+    out = textures.clone()
+    offs = textures.offsets
+    for k, s in enumerate(textures.sizes):
+        if s == 0:
+            continue
+        sl = slice(offs[k], offs[k] + s * s)
+        p = painted[sl].view(s, s)
+        if not p.any():
+            continue
+        v = valid[sl].view(s, s)
+        filled = push_pull(textures.view(k), p.float())
+        near = F.max_pool2d(p[None, None].float(), 2 * radius + 1, stride=1, padding=radius)[0, 0] > 0 \
+            if radius > 0 else torch.zeros_like(p)
+        fill = ~p & (~v | near)
+        view = out.view(k)
+        view[fill] = filled[fill]
+    return out
