@@ -155,21 +155,41 @@ def ray_hit_distance(origin: np.ndarray, d: np.ndarray, tris: np.ndarray) -> flo
 
 
 class _Occluder:
-    """Ray casts against the scene so that cameras never end up behind a wall or inside a piece of furniture
-    (rooms need not be boxes)."""
+    """Keeps cameras inside the room and out of furniture.
+
+    Walls are found by casting against the room frame (rooms need not be boxes); furniture by its
+    bounding boxes: a camera that would stand inside one is moved back along its line of sight to just in
+    front of that box.
+    """
 
     def __init__(self, scene: Scene, exclude: str | None = None):
-        tris = [i.vertices[i.faces].astype(np.float64) for i in scene.instances if i.name != exclude]
-        self.tris = np.concatenate(tris) if tris else None
+        rf = scene.room_frame
+        self.tris = None if rf is None else rf.vertices[rf.faces].astype(np.float64)
+        self.boxes = [i.bbox.astype(np.float64) for i in scene.furniture if i.name != exclude]
 
     def free_distance(self, origin: np.ndarray, d: np.ndarray, dist: float, margin: float) -> float:
-        """Distance (<= dist) one can travel from `origin` along unit `d` and stay `margin` short of any face."""
-        if self.tris is None:
-            return dist
-        hit = ray_hit_distance(np.asarray(origin, np.float64), np.asarray(d, np.float64), self.tris)
-        if not np.isfinite(hit):
-            return dist
-        return min(dist, max(hit - margin, 0.5 * hit))
+        """How far (<= dist) a camera may stand from `origin` along unit `d`."""
+        origin = np.asarray(origin, np.float64)
+        d = np.asarray(d, np.float64)
+        t = dist
+        if self.tris is not None:
+            hit = ray_hit_distance(origin, d, self.tris)
+            if np.isfinite(hit):
+                t = min(t, max(hit - margin, 0.5 * hit))
+        for _ in range(len(self.boxes)):
+            eye = origin + t * d
+            inside = [b for b in self.boxes if ((eye > b[0] - margin) & (eye < b[1] + margin)).all()]
+            if not inside:
+                break
+            b = inside[0]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t0 = np.where(np.abs(d) > 1e-12, (b[0] - margin - origin) / d, -np.inf)
+                t1 = np.where(np.abs(d) > 1e-12, (b[1] + margin - origin) / d, np.inf)
+            enter = float(np.max(np.minimum(t0, t1)))
+            if enter <= 0.05 * dist:      # the line of sight starts inside the box: nothing better to do
+                break
+            t = enter
+        return float(t)
 
 
 def _inside_distance(origin: np.ndarray, d: np.ndarray, dist: float, bounds: np.ndarray, margin: float) -> float:
@@ -192,15 +212,22 @@ def _circle_rig(scene: Scene, views: int, radius_fraction: float, fov_deg: float
     ext = b[1] - b[0]
     radius = radius_fraction * min(ext[0], ext[2])
     height = b[0, 1] + height_fraction * ext[1]
-    occ = _Occluder(scene)
-    target = np.array([center[0], height, center[2]])
+    if scene.room_frame is None:
+        # No room to stand in: look at the pieces from outside, as the furniture rig does.
+        radius = cfg.furniture.distance_factor * float(np.linalg.norm(ext))
+        height = center[1] + radius * np.tan(np.radians(cfg.furniture.ring_elevation_deg))
+        b = np.stack([center - 10 * radius, center + 10 * radius])
+    occ = _Occluder(scene) if scene.room_frame is not None else None
+    origin = np.array([center[0], height, center[2]])
+    look_at = origin if scene.room_frame is not None else center
     cams = []
     for k in range(views):
         a = 2 * np.pi * k / views
         d = np.array([np.sin(a), 0.0, np.cos(a)])
-        r = occ.free_distance(target, d, _inside_distance(target, d, radius, b, cfg.wall_margin), cfg.wall_margin)
-        eye = target + r * d
-        cams.append(Camera(eye, target, np.radians(fov_deg), res, res, near=cfg.near, far=cfg.far))
+        r = _inside_distance(origin, d, radius, b, cfg.wall_margin)
+        if occ is not None:
+            r = occ.free_distance(origin, d, r, cfg.wall_margin)
+        cams.append(Camera(origin + r * d, look_at, np.radians(fov_deg), res, res, near=cfg.near, far=cfg.far))
     return cams
 
 

@@ -3,6 +3,10 @@
 // framebuffer is the top of the image.
 uniform mat4 u_view;
 uniform mat4 u_proj;
+uniform vec3 u_eye;
+// Back-facing vertices are pushed this far back in NDC z, so that where a face and its reversed twin
+// coincide (double-sided meshes) the one facing the camera wins instead of z-fighting.
+uniform float u_backface_bias;
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -23,4 +27,7 @@ void main() {
     v_depth = -p_view.z;  // linear depth in metres, positive in front of the camera
     v_instance = in_instance;
     gl_Position = u_proj * p_view;
+    if (dot(in_normal, u_eye - in_position) < 0.0) {
+        gl_Position.z += u_backface_bias * gl_Position.w;
+    }
 }

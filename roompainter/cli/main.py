@@ -11,7 +11,7 @@ from .common import add_config_args, add_scene_args, build_config, load_scene_fr
 def _scene_info(args: argparse.Namespace) -> int:
     from ..atlas import texture_size_for
 
-    setup_logging(quiet=args.json)
+    setup_logging()  # warnings go to stderr; --json output on stdout stays one object
     cfg = build_config(args)
     scene = load_scene_from_args(args, cfg)
     insts = [{"name": i.name, "category": i.category, "kind": i.kind, "triangles": i.triangles,

@@ -13,6 +13,10 @@ import torch
 
 from ..scene.model import Scene
 
+# NDC-z offset for back-facing vertices (see shaders/gbuffer.vert): about 1.6 mm at 4 m with the default
+# clip planes, so it only decides between surfaces that coincide.
+BACKFACE_BIAS = 4e-6
+
 
 @dataclass
 class PackedGeometry:
@@ -118,7 +122,9 @@ class TexelMap:
         position: (T, T, 3) float32 world position of each texel's surface point, metres.
         normal: (T, T, 3) float32 world unit normal.
         face: (T, T) int32 global face id; -1 outside every triangle.
-        valid: (T, T) bool texels that lie on a triangle (coverage is conservative).
+        valid: (T, T) bool texels that lie on a triangle (coverage is conservative: texels a triangle's
+            edge crosses count too; their position is the nearest edge point, which GL's line rasterizer
+            may place up to half a texel past the edge's end).
     """
 
     instance: int

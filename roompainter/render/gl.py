@@ -15,7 +15,7 @@ import torch
 
 from ..cameras import Camera
 from ..scene.model import Scene
-from .buffers import GBuffers, PackedGeometry, TexelMap
+from .buffers import BACKFACE_BIAS, GBuffers, PackedGeometry, TexelMap
 from .context import get_context
 
 _FLIP_Y = np.diag([1.0, -1.0, 1.0, 1.0])
@@ -110,6 +110,7 @@ class GLRasterizer:
             # no flip; winding flips too, which is harmless since nothing is culled.
             self._prog["u_proj"].write(_f4(_FLIP_Y @ cam.projection_matrix()))
             self._prog["u_eye"].value = tuple(float(x) for x in cam.eye)
+            self._prog["u_backface_bias"].value = BACKFACE_BIAS
             self._vao.render(mode=0x0004)
             # glGetTexImage on the attachments is several times faster than glReadPixels on llvmpipe.
             self._tex[0].read_into(geo_np[k])

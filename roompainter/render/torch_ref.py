@@ -18,7 +18,7 @@ import torch
 
 from ..cameras import Camera
 from ..scene.model import Scene
-from .buffers import GBuffers, PackedGeometry, TexelMap
+from .buffers import BACKFACE_BIAS, GBuffers, PackedGeometry, TexelMap
 
 # (triangle, pixel) candidate pairs per chunk: bounds peak memory at about 40 bytes x this.
 PAIRS_PER_CHUNK = 8_000_000
@@ -234,13 +234,15 @@ class TorchRasterizer:
         ph = torch.cat([self.positions, torch.ones_like(self.positions[:, :1])], 1)
         pv = ph @ view.T
         clip = pv @ proj.T
+        eye = torch.as_tensor(cam.eye, dtype=torch.float32, device=dev)
+        back = ((self.normals * (eye - self.positions)).sum(1) < 0).float()
+        clip = torch.cat([clip[:, :2], clip[:, 2:3] + BACKFACE_BIAS * back[:, None] * clip[:, 3:4], clip[:, 3:]], 1)
         fid, bary = rasterize(clip, self.faces, h, w)
         mask = fid >= 0
         depth = interpolate(-pv[:, 2:3], self.faces, fid, bary)[..., 0]
         pos = interpolate(self.positions, self.faces, fid, bary)
         nrm = torch.nn.functional.normalize(interpolate(self.normals, self.faces, fid, bary), dim=-1)
         uv = interpolate(self.uv, self.faces, fid, bary)
-        eye = torch.as_tensor(cam.eye, dtype=torch.float32, device=dev)
         to_eye = torch.nn.functional.normalize(eye - pos, dim=-1)
         sim = (nrm * to_eye).sum(-1).clamp(0, 1) * mask
         inst = torch.where(mask, self.face_instance[fid.clamp_min(0)], torch.full_like(fid, -1, dtype=torch.int32))

@@ -28,7 +28,7 @@ NOISE_WORDS = {"frl", "apartment", "mesh", "geometry", "object", "obj", "node", 
 
 _UUID = re.compile(r"[_\-]?[0-9a-fA-F]{8}(-[0-9a-fA-F]{4}){3}-[0-9a-fA-F]{12}.*$")
 _FRAME_TYPE = re.compile(r"^(%s)(?=$|[_\-/.\d])" % "|".join(sorted(map(re.escape, FRAME_TYPES), key=len,
-                                                                        reverse=True)), re.IGNORECASE)
+                                                                        reverse=True)))
 
 
 def _words(name: str) -> list[str]:
@@ -50,7 +50,7 @@ def parse_name(name: str, extra_frame_patterns: list[str] | tuple[str, ...] = ()
     for pat in extra_frame_patterns:
         if re.search(pat, name, re.IGNORECASE):
             return "room", True
-    if _FRAME_TYPE.match(name):
+    if _FRAME_TYPE.match(name) and not set(_words(name)) & FURNITURE_WORDS:
         return "room", True
     if "/" in name:
         head, tail = name.split("/", 1)

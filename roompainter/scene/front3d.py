@@ -144,14 +144,12 @@ def load_front3d(path: Path, room: str | None, future_dir: str | Path | None, cf
                 fronts[name] = (fr / np.linalg.norm(fr)).astype(np.float32)
     if not parts:
         raise SceneError(f"{path}: room '{room}' has no meshes or furniture")
-    if replaced:
-        where = "no --future-dir given" if fdir is None else f"missing in {fdir}"
-        log.warning("3D-FRONT: %d furniture model(s) %s, replaced by boxes: %s", len(replaced), where,
-                    ", ".join(sorted(set(replaced))))
     # 3D-FRONT is Y up by definition: no detection.
     cfg2 = SceneConfig(**{**cfg.__dict__, "up": "y" if cfg.up == "auto" else cfg.up})
     scene = build_scene(parts, cfg2, source=str(path), categories=categories, frame_flags=frame_flags,
                         fronts=fronts)
     if replaced:
-        scene.warnings.append(f"{len(replaced)} furniture model(s) replaced by boxes")
+        where = "no --future-dir given" if fdir is None else f"missing in {fdir}"
+        scene.warnings.append(f"{path}: {len(replaced)} furniture model(s) {where}, replaced by boxes: "
+                              f"{', '.join(sorted(set(replaced)))}")
     return scene

@@ -1,9 +1,10 @@
 """Seam padding: fill texels outside charts (and unpainted texels next to painted ones) from painted
 neighbours, so that bilinear sampling at chart borders never pulls in black.
 
-Push-pull, per atlas, in torch: the painted texels are averaged down a pyramid (push), then every level
-fills its holes from the coarser one (pull). Each hole takes the colour of the nearest painted texels, blended
-smoothly, and the whole atlas is covered in O(T^2) work with no per-texel loop.
+Per atlas, in torch: first a few rings of dilation (each empty texel next to painted ones takes their mean),
+so the texels just outside a chart continue that chart's own colours; then push-pull for everything else:
+the known texels are averaged down a pyramid (push) and every level fills its holes from the coarser one
+(pull). The whole atlas is covered in O(T^2) work with no per-texel loop.
 """
 from __future__ import annotations
 
@@ -11,6 +12,8 @@ import torch
 import torch.nn.functional as F
 
 from ..render.texturing import TextureSet
+
+DILATE_RINGS = 4   # texels past a chart's edge that continue the chart's own colours
 
 
 def push_pull(color: torch.Tensor, alpha: torch.Tensor) -> torch.Tensor:
@@ -43,6 +46,21 @@ def push_pull(color: torch.Tensor, alpha: torch.Tensor) -> torch.Tensor:
     return filled[0, :, :t, :t].permute(1, 2, 0).contiguous()
 
 
+def dilate(color: torch.Tensor, alpha: torch.Tensor, rings: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """Grow the known region by `rings` texels: (T, T, C), (T, T) -> the same, alpha 1 on the new ring."""
+    c = color.permute(2, 0, 1).unsqueeze(0)
+    a = (alpha > 0).float()[None, None]
+    k = torch.ones(1, 1, 3, 3, dtype=c.dtype, device=c.device)
+    kc = k.expand(c.shape[1], 1, 3, 3)
+    for _ in range(rings):
+        sa = F.conv2d(a, k, padding=1)
+        sc = F.conv2d(c * a, kc, padding=1, groups=c.shape[1])
+        new = (a == 0) & (sa > 0)
+        c = torch.where(new, sc / sa.clamp_min(1e-12), c)
+        a = torch.where(new, torch.ones_like(a), a)
+    return c[0].permute(1, 2, 0), a[0, 0]
+
+
 def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tensor, radius: int) -> TextureSet:
     """Seam-pad every atlas.
 
@@ -64,7 +82,7 @@ def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tenso
         if not p.any():
             continue
         v = valid[sl].view(s, s)
-        filled = push_pull(textures.view(k), p.float())
+        filled = push_pull(*dilate(textures.view(k), p.float(), DILATE_RINGS))
         near = F.max_pool2d(p[None, None].float(), 2 * radius + 1, stride=1, padding=radius)[0, 0] > 0 \
             if radius > 0 else torch.zeros_like(p)
         fill = ~p & (~v | near)

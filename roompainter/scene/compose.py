@@ -1,0 +1,50 @@
+"""Assemble a room from separate files: place furniture scenes inside a room scene.
+
+    room = load_scene("simple_room.glb")
+    chair = load_scene("chair.glb")
+    scene = compose(room, [(chair, (1.0, 0.0, -2.0), 90.0)])
+
+Each placed piece is rotated about the vertical axis (yaw, degrees, counter-clockwise seen from above),
+set down so its lowest point rests at the given height, and centred at the given x and z.
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from .model import Instance, Scene
+
+
+def _yaw(deg: float) -> np.ndarray:
+    a = np.radians(deg)
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def compose(room: Scene, pieces: list[tuple[Scene, tuple[float, float, float], float]]) -> Scene:
+    """A new Scene: `room`'s instances, then each piece's furniture placed at (x, floor_y, z) with a yaw.
+
+    The placed instances keep their names (made unique) and categories; their `front` turns with them.
+    """
+    insts = list(room.instances)
+    names = {i.name for i in insts}
+    for scene, (x, y, z), yaw in pieces:
+        R = _yaw(yaw)
+        allv = np.concatenate([i.vertices for i in scene.instances])
+        lo, hi = allv.min(0), allv.max(0)
+        pivot = np.array([(lo[0] + hi[0]) / 2, lo[1], (lo[2] + hi[2]) / 2])
+        for inst in scene.instances:
+            v = (inst.vertices - pivot) @ R.T + np.array([x, y, z])
+            n = None if inst.normals is None else inst.normals @ R.T
+            front = inst.front if inst.front is not None else np.array([0.0, 0.0, 1.0])
+            name = inst.name
+            k = 2
+            while name in names:
+                name = f"{inst.name}#{k}"
+                k += 1
+            names.add(name)
+            insts.append(replace(inst, name=name, vertices=v.astype(np.float32),
+                                 normals=None if n is None else n.astype(np.float32),
+                                 front=(R @ front).astype(np.float32), is_room_frame=False, uv=inst.uv))
+    return Scene(instances=insts, up=room.up, source=room.source, warnings=list(room.warnings))

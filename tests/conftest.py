@@ -1,0 +1,55 @@
+"""Shared test fixtures: the real meshes in ../shared/fixtures and a furnished room assembled from them."""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+import torch
+
+ROOT = Path(__file__).resolve().parents[1]
+FIXTURES = Path(os.environ.get("ROOMPAINTER_FIXTURES", ROOT.parent / "shared" / "fixtures"))
+MESH_FIXTURES = ["simple_room.glb", "chair.glb", "kitchen_counter.glb", "fridge_body.glb", "chair_model.obj"]
+
+torch.set_num_threads(min(2, os.cpu_count() or 1))
+
+
+def fixture(name: str) -> Path:
+    p = FIXTURES / name
+    if not p.exists():
+        pytest.skip(f"shared fixture {p} not present")
+    return p
+
+
+@pytest.fixture(autouse=True)
+def _atlas_cache(tmp_path_factory, monkeypatch):
+    # One atlas cache per test session, never the user's.
+    monkeypatch.setenv("ROOMPAINTER_CACHE", str(tmp_path_factory.getbasetemp() / "cache"))
+
+
+def furnished_fixture_room():
+    """simple_room.glb with the chair, the kitchen counter and the fridge standing on its floor."""
+    from roompainter.scene import load_scene
+    from roompainter.scene.compose import compose
+
+    room = load_scene(fixture("simple_room.glb"))
+    floor = float(room.room_frame.bbox[1, 1])
+    chair = load_scene(fixture("chair.glb"))
+    counter = load_scene(fixture("kitchen_counter.glb"))
+    fridge = load_scene(fixture("fridge_body.glb"), _fridge_cfg())
+    return compose(room, [(chair, (-2.0, floor, 1.5), 30.0), (counter, (-4.6, floor, -2.0), 0.0),
+                          (fridge, (-4.5, floor, 1.0), 90.0)])
+
+
+def _fridge_cfg():
+    from roompainter.config import SceneConfig
+    return SceneConfig(up="z")
+
+
+@pytest.fixture(scope="session")
+def sample_unwrapped(tmp_path_factory):
+    from roompainter.atlas import unwrap_scene
+    from roompainter.config import AtlasConfig
+    from roompainter.scene import sample_room
+
+    return unwrap_scene(sample_room(), AtlasConfig(cache_dir=str(tmp_path_factory.mktemp("atlas")), max_size=512))

@@ -1,0 +1,76 @@
+import numpy as np
+
+from roompainter.cameras import Camera, furniture_rig, global_rig, room_rig
+from roompainter.config import RigsConfig
+from roompainter.scene import sample_room
+from conftest import furnished_fixture_room
+
+
+def _project(cam, p):
+    q = cam.mvp() @ np.append(p, 1.0)
+    return q[:3] / q[3]
+
+
+def test_camera_matrices():
+    cam = Camera(eye=[0, 1, 3], target=[0, 1, 0], fov_y=np.radians(60), width=640, height=480)
+    assert np.allclose(_project(cam, cam.target)[:2], 0)
+    right = _project(cam, np.array([0.5, 1, 0]))
+    up = _project(cam, np.array([0, 1.5, 0]))
+    assert right[0] > 0 and abs(right[1]) < 1e-9 and up[1] > 0
+    # A point at the top edge of the vertical FOV lands on NDC y = 1.
+    top = _project(cam, np.array([0, 1 + 3 * np.tan(np.radians(30)), 0]))
+    assert np.isclose(top[1], 1.0)
+    near = _project(cam, cam.eye + cam.forward * cam.near)
+    assert np.isclose(near[2], -1.0)
+
+
+def test_global_rig_is_the_papers():
+    s = sample_room()
+    rig = global_rig(s)
+    assert len(rig) == 6 and rig.related[0] == [0, 5, 1] and rig.related[3] == [3, 2, 4]
+    b = s.room_bounds
+    centre = (b[0] + b[1]) / 2
+    radius = 0.5 * min(b[1, 0] - b[0, 0], b[1, 2] - b[0, 2])
+    for c in rig.cameras:
+        assert np.allclose(c.target[[0, 2]], centre[[0, 2]])
+        d = np.linalg.norm((c.eye - c.target)[[0, 2]])
+        assert d <= radius + 1e-6 and d > 0.3 * radius
+        assert (c.eye > b[0]).all() and (c.eye < b[1]).all()
+
+
+def test_room_rig():
+    rig = room_rig(sample_room())
+    assert len(rig) == 12 and rig.all_related and rig.instance == "room_frame"
+    assert all(np.isclose(c.fov_y, np.radians(80)) for c in rig.cameras)
+
+
+def test_furniture_rig_distance_and_inside_room():
+    s = sample_room()
+    cfg = RigsConfig()
+    for inst in s.furniture:
+        rig = furniture_rig(s, inst, cfg)
+        assert len(rig) == 9 and rig.all_related and rig.instance == inst.name
+        b = s.room_bounds
+        for c in rig.cameras:
+            d = np.linalg.norm(c.eye - inst.center)
+            assert d <= 0.95 * inst.diagonal + 1e-6
+            assert (c.eye >= b[0]).all() and (c.eye <= b[1]).all()
+            assert np.allclose(c.target, inst.center)
+        elev = [c.azimuth_elevation(inst.center)[1] for c in rig.cameras]
+        assert max(elev) > np.radians(60) and min(elev) > 0   # sees the top and the sides
+
+
+def test_unobstructed_furniture_rig_uses_full_distance():
+    s = sample_room()
+    bed = s.instances[s.index("double_bed")]
+    rig = furniture_rig(s, bed)
+    d = [np.linalg.norm(c.eye - bed.center) for c in rig.cameras]
+    assert np.isclose(max(d), 0.95 * bed.diagonal)
+
+
+def test_rigs_on_fixture_room():
+    s = furnished_fixture_room()
+    for inst in s.furniture:
+        rig = furniture_rig(s, inst)
+        assert len(rig) == 9
+        assert all(np.isfinite(c.eye).all() for c in rig.cameras)

@@ -1,0 +1,58 @@
+import json
+
+import pytest
+
+from roompainter.config import Config
+from roompainter.errors import ConfigError
+
+
+def test_defaults_are_the_papers():
+    c = Config()
+    s = c.sampler
+    assert (s.steps, s.train_timesteps) == (50, 1000)
+    assert (s.guidance_start, s.guidance_end, s.controlnet_scale) == (10.0, 7.0, 1.0)
+    assert (c.texture.exp_start, c.texture.exp_end) == (1.0, 6.0)
+    assert (s.mvis.first_end, s.mvis.integrate_end, s.mvis.alternate_end) == (0.9, 0.5, 0.3)
+    assert (s.mvrs.first_end, s.mvrs.integrate_end, s.mvrs.alternate_end) == (0.8, 0.5, 0.3)
+    assert s.sigma == 0.01
+    r = c.rigs
+    assert (r.global_.views, r.global_.radius_fraction, r.global_.neighbours) == (6, 0.5, 1)
+    assert (r.room.views, r.room.fov_deg) == (12, 80.0)
+    assert (r.furniture.views, r.furniture.distance_factor) == (9, 0.95)
+
+
+def test_save_load_roundtrip(tmp_path):
+    c = Config()
+    c.override(["rigs.global.views=8", "sampler.steps=20", "texture.background=[0.5,0.5,0.5]",
+                "sampler.attention=false", "prompt=A Japanese style bedroom"])
+    assert c.rigs.global_.views == 8 and c.sampler.attention is False
+    p = tmp_path / "c.json"
+    c.save(p)
+    d = Config.load(p)
+    assert d.to_dict() == c.to_dict()
+    assert d.texture.background == (0.5, 0.5, 0.5)
+
+
+def test_partial_toml(tmp_path):
+    p = tmp_path / "c.toml"
+    p.write_text('seed = 7\n[sampler]\nsteps = 12\n[rigs.furniture]\nviews = 5\n')
+    c = Config.load(p)
+    assert (c.seed, c.sampler.steps, c.rigs.furniture.views) == (7, 12, 5)
+    assert c.sampler.guidance_start == 10.0
+
+
+@pytest.mark.parametrize("bad", ["sampler.nope=1", "sampler=3", "sampler.steps=many", "steps"])
+def test_bad_overrides_are_one_line_errors(bad):
+    with pytest.raises(ConfigError) as e:
+        Config().override([bad])
+    assert "\n" not in str(e.value)
+
+
+def test_bad_file(tmp_path):
+    p = tmp_path / "c.json"
+    p.write_text("{nope")
+    with pytest.raises(ConfigError):
+        Config.load(p)
+    p.write_text(json.dumps({"sampler": {"bogus": 1}}))
+    with pytest.raises(ConfigError, match="sampler.bogus"):
+        Config.load(p)

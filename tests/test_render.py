@@ -1,0 +1,178 @@
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from conftest import MESH_FIXTURES, fixture
+from roompainter.atlas import unwrap_scene
+from roompainter.cameras import Camera, global_rig
+from roompainter.config import AtlasConfig
+from roompainter.render import TextureSet, make_rasterizer, render
+from roompainter.scene import load_scene, sample_room
+
+
+def _scene(name, tmp):
+    s = sample_room() if name == "sample" else load_scene(fixture(name))
+    return unwrap_scene(s, AtlasConfig(cache_dir=str(tmp), max_size=256))
+
+
+def _agreement(a, b):
+    face = (a.face == b.face).float().mean().item()
+    inst = (a.instance == b.instance).float().mean().item()
+    same = (a.face == b.face) & a.mask
+    rel = ((a.depth - b.depth).abs() / b.depth.clamp_min(1e-6))
+    both = a.mask & b.mask
+    return face, inst, rel[same].max().item(), (rel[both] <= 1e-4).float().mean().item()
+
+
+@pytest.mark.parametrize("name", ["sample"] + MESH_FIXTURES)
+@pytest.mark.parametrize("res", [512, 1024])
+def test_gl_matches_torch_reference(name, res, tmp_path):
+    s = _scene(name, tmp_path)
+    cams = global_rig(s, res=res).cameras
+    if res == 1024:
+        cams = cams[::3]          # the reference takes about a second per 1024^2 view
+    a = make_rasterizer(s, "gl").gbuffers(cams)
+    b = make_rasterizer(s, "torch").gbuffers(cams)
+    assert a.mask.any()
+    face, inst, same_face_depth, both_depth = _agreement(a, b)
+    assert face >= 0.995 and inst >= 0.995
+    assert same_face_depth <= 1e-4          # where both hit the same face
+    assert both_depth >= 0.995              # where both hit anything (silhouettes differ by a pixel)
+    same = (a.face == b.face) & a.mask
+    assert (a.uv - b.uv).abs()[same].max() < 1e-3
+    assert (a.similarity - b.similarity).abs()[same].max() < 1e-3
+    assert (a.normal - b.normal).abs()[same].max() < 1e-3
+
+
+def test_buffer_conventions(sample_unwrapped):
+    s = sample_unwrapped
+    rig = global_rig(s, res=128)
+    gb = make_rasterizer(s, "gl").gbuffers(rig.cameras)
+    n, h, w = gb.shape
+    assert (n, h, w) == (6, 128, 128)
+    assert gb.face.dtype == torch.int32 and gb.instance.dtype == torch.int32 and gb.mask.dtype == torch.bool
+    # Row 0 is the top of the image: the ceiling up there, the floor at the bottom.
+    assert (gb.normal[:, 0, :, 1] < -0.9).float().mean() > 0.9          # ceiling across the top row
+    assert (gb.normal[:, -1, :, 1] < -0.5).float().mean() < 0.05        # none of it along the bottom
+    assert (gb.similarity >= 0).all() and (gb.similarity <= 1).all()
+    assert (gb.depth[gb.mask] > 0).all() and (gb.depth[~gb.mask] == 0).all()
+    assert int(gb.face.max()) < s.triangles
+    # Face ids are global: the face's instance is the pixel's instance.
+    fi = torch.from_numpy(np.repeat(np.arange(len(s)), [i.triangles for i in s]))
+    assert (fi[gb.face[gb.mask].long()] == gb.instance[gb.mask]).all()
+
+
+def test_integer_targets_really_cleared(tmp_path):
+    s = _scene("chair.glb", tmp_path)
+    r = make_rasterizer(s, "gl")
+    c = s.instances[0].center
+    at = Camera(c + [0, 0, 2.0], c, np.radians(50), 64, 64)
+    away = Camera(c + [0, 0, 2.0], c + [0, 0, 4.0], np.radians(50), 64, 64)
+    gb = r.gbuffers([at, away, at])
+    assert gb.mask[0].any() and not gb.mask[1].any()
+    assert (gb.face[1] == -1).all() and (gb.instance[1] == -1).all()
+    assert torch.equal(gb.face[0], gb.face[2])
+    gb2 = r.gbuffers([away])
+    assert (gb2.face == -1).all()
+
+
+@pytest.mark.parametrize("backend", ["gl", "torch"])
+def test_uv_space_covers_every_triangle(backend, sample_unwrapped):
+    s = sample_unwrapped
+    maps = make_rasterizer(s, backend).texel_maps()
+    assert len(maps) == len(s)
+    for m in maps:
+        inst = s.instances[m.instance]
+        T = m.size
+        t = inst.uv[inst.faces] * T
+        area = np.abs((t[:, 1, 0] - t[:, 0, 0]) * (t[:, 2, 1] - t[:, 0, 1])
+                      - (t[:, 2, 0] - t[:, 0, 0]) * (t[:, 1, 1] - t[:, 0, 1])) / 2
+        big = area > 1.0
+        cen = t[big].mean(1)
+        col = np.clip(cen[:, 0].astype(int), 0, T - 1)
+        row = np.clip((T - cen[:, 1]).astype(int), 0, T - 1)     # v up -> row 0 at the top
+        assert m.valid.numpy()[row, col].all(), inst.name
+        # Every valid texel carries a face of its own instance and a point on the instance.
+        off = s.face_offsets
+        f = m.face[m.valid]
+        assert ((f >= off[m.instance]) & (f < off[m.instance + 1])).all()
+        # Texels marked only by the GL edge lines may sit up to half a texel past an edge's end.
+        lo, hi = inst.bbox
+        half_texel = 0.5 * float(np.sqrt(inst.area / (0.5 * T * T)))
+        p = m.position[m.valid].numpy()
+        assert (p >= lo - half_texel).all() and (p <= hi + half_texel).all()
+
+
+def test_render_samples_the_right_texels(sample_unwrapped):
+    s = sample_unwrapped
+    rig = global_rig(s, res=96)
+    gb = make_rasterizer(s, "gl").gbuffers(rig.cameras)
+    sizes = [i.texture_size for i in s]
+    tex = TextureSet.zeros(sizes, 3)
+    for k in range(len(s)):
+        v = tex.view(k)
+        T = sizes[k]
+        v[: T // 2] = torch.tensor([1.0, 0.0, float(k) / 10])   # top rows: v > 0.5
+        v[T // 2:] = torch.tensor([0.0, 1.0, float(k) / 10])
+    img = render(tex, gb, background=(0.25, 0.25, 0.25))
+    m = gb.mask
+    assert torch.allclose(img[~m], torch.tensor(0.25))
+    assert torch.allclose(img[m][:, 2], gb.instance[m].float() / 10, atol=1e-6)
+    v = gb.uv[..., 1]
+    clear = m & ((v - 0.5).abs() > 0.02)
+    for k in range(len(s)):
+        T = sizes[k]
+        sel = clear & (gb.instance == k) & ((v - 0.5).abs() > 2.0 / T)
+        assert torch.allclose(img[sel & (v > 0.5)][:, 0], torch.tensor(1.0))
+        assert torch.allclose(img[sel & (v < 0.5)][:, 1], torch.tensor(1.0))
+
+
+def _gl_cli(*args, env=None):
+    return subprocess.run([sys.executable, "-m", "roompainter.cli.gl", *args], capture_output=True, text=True,
+                          env=env)
+
+
+def test_render_buffers_contract(tmp_path):
+    out = tmp_path / "b"
+    r = _gl_cli("render-buffers", "--out", str(out), "--res", "64", "--quiet")
+    assert r.returncode == 0, r.stderr
+    b = np.load(out / "buffers.npz")
+    want = {"depth": (3, np.float32), "normal": (4, np.float32), "similarity": (3, np.float32),
+            "instance": (3, np.int32), "face": (3, np.int32), "uv": (4, np.float32), "mask": (3, np.bool_)}
+    for k, (nd, dt) in want.items():
+        assert b[k].ndim == nd and b[k].dtype == dt, k
+    assert b["depth"].shape == (6, 64, 64)
+    assert (b["instance"][~b["mask"]] == -1).all()
+    assert list(b["instance_names"])[0] == "room_frame"
+    assert (out / "contact.png").exists() and (out / "view05_instance.png").exists()
+    r = _gl_cli("render-buffers", "--out", str(tmp_path / "f"), "--rig", "furniture", "--instance", "desk",
+                "--views", "3", "--res", "48", "--backend", "torch", "--quiet")
+    assert r.returncode == 0, r.stderr
+    b = np.load(tmp_path / "f" / "buffers.npz")
+    assert b["depth"].shape == (3, 48, 48)
+    names = list(b["instance_names"])
+    assert (b["instance"] == names.index("desk")).mean() > 0.05
+    r = _gl_cli("render-buffers", "--out", str(tmp_path / "x"), "--rig", "furniture", "--instance", "sofa")
+    assert r.returncode != 0 and "no instance 'sofa'" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_missing_egl_is_one_line_and_suggests_torch(tmp_path):
+    env = dict(os.environ, __EGL_VENDOR_LIBRARY_FILENAMES=str(tmp_path / "none.json"))
+    r = _gl_cli("render-buffers", "--out", str(tmp_path / "b"), "--res", "32", env=env)
+    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    assert r.returncode != 0 and len(lines) == 1 and "Traceback" not in r.stderr
+    assert "EGL" in lines[0] and "--backend torch" in lines[0]
+    r = _gl_cli("render-buffers", "--out", str(tmp_path / "b"), "--res", "32", "--backend", "torch", env=env)
+    assert r.returncode == 0, r.stderr
+
+
+def test_info_json():
+    r = _gl_cli("info", "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert {"vendor", "renderer", "version", "max_texture_size"} <= set(d) and d["max_texture_size"] >= 2048

@@ -1,0 +1,145 @@
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from conftest import furnished_fixture_room
+from roompainter.atlas import unwrap_scene
+from roompainter.cameras import Camera, global_rig
+from roompainter.config import AtlasConfig, Config, TextureConfig
+from roompainter.render import TextureSet, make_rasterizer
+from roompainter.scene import Instance, Scene, sample_room
+from roompainter.texture import Projector, dynamic_merge, merge_exponent, pad_textures, pattern_textures, push_pull
+from roompainter.texture.roundtrip import roundtrip
+
+
+@pytest.mark.parametrize("which,res", [("sample", 512), ("fixture room", 1024)])
+def test_roundtrip_recovers_pattern(which, res):
+    # The tolerance is bilinear resampling, twice (texture -> view, view -> texture). On grazing surfaces a
+    # pixel spans several texels, so the views must be fine enough for the room: the fixture room is 10 m
+    # across, and its floor is seen at grazing angles from 5 m, hence 1024-pixel views there.
+    scene = sample_room() if which == "sample" else furnished_fixture_room()
+    r = roundtrip(scene, Config(), res=res, texture_size=512)
+    assert r["mae"] <= 1 / 255, r
+    assert r["hidden_painted"] == 0 and r["hidden"] > 0       # some texels are hidden, and none got paint
+    assert 0.1 < r["painted_fraction"] < 1
+
+
+def test_roundtrip_torch_backend_agrees():
+    a = roundtrip(sample_room(), Config(), res=256, texture_size=256, backend="gl")
+    b = roundtrip(sample_room(), Config(), res=256, texture_size=256, backend="torch")
+    assert abs(a["painted_fraction"] - b["painted_fraction"]) < 0.01 and b["hidden_painted"] == 0
+
+
+def _floor_scene(tmp_path):
+    v = np.array([[-1, 0, -1], [1, 0, -1], [1, 0, 1], [-1, 0, 1]], np.float32)
+    f = np.array([[0, 2, 1], [0, 3, 2]], np.int32)
+    s = Scene([Instance("floor", "room", v, f, is_room_frame=True)])
+    return unwrap_scene(s, AtlasConfig(cache_dir=str(tmp_path), min_size=64, max_size=64))
+
+
+def test_exponent_favours_the_view_facing_the_texel(tmp_path):
+    s = _floor_scene(tmp_path)
+    rast = make_rasterizer(s, "gl")
+    above = Camera([0, 3, 0.01], [0, 0, 0], np.radians(60), 96, 96)       # looks straight down
+    slant = Camera([0, 1.0, 3.0], [0, 0, 0], np.radians(60), 96, 96)      # grazing
+    cams = [above, slant]
+    gb = rast.gbuffers(cams)
+    proj = Projector(gb, cams, rast.texel_maps(), [64], TextureConfig())
+    images = torch.zeros(2, 96, 96, 3)
+    images[0, ..., 0] = 1.0                                             # the overhead view says red
+    images[1, ..., 2] = 1.0                                             # the grazing view says blue
+    both = torch.bincount(proj.texels.texel, minlength=64 * 64) == 2
+    assert both.sum() > 100
+    red = [proj.merge(images, e)[0].data[both, 0].mean().item() for e in (1.0, 3.0, 6.0)]
+    assert 0.5 < red[0] < red[1] < red[2] < 1.0
+    # The merge is normalised: views that agree give their colour back at any exponent.
+    same = torch.full((2, 96, 96, 3), 0.4)
+    for e in (1.0, 6.0):
+        tex, painted = proj.merge(same, e)
+        assert torch.allclose(tex.data[painted], torch.tensor(0.4), atol=1e-5)
+
+
+def test_dynamic_merge_formula():
+    vals = torch.tensor([[1.0], [0.0], [0.5]])
+    texel = torch.tensor([0, 0, 1])
+    w = torch.tensor([0.9, 0.3, 0.0])
+    data, painted = dynamic_merge(vals, texel, w, 2.0, 3)
+    expect = 0.81 / (0.81 + 0.09)
+    assert abs(data[0, 0].item() - expect) < 1e-5
+    assert painted.tolist() == [True, False, False]          # zero weight and unseen texels stay unpainted
+    assert merge_exponent(0, 50) == 1.0 and merge_exponent(49, 50) == 6.0
+    assert abs(merge_exponent(24, 50) - (1 + 5 * 24 / 49)) < 1e-9
+
+
+def test_push_pull_fills_holes_and_keeps_known():
+    c = torch.zeros(37, 37, 3)
+    a = torch.zeros(37, 37)
+    c[5:10, 5:10] = torch.tensor([1.0, 0.5, 0.25])
+    a[5:10, 5:10] = 1
+    out = push_pull(c, a)
+    assert torch.allclose(out[5:10, 5:10], c[5:10, 5:10])
+    assert torch.allclose(out[30, 30], torch.tensor([1.0, 0.5, 0.25]), atol=1e-4)   # one colour: fills with it
+
+
+def test_padding_keeps_black_out_of_zoomed_renders(sample_unwrapped):
+    """Sample every atlas at 4x its resolution, at points that really lie on the surface (texel centres of a
+    non-conservative 4T x 4T UV raster), as a render zoomed in 4x would: no black near any chart edge."""
+    from roompainter.render.texturing import bilinear_taps, gather_bilinear
+    from roompainter.render.torch_ref import rasterize
+
+    s = sample_unwrapped
+    maps = make_rasterizer(s, "gl").texel_maps()
+    sizes = [i.texture_size for i in s]
+    tex, valid = pattern_textures(maps, sizes)
+    padded = pad_textures(tex, valid, valid, radius=2)
+    worst_raw = worst_pad = float('inf')
+    checked = 0
+    for k, inst in enumerate(s.instances):
+        T = sizes[k]
+        uv = torch.from_numpy(inst.uv)
+        clip = torch.cat([uv * 2 - 1, torch.zeros_like(uv[:, :1]), torch.ones_like(uv[:, :1])], 1)
+        fid, _ = rasterize(clip, torch.from_numpy(inst.faces.astype(np.int64)), 4 * T, 4 * T, depth_test=False)
+        rows, cols = torch.nonzero(fid >= 0, as_tuple=True)
+        pts = torch.stack([(cols + 0.5) / (4 * T), 1 - (rows + 0.5) / (4 * T)], 1)
+        # Keep the points within 2 texels of a chart edge (a texel outside every chart).
+        outside = (~valid[tex.offsets[k]:tex.offsets[k] + T * T].view(T, T)).float()
+        near_edge = torch.nn.functional.max_pool2d(outside[None, None], 5, stride=1, padding=2)[0, 0] > 0
+        r, c = (1 - pts[:, 1]) * T, pts[:, 0] * T
+        sel = near_edge[r.long().clamp(0, T - 1), c.long().clamp(0, T - 1)]
+        pts = pts[sel]
+        inst_id = torch.full((len(pts),), k, dtype=torch.int64)
+        idx, w = bilinear_taps(pts, inst_id, sizes, tex.offsets)
+        # Brightness against the painted texels the sample reads: black pulled in shows as a drop.
+        vmask = valid[idx].float()
+        ref = (tex.data[idx].sum(-1) * vmask * w).sum(1) / (vmask * w).sum(1).clamp_min(1e-9)
+        ratio = lambda data: gather_bilinear(data, idx, w).sum(1) / ref.clamp_min(1e-9)
+        worst_raw = min(worst_raw, float(ratio(tex.data).min()))
+        worst_pad = min(worst_pad, float(ratio(padded.data).min()))
+        checked += len(pts)
+    assert checked > 10000
+    assert worst_raw < 0.7              # without padding, chart edges pull in black...
+    assert worst_pad > 0.97             # ...with it, nothing near an edge is darker than its own pattern
+
+
+def test_padding_leaves_far_holes_unpainted():
+    tex = TextureSet.zeros([16], 3)
+    valid = torch.ones(256, dtype=torch.bool)
+    painted = torch.zeros(256, dtype=torch.bool)
+    painted[:16] = True                            # top row painted
+    tex.data[:16] = 1.0
+    out = pad_textures(tex, valid, painted, radius=2).view(0)
+    assert (out[1:3] > 0.9).all() and (out[5:] == 0).all()
+
+
+def test_roundtrip_cli_contract():
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.gl", "roundtrip", "--json", "--res", "128",
+                        "--texture-size", "256"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    for k in ["mae", "painted_fraction", "hidden_painted", "views", "res", "texture_size"]:
+        assert k in d
+    assert d["hidden_painted"] == 0 and d["views"] == 6 and d["res"] == 128 and d["texture_size"] == 256
