@@ -1,0 +1,81 @@
+"""G-buffer time per view, GL (moderngl/EGL) against the pure-torch reference, same scene, cameras, resolution.
+
+    python benchmarks/render_bench.py [--json] [--device cuda]
+
+Times are per view for the full G-buffer (depth, normal, similarity, instance, face, uv, mask) with the
+read-back into torch tensors on --device. Each figure is the median of --repeats runs after one warm-up run
+(llvmpipe compiles shader variants on first use). Targets on 2 CPU cores: GL <= 100 ms at 1024^2 on the
+200k-triangle scene and GL >= 10x faster than the reference; on a GPU: <= 2 ms for the sample room.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _machine import describe  # noqa: E402
+
+from roompainter.atlas import unwrap_scene  # noqa: E402
+from roompainter.cameras import global_rig  # noqa: E402
+from roompainter.config import AtlasConfig  # noqa: E402
+from roompainter.render import make_rasterizer  # noqa: E402
+from roompainter.scene import sample_room  # noqa: E402
+from roompainter.scene.sample import dense_room  # noqa: E402
+
+
+def per_view_ms(rast, cams, repeats: int, device: str) -> float:
+    rast.gbuffers(cams)
+    times = []
+    for _ in range(repeats):
+        if device.startswith("cuda"):
+            torch.cuda.synchronize()
+        t0 = time.perf_counter()
+        gb = rast.gbuffers(cams)
+        if device.startswith("cuda"):
+            torch.cuda.synchronize()
+        times.append((time.perf_counter() - t0) / len(cams))
+        del gb
+    return 1000 * statistics.median(times)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--json", action="store_true", help="one JSON object per line")
+    ap.add_argument("--device", default="cpu")
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--res", type=int, nargs="+", default=[512, 1024])
+    ap.add_argument("--no-torch", action="store_true", help="time the GL path only")
+    a = ap.parse_args()
+    atlas = AtlasConfig(max_size=1024)
+    scenes = {"sample": unwrap_scene(sample_room(), atlas), "dense": unwrap_scene(dense_room(0.05), atlas)}
+    rows = []
+    for name, scene in scenes.items():
+        gl = make_rasterizer(scene, "gl", a.device)
+        ref = None if a.no_torch else make_rasterizer(scene, "torch", a.device)
+        for res in a.res:
+            cams = global_rig(scene, res=res).cameras
+            g = per_view_ms(gl, cams, a.repeats, a.device)
+            t = None if ref is None else per_view_ms(ref, cams, max(1, a.repeats // 2), a.device)
+            row = {"scene": name, "triangles": scene.triangles, "res": res, "views": len(cams),
+                   "gl_ms": round(g, 2), "torch_ms": None if t is None else round(t, 1),
+                   "ratio": None if t is None else round(t / g, 1)}
+            rows.append(row)
+            if a.json:
+                print(json.dumps(row), flush=True)
+    if not a.json:
+        print(f"machine: {describe()}  device: {a.device}")
+        print(f"{'scene':<8} {'triangles':>9} {'res':>5} {'views':>5} {'gl ms/view':>11} {'torch ms/view':>14} "
+              f"{'ratio':>6}")
+        for r in rows:
+            print(f"{r['scene']:<8} {r['triangles']:>9} {r['res']:>5} {r['views']:>5} {r['gl_ms']:>11.2f} "
+                  f"{(r['torch_ms'] or float('nan')):>14.1f} {(r['ratio'] or float('nan')):>6.1f}")
+
+
+if __name__ == "__main__":
+    main()
