@@ -25,6 +25,7 @@ def save_png(path: str | Path, img: np.ndarray) -> None:
     fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".png.tmp")
     os.close(fd)
     Image.fromarray(a).save(tmp, format="PNG")
+    os.chmod(tmp, 0o644)
     os.replace(tmp, path)
 
 
