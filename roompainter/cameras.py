@@ -281,11 +281,38 @@ def furniture_rig(scene: Scene, inst: Instance, cfg: RigsConfig | None = None, r
         dirs.append((a, np.radians(fc.top_elevation_deg)))
     bounds = scene.room_bounds if scene.room_frame is not None else None
     occ = _Occluder(scene, exclude=inst.name)
+    lo, hi = inst.bbox.astype(np.float64)
+
+    def unit(a, e):
+        return np.array([np.cos(e) * np.sin(a), np.sin(e), np.cos(e) * np.cos(a)])
+
+    def free(d):
+        t = dist if bounds is None else _inside_distance(center, d, dist, bounds, cfg.wall_margin)
+        return occ.free_distance(center, d, t, cfg.wall_margin)
+
+    def exit_distance(d):
+        """How far along d the camera must be to stand outside the piece itself."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.where(np.abs(d) > 1e-12, np.maximum((lo - center) / d, (hi - center) / d), np.inf)
+        return float(np.min(t)) + cfg.wall_margin
+
     cams = []
     for a, e in dirs:
-        d = np.array([np.cos(e) * np.sin(a), np.sin(e), np.cos(e) * np.cos(a)])
-        t = dist if bounds is None else _inside_distance(center, d, dist, bounds, cfg.wall_margin)
-        t = occ.free_distance(center, d, t, cfg.wall_margin)
+        # A view whose line of sight is blocked (a wall or another piece close behind) is re-aimed: higher up
+        # first, then a little to either side; the clearest candidate wins. Nothing is dropped.
+        steps = [(0, 0), (0, 0.35), (-0.35, 0), (0.35, 0), (0, 0.7), (-0.35, 0.35), (0.35, 0.35), (0, 1.0)]
+        best = None
+        for da, de in steps:
+            ca, ce = a + da, min(e + de, np.radians(85))
+            d = unit(ca, ce)
+            t = free(d)
+            ok = t >= max(exit_distance(d), 0.6 * dist)
+            score = (ok, t)
+            if best is None or score > best[0]:
+                best = (score, d, t)
+            if ok:
+                break
+        _, d, t = best
         eye = center + t * d
         actual = float(t)
         fov = np.radians(fc.fov_deg)

@@ -37,6 +37,42 @@ def _scene_info(args: argparse.Namespace) -> int:
     return 0
 
 
+def _paint(args: argparse.Namespace) -> int:
+    from ..pipeline import RunOptions, paint
+
+    setup_logging(args.quiet)
+    cfg = build_config(args)
+    if args.prompt is not None:
+        cfg.prompt = args.prompt
+    if args.seed is not None:
+        cfg.seed = args.seed
+    if args.model is not None:
+        cfg.model.name = args.model
+    if args.dtype is not None:
+        cfg.model.dtype = args.dtype
+    if args.res is not None:
+        cfg.render.res = args.res
+    if args.steps is not None:
+        cfg.sampler.steps = args.steps
+    if args.backend is not None:
+        cfg.render.backend = args.backend
+    if args.no_attn:
+        cfg.sampler.attention = False
+    if args.no_mvis:
+        cfg.sampler.use_mvis = False
+    if args.no_mvrs:
+        cfg.sampler.use_mvrs = False
+    opts = RunOptions(scene=args.scene, room=args.room, future_dir=args.future_dir, out=args.out,
+                      stage1_only=args.stage1_only, force=args.force, quiet=args.quiet, device=args.device)
+    m = paint(cfg, opts)
+    if not args.quiet:
+        t = m["time_s"]["total"]
+        extra = f", unpainted in novel views {m['novel_view_unpainted']:.4f}" if "novel_view_unpainted" in m else ""
+        print(f"painted {opts.out} in {t:.1f} s with {m['model']} on {m['device']}: consistency RMSE "
+              f"{m['consistency_rmse']:.4f}, coverage {m['coverage_final']:.3f}{extra}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="roompainter", description="Paint consistent textures onto an indoor scene.")
     sub = ap.add_subparsers(dest="command", required=True)
@@ -45,6 +81,28 @@ def build_parser() -> argparse.ArgumentParser:
     add_config_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_scene_info)
+
+    p = sub.add_parser("paint", help="paint a room: stage 1 (MVIS) then stage 2 (MVRS per instance), then export")
+    add_scene_args(p)
+    add_config_args(p)
+    p.add_argument("--prompt", default=None, help='holistic prompt (default: "A Chinese style bedroom")')
+    p.add_argument("--out", default="runs/paint", help="run folder (default runs/paint); rerunning resumes")
+    p.add_argument("--model", default=None,
+                   help="auto (default), sdxl, sdxl-small, sd15, tiny, sdxl-random, or a local diffusers folder")
+    p.add_argument("--seed", type=int, default=None)
+    p.add_argument("--device", default="auto", help="torch device (default: cuda if available)")
+    p.add_argument("--dtype", default=None, help="auto, fp32, bf16 or fp16")
+    p.add_argument("--res", type=int, default=None, help="view resolution (default: the model's native size)")
+    p.add_argument("--steps", type=int, default=None, help="sampling steps (default 50)")
+    p.add_argument("--backend", choices=["gl", "torch"], default=None, help="rasterizer (default gl)")
+    p.add_argument("--stage1-only", action="store_true", help="run stage 1 only (no exports)")
+    p.add_argument("--no-attn", action="store_true", help="ablation: no related-view attention")
+    p.add_argument("--no-mvis", action="store_true", help="ablation: sample views independently, merge at the end")
+    p.add_argument("--no-mvrs", action="store_true", help="ablation: stage 1 only, exported like a full run")
+    p.add_argument("--resume", action="store_true", help="resume the run in --out (also the default when it exists)")
+    p.add_argument("--force", action="store_true", help="discard a run in --out made with other settings")
+    p.add_argument("--quiet", action="store_true", help="no progress bars or summary")
+    p.set_defaults(func=_paint)
     return ap
 
 

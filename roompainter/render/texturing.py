@@ -104,7 +104,7 @@ def render(textures: TextureSet, gb: GBuffers, background=(0.0, 0.0, 0.0)) -> to
     fg &= sizes[inst.clamp_min(0)] > 0
     pix = torch.nonzero(fg).squeeze(1)
     out = torch.empty((n * h * w, textures.channels), device=dev)
-    out[:] = torch.tensor(background, device=dev, dtype=out.dtype)
+    out[:] = torch.tensor(background, device=dev, dtype=out.dtype)[:textures.channels]
     if len(pix):
         idx, wt = bilinear_taps(gb.uv.to(dev).reshape(-1, 2)[pix], inst[pix], textures.sizes, textures.offsets)
         out[pix] = gather_bilinear(textures.data, idx, wt)

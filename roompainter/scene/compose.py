@@ -48,3 +48,18 @@ def compose(room: Scene, pieces: list[tuple[Scene, tuple[float, float, float], f
                                  normals=None if n is None else n.astype(np.float32),
                                  front=(R @ front).astype(np.float32), is_room_frame=False, uv=inst.uv))
     return Scene(instances=insts, up=room.up, source=room.source, warnings=list(room.warnings))
+
+
+def save_glb(scene: Scene, path) -> None:
+    """Write the scene's geometry (no textures) as a GLB with one node per instance, named as the instances.
+
+    Y up, metres: reading it back gives the same instances (the room frame as one node "room_frame").
+    """
+    import trimesh
+
+    out = trimesh.Scene()
+    for inst in scene.instances:
+        mesh = trimesh.Trimesh(inst.vertices, inst.faces, vertex_normals=inst.normals, process=False)
+        out.add_geometry(mesh, node_name=inst.name, geom_name=inst.name)
+    with open(path, "wb") as f:
+        f.write(out.export(file_type="glb"))

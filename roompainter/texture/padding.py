@@ -49,19 +49,19 @@ def push_pull(color: torch.Tensor, alpha: torch.Tensor) -> torch.Tensor:
 def dilate(color: torch.Tensor, alpha: torch.Tensor, rings: int) -> tuple[torch.Tensor, torch.Tensor]:
     """Grow the known region by `rings` texels: (T, T, C), (T, T) -> the same, alpha 1 on the new ring."""
     c = color.permute(2, 0, 1).unsqueeze(0)
-    a = (alpha > 0).float()[None, None]
-    k = torch.ones(1, 1, 3, 3, dtype=c.dtype, device=c.device)
-    kc = k.expand(c.shape[1], 1, 3, 3)
+    a = (alpha > 0).to(c.dtype)[None, None]
     for _ in range(rings):
-        sa = F.conv2d(a, k, padding=1)
-        sc = F.conv2d(c * a, kc, padding=1, groups=c.shape[1])
+        # 3x3 box means of colour x alpha and of alpha: their ratio is the mean of the known neighbours.
+        sa = F.avg_pool2d(a, 3, stride=1, padding=1)
+        sc = F.avg_pool2d(c * a, 3, stride=1, padding=1)
         new = (a == 0) & (sa > 0)
         c = torch.where(new, sc / sa.clamp_min(1e-12), c)
         a = torch.where(new, torch.ones_like(a), a)
     return c[0].permute(1, 2, 0), a[0, 0]
 
 
-def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tensor, radius: int) -> TextureSet:
+def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tensor, radius: int,
+                 instances: set[int] | None = None) -> TextureSet:
     """Seam-pad every atlas.
 
     Texels outside charts (not `valid`) are all filled; valid texels that are not `painted` are filled only
@@ -69,13 +69,14 @@ def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tenso
 
     Args:
         textures: the textures; valid, painted: (sum T^2,) bool.
+        instances: pad only these atlases (default all); the others are copied as they are.
     Returns:
         a new TextureSet; painted texels unchanged.
     """
     out = textures.clone()
     offs = textures.offsets
     for k, s in enumerate(textures.sizes):
-        if s == 0:
+        if s == 0 or (instances is not None and k not in instances):
             continue
         sl = slice(offs[k], offs[k] + s * s)
         p = painted[sl].view(s, s)

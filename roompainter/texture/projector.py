@@ -90,6 +90,7 @@ class Projector:
         self.device = dev
         n, h, w = gb.shape
         self.shape = (n, h, w)
+        self.paint_instances = None if paint_instances is None else set(paint_instances)
         maps = [m for m in texel_maps if paint_instances is None or m.instance in paint_instances]
 
         # All candidate texels of the paintable atlases.
@@ -168,6 +169,7 @@ class Projector:
         fg = (pi >= 0)
         fg &= size_t[pi.clamp_min(0)] > 0
         self.fg_pixels = torch.nonzero(fg).squeeze(1)
+        self.fg_mask = fg.view(n, h, w)
         self.pixel_taps, self.pixel_weights = bilinear_taps(gb.uv.reshape(-1, 2)[self.fg_pixels],
                                                             pi[self.fg_pixels], self.sizes, self.offsets)
 
@@ -207,3 +209,16 @@ class Projector:
         s = torch.zeros(self.num_texels, dtype=torch.bool, device=self.device)
         s[self.texels.texel[self.texels.weight > 0]] = True
         return s
+
+
+def valid_texels(texel_maps: list[TexelMap], sizes: list[int], device) -> torch.Tensor:
+    """(sum T^2,) bool: texels that lie on a chart, over all atlases (flat TextureSet order)."""
+    offs, o = [], 0
+    for s in sizes:
+        offs.append(o)
+        o += s * s
+    valid = torch.zeros(o, dtype=torch.bool, device=device)
+    for m in texel_maps:
+        s = sizes[m.instance]
+        valid[offs[m.instance]:offs[m.instance] + s * s] = m.valid.to(device).reshape(-1)
+    return valid

@@ -1,0 +1,166 @@
+"""The denoiser: prompts -> embeddings, then ControlNet + UNet with classifier-free guidance for N views, with
+related-view attention inside; and the VAE's encode/decode between images and latents.
+
+Batching: the two guidance halves and the views go through the networks together in batches of at most
+`chunk` views (x 2 halves). With related-view attention on, a batch must hold every view of a half (a view
+attends to its related views' keys in the same pass), so the batch is then one half or both; the halves never
+attend to each other either way.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+
+from .attention import RelatedViewAttnProcessor, install
+from .models import Models
+
+
+@dataclass
+class PromptEmbeds:
+    """Per-view conditional and unconditional embeddings.
+
+    hidden: (N, 77, D); pooled: (N, P) or None (sd15); the same for the negative (unconditional) side.
+    """
+
+    hidden: torch.Tensor
+    pooled: torch.Tensor | None
+    neg_hidden: torch.Tensor
+    neg_pooled: torch.Tensor | None
+
+
+class Denoiser:
+    """Counts its UNet evaluations in `nfe` (one per view and guidance half)."""
+
+    def __init__(self, models: Models, controlnet_scale: float = 1.0, chunk: int = 8, attention: bool = True):
+        self.m = models
+        self.controlnet_scale = controlnet_scale
+        self.chunk = max(1, chunk)
+        self.attn = RelatedViewAttnProcessor()
+        self.attn.enabled = attention
+        install(models.unet, self.attn)
+        if models.controlnet is not None:
+            install(models.controlnet, self.attn)
+        self.nfe = 0
+        self._cache: dict[str, tuple] = {}
+
+    @property
+    def device(self) -> torch.device:
+        return self.m.device
+
+    # -- text -----------------------------------------------------------------------------------------------
+    @torch.no_grad()
+    def _encode_one(self, text: str) -> tuple[torch.Tensor, torch.Tensor | None]:
+        if text in self._cache:
+            return self._cache[text]
+        hs, pooled = [], None
+        for tok, enc in zip(self.m.tokenizers, self.m.text_encoders):
+            ids = tok([text], padding="max_length", max_length=tok.model_max_length, truncation=True,
+                      return_tensors="pt").input_ids.to(self.device)
+            out = enc(ids, output_hidden_states=True)
+            # SDXL: penultimate layer of both encoders, pooled projection of the second; SD 1.5: last layer.
+            hs.append(out.hidden_states[-2] if self.m.family == "sdxl" else out.last_hidden_state)
+            if self.m.family == "sdxl" and hasattr(out, "text_embeds"):
+                pooled = out.text_embeds
+        res = (torch.cat(hs, -1).to(self.m.dtype), None if pooled is None else pooled.to(self.m.dtype))
+        self._cache[text] = res
+        return res
+
+    def encode_prompts(self, prompts: list[str], negative: str = "") -> PromptEmbeds:
+        pos = [self._encode_one(p) for p in prompts]
+        hidden = torch.cat([p[0] for p in pos])
+        pooled = torch.cat([p[1] for p in pos]) if pos[0][1] is not None else None
+        if negative == "" and self.m.family == "sdxl":
+            # SDXL is trained with zeroed embeddings for an empty negative prompt.
+            nh, npool = torch.zeros_like(hidden), None if pooled is None else torch.zeros_like(pooled)
+        else:
+            h, pl = self._encode_one(negative)
+            nh = h.expand(len(prompts), -1, -1)
+            npool = None if pl is None else pl.expand(len(prompts), -1)
+        return PromptEmbeds(hidden, pooled, nh, npool)
+
+    # -- the networks ---------------------------------------------------------------------------------------
+    @torch.no_grad()
+    def eps(self, x_t: torch.Tensor, t: int, emb: PromptEmbeds, control: torch.Tensor | None, guidance: float,
+            related: list[list[int]] | None) -> torch.Tensor:
+        """Guided noise prediction for N views.
+
+        Args:
+            x_t: (N, 4, h, w) latents.
+            t: timestep.
+            emb: per-view embeddings (N views).
+            control: (N, 3, H, W) depth conditioning in [0, 1], or None.
+            guidance: classifier-free guidance scale.
+            related: related-view lists for the attention (None: views independent).
+        Returns:
+            (N, 4, h, w) float32.
+        """
+        n = x_t.shape[0]
+        self.attn.set_layout(related if related is not None and n > 1 else None)
+        whole = related is not None and self.attn.enabled and n > 1
+        # Batches: both halves of a set of views at once when they fit, else one half at a time.
+        if whole:
+            groups = [(list(range(n)), (0, 1))] if 2 * n <= 2 * self.chunk else \
+                [(list(range(n)), (0,)), (list(range(n)), (1,))]
+        else:
+            groups = [(list(range(a, min(a + self.chunk, n))), (0, 1)) for a in range(0, n, self.chunk)]
+        out_u = torch.empty_like(x_t, dtype=torch.float32)
+        out_c = torch.empty_like(x_t, dtype=torch.float32)
+        for views, halves in groups:
+            idx = torch.tensor(views, device=x_t.device)
+            xs, hs, ps, cs = [], [], [], []
+            for half in halves:
+                xs.append(x_t[idx])
+                hs.append((emb.neg_hidden if half == 0 else emb.hidden)[idx])
+                if emb.pooled is not None:
+                    ps.append((emb.neg_pooled if half == 0 else emb.pooled)[idx])
+                if control is not None:
+                    cs.append(control[idx])
+            e = self._forward(torch.cat(xs), t, torch.cat(hs), torch.cat(ps) if ps else None,
+                              torch.cat(cs) if cs else None)
+            k = len(views)
+            for j, half in enumerate(halves):
+                (out_u if half == 0 else out_c)[idx] = e[j * k:(j + 1) * k].float()
+        return out_u + guidance * (out_c - out_u)
+
+    def _forward(self, x, t, hidden, pooled, control):
+        m = self.m
+        b, _, h, w = x.shape
+        x = x.to(m.dtype)
+        tt = torch.full((b,), int(t), device=x.device, dtype=torch.long)
+        added = None
+        if m.family == "sdxl":
+            H, W = 8 * h, 8 * w
+            time_ids = torch.tensor([[H, W, 0, 0, H, W]], device=x.device, dtype=m.dtype).expand(b, -1)
+            added = {"text_embeds": pooled, "time_ids": time_ids}
+        down = mid = None
+        if m.controlnet is not None and control is not None and self.controlnet_scale != 0:
+            down, mid = m.controlnet(x, tt, encoder_hidden_states=hidden, controlnet_cond=control.to(m.dtype),
+                                     conditioning_scale=self.controlnet_scale, added_cond_kwargs=added,
+                                     return_dict=False)
+        out = m.unet(x, tt, encoder_hidden_states=hidden, added_cond_kwargs=added,
+                     down_block_additional_residuals=down, mid_block_additional_residual=mid, return_dict=False)[0]
+        self.nfe += b
+        return out
+
+    # -- the VAE --------------------------------------------------------------------------------------------
+    @torch.no_grad()
+    def decode(self, z: torch.Tensor) -> torch.Tensor:
+        """(N, 4, h, w) latents -> (N, 8h, 8w, 3) float32 images in [0, 1]."""
+        vae = self.m.vae
+        outs = []
+        for a in range(0, z.shape[0], self.chunk):
+            zz = (z[a:a + self.chunk] / self.m.vae_scale).to(self.m.vae_dtype)
+            img = vae.decode(zz, return_dict=False)[0].float()
+            outs.append(((img + 1) / 2).clamp(0, 1).permute(0, 2, 3, 1))
+        return torch.cat(outs)
+
+    @torch.no_grad()
+    def encode(self, images: torch.Tensor) -> torch.Tensor:
+        """(N, H, W, 3) images in [0, 1] -> (N, 4, H/8, W/8) float32 latents (the posterior mean, no sampling)."""
+        vae = self.m.vae
+        outs = []
+        for a in range(0, images.shape[0], self.chunk):
+            x = (images[a:a + self.chunk].permute(0, 3, 1, 2) * 2 - 1).to(self.m.vae_dtype)
+            outs.append(vae.encode(x).latent_dist.mean.float() * self.m.vae_scale)
+        return torch.cat(outs)

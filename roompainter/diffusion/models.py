@@ -1,0 +1,299 @@
+"""The model registry: SDXL (+ depth ControlNet), SD 1.5, any local diffusers folder, and two weightless builds.
+
+    models = load_models("tiny", device="cpu")          # random tiny SDXL-shaped models, no download
+    models = load_models("sdxl", device="cuda")         # real weights from the Hugging Face cache
+    models = load_models("/path/to/folder")             # a saved pipeline folder (save_models / diffusers)
+
+Real weights go through diffusers' `from_pretrained`, safetensors only, never remote code. They are looked up in
+the local cache first; when they are not there and the hub cannot be reached, loading fails at once with a
+message that names the model id, the cache folder, how to download it, and the `tiny` option.
+"""
+from __future__ import annotations
+
+import json
+import logging
+import os
+import socket
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import torch
+
+from ..errors import ModelError
+from . import configs
+from .tiny_vae import build_tiny_vae
+
+log = logging.getLogger("roompainter")
+logging.getLogger("diffusers").setLevel(logging.ERROR)
+logging.getLogger("transformers").setLevel(logging.ERROR)
+
+REGISTRY = {
+    "sdxl": {"base": "stabilityai/stable-diffusion-xl-base-1.0", "controlnet": "diffusers/controlnet-depth-sdxl-1.0",
+             "family": "sdxl", "res": 1024},
+    "sdxl-small": {"base": "stabilityai/stable-diffusion-xl-base-1.0",
+                   "controlnet": "diffusers/controlnet-depth-sdxl-1.0-small", "family": "sdxl", "res": 1024},
+    "sd15": {"base": "stable-diffusion-v1-5/stable-diffusion-v1-5",
+             "controlnet": "lllyasviel/control_v11f1p_sd15_depth", "family": "sd15", "res": 512},
+}
+FP16_FIX_VAE = "madebyollin/sdxl-vae-fp16-fix"
+NATIVE_RES = {"tiny": 256, "sdxl-random": 1024}
+
+
+@dataclass
+class Models:
+    """The components the sampler needs.
+
+    Attributes:
+        name: registry name or folder.
+        family: "sdxl" (two text encoders, pooled embeddings and time ids) or "sd15".
+        unet, controlnet, vae: diffusers modules (controlnet may be None: then no depth conditioning).
+        tokenizers, text_encoders: one (sd15) or two (sdxl).
+        real_weights: False for tiny and sdxl-random.
+        native_res: the resolution the model was trained at, pixels.
+        dtype: compute dtype of unet/controlnet; vae_dtype: the VAE's (float32 where it needs an upcast).
+    """
+
+    name: str
+    family: str
+    unet: object
+    controlnet: object
+    vae: object
+    tokenizers: list
+    text_encoders: list
+    real_weights: bool
+    native_res: int
+    dtype: torch.dtype = torch.float32
+    vae_dtype: torch.dtype = torch.float32
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def device(self) -> torch.device:
+        return next(self.unet.parameters()).device
+
+    @property
+    def vae_scale(self) -> float:
+        return float(self.vae.config.scaling_factor)
+
+
+def resolve_dtype(dtype: str, device: torch.device) -> torch.dtype:
+    if dtype in ("auto", "", None):
+        return torch.bfloat16 if device.type == "cuda" else torch.float32
+    try:
+        return {"fp32": torch.float32, "float32": torch.float32, "bf16": torch.bfloat16, "bfloat16": torch.bfloat16,
+                "fp16": torch.float16, "float16": torch.float16}[dtype]
+    except KeyError:
+        raise ModelError(f"unknown dtype '{dtype}' (expected auto, fp32, bf16 or fp16)") from None
+
+
+# -- offline tokenizer -------------------------------------------------------------------------------------
+def _bytes_to_unicode() -> dict[int, str]:
+    """CLIP's byte -> printable-unicode table (the byte-level alphabet of its BPE)."""
+    bs = list(range(ord("!"), ord("~") + 1)) + list(range(ord("¡"), ord("¬") + 1)) + list(range(ord("®"), ord("ÿ") + 1))
+    cs = bs[:]
+    n = 0
+    for b in range(256):
+        if b not in bs:
+            bs.append(b)
+            cs.append(256 + n)
+            n += 1
+    return dict(zip(bs, map(chr, cs)))
+
+
+def offline_tokenizer(folder: str | Path | None = None):
+    """A byte-level CLIPTokenizer built without any download: the 256 byte symbols, the same with "</w>",
+    and the two special tokens (514 entries), with no merges. Written to `folder` (a temp folder by default)
+    and loaded back with from_pretrained, which is what makes transformers build it properly."""
+    from transformers import CLIPTokenizer
+
+    folder = Path(folder or tempfile.mkdtemp(prefix="rp-tok-"))
+    folder.mkdir(parents=True, exist_ok=True)
+    chars = list(_bytes_to_unicode().values())
+    vocab = {c: i for i, c in enumerate(chars)}
+    vocab.update({c + "</w>": i + 256 for i, c in enumerate(chars)})
+    vocab["<|startoftext|>"] = 512
+    vocab["<|endoftext|>"] = 513
+    (folder / "vocab.json").write_text(json.dumps(vocab))
+    (folder / "merges.txt").write_text("#version: 0.2\n")
+    (folder / "tokenizer_config.json").write_text(json.dumps({"model_max_length": 77, "bos_token": "<|startoftext|>",
+                                                              "eos_token": "<|endoftext|>",
+                                                              "pad_token": "<|endoftext|>",
+                                                              "unk_token": "<|endoftext|>"}))
+    return CLIPTokenizer.from_pretrained(str(folder), model_max_length=77, local_files_only=True)
+
+
+# -- weightless builds -------------------------------------------------------------------------------------
+def build_tiny(device="cpu", seed: int = 0) -> Models:
+    """Tiny SDXL-shaped models built in code: random UNet, depth ControlNet and two CLIP text encoders (from a
+    fixed seed, so every build is the same model), and a constructed x8 VAE that round-trips images
+    (see tiny_vae.py for why it is not random).
+    """
+    from diffusers import AutoencoderKL, ControlNetModel, UNet2DConditionModel
+    from transformers import CLIPTextConfig, CLIPTextModel, CLIPTextModelWithProjection
+
+    gen_state = torch.random.get_rng_state()
+    torch.manual_seed(seed)
+    try:
+        unet = UNet2DConditionModel(**configs.TINY_UNET)
+        controlnet = ControlNetModel.from_unet(unet, conditioning_embedding_out_channels=configs.TINY_CONTROLNET_EMBED)
+        vae = build_tiny_vae(configs.TINY_VAE)
+        tok = offline_tokenizer()
+        tcfg = CLIPTextConfig(vocab_size=len(tok), bos_token_id=512, eos_token_id=513, pad_token_id=513,
+                              **configs.TINY_TEXT)
+        te1 = CLIPTextModel(tcfg)
+        te2 = CLIPTextModelWithProjection(tcfg)
+    finally:
+        torch.random.set_rng_state(gen_state)
+    m = Models("tiny", "sdxl", unet, controlnet, vae, [tok, tok], [te1, te2], real_weights=False,
+               native_res=NATIVE_RES["tiny"])
+    return to_device(m, torch.device(device), torch.float32)
+
+
+def build_sdxl_random(device="cpu", dtype: torch.dtype = torch.float32) -> Models:
+    """The full-size SDXL UNet, depth ControlNet, VAE and both text encoders with random weights.
+
+    Built directly on `device` ("meta" builds the structure without allocating memory). Token ids come from
+    the offline byte-level tokenizer, which is enough for timing.
+    """
+    from diffusers import AutoencoderKL, ControlNetModel, UNet2DConditionModel
+    from transformers import CLIPTextConfig, CLIPTextModel, CLIPTextModelWithProjection
+
+    dev = torch.device(device)
+    tok = offline_tokenizer()
+    with dev:
+        unet = UNet2DConditionModel(**configs.SDXL_UNET)
+        controlnet = ControlNetModel(**configs.SDXL_CONTROLNET)
+        vae = AutoencoderKL(**configs.SDXL_VAE)
+        te1 = CLIPTextModel(CLIPTextConfig(bos_token_id=512, eos_token_id=513, pad_token_id=513, **configs.SDXL_TEXT_1))
+        te2 = CLIPTextModelWithProjection(CLIPTextConfig(bos_token_id=512, eos_token_id=513, pad_token_id=513,
+                                                         **configs.SDXL_TEXT_2))
+    m = Models("sdxl-random", "sdxl", unet, controlnet, vae, [tok, tok], [te1, te2], real_weights=False,
+               native_res=NATIVE_RES["sdxl-random"])
+    if dev.type == "meta":
+        return m
+    return to_device(m, dev, dtype)
+
+
+def to_device(m: Models, device: torch.device, dtype: torch.dtype) -> Models:
+    """Move to `device`; UNet/ControlNet/text encoders in `dtype`, the VAE in float32 when fp16 would overflow."""
+    force_upcast = bool(getattr(m.vae.config, "force_upcast", False))
+    vae_dtype = torch.float32 if (dtype == torch.float16 and force_upcast) else dtype
+    def move(mod, dt):
+        if next(mod.parameters()).dtype != dt:
+            mod.to(dtype=dt)
+        mod.to(device=device).eval().requires_grad_(False)
+
+    for mod in (m.unet, m.controlnet, *m.text_encoders):
+        if mod is not None:
+            move(mod, dtype)
+    move(m.vae, vae_dtype)
+    m.dtype, m.vae_dtype = dtype, vae_dtype
+    return m
+
+
+# -- real weights ----------------------------------------------------------------------------------------
+def _hub_reachable(timeout: float = 3.0) -> bool:
+    if os.environ.get("HF_HUB_OFFLINE", "0") not in ("0", "", "false", "False"):
+        return False
+    try:
+        socket.create_connection(("huggingface.co", 443), timeout=timeout).close()
+        return True
+    except OSError:
+        return False
+
+
+def _missing_weights(model_id: str) -> ModelError:
+    from huggingface_hub import constants
+
+    return ModelError(
+        f"model weights for '{model_id}' are not in the local cache ({constants.HF_HUB_CACHE}) and the hub cannot "
+        f"be reached; download them on a connected machine with `hf download {model_id}` (then copy the cache), "
+        f"or run with --model tiny (random weights, no download)")
+
+
+def _from_pretrained(cls, model_id: str, **kw):
+    """cls.from_pretrained: local cache first, the hub only if reachable; safetensors only, no remote code."""
+    kw = {"use_safetensors": True, **kw}
+    try:
+        return cls.from_pretrained(model_id, local_files_only=True, **kw)
+    except (OSError, ValueError, EnvironmentError) as e:
+        if Path(model_id).exists():
+            raise ModelError(f"{model_id}: cannot load {cls.__name__} ({str(e).splitlines()[0][:200]})") from None
+        if not _hub_reachable():
+            raise _missing_weights(model_id) from None
+        return cls.from_pretrained(model_id, **kw)
+
+
+def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fix_vae: bool = False) -> Models:
+    """Load a registry entry or a local folder (a diffusers SDXL/SD1.5 pipeline folder or a `save_models` folder)."""
+    from diffusers import AutoencoderKL, ControlNetModel, UNet2DConditionModel
+    from transformers import CLIPTextModel, CLIPTextModelWithProjection, CLIPTokenizer
+
+    if name in REGISTRY:
+        entry = REGISTRY[name]
+        base, cn_id, family, res = entry["base"], entry["controlnet"], entry["family"], entry["res"]
+    else:
+        folder = Path(name)
+        if not folder.is_dir():
+            raise ModelError(f"unknown model '{name}' (expected auto, sdxl, sdxl-small, sd15, tiny, sdxl-random, "
+                             f"or a local diffusers folder)")
+        base = str(folder)
+        cn_id = str(folder / "controlnet") if (folder / "controlnet").is_dir() else None
+        family = "sdxl" if (folder / "text_encoder_2").is_dir() else "sd15"
+        meta = folder / "roompainter.json"
+        res = json.loads(meta.read_text()).get("native_res", 1024) if meta.exists() else (
+            1024 if family == "sdxl" else 512)
+    kw = {"torch_dtype": dtype}
+    unet = _from_pretrained(UNet2DConditionModel, base, subfolder="unet", **kw)
+    vae_id = FP16_FIX_VAE if (fp16_fix_vae and family == "sdxl") else base
+    vae = _from_pretrained(AutoencoderKL, vae_id, **({} if vae_id != base else {"subfolder": "vae"}), **kw)
+    controlnet = _from_pretrained(ControlNetModel, cn_id, **kw) if cn_id else None
+    toks = [_from_pretrained(CLIPTokenizer, base, subfolder="tokenizer", use_safetensors=None)]
+    encs = [_from_pretrained(CLIPTextModel, base, subfolder="text_encoder", **kw)]
+    if family == "sdxl":
+        toks.append(_from_pretrained(CLIPTokenizer, base, subfolder="tokenizer_2", use_safetensors=None))
+        encs.append(_from_pretrained(CLIPTextModelWithProjection, base, subfolder="text_encoder_2", **kw))
+    real = not (Path(name).is_dir() and (Path(name) / "roompainter.json").exists()
+                and not json.loads((Path(name) / "roompainter.json").read_text()).get("real_weights", True))
+    m = Models(name, family, unet, controlnet, vae, toks, encs, real_weights=real, native_res=res)
+    return to_device(m, device, dtype)
+
+
+def save_models(m: Models, folder: str | Path) -> Path:
+    """Write the components in diffusers' folder layout (safetensors), loadable by `load_models(folder)`."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    m.unet.save_pretrained(folder / "unet")
+    m.vae.save_pretrained(folder / "vae")
+    if m.controlnet is not None:
+        m.controlnet.save_pretrained(folder / "controlnet")
+    m.tokenizers[0].save_pretrained(folder / "tokenizer")
+    m.text_encoders[0].save_pretrained(folder / "text_encoder")
+    if m.family == "sdxl":
+        m.tokenizers[1].save_pretrained(folder / "tokenizer_2")
+        m.text_encoders[1].save_pretrained(folder / "text_encoder_2")
+    (folder / "roompainter.json").write_text(json.dumps({"family": m.family, "native_res": m.native_res,
+                                                         "real_weights": m.real_weights, "source": m.name}))
+    return folder
+
+
+def load_models(name: str = "auto", device: str | torch.device = "auto", dtype: str = "auto",
+                fp16_fix_vae: bool = False) -> Models:
+    """Load a model by registry name or folder.
+
+    `auto` picks `sdxl` when CUDA is available and its weights load, and `tiny` otherwise.
+    """
+    dev = torch.device("cuda" if torch.cuda.is_available() else "cpu") if device in ("auto", None) else torch.device(device)
+    dt = resolve_dtype(dtype, dev)
+    if name == "auto":
+        if dev.type == "cuda":
+            try:
+                return load_pretrained("sdxl", dev, dt, fp16_fix_vae)
+            except ModelError as e:
+                log.warning("%s; using the tiny random model instead", e)
+        return build_tiny(dev)
+    if name == "tiny":
+        return build_tiny(dev)
+    if name == "sdxl-random":
+        return build_sdxl_random(dev, dt)
+    return load_pretrained(name, dev, dt, fp16_fix_vae)

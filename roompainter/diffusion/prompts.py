@@ -1,0 +1,64 @@
+"""Prompts per view (the paper's supplement A.1 and A.2)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import torch
+
+from ..cameras import Camera
+from ..scene.categories import style_word
+from ..scene.model import Scene
+
+
+def _join(names: list[str]) -> str:
+    if len(names) <= 1:
+        return "".join(names)
+    return ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def view_prompt(holistic: str, scene: Scene, instance_map: torch.Tensor, sigma: float = 0.01) -> str:
+    """Stage 1: the holistic prompt plus the categories of the furniture covering more than `sigma` of the view.
+
+    Args:
+        instance_map: (H, W) int instance ids of the view (-1 background).
+    Example: "A Chinese style bedroom with single bed, wardrobe and chair."
+    """
+    counts = torch.bincount(instance_map.reshape(-1).long().clamp_min(-1) + 1, minlength=len(scene) + 1)[1:]
+    share = counts.float() / instance_map.numel()
+    order = torch.argsort(share, descending=True).tolist()
+    names: list[str] = []
+    for k in order:
+        inst = scene.instances[k]
+        if share[k] > sigma and not inst.is_room_frame and inst.category not in names:
+            names.append(inst.category)
+    base = holistic.strip().rstrip(".")
+    return f"{base} with {_join(names)}." if names else f"{base}."
+
+
+def room_frame_prompt(holistic: str) -> str:
+    """Stage 2, room frame: "A Chinese style bedroom, without furniture." """
+    return f"{holistic.strip().rstrip('.')}, without furniture."
+
+
+def direction_word(cam: Camera, center: np.ndarray, front: np.ndarray | None, top_deg: float = 60.0) -> str:
+    """front, front side, side, rear or top-down, from the camera's azimuth about the piece's front and its
+    elevation."""
+    az, el = cam.azimuth_elevation(center, front)
+    if math.degrees(el) >= top_deg:
+        return "top-down"
+    a = abs(math.degrees(az))
+    if a <= 22.5:
+        return "front"
+    if a <= 67.5:
+        return "front side"
+    if a <= 120.0:
+        return "side"
+    return "rear"
+
+
+def furniture_prompt(holistic: str, category: str, direction: str) -> str:
+    """Stage 2, furniture: "A Chinese-style single bed, front view"."""
+    style = style_word(holistic)
+    head = f"A {style}-style {category}" if style else f"A {category}"
+    return f"{head}, {direction} view"

@@ -1,0 +1,121 @@
+"""A constructed (not random) tiny VAE: SDXL's AutoencoderKL architecture at tiny width, with weights set so that
+encode averages 8 x 8 pixel blocks into colour latents and decode upsamples them back smoothly.
+
+Why: MVIS and MVRS are round trips through the VAE (decode, merge, render, encode). A VAE with random weights
+cannot give an image back, so a tiny model built on one could never show whether the texture integration
+works. The UNet, ControlNet and text encoders of `tiny` stay random; only the VAE is this fixed map.
+
+How, with the architecture untouched: every residual branch and the mid-block attention output are zeroed
+(the blocks become identities, or channel selections where widths change); downsampling convolutions
+average 2 x 2 blocks; upsampling convolutions blur the nearest-neighbour upsampling with a [1 2 1] kernel
+(replicate padding, so image borders do not darken). The one GroupNorm left on each main path (before
+conv_out) would remove the image's mean colour, so each colour travels as a pair (c, -c) in one norm group
+(group mean exactly 0), the norm's eps is made so large that it only scales, and a shift of +SHIFT keeps
+the following SiLU in its linear range; conv_out undoes the shift and the pairing.
+"""
+from __future__ import annotations
+
+import torch
+
+SHIFT = 50.0
+EPS = 1e8                   # GroupNorm: sqrt(var + EPS) ~ 1e4, so the norm is a plain scale by GAMMA / 1e4
+GAMMA = EPS ** 0.5
+LATENT_SCALE = 2.0          # colour latents in [-1, 1] scaled to about unit spread for the UNet
+PAIRS = 3                   # r, g, b
+
+
+def _zero(m):
+    for p in m.parameters():
+        p.data.zero_()
+
+
+def _select(conv, n_in: int, n_out: int, sign: float = 1.0):
+    """1x1 (or centre-tap k x k) channel selection: output channel i = input channel i, for the first 2 * PAIRS."""
+    _zero(conv)
+    kh, kw = conv.weight.shape[-2:]
+    for i in range(min(2 * PAIRS, n_in, n_out)):
+        conv.weight.data[i, i, kh // 2, kw // 2] = sign
+
+
+def _identity_resnet(block):
+    _zero(block.conv2)              # the residual branch adds nothing
+    if block.conv_shortcut is not None:
+        _select(block.conv_shortcut, block.conv_shortcut.in_channels, block.conv_shortcut.out_channels)
+
+
+def _identity_attention(attn):
+    _zero(attn.to_out[0])
+
+
+def _pair_norm(norm):
+    norm.eps = EPS
+    norm.weight.data.fill_(GAMMA)
+    norm.bias.data.fill_(SHIFT)
+
+
+def build_tiny_vae(config: dict):
+    """AutoencoderKL(**config) with the constructed weights (config's norm groups must hold a (c, -c) pair)."""
+    from diffusers import AutoencoderKL
+
+    vae = AutoencoderKL(**{**config, "scaling_factor": LATENT_SCALE})
+    enc, dec = vae.encoder, vae.decoder
+    with torch.no_grad():
+        # Encoder: conv_in makes the pairs (r, -r, g, -g, b, -b).
+        _zero(enc.conv_in)
+        for c in range(PAIRS):
+            enc.conv_in.weight.data[2 * c, c, 1, 1] = 1.0
+            enc.conv_in.weight.data[2 * c + 1, c, 1, 1] = -1.0
+        for blk in enc.down_blocks:
+            for r in blk.resnets:
+                _identity_resnet(r)
+            for d in blk.downsamplers or []:
+                _zero(d.conv)
+                for i in range(d.conv.in_channels):
+                    for a in (0, 1):
+                        for b in (0, 1):
+                            d.conv.weight.data[i, i, a, b] = 0.25     # mean of a 2 x 2 block
+        for r in enc.mid_block.resnets:
+            _identity_resnet(r)
+        for a in enc.mid_block.attentions:
+            _identity_attention(a)
+        _pair_norm(enc.conv_norm_out)
+        _zero(enc.conv_out)
+        lat = vae.config.latent_channels
+        for c in range(PAIRS):
+            # (c + SHIFT) - (-c + SHIFT) = 2c
+            enc.conv_out.weight.data[c, 2 * c, 1, 1] = 0.5
+            enc.conv_out.weight.data[c, 2 * c + 1, 1, 1] = -0.5
+        enc.conv_out.bias.data[lat:] = -30.0                            # log-variance: a sharp posterior
+        _select(vae.quant_conv, 2 * lat, 2 * lat)
+        vae.quant_conv.weight.data.zero_()
+        for i in range(2 * lat):
+            vae.quant_conv.weight.data[i, i, 0, 0] = 1.0
+        vae.post_quant_conv.weight.data.zero_()
+        vae.post_quant_conv.bias.data.zero_()
+        for i in range(lat):
+            vae.post_quant_conv.weight.data[i, i, 0, 0] = 1.0
+        # Decoder: conv_in makes the pairs from the colour latents.
+        _zero(dec.conv_in)
+        for c in range(PAIRS):
+            dec.conv_in.weight.data[2 * c, c, 1, 1] = 1.0
+            dec.conv_in.weight.data[2 * c + 1, c, 1, 1] = -1.0
+        for r in dec.mid_block.resnets:
+            _identity_resnet(r)
+        for a in dec.mid_block.attentions:
+            _identity_attention(a)
+        blur = torch.tensor([1.0, 2.0, 1.0])
+        blur = torch.outer(blur, blur) / 16
+        for blk in dec.up_blocks:
+            for r in blk.resnets:
+                _identity_resnet(r)
+            for u in blk.upsamplers or []:
+                _zero(u.conv)
+                for i in range(u.conv.in_channels):
+                    u.conv.weight.data[i, i] = blur
+                u.conv.padding_mode = "replicate"
+        _pair_norm(dec.conv_norm_out)
+        _zero(dec.conv_out)
+        for c in range(PAIRS):
+            dec.conv_out.weight.data[c, 2 * c, 1, 1] = 0.5
+            dec.conv_out.weight.data[c, 2 * c + 1, 1, 1] = -0.5
+    return vae

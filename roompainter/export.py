@@ -1,0 +1,126 @@
+"""Exports of a painted room: GLB (one material and one embedded texture per instance), OBJ + MTL + PNGs, and
+preview renders from novel viewpoints inside the room.
+
+UVs: RoomPainter keeps OpenGL's v (0 at the bottom of the texture) and stores textures with row 0 at the
+top. OBJ's vt uses the same v; glTF's v runs downward, and trimesh's glTF writer flips v for us (and its
+reader flips it back), so the same arrays serve both files.
+"""
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from .cameras import Camera
+from .config import Config
+from .imaging import contact_sheet, save_png, to_uint8
+from .render.texturing import TextureSet, render
+from .scene.model import Scene
+
+
+def _slug(name: str) -> str:
+    from .pipeline import slug
+    return slug(name)
+
+
+def texture_images(scene: Scene, tex: TextureSet) -> list[np.ndarray | None]:
+    return [to_uint8(tex.view(k).cpu().numpy()) if tex.sizes[k] else None for k in range(len(scene))]
+
+
+def export_glb(path: Path, scene: Scene, tex: TextureSet) -> None:
+    import trimesh
+    from PIL import Image
+
+    out = trimesh.Scene()
+    for k, (inst, img) in enumerate(zip(scene.instances, texture_images(scene, tex))):
+        if img is None:
+            continue
+        mat = trimesh.visual.material.PBRMaterial(name=f"{_slug(inst.name)}_material",
+                                                  baseColorTexture=Image.fromarray(img), metallicFactor=0.0,
+                                                  roughnessFactor=1.0)
+        vis = trimesh.visual.TextureVisuals(uv=inst.uv.astype(np.float64), material=mat)
+        mesh = trimesh.Trimesh(inst.vertices, inst.faces, vertex_normals=inst.normals, visual=vis, process=False)
+        out.add_geometry(mesh, node_name=inst.name, geom_name=f"{k:03d}_{_slug(inst.name)}")
+    data = out.export(file_type="glb")
+    from .pipeline import atomic_write
+    atomic_write(path, data)
+
+
+def export_obj(path: Path, scene: Scene, tex: TextureSet) -> None:
+    """textured.obj + textured.mtl; textures go to textures/ beside them (written by the pipeline)."""
+    from .pipeline import atomic_write
+
+    obj, mtl = io.StringIO(), io.StringIO()
+    obj.write(f"# RoomPainter export: {len(scene)} instances\nmtllib {path.with_suffix('.mtl').name}\n")
+    off = 1
+    for k, inst in enumerate(scene.instances):
+        if not tex.sizes[k]:
+            continue
+        name = f"{k:03d}_{_slug(inst.name)}"
+        mtl.write(f"newmtl {name}\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd textures/{name}.png\n\n")
+        obj.write(f"o {inst.name}\nusemtl {name}\n")
+        np.savetxt(obj, inst.vertices, fmt="v %.6f %.6f %.6f")
+        np.savetxt(obj, inst.uv, fmt="vt %.6f %.6f")
+        f = inst.faces.astype(np.int64) + off
+        np.savetxt(obj, np.repeat(f, 2, axis=1), fmt="f %d/%d %d/%d %d/%d")
+        off += len(inst.vertices)
+    atomic_write(path, obj.getvalue())
+    atomic_write(path.with_suffix(".mtl"), mtl.getvalue())
+
+
+def preview_cameras(scene: Scene, cfg: Config, res: int, n: int = 10, seed: int = 1234) -> list[Camera]:
+    """Novel viewpoints inside the room (none of the rigs' placements): positions spread over the inner part
+    of the floor plan at eye height, each looking across the room with a slight downward tilt."""
+    rng = np.random.default_rng(seed)
+    b = scene.room_bounds
+    lo, hi = b[0], b[1]
+    mid = (lo + hi) / 2
+    ext = hi - lo
+    cams = []
+    for i in range(n):
+        p = mid + (rng.uniform(-0.3, 0.3, 3) * ext)
+        p[1] = lo[1] + ext[1] * rng.uniform(0.45, 0.65)
+        yaw = 2 * np.pi * (i + rng.uniform(0, 0.5)) / n
+        look = np.array([np.sin(yaw), -0.25, np.cos(yaw)])
+        cams.append(Camera(p, p + look, np.radians(70), res, res, near=cfg.rigs.near, far=cfg.rigs.far))
+    return cams
+
+
+def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor, sizes: list[int], cfg: Config,
+               rast) -> dict:
+    """Write textured.glb, textured.obj/.mtl and previews/; returns the preview metrics."""
+    export_glb(root / "textured.glb", scene, tex)
+    export_obj(root / "textured.obj", scene, tex)
+    cams = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews)
+    gb = rast.gbuffers(cams)
+    dev = tex.data.device
+    rgba = TextureSet(tex.sizes, torch.cat([tex.data, painted[:, None].float()], 1))
+    out = render(rgba, gb, background=(0.0, 0.0, 0.0, 0.0))
+    imgs, cov = out[..., :3], out[..., 3]
+    mask = gb.mask.to(dev)
+    unpainted = float((cov[mask] < 0.5).float().mean()) if mask.any() else 0.0
+    arr = imgs.cpu().numpy()
+    for i, im in enumerate(arr):
+        save_png(root / "previews" / f"preview{i:02d}.png", im)
+    rows = [list(arr[i:i + 5]) for i in range(0, len(arr), 5)]
+    save_png(root / "previews" / "contact.png",
+             contact_sheet(rows, ["", ""], [f"novel view {i}" for i in range(5)],
+                           title=f"{cfg.prompt}: {len(cams)} novel views", cell=256))
+    return {"novel_view_unpainted": unpainted, "previews": len(cams)}
+
+
+def load_textures(folder: Path, scene: Scene) -> TextureSet:
+    """Read a run's textures/ back into a TextureSet for `scene` (unwrapped with the run's config)."""
+    from PIL import Image
+
+    sizes = [int(i.texture_size or 0) for i in scene.instances]
+    tex = TextureSet.zeros(sizes, 3)
+    for k, inst in enumerate(scene.instances):
+        p = Path(folder) / f"{k:03d}_{_slug(inst.name)}.png"
+        if sizes[k] and p.exists():
+            img = np.asarray(Image.open(p).convert("RGB"), dtype=np.float32) / 255.0
+            if img.shape[0] == sizes[k]:
+                tex.view(k)[:] = torch.from_numpy(img)
+    return tex

@@ -1,0 +1,267 @@
+"""The two-stage pipeline and its run folder.
+
+    metrics = paint(cfg, RunOptions(scene=None, out="runs/sample"))
+
+Stage 1 (MVIS) paints the whole room from the global rig; stage 2 (MVRS) repaints each instance from its own
+rig, starting from the stage-1 texture; the final texture of an instance is its stage-2 result. Every finished
+stage and instance is written atomically into the run folder, with its own random stream (seeded from the
+seed, the stage and the instance), so a rerun skips finished work and ends with exactly the textures of an
+uninterrupted run.
+
+Run folder:
+    config.json  run.json  metrics.json  log.txt
+    stage1/      textures/*.png, painted.npz, views/view_XX.png, contact.png, done.json
+    instances/   <k>_<name>.npz (one per repainted instance), done
+    textures/    *.png, the final texture of every instance
+    textured.glb  textured.obj  textured.mtl  previews/
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import os
+import re
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from .atlas import unwrap_scene
+from .cameras import furniture_rig, global_rig, room_rig
+from .config import Config
+from .errors import RoomPainterError
+from .render import make_rasterizer
+from .render.texturing import TextureSet
+from .scene import load_scene
+from .scene.model import Scene
+
+log = logging.getLogger("roompainter")
+
+TINY_BANNER = ("NOTE: the 'tiny' model has random weights: this texture shows the pipeline at work, not a real "
+               "painting. For real textures use a CUDA GPU with --model sdxl (weights: `hf download "
+               "stabilityai/stable-diffusion-xl-base-1.0` and `hf download diffusers/controlnet-depth-sdxl-1.0`).")
+
+
+@dataclass
+class RunOptions:
+    scene: str | None = None
+    room: str | None = None
+    future_dir: str | None = None
+    out: str = "runs/paint"
+    stage1_only: bool = False
+    force: bool = False
+    quiet: bool = False
+    device: str = "auto"
+
+
+def slug(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("_") or "instance"
+
+
+def atomic_write(path: Path, data: bytes | str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".", suffix=".partial")
+    with os.fdopen(fd, "wb") as f:
+        f.write(data.encode() if isinstance(data, str) else data)
+    os.chmod(tmp, 0o644)
+    os.replace(tmp, path)
+
+
+def atomic_npz(path: Path, **arrays) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".", suffix=".partial")
+    with os.fdopen(fd, "wb") as f:   # a file object: numpy would append ".npz" to a name
+        np.savez_compressed(f, **arrays)
+    os.chmod(tmp, 0o644)
+    os.replace(tmp, path)
+
+
+def _file_digest(path: str | None) -> str:
+    if path is None:
+        return "sample"
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()[:16]
+
+
+def fingerprint(cfg: Config, opts: RunOptions) -> str:
+    """What makes two runs the same: every parameter, the scene's bytes and the room."""
+    d = cfg.to_dict()
+    key = json.dumps({"config": d, "scene": _file_digest(opts.scene), "room": opts.room,
+                      "future_dir": opts.future_dir}, sort_keys=True)
+    return hashlib.sha256(key.encode()).hexdigest()[:16]
+
+
+class RunFolder:
+    """The run folder: settings check, atomic writes, and what is already done."""
+
+    def __init__(self, root: str | Path, cfg: Config, opts: RunOptions):
+        self.root = Path(root)
+        self.cfg = cfg
+        self.opts = opts
+        self.fp = fingerprint(cfg, opts)
+
+    def open(self) -> None:
+        meta = self.root / "run.json"
+        if meta.exists():
+            old = json.loads(meta.read_text())
+            if old.get("fingerprint") != self.fp:
+                if not self.opts.force:
+                    raise RoomPainterError(
+                        f"{self.root}: holds a run made with different settings or scene; use another --out, or "
+                        f"--force to discard it")
+                for sub in ("stage1", "instances"):
+                    for p in sorted((self.root / sub).rglob("*"), reverse=True) if (self.root / sub).exists() else []:
+                        p.unlink() if p.is_file() else p.rmdir()
+        elif self.root.exists() and any(self.root.iterdir()) and not self.opts.force:
+            raise RoomPainterError(f"{self.root}: folder exists and is not a RoomPainter run; use another --out "
+                                   f"or --force")
+        self.root.mkdir(parents=True, exist_ok=True)
+        for stale in self.root.rglob(".*.partial"):   # left by a run killed mid-write
+            stale.unlink()
+        atomic_write(meta, json.dumps({"fingerprint": self.fp, "scene": self.opts.scene, "room": self.opts.room,
+                                       "future_dir": self.opts.future_dir, "created": time.time()}, indent=2))
+        self.cfg.save(self.root / "config.json")
+
+    def log(self, msg: str) -> None:
+        with open(self.root / "log.txt", "a") as f:
+            f.write(f"{time.strftime('%Y-%m-%d %H:%M:%S')} {msg}\n")
+
+    # stage 1
+    @property
+    def stage1_done(self) -> bool:
+        return (self.root / "stage1" / "done.json").exists()
+
+    def instance_path(self, k: int, name: str) -> Path:
+        return self.root / "instances" / f"{k:03d}_{slug(name)}.npz"
+
+
+def texture_pngs(folder: Path, scene: Scene, tex: TextureSet) -> None:
+    """One PNG per instance (row 0 = top of the texture = v 1, as glTF expects with v' = 1 - v)."""
+    from .imaging import save_png
+
+    for k, inst in enumerate(scene.instances):
+        if tex.sizes[k]:
+            save_png(folder / f"{k:03d}_{slug(inst.name)}.png", tex.view(k).cpu().numpy())
+
+
+def _generator(device: torch.device, seed: int, *salt: int) -> torch.Generator:
+    g = torch.Generator(device=device)
+    g.manual_seed(int(hashlib.sha256(repr((seed, *salt)).encode()).hexdigest()[:15], 16))
+    return g
+
+
+def paint(cfg: Config, opts: RunOptions) -> dict:
+    """Run (or resume) a painting into opts.out. Returns metrics.json's content."""
+    from .diffusion.ddpm import DDPMSchedule
+    from .diffusion.denoiser import Denoiser
+    from .diffusion.models import load_models
+    from .diffusion.prompts import view_prompt
+    from .metrics import coverage, peak_memory, reset_peak_memory
+    from .sampling.mvis import mvis
+    from .sampling.views import prepare
+    from .texture.projector import valid_texels
+
+    t_start = time.perf_counter()
+    progress = not opts.quiet and sys.stderr.isatty()
+    run = RunFolder(opts.out, cfg, opts)
+    scene = load_scene(opts.scene, cfg.scene, room=opts.room, future_dir=opts.future_dir)
+    for w in scene.warnings:
+        log.warning("%s", w)
+    run.open()
+    run.log(f"scene {scene.source}: {len(scene)} instances, {scene.triangles} triangles")
+    reset_peak_memory()
+    models = load_models(cfg.model.name, opts.device, cfg.model.dtype, cfg.model.fp16_fix_vae)
+    dev = models.device
+    if not models.real_weights:
+        print(TINY_BANNER, file=sys.stderr)
+    scene = unwrap_scene(scene, cfg.atlas)
+    res = cfg.render.res or models.native_res
+    if res % 8:
+        raise RoomPainterError(f"view resolution {res} is not a multiple of 8")
+    rast = make_rasterizer(scene, cfg.render.backend, dev)
+    maps = rast.texel_maps()
+    sizes = [int(i.texture_size or 0) for i in scene.instances]
+    valid = valid_texels(maps, sizes, dev)
+    s = cfg.sampler
+    schedule = DDPMSchedule.make(s.steps, s.train_timesteps)
+    denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention)
+    times = {"stage1": 0.0, "stage2": 0.0, "instances": {}}
+
+    # -- stage 1 ---------------------------------------------------------------------------------------------
+    st1 = run.root / "stage1"
+    if run.stage1_done:
+        done = json.loads((st1 / "done.json").read_text())
+        with np.load(st1 / "painted.npz") as z:
+            tex1 = TextureSet(sizes, torch.from_numpy(z["texels"]).to(dev))
+            painted1 = torch.from_numpy(z["painted"]).to(dev)
+        rmse1 = done["consistency_rmse"]
+        times["stage1"] = done["time_s"]
+        denoiser.nfe += done["nfe"]
+        run.log("stage 1 already done: skipped")
+    else:
+        t0 = time.perf_counter()
+        rig = global_rig(scene, cfg.rigs, res)
+        gb_inst = rast.gbuffers(rig.cameras).instance
+        prompts = [view_prompt(cfg.prompt, scene, gb_inst[k], s.sigma) for k in range(len(rig))]
+        views = prepare(rig, rast, maps, sizes, cfg.texture, prompts)
+        nfe0 = denoiser.nfe
+        r1 = mvis(denoiser, schedule, views, cfg, valid, _generator(dev, cfg.seed, 1), progress)
+        tex1, painted1, rmse1 = r1.textures, r1.painted, r1.consistency_rmse
+        times["stage1"] = time.perf_counter() - t0
+        _write_stage1(run, scene, r1, prompts)
+        atomic_write(st1 / "done.json", json.dumps({"consistency_rmse": rmse1, "time_s": times["stage1"],
+                                                    "nfe": denoiser.nfe - nfe0, "prompts": prompts}))
+        run.log(f"stage 1 done in {times['stage1']:.1f} s, consistency RMSE {rmse1:.4f}")
+    cov1 = coverage(scene, maps, painted1)
+
+    metrics = {"model": models.name, "real_weights": models.real_weights, "device": str(dev), "seed": cfg.seed,
+               "res": res, "steps": s.steps, "nfe": denoiser.nfe, "consistency_rmse": rmse1,
+               "consistency_rmse_stage1": rmse1, "coverage_stage1": cov1}
+    final_tex, final_painted = tex1, painted1
+    if not opts.stage1_only and s.use_mvrs:
+        from .sampling.mvrs import repaint_scene
+        final_tex, final_painted, inst_rows, rmse2 = repaint_scene(
+            run, scene, cfg, rast, maps, sizes, valid, tex1, painted1, denoiser, schedule, res, times, progress,
+            lambda *salt: _generator(dev, cfg.seed, *salt))
+        metrics["instances"] = inst_rows
+        metrics["consistency_rmse_stage2"] = rmse2
+    metrics["nfe"] = denoiser.nfe
+    metrics["coverage_final"] = coverage(scene, maps, final_painted)
+    texture_pngs(run.root / "textures", scene, final_tex)
+
+    if not opts.stage1_only:
+        from .export import export_all
+        metrics.update(export_all(run.root, scene, final_tex, final_painted, sizes, cfg, rast))
+    metrics["peak_mem_bytes"] = peak_memory(dev)
+    times["total"] = time.perf_counter() - t_start
+    metrics["time_s"] = {"total": times["total"], "stage1": times["stage1"], "stage2": times["stage2"],
+                         "instances": times["instances"]}
+    atomic_write(run.root / "metrics.json", json.dumps(metrics, indent=2))
+    run.log(f"finished in {times['total']:.1f} s")
+    if not models.real_weights:
+        print(TINY_BANNER, file=sys.stderr)
+    return metrics
+
+
+def _write_stage1(run: RunFolder, scene: Scene, r1, prompts: list[str]) -> None:
+    from .imaging import contact_sheet, save_png
+
+    st1 = run.root / "stage1"
+    texture_pngs(st1 / "textures", scene, r1.textures)
+    imgs = r1.images.cpu().numpy()
+    for k, img in enumerate(imgs):
+        save_png(st1 / "views" / f"view{k:02d}.png", img)
+    sheet = contact_sheet([[img] for img in imgs], [f"view {k}" for k in range(len(imgs))], ["final image"],
+                          title=f"stage 1 (MVIS): {prompts[0] if prompts else ''}", cell=256)
+    save_png(st1 / "contact.png", sheet)
+    # A stage-1-only run is complete with these; the full run's previews/contact.png comes with the exports.
+    save_png(run.root / "contact.png", sheet)
+    atomic_npz(st1 / "painted.npz", texels=r1.textures.data.cpu().numpy(), painted=r1.painted.cpu().numpy())

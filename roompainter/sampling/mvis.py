@@ -1,0 +1,78 @@
+"""MVIS, the paper's Algorithm 1: N views sampled together, their x0 predictions merged in texture space at
+the integration steps, and the merged texture rendered back as every view's x0.
+
+    result = mvis(denoiser, schedule, views, cfg, valid, generator)
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+from tqdm import tqdm
+
+from ..config import Config
+from ..diffusion.ddpm import DDPMSchedule
+from ..diffusion.denoiser import Denoiser
+from ..render.texturing import TextureSet
+from ..texture.padding import pad_textures
+from .schedule import plan
+from .views import RigViews
+
+
+@dataclass
+class StageResult:
+    textures: TextureSet        # merged from the final views, seam-padded
+    painted: torch.Tensor       # (sum T^2,) bool
+    images: torch.Tensor        # (N, H, W, 3) each view's final decoded image
+    consistency_rmse: float     # RMSE between final images and the texture rendered back, foreground pixels
+
+
+def consistency_rmse(images: torch.Tensor, rendered: torch.Tensor, mask: torch.Tensor) -> float:
+    """RMSE over foreground pixels, RGB in [0, 1]."""
+    if not mask.any():
+        return 0.0
+    d = (images - rendered)[mask]
+    return float(d.pow(2).mean().sqrt())
+
+
+def finish(views: RigViews, images: torch.Tensor, valid: torch.Tensor, cfg: Config,
+           base: tuple[TextureSet, torch.Tensor] | None = None, instances: set[int] | None = None) -> StageResult:
+    """Merge the final images, seam-pad, and measure how well the texture explains each view.
+
+    `base` (textures, painted) is painted over: texels this rig did not paint keep the base's values.
+    `instances`: the atlases the rig paints (only those need padding again).
+    """
+    tex, painted = views.projector.merge(images, cfg.texture.exp_end)
+    if base is not None:
+        btex, bpainted = base
+        keep = ~painted
+        tex.data[keep] = btex.data[keep]
+        painted = painted | bpainted
+    padded = pad_textures(tex, valid, painted, cfg.texture.pad_radius, instances)
+    rendered = views.projector.render(padded)
+    fg = views.mask
+    return StageResult(padded, painted, images, consistency_rmse(images, rendered, fg))
+
+
+def mvis(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, valid: torch.Tensor,
+         generator: torch.Generator, progress: bool = False, desc: str = "stage 1") -> StageResult:
+    """Sample the rig's views with multi-view integrated sampling; returns the merged texture."""
+    s = cfg.sampler
+    dev = denoiser.device
+    n, h, w = views.gb.shape
+    shape = (n, 4, h // 8, w // 8)
+    x = torch.randn(shape, generator=generator, device=dev)
+    emb = denoiser.encode_prompts(views.prompts, s.negative_prompt)
+    related = views.rig.related if s.attention else None
+    control = views.control.to(dev)
+    steps = plan(schedule.timesteps, s, cfg.texture, "mvis", use_integration=s.use_mvis)
+    for st in tqdm(steps, desc=desc, unit="step", disable=not progress, leave=False):
+        eps = denoiser.eps(x, st.t, emb, control, st.guidance, related)
+        x0 = schedule.predict_x0(x, eps, st.t)
+        if st.integrate:
+            images = denoiser.decode(x0)
+            tex, painted = views.projector.merge(images, st.exponent)
+            x0 = denoiser.encode(views.composite(tex, painted, images))
+        noise = torch.randn(shape, generator=generator, device=dev)
+        x = schedule.step(x, x0, st.t, noise)
+    return finish(views, denoiser.decode(x), valid, cfg)

@@ -1,0 +1,137 @@
+"""MVRS, the paper's Algorithm 2: repaint one instance from its own rig, keeping what stage 1 painted.
+
+The stage-1 texture is rendered into the instance's views (I_MVIS) with its painted coverage (P). Early steps
+are RePaint: the painted latents, noised to the step, replace the sampled ones under P. The middle steps add
+the texture merge of MVIS (with RePaint), then come alternating and plain steps. Only the instance being
+repainted receives paint; the others take part as context and occluders.
+"""
+from __future__ import annotations
+
+import time
+
+import torch
+import torch.nn.functional as F
+from tqdm import tqdm
+
+from ..cameras import furniture_rig, room_rig
+from ..config import Config
+from ..diffusion.ddpm import DDPMSchedule
+from ..diffusion.denoiser import Denoiser
+from ..diffusion.prompts import direction_word, furniture_prompt, room_frame_prompt
+from ..render.texturing import TextureSet
+from .mvis import StageResult, finish
+from .schedule import plan
+from .views import RigViews, prepare
+
+
+def latent_mask(coverage: torch.Tensor, factor: int = 8, threshold: float = 0.75) -> torch.Tensor:
+    """(N, H, W) painted coverage in [0, 1] -> (N, 1, H/8, W/8) float mask of latents that count as painted."""
+    m = F.avg_pool2d(coverage[:, None].float(), factor)
+    return (m >= threshold).float()
+
+
+def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, valid: torch.Tensor,
+         base: tuple[TextureSet, torch.Tensor], generator: torch.Generator, progress: bool = False,
+         desc: str = "stage 2") -> StageResult:
+    """Repaint the instance the rig's projector paints, starting from `base` (stage-1 textures, painted)."""
+    s = cfg.sampler
+    dev = denoiser.device
+    tex1, painted1 = base
+    n, h, w = views.gb.shape
+    shape = (n, 4, h // 8, w // 8)
+    # The painted views and mask (P^n), from the stage-1 texture.
+    rgba = TextureSet(tex1.sizes, torch.cat([tex1.data, painted1[:, None].float()], 1))
+    rendered = views.projector.render(rgba, background=(0.0, 0.0, 0.0, 0.0))
+    cov = rendered[..., 3] * views.gb.mask.to(rendered.device)
+    p_lat = latent_mask(cov)
+    x_known = denoiser.encode(rendered[..., :3])
+    x = torch.randn(shape, generator=generator, device=dev)
+    emb = denoiser.encode_prompts(views.prompts, s.negative_prompt)
+    related = views.rig.related if s.attention else None
+    control = views.control.to(dev)
+    steps = plan(schedule.timesteps, s, cfg.texture, "mvrs", use_integration=s.use_mvis)
+    for st in tqdm(steps, desc=desc, unit="step", disable=not progress, leave=False):
+        eps = denoiser.eps(x, st.t, emb, control, st.guidance, related)
+        x0 = schedule.predict_x0(x, eps, st.t)
+        if st.integrate:
+            images = denoiser.decode(x0)
+            tex, painted = views.projector.merge(images, st.exponent)
+            x0 = denoiser.encode(views.composite(tex, painted, images))
+        noise = torch.randn(shape, generator=generator, device=dev)
+        x = schedule.step(x, x0, st.t, noise)
+        if st.repaint:
+            known = schedule.add_noise(x_known, noise, schedule.prev(st.t))
+            x = p_lat * known + (1 - p_lat) * x
+    return finish(views, denoiser.decode(x), valid, cfg, base=base, instances=views.projector.paint_instances)
+
+
+def instance_rig(scene, k: int, cfg: Config, res: int):
+    inst = scene.instances[k]
+    if inst.is_room_frame:
+        return room_rig(scene, cfg.rigs, res)
+    return furniture_rig(scene, inst, cfg.rigs, res)
+
+
+def instance_prompts(scene, k: int, rig, holistic: str) -> list[str]:
+    inst = scene.instances[k]
+    if inst.is_room_frame:
+        return [room_frame_prompt(holistic)] * len(rig)
+    return [furniture_prompt(holistic, inst.category, direction_word(c, inst.center, inst.front))
+            for c in rig.cameras]
+
+
+def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: TextureSet, painted1: torch.Tensor,
+                  denoiser: Denoiser, schedule: DDPMSchedule, res: int, times: dict, progress: bool, generator_for):
+    """Stage 2 over every instance (resuming from the run folder). Returns (textures, painted, instance rows,
+    mean stage-2 consistency RMSE).
+
+    Each instance starts from the stage-1 texture (the paper takes the union of the per-instance results), so
+    the order of the instances, and which of them a previous run finished, does not change any result.
+    """
+    import numpy as np
+
+    from ..metrics import coverage
+    from ..pipeline import atomic_npz
+
+    final = tex1.clone()
+    final_painted = painted1.clone()
+    offs = tex1.offsets
+    rows, rmses = [], []
+    t_stage = time.perf_counter()
+    done_before = 0.0
+    bar = tqdm(total=len(scene), desc="stage 2", unit="inst", disable=not progress)
+    for k, inst in enumerate(scene.instances):
+        sl = slice(offs[k], offs[k] + sizes[k] * sizes[k])
+        path = run.instance_path(k, inst.name)
+        rig = instance_rig(scene, k, cfg, res)
+        if path.exists():
+            with np.load(path) as z:
+                final.data[sl] = torch.from_numpy(z["texels"]).to(final.data.device)
+                final_painted[sl] = torch.from_numpy(z["painted"]).to(final.data.device)
+                t_inst, rmse, nfe = float(z["time_s"]), float(z["consistency_rmse"]), int(z["nfe"])
+            denoiser.nfe += nfe
+            done_before += t_inst
+            run.log(f"instance {inst.name}: already done, skipped")
+        else:
+            t0 = time.perf_counter()
+            nfe0 = denoiser.nfe
+            prompts = instance_prompts(scene, k, rig, cfg.prompt)
+            views = prepare(rig, rast, maps, sizes, cfg.texture, prompts, paint_instances={k})
+            bar.set_postfix_str(inst.name)
+            r = mvrs(denoiser, schedule, views, cfg, valid, (tex1, painted1), generator_for(2, k), progress,
+                     desc=inst.name)
+            t_inst, rmse, nfe = time.perf_counter() - t0, r.consistency_rmse, denoiser.nfe - nfe0
+            final.data[sl] = r.textures.data[sl]
+            final_painted[sl] = r.painted[sl]
+            atomic_npz(path, texels=r.textures.data[sl].cpu().numpy(), painted=r.painted[sl].cpu().numpy(),
+                       time_s=t_inst, consistency_rmse=rmse, nfe=nfe, prompts=np.array(prompts))
+            run.log(f"instance {inst.name}: repainted in {t_inst:.1f} s ({len(rig)} views)")
+        times["instances"][inst.name] = t_inst
+        rmses.append(rmse)
+        rows.append({"name": inst.name, "category": inst.category, "kind": inst.kind,
+                     "coverage": coverage(scene, maps, final_painted, {k}), "views": len(rig), "time_s": t_inst,
+                     "consistency_rmse": rmse})
+        bar.update(1)
+    bar.close()
+    times["stage2"] = time.perf_counter() - t_stage + done_before
+    return final, final_painted, rows, float(sum(rmses) / max(len(rmses), 1))

@@ -1,0 +1,191 @@
+"""End to end, with the tiny model at small sizes (64-pixel views, 10 steps, small atlases)."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+import trimesh
+from PIL import Image
+
+from conftest import furnished_fixture_room
+
+SMALL = ["--model", "tiny", "--res", "64", "--steps", "10", "--quiet", "--set", "atlas.max_size=256",
+         "--set", "atlas.texels_per_metre=64", "--set", "render.preview_res=128"]
+
+
+def paint(out, *extra, check=True):
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "paint", "--out", str(out), *SMALL, *extra],
+                       capture_output=True, text=True, timeout=900)
+    if check:
+        assert r.returncode == 0, r.stderr[-2000:]
+    return r
+
+
+def metrics(out):
+    return json.loads((Path(out) / "metrics.json").read_text())
+
+
+def textures(out):
+    return {p.name: np.asarray(Image.open(p)) for p in sorted((Path(out) / "textures").glob("*.png"))}
+
+
+@pytest.fixture(scope="module")
+def full_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("runs") / "full"
+    r = paint(out, "--seed", "3")
+    assert "random weights" in r.stderr          # the tiny banner
+    return out
+
+
+def test_stage1_contract_and_mvis_consistency(tmp_path):
+    paint(tmp_path / "mvis", "--stage1-only")
+    paint(tmp_path / "plain", "--stage1-only", "--no-mvis")
+    a, b = metrics(tmp_path / "mvis"), metrics(tmp_path / "plain")
+    for k in ["model", "real_weights", "device", "seed", "time_s", "nfe", "consistency_rmse"]:
+        assert k in a
+    assert a["real_weights"] is False and a["model"] == "tiny" and a["nfe"] == 10 * 6 * 2
+    assert a["consistency_rmse"] <= 0.5 * b["consistency_rmse"], (a["consistency_rmse"], b["consistency_rmse"])
+    st1 = tmp_path / "mvis" / "stage1"
+    assert len(list((st1 / "views").glob("*.png"))) == 6 and (tmp_path / "mvis" / "contact.png").exists()
+    assert len(list((st1 / "textures").glob("*.png"))) == 8
+    cfg = json.loads((tmp_path / "mvis" / "config.json").read_text())
+    assert cfg["sampler"]["steps"] == 10 and cfg["render"]["res"] == 64 and cfg["model"]["name"] == "tiny"
+    prompts = json.loads((st1 / "done.json").read_text())["prompts"]
+    assert all(p.startswith("A Chinese style bedroom") for p in prompts)
+    assert any(" with " in p and "double bed" in p for p in prompts)
+
+
+def test_same_seed_same_result_and_no_attn_differs(tmp_path):
+    paint(tmp_path / "a", "--stage1-only", "--seed", "5")
+    paint(tmp_path / "b", "--stage1-only", "--seed", "5")
+    paint(tmp_path / "c", "--stage1-only", "--seed", "5", "--no-attn")
+    ta, tb, tc = textures(tmp_path / "a"), textures(tmp_path / "b"), textures(tmp_path / "c")
+    assert all(np.array_equal(ta[k], tb[k]) for k in ta)
+    assert any(not np.array_equal(ta[k], tc[k]) for k in ta)
+
+
+def test_full_run_outputs(full_run):
+    m = metrics(full_run)
+    for k in ["model", "real_weights", "device", "seed", "time_s", "nfe", "peak_mem_bytes", "coverage_stage1",
+              "coverage_final", "novel_view_unpainted", "consistency_rmse", "instances"]:
+        assert k in m
+    assert set(m["time_s"]) >= {"total", "stage1", "stage2", "instances"}
+    names = [i["name"] for i in m["instances"]]
+    assert len(names) == 8 == len(set(names))                    # every instance repainted, once
+    for row in m["instances"]:
+        assert {"name", "category", "kind", "coverage", "views", "time_s"} <= set(row)
+        assert row["views"] == (12 if row["kind"] == "room_frame" else 9) and row["coverage"] > 0
+    assert m["coverage_final"] >= m["coverage_stage1"]
+    for f in ["textured.glb", "textured.obj", "textured.mtl", "config.json", "log.txt", "previews/contact.png"]:
+        assert (full_run / f).exists(), f
+    assert len(list((full_run / "previews").glob("preview*.png"))) == 10
+    glb = trimesh.load(full_run / "textured.glb", force="scene")
+    assert len(glb.geometry) == 8
+    mats = set()
+    for g in glb.geometry.values():
+        assert g.visual.kind == "texture" and g.visual.material.baseColorTexture is not None
+        mats.add(g.visual.material.name)
+    assert len(mats) == 8
+    obj = (full_run / "textured.obj").read_text()
+    assert obj.count("\nusemtl ") == 8
+    for line in (full_run / "textured.mtl").read_text().splitlines():
+        if line.startswith("map_Kd"):
+            assert (full_run / line.split()[1]).exists()
+
+
+def test_stage2_fills_what_stage1_leaves(full_run, tmp_path):
+    paint(tmp_path / "s1", "--seed", "3", "--no-mvrs")
+    s1, full = metrics(tmp_path / "s1"), metrics(full_run)
+    assert (tmp_path / "s1" / "textured.glb").exists() and "instances" not in s1
+    assert full["novel_view_unpainted"] < 0.5 * s1["novel_view_unpainted"]
+
+
+def test_resume_after_kill_matches_uninterrupted(full_run, tmp_path):
+    out = tmp_path / "killed"
+    cmd = [sys.executable, "-m", "roompainter.cli.main", "paint", "--out", str(out), *SMALL, "--seed", "3"]
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    inst = out / "instances"
+    t0 = time.time()
+    while time.time() - t0 < 600 and len(list(inst.glob("*.npz"))) < 3 and p.poll() is None:
+        time.sleep(0.2)
+    assert p.poll() is None, "the run ended before it could be killed"
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    done_before = len(list(inst.glob("*.npz")))
+    assert 3 <= done_before < 8
+    paint(out, "--seed", "3")
+    log = (out / "log.txt").read_text()
+    assert log.count("already done, skipped") == done_before
+    assert log.count("repainted in") == 8                          # each instance repainted exactly once
+    a, b = textures(full_run), textures(out)
+    assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)
+
+
+def test_other_settings_refused_unless_forced(full_run, tmp_path):
+    out = tmp_path / "x"
+    paint(out, "--stage1-only", "--seed", "1")
+    r = paint(out, "--stage1-only", "--seed", "2", check=False)
+    lines = [l for l in r.stderr.splitlines() if l.startswith("error")]
+    assert r.returncode != 0 and len(lines) == 1 and "different settings" in lines[0] and "Traceback" not in r.stderr
+    paint(out, "--stage1-only", "--seed", "2", "--force")
+    assert metrics(out)["seed"] == 2
+
+
+def test_fixture_room_end_to_end(tmp_path):
+    from roompainter.scene.compose import save_glb
+    scene_path = tmp_path / "fixture_room.glb"
+    save_glb(furnished_fixture_room(), scene_path)
+    out = tmp_path / "fx"
+    paint(out, str(scene_path), "--prompt", "A Japanese style kitchen", "--set", "rigs.furniture.views=3",
+          "--set", "rigs.room.views=4")
+    m = metrics(out)
+    cats = {r["category"] for r in m["instances"]}
+    assert {"chair", "sink", "refrigerator", "room"} <= cats
+    prompts = json.loads((out / "stage1" / "done.json").read_text())["prompts"]
+    assert any("refrigerator" in p or "lower shelf" in p or "cube" in p for p in prompts)
+    fridge = next((out / "instances").glob("*refrigerator_1.npz"))
+    p2 = [str(p) for p in np.load(fridge)["prompts"]]
+    assert all(p.startswith("A Japanese-style refrigerator, ") and p.endswith(" view") for p in p2)
+
+
+def test_glb_texel_lands_where_it_should(tmp_path):
+    """A texture with four coloured quadrants, exported and re-read: each face keeps its colour."""
+    from roompainter.atlas import unwrap_scene
+    from roompainter.config import AtlasConfig
+    from roompainter.export import export_glb
+    from roompainter.render import TextureSet
+    from roompainter.render.texturing import bilinear_taps, gather_bilinear
+    from roompainter.scene import sample_room
+
+    s = unwrap_scene(sample_room(), AtlasConfig(cache_dir=str(tmp_path), max_size=128))
+    s.instances = s.instances[:2]
+    sizes = [i.texture_size for i in s]
+    tex = TextureSet.zeros(sizes, 3)
+    for k, T in enumerate(sizes):
+        v = tex.view(k)
+        v[: T // 2, : T // 2] = torch.tensor([1.0, 0, 0])
+        v[: T // 2, T // 2:] = torch.tensor([0, 1.0, 0])
+        v[T // 2:, : T // 2] = torch.tensor([0, 0, 1.0])
+        v[T // 2:, T // 2:] = torch.tensor([1.0, 1.0, 0])
+    export_glb(tmp_path / "t.glb", s, tex)
+    back = trimesh.load(tmp_path / "t.glb", force="scene")
+    for k, inst in enumerate(s.instances):
+        g = next(g for name, g in back.geometry.items() if name.startswith(f"{k:03d}_"))
+        img = np.asarray(g.visual.material.baseColorTexture.convert("RGB"), dtype=np.float32) / 255
+        cen_uv = torch.from_numpy(g.visual.uv[g.faces].mean(1)).float()     # trimesh flips glTF's v back
+        ours = torch.from_numpy(inst.uv[inst.faces].mean(1))
+        idx, w = bilinear_taps(ours, torch.full((len(ours),), k), sizes, tex.offsets)
+        want = gather_bilinear(tex.data, idx, w)
+        T = img.shape[0]
+        col = (cen_uv[:, 0] * T).long().clamp(0, T - 1)
+        row = ((1 - cen_uv[:, 1]) * T).long().clamp(0, T - 1)
+        got = torch.from_numpy(img[row.numpy(), col.numpy()])
+        clean = (want.max(1).values > 0.99) & ((want - want.round()).abs().max(1).values < 1e-3)
+        assert clean.sum() > 20
+        assert torch.allclose(got[clean], want[clean], atol=0.02)
