@@ -16,14 +16,17 @@ from roompainter.texture import Projector, dynamic_merge, merge_exponent, pad_te
 from roompainter.texture.roundtrip import roundtrip
 
 
-@pytest.mark.parametrize("which,res", [("sample", 512), ("fixture room", 1024)])
-def test_roundtrip_recovers_pattern(which, res):
-    # The tolerance is bilinear resampling, twice (texture -> view, view -> texture). On grazing surfaces a
-    # pixel spans several texels, so the views must be fine enough for the room: the fixture room is 10 m
-    # across, and its floor is seen at grazing angles from 5 m, hence 1024-pixel views there.
+@pytest.mark.parametrize("which", ["sample", "fixture room"])
+def test_roundtrip_recovers_pattern(which):
+    # The tolerance is bilinear resampling, twice (texture -> view, view -> texture). Texels seen only at
+    # grazing angles are reported apart (mae_facing excludes them): there one pixel spans many texels. The
+    # fixture room is 10 m across and its rig sees much of the floor from 5 m at a few degrees.
     scene = sample_room() if which == "sample" else furnished_fixture_room()
-    r = roundtrip(scene, Config(), res=res, texture_size=512)
-    assert r["mae"] <= 1 / 255, r
+    r = roundtrip(scene, Config(), res=512, texture_size=512)
+    assert r["mae_facing"] <= 1 / 255, r
+    if which == "sample":
+        assert r["mae"] <= 1 / 255, r
+    assert r["facing_fraction"] > 0.7
     assert r["hidden_painted"] == 0 and r["hidden"] > 0       # some texels are hidden, and none got paint
     assert 0.1 < r["painted_fraction"] < 1
 

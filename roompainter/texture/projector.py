@@ -8,9 +8,10 @@ for each foreground pixel the four texels it samples. Each sampling step then co
 Back-projection is texel-centric. A texel of an atlas is kept for view n when
   - it projects inside the image, in front of the near plane;
   - its surface faces the camera (normal . direction-to-camera > 0);
-  - the pixel it falls on shows the same instance at the same depth: |z_texel - z_pixel| <= tol x z_pixel,
-    with tol = TextureConfig.depth_tolerance (1% by default; a texel between pixel centres differs from the
-    nearest pixel's depth by the surface slope over half a pixel, which this covers up to grazing angles).
+  - the pixel it falls on shows the texel's own face, or the same instance at the same depth:
+    |z_texel - z_pixel| <= tol x z_pixel, with tol = TextureConfig.depth_tolerance (1% by default; a texel
+    between pixel centres differs from the nearest pixel's depth by the surface slope over half a pixel; the
+    face test covers grazing angles, where that slope is steep).
 Its value is a bilinear sample of the image over those of its four neighbouring pixels that pass the same
 instance-and-depth test (weights renormalised), so neither the background nor an occluder bleeds into it.
 """
@@ -94,7 +95,7 @@ class Projector:
         maps = [m for m in texel_maps if paint_instances is None or m.instance in paint_instances]
 
         # All candidate texels of the paintable atlases.
-        tex_idx, pos, nrm, inst = [], [], [], []
+        tex_idx, pos, nrm, inst, face = [], [], [], [], []
         for m in maps:
             v = m.valid.to(dev).reshape(-1)
             sel = torch.nonzero(v).squeeze(1)
@@ -102,14 +103,17 @@ class Projector:
             pos.append(m.position.to(dev).reshape(-1, 3)[sel])
             nrm.append(m.normal.to(dev).reshape(-1, 3)[sel])
             inst.append(torch.full((len(sel),), m.instance, device=dev, dtype=torch.int32))
+            face.append(m.face.to(dev).reshape(-1)[sel])
         empty = not tex_idx
         tex_idx = torch.cat(tex_idx) if not empty else torch.zeros(0, dtype=torch.int64, device=dev)
         pos = torch.cat(pos) if not empty else torch.zeros((0, 3), device=dev)
         nrm = torch.cat(nrm) if not empty else torch.zeros((0, 3), device=dev)
         inst = torch.cat(inst) if not empty else torch.zeros(0, dtype=torch.int32, device=dev)
+        face = torch.cat(face) if not empty else torch.zeros(0, dtype=torch.int32, device=dev)
 
         depth = gb.depth.reshape(n, -1)
         pinst = gb.instance.reshape(n, -1)
+        pface = gb.face.reshape(n, -1)
         sim = gb.similarity.reshape(n, -1)
         tol = self.cfg.depth_tolerance
         parts = []
@@ -119,17 +123,21 @@ class Projector:
             facing = (nrm * (eye - pos)).sum(1) > 0
             ok = (z > cam.near) & (x >= 0) & (x < w) & (y >= 0) & (y < h) & facing
             sel = torch.nonzero(ok).squeeze(1)
-            xs, ys, zs, it = x[sel], y[sel], z[sel], inst[sel]
+            xs, ys, zs, it, fc = x[sel], y[sel], z[sel], inst[sel], face[sel]
 
             def same_surface(px, py):
-                """(Q,) bool: pixel (px, py) shows this texel's instance at this texel's depth."""
+                """(Q,) bool: pixel (px, py) shows this texel's face, or its instance at this texel's depth.
+
+                The face test is exact at any angle; the depth test covers the neighbouring faces.
+                """
                 inb = (px >= 0) & (px < w) & (py >= 0) & (py < h)
                 flat = (py.clamp(0, h - 1) * w + px.clamp(0, w - 1))
                 dz = depth[k][flat]
-                return inb & (pinst[k][flat] == it) & ((zs - dz).abs() <= tol * dz), flat
+                same_face = pface[k][flat] == fc
+                return inb & (pinst[k][flat] == it) & (same_face | ((zs - dz).abs() <= tol * dz)), flat
 
             near_ok, _ = same_surface(xs.long(), ys.long())
-            sel, xs, ys, zs, it = sel[near_ok], xs[near_ok], ys[near_ok], zs[near_ok], it[near_ok]
+            sel, xs, ys, zs, it, fc = sel[near_ok], xs[near_ok], ys[near_ok], zs[near_ok], it[near_ok], fc[near_ok]
             # Bilinear taps over pixel centres (pixel j has its centre at x = j + 0.5).
             gx, gy = xs - 0.5, ys - 0.5
             x0, y0 = torch.floor(gx).long(), torch.floor(gy).long()

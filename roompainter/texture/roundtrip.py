@@ -20,12 +20,16 @@ from .pattern import pattern_textures
 from .projector import Projector, _project
 
 
+GRAZING = 0.25   # best-view weight (about the cosine) below which a texel counts as seen only at a grazing angle
+
+
 def hidden_texels(texel_maps: list[TexelMap], sizes: list[int], gb: GBuffers, cameras: list[Camera],
                   tol: float) -> torch.Tensor:
     """(sum T^2,) bool: valid texels that no view sees, by a plain nearest-pixel depth test.
 
     Written apart from the projector on purpose (nearest pixel, no taps): a texel is seen by a view when it
-    is in the image, faces the camera and is not behind the depth buffer by more than `tol` relative.
+    is in the image, faces the camera and either is the face drawn at its pixel or is not behind the depth
+    buffer there by more than `tol` relative.
     """
     dev = gb.device
     n, h, w = gb.shape
@@ -42,6 +46,7 @@ def hidden_texels(texel_maps: list[TexelMap], sizes: list[int], gb: GBuffers, ca
         valid[sl] = v
         pos = m.position.to(dev).reshape(-1, 3)
         nrm = m.normal.to(dev).reshape(-1, 3)
+        fid = m.face.to(dev).reshape(-1)
         any_seen = torch.zeros_like(v)
         for k, cam in enumerate(cameras):
             x, y, z = _project(cam, pos)
@@ -49,7 +54,8 @@ def hidden_texels(texel_maps: list[TexelMap], sizes: list[int], gb: GBuffers, ca
             inside = (z > cam.near) & (x >= 0) & (x < w) & (y >= 0) & (y < h)
             xi, yi = x.long().clamp(0, w - 1), y.long().clamp(0, h - 1)
             dz = gb.depth[k][yi, xi]
-            vis = inside & ((nrm * (eye - pos)).sum(1) > 0) & gb.mask[k][yi, xi] & (z <= dz * (1 + tol))
+            front = (z <= dz * (1 + tol)) | (gb.face[k][yi, xi] == fid)
+            vis = inside & ((nrm * (eye - pos)).sum(1) > 0) & gb.mask[k][yi, xi] & front
             any_seen |= vis
         seen[sl] = any_seen & v
     return valid & ~seen
@@ -59,8 +65,10 @@ def roundtrip(scene: Scene, cfg: Config, res: int = 512, texture_size: int | Non
               backend: str = "gl", device: str = "cpu") -> dict:
     """Run the round trip on `scene` (unwrapped here). Returns the metrics dict of `roompainter-gl roundtrip`.
 
-    mae: mean absolute RGB error over painted texels ([0, 1] scale); painted_fraction: painted / valid
-    texels; hidden_painted: texels that no view sees (by `hidden_texels`) but were painted - must be 0.
+    mae: mean absolute RGB error over painted texels ([0, 1] scale); mae_facing: the same over the texels
+    some view sees at better than a grazing angle (best weight >= GRAZING; their share is facing_fraction);
+    painted_fraction: painted / valid texels; hidden_painted: texels that no view sees (by `hidden_texels`)
+    but were painted - must be 0.
     """
     atlas_cfg = cfg.atlas
     if texture_size:
@@ -79,8 +87,15 @@ def roundtrip(scene: Scene, cfg: Config, res: int = 512, texture_size: int | Non
     merged, painted = proj.merge(images, exponent=cfg.texture.exp_end)
     hidden = hidden_texels(maps, sizes, gb, rig.cameras, cfg.texture.depth_tolerance)
     err = (merged.data - truth.data).abs()[painted]
+    # The best view's weight per texel: texels seen only at grazing angles (a pixel there spans many texels,
+    # so no resampling can give them back exactly) are reported apart.
+    best = torch.zeros(proj.num_texels, device=gb.device).scatter_reduce_(0, proj.texels.texel, proj.texels.weight,
+                                                                          "amax")
+    facing = (best >= GRAZING)[painted]
     return {
         "mae": float(err.mean()) if len(err) else 0.0,
+        "mae_facing": float(err[facing].mean()) if facing.any() else 0.0,
+        "facing_fraction": float(facing.float().mean()) if len(facing) else 0.0,
         "max_error": float(err.max()) if len(err) else 0.0,
         "p99_error": float(err.max(1).values.quantile(0.99)) if len(err) else 0.0,
         "painted_fraction": float(painted.sum()) / max(int(valid.sum()), 1),
