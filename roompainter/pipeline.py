@@ -32,7 +32,7 @@ import numpy as np
 import torch
 
 from .atlas import unwrap_scene
-from .cameras import furniture_rig, global_rig, room_rig
+from .cameras import global_rig
 from .config import Config
 from .errors import RoomPainterError
 from .render import make_rasterizer

@@ -8,7 +8,6 @@ import torch
 
 from roompainter.diffusion.attention import RelatedViewAttnProcessor
 from roompainter.diffusion.ddpm import DDPMSchedule
-from roompainter.errors import ModelError
 
 
 @pytest.fixture(scope="module")

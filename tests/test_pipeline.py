@@ -1,6 +1,5 @@
 """End to end, with the tiny model at small sizes (64-pixel views, 10 steps, small atlases)."""
 import json
-import os
 import signal
 import subprocess
 import sys

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from conftest import FIXTURES, fixture, furnished_fixture_room
+from conftest import fixture, furnished_fixture_room
 from roompainter.config import SceneConfig
 from roompainter.errors import SceneError
 from roompainter.scene import load_scene, parse_name, sample_room, style_word

@@ -8,7 +8,7 @@ import torch
 
 from conftest import furnished_fixture_room
 from roompainter.atlas import unwrap_scene
-from roompainter.cameras import Camera, global_rig
+from roompainter.cameras import Camera
 from roompainter.config import AtlasConfig, Config, TextureConfig
 from roompainter.render import TextureSet, make_rasterizer
 from roompainter.scene import Instance, Scene, sample_room

@@ -73,3 +73,8 @@ def run_cli(fn: Callable[[], int]) -> int:
     except MemoryError:
         print("error: out of memory; lower --res or atlas.max_size", file=sys.stderr)
         return 3
+
+
+def cli_main(build_parser: Callable[[], argparse.ArgumentParser], argv: list[str] | None) -> int:
+    args = build_parser().parse_args(argv)
+    return run_cli(lambda: args.func(args))

@@ -5,7 +5,7 @@ import argparse
 import json
 import sys
 
-from .common import add_config_args, add_scene_args, build_config, load_scene_from_args, run_cli, setup_logging
+from .common import add_config_args, add_scene_args, build_config, cli_main, load_scene_from_args, setup_logging
 
 
 def _scene_info(args: argparse.Namespace) -> int:
@@ -107,9 +107,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = build_parser()
-    args = ap.parse_args(argv)
-    return run_cli(lambda: args.func(args))
+    return cli_main(build_parser, argv)
 
 
 if __name__ == "__main__":

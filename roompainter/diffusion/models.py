@@ -128,7 +128,7 @@ def build_tiny(device="cpu", seed: int = 0) -> Models:
     fixed seed, so every build is the same model), and a constructed x8 VAE that round-trips images
     (see tiny_vae.py for why it is not random).
     """
-    from diffusers import AutoencoderKL, ControlNetModel, UNet2DConditionModel
+    from diffusers import ControlNetModel, UNet2DConditionModel
     from transformers import CLIPTextConfig, CLIPTextModel, CLIPTextModelWithProjection
 
     gen_state = torch.random.get_rng_state()

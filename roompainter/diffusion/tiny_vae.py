@@ -47,6 +47,22 @@ def _identity_attention(attn):
     _zero(attn.to_out[0])
 
 
+def _make_pairs(conv):
+    """Centre-tap conv: channels 0..2 in -> (c, -c) pairs out."""
+    _zero(conv)
+    for c in range(PAIRS):
+        conv.weight.data[2 * c, c, 1, 1] = 1.0
+        conv.weight.data[2 * c + 1, c, 1, 1] = -1.0
+
+
+def _unpair(conv):
+    """Centre-tap conv: (c + SHIFT, -c + SHIFT) pairs in -> c out (the shift cancels)."""
+    _zero(conv)
+    for c in range(PAIRS):
+        conv.weight.data[c, 2 * c, 1, 1] = 0.5
+        conv.weight.data[c, 2 * c + 1, 1, 1] = -0.5
+
+
 def _pair_norm(norm):
     norm.eps = EPS
     norm.weight.data.fill_(GAMMA)
@@ -61,10 +77,7 @@ def build_tiny_vae(config: dict):
     enc, dec = vae.encoder, vae.decoder
     with torch.no_grad():
         # Encoder: conv_in makes the pairs (r, -r, g, -g, b, -b).
-        _zero(enc.conv_in)
-        for c in range(PAIRS):
-            enc.conv_in.weight.data[2 * c, c, 1, 1] = 1.0
-            enc.conv_in.weight.data[2 * c + 1, c, 1, 1] = -1.0
+        _make_pairs(enc.conv_in)
         for blk in enc.down_blocks:
             for r in blk.resnets:
                 _identity_resnet(r)
@@ -79,15 +92,11 @@ def build_tiny_vae(config: dict):
         for a in enc.mid_block.attentions:
             _identity_attention(a)
         _pair_norm(enc.conv_norm_out)
-        _zero(enc.conv_out)
+        _unpair(enc.conv_out)
         lat = vae.config.latent_channels
-        for c in range(PAIRS):
-            # (c + SHIFT) - (-c + SHIFT) = 2c
-            enc.conv_out.weight.data[c, 2 * c, 1, 1] = 0.5
-            enc.conv_out.weight.data[c, 2 * c + 1, 1, 1] = -0.5
         enc.conv_out.bias.data[lat:] = -30.0                            # log-variance: a sharp posterior
-        _select(vae.quant_conv, 2 * lat, 2 * lat)
         vae.quant_conv.weight.data.zero_()
+        vae.quant_conv.bias.data.zero_()
         for i in range(2 * lat):
             vae.quant_conv.weight.data[i, i, 0, 0] = 1.0
         vae.post_quant_conv.weight.data.zero_()
@@ -95,10 +104,7 @@ def build_tiny_vae(config: dict):
         for i in range(lat):
             vae.post_quant_conv.weight.data[i, i, 0, 0] = 1.0
         # Decoder: conv_in makes the pairs from the colour latents.
-        _zero(dec.conv_in)
-        for c in range(PAIRS):
-            dec.conv_in.weight.data[2 * c, c, 1, 1] = 1.0
-            dec.conv_in.weight.data[2 * c + 1, c, 1, 1] = -1.0
+        _make_pairs(dec.conv_in)
         for r in dec.mid_block.resnets:
             _identity_resnet(r)
         for a in dec.mid_block.attentions:
@@ -114,8 +120,5 @@ def build_tiny_vae(config: dict):
                     u.conv.weight.data[i, i] = blur
                 u.conv.padding_mode = "replicate"
         _pair_norm(dec.conv_norm_out)
-        _zero(dec.conv_out)
-        for c in range(PAIRS):
-            dec.conv_out.weight.data[c, 2 * c, 1, 1] = 0.5
-            dec.conv_out.weight.data[c, 2 * c + 1, 1, 1] = -0.5
+        _unpair(dec.conv_out)
     return vae

@@ -124,7 +124,6 @@ class GLRasterizer:
 
     def _depth_clear(self, fbo) -> None:
         # Clear only the depth attachment: colour writes masked so the background pass's values stay.
-        ctx = self.ctx
         mask = fbo.color_mask
         fbo.color_mask = [(False, False, False, False)] * 3
         fbo.clear(depth=1.0)

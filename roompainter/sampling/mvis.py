@@ -54,9 +54,13 @@ def finish(views: RigViews, images: torch.Tensor, valid: torch.Tensor, cfg: Conf
     return StageResult(padded, painted, images, consistency_rmse(images, rendered, fg))
 
 
-def mvis(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, valid: torch.Tensor,
-         generator: torch.Generator, progress: bool = False, desc: str = "stage 1") -> StageResult:
-    """Sample the rig's views with multi-view integrated sampling; returns the merged texture."""
+def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, steps: list,
+           generator: torch.Generator, progress: bool, desc: str, after_step=None) -> torch.Tensor:
+    """The sampling loop both stages share: noise -> guided eps -> x0 (texture-integrated at the integration
+    steps) -> posterior step. `after_step(step, x, noise)` may rewrite the new latents (MVRS's RePaint).
+
+    Returns the final latents (N, 4, H/8, W/8).
+    """
     s = cfg.sampler
     dev = denoiser.device
     n, h, w = views.gb.shape
@@ -65,7 +69,6 @@ def mvis(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
     emb = denoiser.encode_prompts(views.prompts, s.negative_prompt)
     related = views.rig.related if s.attention else None
     control = views.control.to(dev)
-    steps = plan(schedule.timesteps, s, cfg.texture, "mvis", use_integration=s.use_mvis)
     for st in tqdm(steps, desc=desc, unit="step", disable=not progress, leave=False):
         eps = denoiser.eps(x, st.t, emb, control, st.guidance, related)
         x0 = schedule.predict_x0(x, eps, st.t)
@@ -75,4 +78,14 @@ def mvis(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
             x0 = denoiser.encode(views.composite(tex, painted, images))
         noise = torch.randn(shape, generator=generator, device=dev)
         x = schedule.step(x, x0, st.t, noise)
+        if after_step is not None:
+            x = after_step(st, x, noise)
+    return x
+
+
+def mvis(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, valid: torch.Tensor,
+         generator: torch.Generator, progress: bool = False, desc: str = "stage 1") -> StageResult:
+    """Sample the rig's views with multi-view integrated sampling; returns the merged texture."""
+    steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvis", use_integration=cfg.sampler.use_mvis)
+    x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc)
     return finish(views, denoiser.decode(x), valid, cfg)

@@ -19,7 +19,7 @@ from ..diffusion.ddpm import DDPMSchedule
 from ..diffusion.denoiser import Denoiser
 from ..diffusion.prompts import direction_word, furniture_prompt, room_frame_prompt
 from ..render.texturing import TextureSet
-from .mvis import StageResult, finish
+from .mvis import StageResult, finish, sample
 from .schedule import plan
 from .views import RigViews, prepare
 
@@ -34,34 +34,22 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
          base: tuple[TextureSet, torch.Tensor], generator: torch.Generator, progress: bool = False,
          desc: str = "stage 2") -> StageResult:
     """Repaint the instance the rig's projector paints, starting from `base` (stage-1 textures, painted)."""
-    s = cfg.sampler
-    dev = denoiser.device
     tex1, painted1 = base
-    n, h, w = views.gb.shape
-    shape = (n, 4, h // 8, w // 8)
     # The painted views and mask (P^n), from the stage-1 texture.
     rgba = TextureSet(tex1.sizes, torch.cat([tex1.data, painted1[:, None].float()], 1))
     rendered = views.projector.render(rgba, background=(0.0, 0.0, 0.0, 0.0))
     cov = rendered[..., 3] * views.gb.mask.to(rendered.device)
     p_lat = latent_mask(cov)
     x_known = denoiser.encode(rendered[..., :3])
-    x = torch.randn(shape, generator=generator, device=dev)
-    emb = denoiser.encode_prompts(views.prompts, s.negative_prompt)
-    related = views.rig.related if s.attention else None
-    control = views.control.to(dev)
-    steps = plan(schedule.timesteps, s, cfg.texture, "mvrs", use_integration=s.use_mvis)
-    for st in tqdm(steps, desc=desc, unit="step", disable=not progress, leave=False):
-        eps = denoiser.eps(x, st.t, emb, control, st.guidance, related)
-        x0 = schedule.predict_x0(x, eps, st.t)
-        if st.integrate:
-            images = denoiser.decode(x0)
-            tex, painted = views.projector.merge(images, st.exponent)
-            x0 = denoiser.encode(views.composite(tex, painted, images))
-        noise = torch.randn(shape, generator=generator, device=dev)
-        x = schedule.step(x, x0, st.t, noise)
-        if st.repaint:
-            known = schedule.add_noise(x_known, noise, schedule.prev(st.t))
-            x = p_lat * known + (1 - p_lat) * x
+
+    def repaint(st, x, noise):
+        if not st.repaint:
+            return x
+        known = schedule.add_noise(x_known, noise, schedule.prev(st.t))
+        return p_lat * known + (1 - p_lat) * x
+
+    steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvrs", use_integration=cfg.sampler.use_mvis)
+    x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc, after_step=repaint)
     return finish(views, denoiser.decode(x), valid, cfg, base=base, instances=views.projector.paint_instances)
 
 

@@ -13,7 +13,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from .model import Instance, Scene
+from .model import Scene
 
 
 def _yaw(deg: float) -> np.ndarray:
