@@ -209,9 +209,10 @@ def paint(cfg: Config, opts: RunOptions) -> dict:
     else:
         t0 = time.perf_counter()
         rig = global_rig(scene, cfg.rigs, res)
-        gb_inst = rast.gbuffers(rig.cameras).instance
-        prompts = [view_prompt(cfg.prompt, scene, gb_inst[k], s.sigma) for k in range(len(rig))]
-        views = prepare(rig, rast, maps, sizes, cfg.texture, prompts)
+        views = prepare(rig, rast, maps, sizes, cfg.texture, prompts=[])
+        # The view prompts name what each view's G-buffer shows.
+        prompts = [view_prompt(cfg.prompt, scene, views.gb.instance[k], s.sigma) for k in range(len(rig))]
+        views.prompts = prompts
         nfe0 = denoiser.nfe
         r1 = mvis(denoiser, schedule, views, cfg, valid, _generator(dev, cfg.seed, 1), progress)
         tex1, painted1, rmse1 = r1.textures, r1.painted, r1.consistency_rmse
