@@ -84,9 +84,6 @@ class Camera:
         """(4, 4) world -> clip."""
         return self.projection_matrix() @ self.view_matrix()
 
-    def with_size(self, width: int, height: int | None = None) -> "Camera":
-        return Camera(self.eye, self.target, self.fov_y, width, height or width, self.up, self.near, self.far)
-
     def azimuth_elevation(self, center: np.ndarray, front: np.ndarray | None = None) -> tuple[float, float]:
         """Azimuth (radians, 0 = in front of `front`, positive counter-clockwise seen from above) and
         elevation (radians above the horizontal) of this camera as seen from `center`."""
@@ -113,9 +110,6 @@ class Rig:
     def all_related(self) -> bool:
         n = len(self.cameras)
         return all(sorted(r) == list(range(n)) for r in self.related)
-
-    def with_size(self, res: int) -> "Rig":
-        return Rig(self.name, [c.with_size(res) for c in self.cameras], self.related, self.instance)
 
 
 def _ring_related(n: int, k: int) -> list[list[int]]:

@@ -97,7 +97,6 @@ class RigsConfig:
 class RenderConfig:
     res: int = 0                      # view resolution, pixels (square); 0 = the model's native size (SDXL 1024)
     backend: str = "gl"               # "gl" (moderngl/EGL) or "torch" (the pure-torch reference rasterizer)
-    device: str = "auto"              # torch device the buffers are returned on: auto = cuda if available
     previews: int = 10                # novel views rendered after painting (metrics and previews/)
     preview_res: int = 512
 

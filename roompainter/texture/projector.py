@@ -212,12 +212,6 @@ class Projector:
             out[self.fg_pixels] = gather_bilinear(textures.data, self.pixel_taps, self.pixel_weights)
         return out.view(n, h, w, c)
 
-    def seen(self) -> torch.Tensor:
-        """(sum T^2,) bool: texels that some view of the rig sees (and may paint)."""
-        s = torch.zeros(self.num_texels, dtype=torch.bool, device=self.device)
-        s[self.texels.texel[self.texels.weight > 0]] = True
-        return s
-
 
 def valid_texels(texel_maps: list[TexelMap], sizes: list[int], device) -> torch.Tensor:
     """(sum T^2,) bool: texels that lie on a chart, over all atlases (flat TextureSet order)."""
