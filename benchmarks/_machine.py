@@ -20,3 +20,19 @@ def describe() -> str:
     n = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     gpu = torch.cuda.get_device_name(0) if torch.cuda.is_available() else "no GPU"
     return f"{cpu}, {n} cores, torch {torch.__version__} ({torch.get_num_threads()} threads), {gpu}"
+
+
+def write_section(name: str, text: str) -> None:
+    """Put `text` into RESULTS.md between <!-- name:begin --> and <!-- name:end --> (appended if absent)."""
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent / "RESULTS.md"
+    body = path.read_text() if path.exists() else "# Benchmark results\n"
+    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+    block = f"{begin}\n{text.rstrip()}\n{end}"
+    if begin in body and end in body:
+        a, b = body.index(begin), body.index(end) + len(end)
+        body = body[:a] + block + body[b:]
+    else:
+        body = body.rstrip() + "\n\n" + block + "\n"
+    path.write_text(body)

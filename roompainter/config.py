@@ -84,10 +84,26 @@ class FurnitureRigConfig:
 
 
 @dataclass
+class FillViewsConfig:
+    """Stage 2 extra views (not in the paper): the paper's rigs leave some surface that no view sees (floor
+    behind furniture, the reveals of doors and windows); up to `max_views` cameras aimed at those holes join
+    an instance's rig, chosen greedily by how much unseen surface each one sees."""
+
+    max_views: int = 4                # per instance; 0 = the paper's rigs exactly
+    min_gain_m2: float = 0.1          # stop when the best view sees less than this much unseen surface, m^2
+    targets: int = 12                 # hole clusters a candidate can aim at
+    cluster_m: float = 0.5            # hole texels are grouped in cubes of this side, metres
+    distance_m: float = 1.5           # candidates stand up to this far from the hole they look at, metres
+    min_distance_m: float = 0.3       # ... and at least this far (closer views see too little)
+    select_res: int = 128             # resolution of the candidate views used for the choice, pixels
+
+
+@dataclass
 class RigsConfig:
     global_: GlobalRigConfig = field(default_factory=GlobalRigConfig)
     room: RoomRigConfig = field(default_factory=RoomRigConfig)
     furniture: FurnitureRigConfig = field(default_factory=FurnitureRigConfig)
+    fill: FillViewsConfig = field(default_factory=FillViewsConfig)
     wall_margin: float = 0.05         # cameras stay this far inside the room's bounds, metres
     near: float = 0.02                # clip planes, metres
     far: float = 100.0
@@ -183,6 +199,16 @@ class Config:
         except (ValueError, tomllib.TOMLDecodeError) as e:
             raise ConfigError(f"{path}: not valid {'TOML' if path.suffix == '.toml' else 'JSON'} ({e})") from None
         return cls.from_dict(data)
+
+    def set_run(self, prompt: str | None = None, seed: int | None = None, model: str | None = None) -> "Config":
+        """Set what a run paints with (None keeps the current value); returns self."""
+        if prompt is not None:
+            self.prompt = prompt
+        if seed is not None:
+            self.seed = seed
+        if model is not None:
+            self.model.name = model
+        return self
 
     def override(self, assignments: list[str]) -> "Config":
         """Apply ``section.key=value`` strings in place (``rigs.global_.views=8``); returns self."""

@@ -1,4 +1,4 @@
-"""Model-free measures of a painting: painted coverage of the surface and peak memory.
+"""Model-free measures of a painting: painted coverage of the surface, the seam score and peak memory.
 
 (The share of unpainted pixels in novel views is measured where the previews are rendered, in export.py.)
 """
@@ -36,6 +36,45 @@ def coverage(scene: Scene, texel_maps: list[TexelMap], painted: torch.Tensor, in
         num += a * float(p.float().mean())
         den += a
     return num / den if den else 0.0
+
+
+def seam_score(images: torch.Tensor, gb, sizes: list[int], border_texels: float = 8.0,
+               inside_texels: float = 2.0, depth_tolerance: float = 0.02) -> dict:
+    """How much more colour jumps across chart borders than inside charts, in rendered views.
+
+    Neighbouring pixels (right and down) on one continuous piece of surface (same instance, depths within
+    `depth_tolerance` relative) are sorted by how far apart their UVs are, in texels of their atlas: more than
+    `border_texels` means the pair straddles a chart border (the surface goes on, the atlas jumps), at most
+    `inside_texels` means it lies inside a chart. A seamless texture jumps about as much across borders as
+    inside (score near 1); seams push the score up.
+
+    Args:
+        images: (N, H, W, 3) renders of the textures, [0, 1]; gb: their G-buffers; sizes: texture side per
+            instance.
+    Returns:
+        {"seam_score": border / inside mean jump, "seam_jump": mean border jump, "inside_jump": mean inside
+        jump (mean absolute RGB difference), "seam_pairs": border pairs counted}.
+    """
+    dev = images.device
+    inst = gb.instance.to(dev).long()
+    depth = gb.depth.to(dev)
+    uv = gb.uv.to(dev)
+    size = torch.tensor([max(s, 1) for s in sizes], device=dev, dtype=torch.float32)
+    border, inside = [], []
+    for sl_a, sl_b in (((slice(None), slice(None), slice(0, -1)), (slice(None), slice(None), slice(1, None))),
+                       ((slice(None), slice(0, -1), slice(None)), (slice(None), slice(1, None), slice(None)))):
+        ia, ib = inst[sl_a], inst[sl_b]
+        da, db = depth[sl_a], depth[sl_b]
+        same = (ia >= 0) & (ia == ib) & ((da - db).abs() <= depth_tolerance * torch.minimum(da, db))
+        jump_uv = (uv[sl_a] - uv[sl_b]).abs().amax(-1) * size[ia.clamp_min(0)]
+        colour = (images[sl_a] - images[sl_b]).abs().mean(-1)
+        border.append(colour[same & (jump_uv > border_texels)])
+        inside.append(colour[same & (jump_uv <= inside_texels)])
+    b, i = torch.cat(border), torch.cat(inside)
+    bj = float(b.mean()) if len(b) else 0.0
+    ij = float(i.mean()) if len(i) else 0.0
+    return {"seam_score": bj / max(ij, 1e-6) if len(b) else 1.0, "seam_jump": bj, "inside_jump": ij,
+            "seam_pairs": int(len(b))}
 
 
 def reset_peak_memory() -> None:

@@ -34,7 +34,7 @@ import torch
 from .atlas import unwrap_scene
 from .cameras import global_rig
 from .config import Config
-from .errors import RoomPainterError
+from .errors import RoomPainterError, SceneError
 from .render import make_rasterizer
 from .render.texturing import TextureSet
 from .scene import load_scene
@@ -57,6 +57,7 @@ class RunOptions:
     force: bool = False
     quiet: bool = False
     device: str = "auto"
+    profile: bool = False      # time the networks (synchronising the GPU) into metrics["profile_s"]
 
 
 def slug(name: str) -> str:
@@ -85,9 +86,14 @@ def _file_digest(path: str | None) -> str:
     if path is None:
         return "sample"
     h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
+    try:
+        with open(path, "rb") as f:
+            for chunk in iter(lambda: f.read(1 << 20), b""):
+                h.update(chunk)
+    except FileNotFoundError:
+        raise SceneError(f"{path}: no such file") from None
+    except OSError as e:
+        raise SceneError(f"{path}: cannot read scene ({e.strerror})") from None
     return h.hexdigest()[:16]
 
 
@@ -107,6 +113,15 @@ class RunFolder:
         self.cfg = cfg
         self.opts = opts
         self.fp = fingerprint(cfg, opts)
+
+    @property
+    def complete(self) -> bool:
+        """A finished run with these settings (metrics.json is written last and carries the fingerprint)."""
+        p = self.root / "metrics.json"
+        try:
+            return json.loads(p.read_text()).get("fingerprint") == self.fp
+        except (OSError, ValueError):
+            return False
 
     def open(self) -> None:
         meta = self.root / "run.json"
@@ -158,8 +173,12 @@ def _generator(device: torch.device, seed: int, *salt: int) -> torch.Generator:
     return g
 
 
-def paint(cfg: Config, opts: RunOptions) -> dict:
-    """Run (or resume) a painting into opts.out. Returns metrics.json's content."""
+def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
+    """Run (or resume) a painting into opts.out. Returns metrics.json's content.
+
+    `models`: already loaded models to use (a batch worker loads them once for all its jobs); by default they
+    are loaded from cfg.model.
+    """
     from .diffusion.ddpm import DDPMSchedule
     from .diffusion.denoiser import Denoiser
     from .diffusion.models import load_models
@@ -178,7 +197,8 @@ def paint(cfg: Config, opts: RunOptions) -> dict:
     run.open()
     run.log(f"scene {scene.source}: {len(scene)} instances, {scene.triangles} triangles")
     reset_peak_memory()
-    models = load_models(cfg.model.name, opts.device, cfg.model.dtype, cfg.model.fp16_fix_vae)
+    if models is None:
+        models = load_models(cfg.model.name, opts.device, cfg.model.dtype, cfg.model.fp16_fix_vae)
     dev = models.device
     if not models.real_weights:
         print(TINY_BANNER, file=sys.stderr)
@@ -192,7 +212,7 @@ def paint(cfg: Config, opts: RunOptions) -> dict:
     valid = valid_texels(maps, sizes, dev)
     s = cfg.sampler
     schedule = DDPMSchedule.make(s.steps, s.train_timesteps)
-    denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention)
+    denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention, timing=opts.profile)
     times = {"stage1": 0.0, "stage2": 0.0, "instances": {}}
 
     # -- stage 1 ---------------------------------------------------------------------------------------------
@@ -223,7 +243,7 @@ def paint(cfg: Config, opts: RunOptions) -> dict:
         run.log(f"stage 1 done in {times['stage1']:.1f} s, consistency RMSE {rmse1:.4f}")
     cov1 = coverage(scene, maps, painted1)
 
-    metrics = {"model": models.name, "real_weights": models.real_weights, "device": str(dev), "seed": cfg.seed,
+    metrics = {"fingerprint": run.fp, "model": models.name, "real_weights": models.real_weights, "device": str(dev), "seed": cfg.seed,
                "res": res, "steps": s.steps, "nfe": denoiser.nfe, "consistency_rmse": rmse1,
                "consistency_rmse_stage1": rmse1, "coverage_stage1": cov1}
     final_tex, final_painted = tex1, painted1
@@ -243,6 +263,8 @@ def paint(cfg: Config, opts: RunOptions) -> dict:
         metrics.update(export_all(run.root, scene, final_tex, final_painted, sizes, cfg, rast))
     metrics["peak_mem_bytes"] = peak_memory(dev)
     times["total"] = time.perf_counter() - t_start
+    if opts.profile:
+        metrics["profile_s"] = dict(denoiser.times)
     metrics["time_s"] = {"total": times["total"], "stage1": times["stage1"], "stage2": times["stage2"],
                          "instances": times["instances"]}
     atomic_write(run.root / "metrics.json", json.dumps(metrics, indent=2))

@@ -29,21 +29,10 @@ def _atlas_cache(tmp_path_factory, monkeypatch):
 
 def furnished_fixture_room():
     """simple_room.glb with the chair, the kitchen counter and the fridge standing on its floor."""
-    from roompainter.scene import load_scene
-    from roompainter.scene.compose import compose
+    from roompainter.scene.compose import fixture_room
 
-    room = load_scene(fixture("simple_room.glb"))
-    floor = float(room.room_frame.bbox[1, 1])
-    chair = load_scene(fixture("chair.glb"))
-    counter = load_scene(fixture("kitchen_counter.glb"))
-    fridge = load_scene(fixture("fridge_body.glb"), _fridge_cfg())
-    return compose(room, [(chair, (-2.0, floor, 1.5), 30.0), (counter, (-4.6, floor, -2.0), 0.0),
-                          (fridge, (-4.5, floor, 1.0), 90.0)])
-
-
-def _fridge_cfg():
-    from roompainter.config import SceneConfig
-    return SceneConfig(up="z")
+    fixture("simple_room.glb")
+    return fixture_room(FIXTURES)
 
 
 @pytest.fixture(scope="session")

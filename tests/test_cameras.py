@@ -74,3 +74,36 @@ def test_rigs_on_fixture_room():
         rig = furniture_rig(s, inst)
         assert len(rig) == 9
         assert all(np.isfinite(c.eye).all() for c in rig.cameras)
+
+
+def test_fill_views_see_what_the_room_rig_misses(sample_unwrapped):
+    """Stage 2's hole-filling views: inside the room, aimed at room-frame surface no room-rig view sees."""
+    from roompainter.config import Config
+    from roompainter.render import make_rasterizer
+    from roompainter.sampling.fill_views import add_fill_views
+    from roompainter.sampling.mvrs import instance_rig
+    from roompainter.texture import Projector
+
+    scene = sample_unwrapped
+    rast = make_rasterizer(scene, "gl", "cpu")
+    maps = rast.texel_maps()
+    sizes = [int(i.texture_size or 0) for i in scene.instances]
+    cfg = Config()
+    k = next(i for i, inst in enumerate(scene.instances) if inst.is_room_frame)
+    rig = room_rig(scene, cfg.rigs, 128)
+    filled = add_fill_views(rig, scene, k, rast, maps, sizes, cfg)
+    assert len(rig) < len(filled) <= len(rig) + cfg.rigs.fill.max_views
+    assert filled.cameras[:len(rig)] == rig.cameras and filled.all_related
+    lo, hi = scene.room_bounds
+    for c in filled.cameras[len(rig):]:
+        assert ((c.eye > lo) & (c.eye < hi)).all()
+
+    def seen(cams):
+        p = Projector(rast.gbuffers(cams), cams, maps, sizes, cfg.texture, {k})
+        return set(p.texels.texel[p.texels.weight > 0].tolist())
+    before, after = seen(rig.cameras), seen(filled.cameras)
+    assert before < after and len(after - before) > 0.01 * len(before)
+    # The pipeline's stage-2 rig is the same, and the paper's rig comes back with max_views = 0.
+    assert len(instance_rig(scene, k, cfg, 128, rast, maps, sizes)) == len(filled)
+    cfg.rigs.fill.max_views = 0
+    assert len(instance_rig(scene, k, cfg, 128, rast, maps, sizes)) == len(rig)

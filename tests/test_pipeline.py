@@ -79,7 +79,8 @@ def test_full_run_outputs(full_run):
     assert len(names) == 8 == len(set(names))                    # every instance repainted, once
     for row in m["instances"]:
         assert {"name", "category", "kind", "coverage", "views", "time_s"} <= set(row)
-        assert row["views"] == (12 if row["kind"] == "room_frame" else 9) and row["coverage"] > 0
+        base = 12 if row["kind"] == "room_frame" else 9           # the paper's rigs, plus hole-filling views
+        assert base <= row["views"] <= base + 4 and row["coverage"] > 0
     assert m["coverage_final"] >= m["coverage_stage1"]
     for f in ["textured.glb", "textured.obj", "textured.mtl", "config.json", "log.txt", "previews/contact.png"]:
         assert (full_run / f).exists(), f
@@ -188,3 +189,27 @@ def test_glb_texel_lands_where_it_should(tmp_path):
         clean = (want.max(1).values > 0.99) & ((want - want.round()).abs().max(1).values < 1e-3)
         assert clean.sum() > 20
         assert torch.allclose(got[clean], want[clean], atol=0.02)
+
+
+def test_eval_recomputes_saved_metrics_and_says_what_is_unavailable(full_run, tmp_path):
+    s1 = tmp_path / "s1"
+    paint(s1, "--seed", "3", "--no-mvrs")
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "eval", str(full_run), str(s1), "--json"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-2000:]
+    res = json.loads(r.stdout)
+    full, only1 = res["runs"]
+    for run, saved in ((full, metrics(full_run)), (only1, metrics(s1))):
+        assert run["coverage_final"] == pytest.approx(saved["coverage_final"], abs=1e-6)
+        assert run["novel_view_unpainted"] == pytest.approx(saved["novel_view_unpainted"], abs=2e-3)
+        # Recomputed from the 8-bit PNGs of stage 1's views and textures.
+        assert run["consistency_rmse"] == pytest.approx(saved["consistency_rmse_stage1"], abs=0.02)
+        assert run["seam_score"] > 0 and run["seam_pairs"] > 0
+    assert only1["novel_view_unpainted"] > full["novel_view_unpainted"]
+    try:
+        import open_clip  # noqa: F401
+    except ImportError:
+        assert "clip_score" not in full and "not installed" in res["unavailable"]["clip_score"]
+        table = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "eval", str(full_run)],
+                               capture_output=True, text=True, timeout=600).stdout
+        assert table.startswith("| run |") and "| n/a |" in table and "CLIP: unavailable here" in table

@@ -41,13 +41,7 @@ def _paint(args: argparse.Namespace) -> int:
     from ..pipeline import RunOptions, paint
 
     setup_logging(args.quiet)
-    cfg = build_config(args)
-    if args.prompt is not None:
-        cfg.prompt = args.prompt
-    if args.seed is not None:
-        cfg.seed = args.seed
-    if args.model is not None:
-        cfg.model.name = args.model
+    cfg = build_config(args).set_run(args.prompt, args.seed, args.model)
     if args.dtype is not None:
         cfg.model.dtype = args.dtype
     if args.res is not None:
@@ -71,6 +65,50 @@ def _paint(args: argparse.Namespace) -> int:
         print(f"painted {opts.out} in {t:.1f} s with {m['model']} on {m['device']}: consistency RMSE "
               f"{m['consistency_rmse']:.4f}, coverage {m['coverage_final']:.3f}{extra}")
     return 0
+
+
+def _eval(args: argparse.Namespace) -> int:
+    from ..evaluate import evaluate, markdown_table
+
+    setup_logging(True)
+    device = args.device if args.device != "auto" else "cpu"
+    result = evaluate(args.runs, device)
+    if args.json:
+        print(json.dumps(result, indent=2))
+    else:
+        print(markdown_table(result))
+    return 0
+
+
+def _batch(args: argparse.Namespace) -> int:
+    from ..batch import BatchOptions, read_manifest, run_batch, shorthand_jobs
+    from ..errors import RoomPainterError
+
+    setup_logging(args.quiet)
+    cfg = build_config(args)
+    if args.scenes:
+        if args.manifest:
+            raise RoomPainterError("give a MANIFEST or --scenes, not both")
+        if not args.prompt_template:
+            raise RoomPainterError("--scenes needs --prompt-template (e.g. \"a {style} living room\")")
+        jobs = shorthand_jobs(args.scenes, args.prompt_template, (args.styles or "").split(","))
+    elif args.manifest:
+        jobs = read_manifest(args.manifest)
+    else:
+        raise RoomPainterError("give a MANIFEST (.jsonl or .csv) or --scenes with --prompt-template")
+    for j in jobs:
+        if args.model and j.model is None:
+            j.model = args.model
+    opts = BatchOptions(address=args.address, gpus_per_job=args.gpus_per_job, cpus_per_job=args.cpus_per_job,
+                        local_cpus=args.local_cpus, retries=args.retries, retry_failed=args.retry_failed,
+                        use_ray=not args.no_ray, device=args.device, quiet=args.quiet)
+    rows = run_batch(jobs, args.out, cfg, opts)
+    failed = [r for r in rows if r["status"] != "done"]
+    if not args.quiet:
+        print(f"{len(rows) - len(failed)} of {len(rows)} jobs done; summary in {args.out}/summary.md")
+        for r in failed:
+            print(f"failed: {r['job']}: {r['error']}", file=sys.stderr)
+    return 1 if failed else 0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -103,6 +141,32 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--force", action="store_true", help="discard a run in --out made with other settings")
     p.add_argument("--quiet", action="store_true", help="no progress bars or summary")
     p.set_defaults(func=_paint)
+
+    p = sub.add_parser("eval", help="recompute metrics of saved runs and print a comparison table (markdown)")
+    p.add_argument("runs", nargs="+", metavar="RUN_DIR", help="run folders written by `roompainter paint`")
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of the table")
+    p.add_argument("--device", default="auto", help="torch device for the metrics (default cpu)")
+    p.set_defaults(func=_eval)
+
+    p = sub.add_parser("batch", help="paint many rooms (a manifest, or scenes x styles), one Ray task per room")
+    p.add_argument("manifest", nargs="?", default=None,
+                   help="JSONL or CSV, one job per row: scene, [room], prompt, [seed], [model], [config keys]")
+    p.add_argument("--out", required=True, help="batch folder: one run folder per job, summary.csv/.md")
+    p.add_argument("--scenes", default=None, help="shorthand: a folder of scenes or a glob (with --prompt-template)")
+    p.add_argument("--prompt-template", default=None, help='shorthand: e.g. "a {style} living room"')
+    p.add_argument("--styles", default=None, help="shorthand: comma-separated styles, e.g. Chinese,Japanese")
+    p.add_argument("--address", default=None, help="join this Ray cluster (e.g. auto); default: a local Ray")
+    p.add_argument("--gpus-per-job", type=float, default=1.0, help="GPUs per job where the cluster has GPUs")
+    p.add_argument("--cpus-per-job", type=float, default=1.0, help="CPUs per job where it has none")
+    p.add_argument("--local-cpus", type=int, default=None, help="CPUs of the local Ray instance (default all)")
+    p.add_argument("--retries", type=int, default=2, help="retries of a failed job (default 2)")
+    p.add_argument("--retry-failed", action="store_true", help="rerun jobs that failed on unchanged bad input")
+    p.add_argument("--no-ray", action="store_true", help="run the jobs one after another in this process")
+    p.add_argument("--model", default=None, help="model for rows that name none (default: the config's)")
+    p.add_argument("--device", default="auto", help="torch device in each worker (default: cuda if available)")
+    p.add_argument("--quiet", action="store_true", help="no progress or summary")
+    add_config_args(p)
+    p.set_defaults(func=_batch)
     return ap
 
 

@@ -8,6 +8,8 @@ attend to each other either way.
 """
 from __future__ import annotations
 
+import contextlib
+import time
 from dataclasses import dataclass
 
 import torch
@@ -32,8 +34,13 @@ class PromptEmbeds:
 class Denoiser:
     """Counts its UNet evaluations in `nfe` (one per view and guidance half)."""
 
-    def __init__(self, models: Models, controlnet_scale: float = 1.0, chunk: int = 8, attention: bool = True):
+    def __init__(self, models: Models, controlnet_scale: float = 1.0, chunk: int = 8, attention: bool = True,
+                 timing: bool = False):
         self.m = models
+        # With timing on, the networks' wall time is summed in `times` (seconds; the GPU is synchronised
+        # around each call, which costs a little, so it is off unless a benchmark asks).
+        self.timing = timing
+        self.times = {"unet_controlnet": 0.0, "vae": 0.0, "text": 0.0}
         self.controlnet_scale = controlnet_scale
         self.chunk = max(1, chunk)
         self.attn = RelatedViewAttnProcessor()
@@ -44,6 +51,20 @@ class Denoiser:
         self.nfe = 0
         self._cache: dict[str, tuple] = {}
 
+    @contextlib.contextmanager
+    def _timed(self, what: str):
+        if not self.timing:
+            yield
+            return
+        sync = torch.cuda.synchronize if self.device.type == "cuda" else (lambda: None)
+        sync()
+        t0 = time.perf_counter()
+        try:
+            yield
+        finally:
+            sync()
+            self.times[what] += time.perf_counter() - t0
+
     @property
     def device(self) -> torch.device:
         return self.m.device
@@ -53,6 +74,12 @@ class Denoiser:
     def _encode_one(self, text: str) -> tuple[torch.Tensor, torch.Tensor | None]:
         if text in self._cache:
             return self._cache[text]
+        with self._timed("text"):
+            res = self._encode_text(text)
+        self._cache[text] = res
+        return res
+
+    def _encode_text(self, text: str) -> tuple[torch.Tensor, torch.Tensor | None]:
         hs, pooled = [], None
         for tok, enc in zip(self.m.tokenizers, self.m.text_encoders):
             ids = tok([text], padding="max_length", max_length=tok.model_max_length, truncation=True,
@@ -62,9 +89,7 @@ class Denoiser:
             hs.append(out.hidden_states[-2] if self.m.family == "sdxl" else out.last_hidden_state)
             if self.m.family == "sdxl" and hasattr(out, "text_embeds"):
                 pooled = out.text_embeds
-        res = (torch.cat(hs, -1).to(self.m.dtype), None if pooled is None else pooled.to(self.m.dtype))
-        self._cache[text] = res
-        return res
+        return torch.cat(hs, -1).to(self.m.dtype), None if pooled is None else pooled.to(self.m.dtype)
 
     def encode_prompts(self, prompts: list[str], negative: str = "") -> PromptEmbeds:
         pos = [self._encode_one(p) for p in prompts]
@@ -124,6 +149,10 @@ class Denoiser:
         return out_u + guidance * (out_c - out_u)
 
     def _forward(self, x, t, hidden, pooled, control):
+        with self._timed("unet_controlnet"):
+            return self._networks(x, t, hidden, pooled, control)
+
+    def _networks(self, x, t, hidden, pooled, control):
         m = self.m
         b, _, h, w = x.shape
         x = x.to(m.dtype)
@@ -149,10 +178,11 @@ class Denoiser:
         """(N, 4, h, w) latents -> (N, 8h, 8w, 3) float32 images in [0, 1]."""
         vae = self.m.vae
         outs = []
-        for a in range(0, z.shape[0], self.chunk):
-            zz = (z[a:a + self.chunk] / self.m.vae_scale).to(self.m.vae_dtype)
-            img = vae.decode(zz, return_dict=False)[0].float()
-            outs.append(((img + 1) / 2).clamp(0, 1).permute(0, 2, 3, 1))
+        with self._timed("vae"):
+            for a in range(0, z.shape[0], self.chunk):
+                zz = (z[a:a + self.chunk] / self.m.vae_scale).to(self.m.vae_dtype)
+                img = vae.decode(zz, return_dict=False)[0].float()
+                outs.append(((img + 1) / 2).clamp(0, 1).permute(0, 2, 3, 1))
         return torch.cat(outs)
 
     @torch.no_grad()
@@ -160,7 +190,8 @@ class Denoiser:
         """(N, H, W, 3) images in [0, 1] -> (N, 4, H/8, W/8) float32 latents (the posterior mean, no sampling)."""
         vae = self.m.vae
         outs = []
-        for a in range(0, images.shape[0], self.chunk):
-            x = (images[a:a + self.chunk].permute(0, 3, 1, 2) * 2 - 1).to(self.m.vae_dtype)
-            outs.append(vae.encode(x).latent_dist.mean.float() * self.m.vae_scale)
+        with self._timed("vae"):
+            for a in range(0, images.shape[0], self.chunk):
+                x = (images[a:a + self.chunk].permute(0, 3, 1, 2) * 2 - 1).to(self.m.vae_dtype)
+                outs.append(vae.encode(x).latent_dist.mean.float() * self.m.vae_scale)
         return torch.cat(outs)

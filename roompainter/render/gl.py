@@ -19,6 +19,8 @@ from .buffers import BACKFACE_BIAS, GBuffers, PackedGeometry, TexelMap
 from .context import get_context
 
 _FLIP_Y = np.diag([1.0, -1.0, 1.0, 1.0])
+# Views drawn before the first of them is read back (each has its own framebuffer: 44 MB at 1024^2).
+FRAMES_IN_FLIGHT = 4
 
 
 def shader_source(name: str) -> str:
@@ -65,57 +67,76 @@ class GLRasterizer:
                                                   (self._vbo_i, "i", "in_instance")],
                                      index_buffer=self._ibo, index_element_size=4)
         self._bg_vao = ctx.vertex_array(self._bg, [])
-        self._fbo = None
+        self._fbos: list = []
         self._fbo_size = None
 
     # -- view-space G-buffers ------------------------------------------------------------------------------
-    def _framebuffer(self, w: int, h: int):
+    def _framebuffers(self, w: int, h: int, count: int) -> list:
+        """`count` framebuffers of w x h (kept between calls), each (fbo, [geometry, ids, normal] textures)."""
         if self._fbo_size != (w, h):
-            if self._fbo is not None:
-                self._fbo.release()
-            ctx = self.ctx
-            self._tex = [ctx.texture((w, h), 4, dtype="f4"), ctx.texture((w, h), 2, dtype="i4"),
-                         ctx.texture((w, h), 4, dtype="f4")]
-            for t in self._tex:
-                t.filter = (0x2600, 0x2600)  # GL_NEAREST: no filtering of ids or UVs
-            self._depth = ctx.depth_renderbuffer((w, h))
-            self._fbo = ctx.framebuffer(color_attachments=self._tex, depth_attachment=self._depth)
+            self._release_fbos()
             self._fbo_size = (w, h)
-        return self._fbo
+        ctx = self.ctx
+        while len(self._fbos) < count:
+            tex = [ctx.texture((w, h), 4, dtype="f4"), ctx.texture((w, h), 2, dtype="i4"),
+                   ctx.texture((w, h), 4, dtype="f4")]
+            for t in tex:
+                t.filter = (0x2600, 0x2600)  # GL_NEAREST: no filtering of ids or UVs
+            depth = ctx.depth_renderbuffer((w, h))
+            self._fbos.append((ctx.framebuffer(color_attachments=tex, depth_attachment=depth), tex, depth))
+        return self._fbos[:count]
+
+    def _release_fbos(self) -> None:
+        for fbo, tex, depth in self._fbos:
+            fbo.release()
+            for t in tex:
+                t.release()
+            depth.release()
+        self._fbos = []
 
     def gbuffers(self, cameras: list[Camera]) -> GBuffers:
-        """Render every camera (all of one size). Returns GBuffers of shape (N, H, W) on `self.device`."""
+        """Render every camera (all of one size). Returns GBuffers of shape (N, H, W) on `self.device`.
+
+        Views are drawn in groups of `FRAMES_IN_FLIGHT`, each into its own framebuffer, before any is read
+        back: on llvmpipe the calling thread sets up and bins the next view's triangles while the raster
+        threads are still shading the previous one, and a read-back waits only for its own view.
+        """
         if not cameras:
             raise ValueError("no cameras")
         w, h = cameras[0].width, cameras[0].height
         n = len(cameras)
+        if any((c.width, c.height) != (w, h) for c in cameras):
+            raise ValueError("all cameras of one call must have the same image size")
         pin = self.device.type == "cuda"
         geo = torch.empty((n, h, w, 4), dtype=torch.float32, pin_memory=pin)
         ids = torch.empty((n, h, w, 2), dtype=torch.int32, pin_memory=pin)
         nrm = torch.empty((n, h, w, 4), dtype=torch.float32, pin_memory=pin)
         geo_np, ids_np, nrm_np = geo.numpy(), ids.numpy(), nrm.numpy()
-        fbo = self._framebuffer(w, h)
         ctx = self.ctx
-        fbo.use()
-        fbo.viewport = (0, 0, w, h)
-        for k, cam in enumerate(cameras):
-            if (cam.width, cam.height) != (w, h):
-                raise ValueError("all cameras of one call must have the same image size")
-            ctx.disable(moderngl.DEPTH_TEST)  # the background pass writes every pixel of every target
-            self._bg_vao.render(mode=0x0004, vertices=3)
-            ctx.enable(moderngl.DEPTH_TEST)
-            self._depth_clear(fbo)
-            self._prog["u_view"].write(_f4(cam.view_matrix()))
-            # Flipping y in clip space puts the image's top row at framebuffer row 0, so the read-back needs
-            # no flip; winding flips too, which is harmless since nothing is culled.
-            self._prog["u_proj"].write(_f4(_FLIP_Y @ cam.projection_matrix()))
-            self._prog["u_eye"].value = tuple(float(x) for x in cam.eye)
-            self._prog["u_backface_bias"].value = BACKFACE_BIAS
-            self._vao.render(mode=0x0004)
-            # glGetTexImage on the attachments is several times faster than glReadPixels on llvmpipe.
-            self._tex[0].read_into(geo_np[k])
-            self._tex[1].read_into(ids_np[k])
-            self._tex[2].read_into(nrm_np[k])
+        group = max(1, min(FRAMES_IN_FLIGHT, n))
+        fbos = self._framebuffers(w, h, group)
+        self._prog["u_backface_bias"].value = BACKFACE_BIAS
+        for start in range(0, n, group):
+            views = list(range(start, min(start + group, n)))
+            for k, (fbo, _, _) in zip(views, fbos):
+                cam = cameras[k]
+                fbo.use()
+                fbo.viewport = (0, 0, w, h)
+                ctx.disable(moderngl.DEPTH_TEST)  # the background pass writes every pixel of every target
+                self._bg_vao.render(mode=0x0004, vertices=3)
+                ctx.enable(moderngl.DEPTH_TEST)
+                self._depth_clear(fbo)
+                self._prog["u_view"].write(_f4(cam.view_matrix()))
+                # Flipping y in clip space puts the image's top row at framebuffer row 0, so the read-back
+                # needs no flip; winding flips too, which is harmless since nothing is culled.
+                self._prog["u_proj"].write(_f4(_FLIP_Y @ cam.projection_matrix()))
+                self._prog["u_eye"].value = tuple(float(x) for x in cam.eye)
+                self._vao.render(mode=0x0004)
+            for k, (_, tex, _) in zip(views, fbos):
+                # glGetTexImage on the attachments is several times faster than glReadPixels on llvmpipe.
+                tex[0].read_into(geo_np[k])
+                tex[1].read_into(ids_np[k])
+                tex[2].read_into(nrm_np[k])
         dev = self.device
         geo, ids, nrm = (t.to(dev, non_blocking=True) for t in (geo, ids, nrm))
         face = ids[..., 0]
@@ -197,5 +218,4 @@ class GLRasterizer:
         for obj in (self._vao, self._bg_vao, self._vbo_p, self._vbo_n, self._vbo_uv, self._vbo_i, self._ibo,
                     self._prog, self._bg):
             obj.release()
-        if self._fbo is not None:
-            self._fbo.release()
+        self._release_fbos()

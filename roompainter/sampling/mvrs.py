@@ -20,6 +20,7 @@ from ..diffusion.denoiser import Denoiser
 from ..diffusion.prompts import direction_word, furniture_prompt, room_frame_prompt
 from ..render.texturing import TextureSet
 from .mvis import StageResult, finish, sample
+from .fill_views import add_fill_views
 from .schedule import plan
 from .views import RigViews, prepare
 
@@ -53,11 +54,14 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
     return finish(views, denoiser.decode(x), valid, cfg, base=base, instances=views.projector.paint_instances)
 
 
-def instance_rig(scene, k: int, cfg: Config, res: int):
+def instance_rig(scene, k: int, cfg: Config, res: int, rast=None, texel_maps=None, sizes=None):
+    """The stage-2 rig of instance k: the room rig or its furniture rig, plus the hole-filling views
+    (`sampling.fill_views`) when a rasterizer and the texel maps are given."""
     inst = scene.instances[k]
-    if inst.is_room_frame:
-        return room_rig(scene, cfg.rigs, res)
-    return furniture_rig(scene, inst, cfg.rigs, res)
+    rig = room_rig(scene, cfg.rigs, res) if inst.is_room_frame else furniture_rig(scene, inst, cfg.rigs, res)
+    if rast is not None and texel_maps is not None:
+        rig = add_fill_views(rig, scene, k, rast, texel_maps, sizes, cfg)
+    return rig
 
 
 def instance_prompts(scene, k: int, rig, holistic: str) -> list[str]:
@@ -91,18 +95,20 @@ def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: Textu
     for k, inst in enumerate(scene.instances):
         sl = slice(offs[k], offs[k] + sizes[k] * sizes[k])
         path = run.instance_path(k, inst.name)
-        rig = instance_rig(scene, k, cfg, res)
         if path.exists():
             with np.load(path) as z:
                 final.data[sl] = torch.from_numpy(z["texels"]).to(final.data.device)
                 final_painted[sl] = torch.from_numpy(z["painted"]).to(final.data.device)
                 t_inst, rmse, nfe = float(z["time_s"]), float(z["consistency_rmse"]), int(z["nfe"])
+                n_views = int(z["views"]) if "views" in z else len(z["prompts"])
             denoiser.nfe += nfe
             done_before += t_inst
             run.log(f"instance {inst.name}: already done, skipped")
         else:
             t0 = time.perf_counter()
             nfe0 = denoiser.nfe
+            rig = instance_rig(scene, k, cfg, res, rast, maps, sizes)
+            n_views = len(rig)
             prompts = instance_prompts(scene, k, rig, cfg.prompt)
             views = prepare(rig, rast, maps, sizes, cfg.texture, prompts, paint_instances={k})
             bar.set_postfix_str(inst.name)
@@ -112,12 +118,12 @@ def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: Textu
             final.data[sl] = r.textures.data[sl]
             final_painted[sl] = r.painted[sl]
             atomic_npz(path, texels=r.textures.data[sl].cpu().numpy(), painted=r.painted[sl].cpu().numpy(),
-                       time_s=t_inst, consistency_rmse=rmse, nfe=nfe, prompts=np.array(prompts))
-            run.log(f"instance {inst.name}: repainted in {t_inst:.1f} s ({len(rig)} views)")
+                       time_s=t_inst, consistency_rmse=rmse, nfe=nfe, prompts=np.array(prompts), views=n_views)
+            run.log(f"instance {inst.name}: repainted in {t_inst:.1f} s ({n_views} views)")
         times["instances"][inst.name] = t_inst
         rmses.append(rmse)
         rows.append({"name": inst.name, "category": inst.category, "kind": inst.kind,
-                     "coverage": coverage(scene, maps, final_painted, {k}), "views": len(rig), "time_s": t_inst,
+                     "coverage": coverage(scene, maps, final_painted, {k}), "views": n_views, "time_s": t_inst,
                      "consistency_rmse": rmse})
         bar.update(1)
     bar.close()

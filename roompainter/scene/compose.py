@@ -10,6 +10,7 @@ set down so its lowest point rests at the given height, and centred at the given
 from __future__ import annotations
 
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 
@@ -63,3 +64,19 @@ def save_glb(scene: Scene, path) -> None:
         out.add_geometry(mesh, node_name=inst.name, geom_name=inst.name)
     with open(path, "wb") as f:
         f.write(out.export(file_type="glb"))
+
+
+def fixture_room(fixtures: str | Path) -> Scene:
+    """The shared test meshes assembled into a kitchen: simple_room.glb with chair.glb, kitchen_counter.glb
+    and fridge_body.glb (Z up) standing on its floor. Used by the tests and the benchmarks."""
+    from ..config import SceneConfig
+    from .load import load_scene
+
+    d = Path(fixtures)
+    room = load_scene(d / "simple_room.glb")
+    floor = float(room.room_frame.bbox[1, 1])
+    chair = load_scene(d / "chair.glb")
+    counter = load_scene(d / "kitchen_counter.glb")
+    fridge = load_scene(d / "fridge_body.glb", SceneConfig(up="z"))
+    return compose(room, [(chair, (-2.0, floor, 1.5), 30.0), (counter, (-4.6, floor, -2.0), 0.0),
+                          (fridge, (-4.5, floor, 1.0), 90.0)])

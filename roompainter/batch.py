@@ -1,0 +1,464 @@
+"""Batch texturing: many rooms (or one room in many styles), one job per room, on Ray.
+
+    jobs = read_manifest("rooms.jsonl")                  # or shorthand_jobs(scenes, template, styles)
+    rows = run_batch(jobs, "runs/batch", Config(), BatchOptions(address="auto"))
+
+Each job runs the normal two-stage pipeline (`pipeline.paint`) into `<out>/<job id>/`, the same resumable run
+folder as `roompainter paint`. With Ray installed, every job is a Ray task that asks for `gpus_per_job` GPUs
+when the cluster has GPUs and for `cpus_per_job` CPUs otherwise; without Ray the jobs run one after another in
+this process. Either way a worker process loads each model once and keeps it for its later jobs.
+
+Nothing is lost: a job that fails is retried up to `retries` times and then reported with its error, without
+stopping the others. Rerunning skips finished jobs (their metrics.json carries the run's fingerprint) and
+resumes unfinished ones from their run folders. A job that failed on bad input (a missing or broken scene, a
+bad config value) is not rerun while that input is unchanged; `retry_failed` reruns it anyway.
+
+Manifest (JSONL, one object per line, or CSV with a header row); paths are relative to the manifest's folder:
+
+    {"scene": "rooms/bedroom1.glb", "prompt": "A Chinese style bedroom", "seed": 3}
+    {"scene": "house.json", "room": "Bedroom-1234", "prompt": "A Japanese style bedroom", "sampler.steps": 30}
+
+Keys: `scene` (required; "sample" or empty = the built-in sample room), `room`, `prompt`, `seed`, `model`,
+`future_dir`, `id` (the run folder's name; default from the row number and the scene's name), `overrides`
+(`key=value` items separated by ";") and any config key written with dots (`sampler.steps`).
+"""
+from __future__ import annotations
+
+import csv
+import glob
+import hashlib
+import io
+import json
+import logging
+import os
+import sys
+import time
+import traceback
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+from .config import Config
+from .errors import ConfigError, RoomPainterError, SceneError
+
+log = logging.getLogger("roompainter")
+
+SCENE_SUFFIXES = (".glb", ".gltf", ".obj", ".ply", ".json")
+_KEYS = ("id", "scene", "room", "prompt", "seed", "model", "future_dir", "overrides")
+# The metrics.json values the summary shows, in this order.
+SUMMARY_METRICS = ("model", "device", "novel_view_unpainted", "coverage_stage1", "coverage_final",
+                   "consistency_rmse", "nfe", "peak_mem_bytes")
+
+
+@dataclass
+class Job:
+    """One row of a batch: a scene, a prompt and their settings. Paths are absolute."""
+
+    id: str
+    scene: str | None                 # None = the built-in sample room
+    prompt: str | None = None
+    room: str | None = None
+    seed: int | None = None
+    model: str | None = None
+    future_dir: str | None = None
+    overrides: list[str] = field(default_factory=list)
+    source: str = ""                  # where the row came from, for error messages
+
+
+@dataclass
+class BatchOptions:
+    address: str | None = None        # an existing Ray cluster ("auto", "ray://host:10001"); None = local
+    gpus_per_job: float = 1.0
+    cpus_per_job: float = 1.0
+    local_cpus: int | None = None     # CPUs of a local Ray instance (default: all of this machine's)
+    retries: int = 2
+    retry_failed: bool = False
+    use_ray: bool = True
+    device: str = "auto"
+    quiet: bool = False
+
+
+# -- jobs ---------------------------------------------------------------------------------------------------
+def _slug(s: str) -> str:
+    from .pipeline import slug
+    return slug(s)
+
+
+def _scene_path(value, base: Path) -> str | None:
+    if value is None or str(value).strip().lower() in ("", "sample"):
+        return None
+    p = Path(str(value)).expanduser()
+    return str((p if p.is_absolute() else base / p).resolve())
+
+
+def _scalar(v) -> str:
+    return ("true" if v else "false") if isinstance(v, bool) else str(v)
+
+
+def _flatten(d: dict, prefix: str = "") -> dict:
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            out.update(_flatten(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = v
+    return out
+
+
+def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
+    row = _flatten({k.strip(): v for k, v in row.items() if k is not None})
+    unknown = [k for k in row if k not in _KEYS and "." not in k]
+    if unknown:
+        raise RoomPainterError(f"{where}: unknown column '{unknown[0]}' (expected {', '.join(_KEYS)} or a config "
+                               f"key such as sampler.steps)")
+    if "scene" not in row:
+        raise RoomPainterError(f"{where}: no 'scene'")
+
+    def opt(k):
+        v = row.get(k)
+        return None if v is None or (isinstance(v, str) and not v.strip()) else v
+
+    overrides = []
+    ov = opt("overrides")
+    if ov is not None:
+        items = ov if isinstance(ov, list) else str(ov).split(";")
+        overrides += [str(i).strip() for i in items if str(i).strip()]
+    overrides += [f"{k}={_scalar(v)}" for k, v in row.items() if "." in k and opt(k) is not None]
+    seed = opt("seed")
+    if seed is not None:
+        try:
+            seed = int(seed)
+        except (TypeError, ValueError):
+            raise RoomPainterError(f"{where}: seed '{seed}' is not an integer") from None
+    scene = _scene_path(row.get("scene"), base)
+    name = Path(scene).stem if scene else "sample"
+    fd = opt("future_dir")
+    return Job(id=str(opt("id") or f"{index:03d}_{_slug(name)}"), scene=scene, prompt=opt("prompt"),
+               room=opt("room"), seed=seed, model=opt("model"),
+               future_dir=str((base / fd).resolve()) if fd else None, overrides=overrides, source=where)
+
+
+def read_manifest(path: str | Path) -> list[Job]:
+    """Jobs from a JSONL or CSV manifest (see the module docstring)."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as e:
+        raise RoomPainterError(f"{path}: cannot read manifest ({e.strerror})") from None
+    base = path.resolve().parent
+    jobs = []
+    if path.suffix.lower() == ".csv":
+        for i, row in enumerate(csv.DictReader(io.StringIO(text)), start=1):
+            jobs.append(_row_job(row, base, f"{path}: row {i + 1}", i))
+    else:
+        for i, line in enumerate(text.splitlines(), start=1):
+            if not line.strip() or line.lstrip().startswith("#"):
+                continue
+            try:
+                row = json.loads(line)
+            except ValueError as e:
+                raise RoomPainterError(f"{path}: line {i} is not JSON ({e.msg})") from None
+            if not isinstance(row, dict):
+                raise RoomPainterError(f"{path}: line {i} is not a JSON object")
+            jobs.append(_row_job(row, base, f"{path}: line {i}", len(jobs) + 1))
+    if not jobs:
+        raise RoomPainterError(f"{path}: no jobs")
+    _check_ids(jobs)
+    return jobs
+
+
+def shorthand_jobs(scenes: str, template: str, styles: list[str], overrides: list[str] | None = None) -> list[Job]:
+    """One job per scene and style: `scenes` is a folder (its scene files) or a glob; the prompt is
+    `template` with {style} replaced."""
+    p = Path(scenes).expanduser()
+    files = sorted(str(f) for f in p.iterdir() if f.suffix.lower() in SCENE_SUFFIXES) if p.is_dir() else \
+        sorted(glob.glob(scenes))
+    if not files:
+        raise RoomPainterError(f"{scenes}: no scene files ({', '.join(SCENE_SUFFIXES)})")
+    styles = [s.strip() for s in styles if s.strip()] or [""]
+    if "{style}" not in template and styles != [""]:
+        raise RoomPainterError(f"--prompt-template '{template}' has no {{style}} to put the styles into")
+    jobs = []
+    for f in files:
+        for s in styles:
+            jid = _slug(Path(f).stem) + (f"-{_slug(s)}" if s else "")
+            jobs.append(Job(id=jid, scene=str(Path(f).resolve()), prompt=template.replace("{style}", s),
+                            overrides=list(overrides or []), source=f"{f} ({s or 'no style'})"))
+    _check_ids(jobs)
+    return jobs
+
+
+def _check_ids(jobs: list[Job]) -> None:
+    seen = {}
+    for j in jobs:
+        if j.id in seen:
+            raise RoomPainterError(f"{j.source}: job id '{j.id}' repeats {seen[j.id]}")
+        if _slug(j.id) != j.id or j.id.startswith("."):
+            raise RoomPainterError(f"{j.source}: job id '{j.id}' is not a plain folder name")
+        seen[j.id] = j.source
+
+
+def job_config(base: Config, job: Job) -> Config:
+    return Config.from_dict(base.to_dict()).override(job.overrides).set_run(job.prompt, job.seed, job.model)
+
+
+def _options(job: Job, out: Path, device: str):
+    from .pipeline import RunOptions
+    return RunOptions(scene=job.scene, room=job.room, future_dir=job.future_dir, out=str(out / job.id), quiet=True,
+                      device=device)
+
+
+def _input_key(job: Job, cfg: Config) -> str:
+    """What a failure on bad input depends on: the job, its config and the scene file's state."""
+    st = None
+    if job.scene:
+        try:
+            s = os.stat(job.scene)
+            st = (s.st_size, s.st_mtime_ns)
+        except OSError:
+            st = "missing"
+    key = json.dumps({"job": asdict(job), "config": cfg.to_dict(), "scene": st}, sort_keys=True, default=str)
+    return hashlib.sha256(key.encode()).hexdigest()[:16]
+
+
+def _failure_path(out: Path, job: Job) -> Path:
+    return out / ".batch" / f"{job.id}.failed.json"
+
+
+def job_state(job: Job, out: Path, base: Config, device: str = "auto") -> tuple[str, dict | None]:
+    """('done', metrics) | ('failed', failure record: bad input, unchanged since) | ('pending', None)."""
+    from .pipeline import RunFolder
+    try:
+        cfg = job_config(base, job)
+    except RoomPainterError:
+        cfg = None
+    if cfg is not None:
+        try:
+            if RunFolder(out / job.id, cfg, _options(job, out, device)).complete:
+                return "done", json.loads((out / job.id / "metrics.json").read_text())
+        except RoomPainterError:      # the scene is missing or unreadable: not done
+            pass
+    f = _failure_path(out, job)
+    if f.exists():
+        rec = json.loads(f.read_text())
+        if rec.get("kind") == "input" and (cfg is None or rec.get("key") == _input_key(job, cfg)):
+            return "failed", rec
+    return "pending", None
+
+
+# -- running one job (in a worker) -------------------------------------------------------------------------
+_MODELS: dict[tuple, object] = {}
+
+
+def _models_for(cfg: Config, device: str):
+    """The worker's models for this config, loaded on first use and kept (a worker serves many jobs)."""
+    from .diffusion.models import load_models
+    key = (cfg.model.name, device, cfg.model.dtype, cfg.model.fp16_fix_vae)
+    if key in _MODELS:
+        return _MODELS[key], False
+    m = load_models(cfg.model.name, device, cfg.model.dtype, cfg.model.fp16_fix_vae)
+    _MODELS[key] = m
+    return m, True
+
+
+def run_job(job: Job, out: str | Path, base: dict, device: str = "auto") -> dict:
+    """Run one job (resuming its folder). Never raises: returns {"status": "done" | "failed", ...}."""
+    from .pipeline import paint
+
+    out = Path(out)
+    t0 = time.perf_counter()
+    res = {"id": job.id, "pid": os.getpid(), "models_loaded": False}
+    try:
+        cfg = job_config(Config.from_dict(base), job)
+        models, loaded = _models_for(cfg, device)
+        res["models_loaded"] = loaded
+        metrics = paint(cfg, _options(job, out, device), models=models)
+        res.update(status="done", metrics=metrics)
+    except (SceneError, ConfigError) as e:    # bad input: rerunning cannot help until it changes
+        res.update(status="failed", kind="input", error=str(e))
+    except RoomPainterError as e:
+        res.update(status="failed", kind="error", error=str(e))
+    except Exception as e:  # noqa: BLE001 - a job's failure must not stop the batch
+        res.update(status="failed", kind="error", error=f"{type(e).__name__}: {e}", traceback=traceback.format_exc())
+    res["time_s"] = time.perf_counter() - t0
+    return res
+
+
+# -- the batch ----------------------------------------------------------------------------------------------
+class _Runner:
+    """Submits jobs and yields their results as they finish: Ray tasks, or one after another here."""
+
+    def __init__(self, out: Path, base: Config, opts: BatchOptions):
+        self.out, self.base, self.opts = out, base.to_dict(), opts
+        self.ray = None
+        self.pending: dict = {}
+        self.queue: list[Job] = []
+        if opts.use_ray:
+            try:
+                import ray
+                self.ray = ray
+            except ImportError:
+                log.warning("Ray is not installed (pip install 'roompainter[batch]'): running the jobs one after "
+                            "another in this process")
+
+    def start(self) -> str:
+        if self.ray is None:
+            return "sequential"
+        ray, o = self.ray, self.opts
+        kw = {"address": o.address} if o.address else {"num_cpus": o.local_cpus}
+        ray.init(include_dashboard=False, log_to_driver=False, ignore_reinit_error=True,
+                 logging_level=logging.ERROR, **kw)
+        gpus = ray.cluster_resources().get("GPU", 0)
+        res = {"num_gpus": o.gpus_per_job, "num_cpus": 1} if gpus > 0 else {"num_cpus": o.cpus_per_job}
+        self.task = ray.remote(max_retries=0)(run_job).options(**res)
+        where = o.address or "a local Ray instance"
+        return f"Ray ({where}: {int(ray.cluster_resources().get('CPU', 0))} CPUs, {int(gpus)} GPUs)"
+
+    def submit(self, job: Job) -> None:
+        if self.ray is None:
+            self.queue.append(job)
+        else:
+            self.pending[self.task.remote(job, str(self.out), self.base, self.opts.device)] = job
+
+    @property
+    def running(self) -> int:
+        return len(self.pending) if self.ray is not None else min(1, len(self.queue))
+
+    def results(self):
+        """Yield (job, result) until nothing is pending (new submissions join in)."""
+        while self.queue or self.pending:
+            if self.ray is None:
+                job = self.queue.pop(0)
+                yield job, run_job(job, self.out, self.base, self.opts.device)
+                continue
+            ready, _ = self.ray.wait(list(self.pending), num_returns=1)
+            ref = ready[0]
+            job = self.pending.pop(ref)
+            try:
+                res = self.ray.get(ref)
+            except Exception as e:  # noqa: BLE001 - the worker died (out of memory, a crash): retry it
+                res = {"id": job.id, "status": "failed", "kind": "crash", "error": f"{type(e).__name__}: "
+                       f"{str(e).splitlines()[0] if str(e) else ''}"}
+            yield job, res
+
+    def stop(self) -> None:
+        if self.ray is not None and self.ray.is_initialized():
+            self.ray.shutdown()
+
+
+def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions | None = None) -> list[dict]:
+    """Run every job not yet finished; returns one summary row per job (also written to summary.csv/.md)."""
+    from tqdm import tqdm
+
+    from .pipeline import atomic_write
+
+    opts = opts or BatchOptions()
+    out = Path(out).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    rows: dict[str, dict] = {}
+    todo = []
+    for job in jobs:
+        state, info = job_state(job, out, base, opts.device)
+        if state == "done":
+            rows[job.id] = _row(job, "done", info, ran=False)
+        elif state == "failed" and not opts.retry_failed:
+            rows[job.id] = _row(job, "failed", None, ran=False, error=info.get("error", ""),
+                                attempts=info.get("attempts", 0))
+        else:
+            todo.append(job)
+    skipped = len(jobs) - len(todo)
+    if skipped:
+        log.info("%d of %d jobs already finished or failed on unchanged input: skipped", skipped, len(jobs))
+    if not todo:
+        _write_summary(out, jobs, rows)
+        return [rows[j.id] for j in jobs]
+
+    runner = _Runner(out, base, opts)
+    attempts = {j.id: 0 for j in todo}
+    failed = 0
+    t0 = time.perf_counter()
+    progress = not opts.quiet and sys.stderr.isatty()
+    bar = tqdm(total=len(jobs), initial=skipped, desc="batch", unit="job", disable=not progress)
+    try:
+        how = runner.start()
+        if not opts.quiet:
+            log.info("running %d jobs on %s; run folders in %s", len(todo), how, out)
+        for job in todo:
+            attempts[job.id] += 1
+            runner.submit(job)
+        bar.set_postfix(running=runner.running, failed=failed)
+        for job, res in runner.results():
+            if res["status"] != "done" and attempts[job.id] <= opts.retries:
+                log.warning("job %s failed (attempt %d of %d): %s; retrying", job.id, attempts[job.id],
+                            opts.retries + 1, res.get("error", ""))
+                attempts[job.id] += 1
+                runner.submit(job)
+                continue
+            if res["status"] == "done":
+                _failure_path(out, job).unlink(missing_ok=True)
+                rows[job.id] = _row(job, "done", res["metrics"], ran=True, time_s=res.get("time_s"),
+                                    attempts=attempts[job.id], res=res)
+                log.info("job %s done in %.1f s", job.id, res.get("time_s", 0.0))
+            else:
+                failed += 1
+                rec = {"error": res.get("error", ""), "kind": res.get("kind", "error"),
+                       "attempts": attempts[job.id], "traceback": res.get("traceback", "")}
+                try:
+                    rec["key"] = _input_key(job, job_config(base, job))
+                except RoomPainterError:
+                    pass
+                atomic_write(_failure_path(out, job), json.dumps(rec, indent=2))
+                rows[job.id] = _row(job, "failed", None, ran=True, error=rec["error"], attempts=attempts[job.id],
+                                    time_s=res.get("time_s"), res=res)
+                log.error("job %s failed after %d attempts: %s", job.id, attempts[job.id], rec["error"])
+            bar.update(1)
+            bar.set_postfix(running=runner.running, failed=failed)
+            _write_summary(out, jobs, rows)
+    finally:
+        bar.close()
+        runner.stop()
+    if not opts.quiet:
+        done = sum(r["status"] == "done" for r in rows.values())
+        log.info("batch finished in %.1f s: %d done, %d failed; summary in %s", time.perf_counter() - t0, done,
+                 len(jobs) - done, out / "summary.md")
+    _write_summary(out, jobs, rows)
+    return [rows[j.id] for j in jobs]
+
+
+def _row(job: Job, status: str, metrics: dict | None, ran: bool, error: str = "", attempts: int = 0,
+         time_s: float | None = None, res: dict | None = None) -> dict:
+    m = metrics or {}
+    t = m.get("time_s", {}).get("total") if isinstance(m.get("time_s"), dict) else None
+    row = {"job": job.id, "scene": job.scene or "sample", "room": job.room or "", "prompt": job.prompt or "",
+           "seed": job.seed if job.seed is not None else m.get("seed", ""), "status": status,
+           "ran": "yes" if ran else "no", "attempts": attempts,
+           "time_s": round(float(time_s if time_s is not None else (t or 0.0)), 2), "error": error}
+    for k in SUMMARY_METRICS:
+        v = m.get(k, "")
+        row[k] = round(v, 6) if isinstance(v, float) else v
+    row["run_time_s"] = round(float(t), 2) if t is not None else ""
+    # Which worker process ran the job and whether it had to load the models for it (once per worker).
+    row["worker"] = (res or {}).get("pid", "")
+    row["models_loaded"] = {True: "yes", False: "no"}.get((res or {}).get("models_loaded"), "")
+    return row
+
+
+def _write_summary(out: Path, jobs: list[Job], rows: dict[str, dict]) -> None:
+    from .pipeline import atomic_write
+
+    order = [rows[j.id] for j in jobs if j.id in rows]
+    if not order:
+        return
+    cols = list(order[0])
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=cols, lineterminator="\n")
+    w.writeheader()
+    w.writerows(order)
+    atomic_write(out / "summary.csv", buf.getvalue())
+
+    def cell(v):
+        return str(v).replace("|", "\\|").replace("\n", " ")
+
+    md = [f"# Batch summary: {sum(r['status'] == 'done' for r in order)} of {len(jobs)} jobs done", "",
+          "| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    md += ["| " + " | ".join(cell(r[c]) for c in cols) + " |" for r in order]
+    atomic_write(out / "summary.md", "\n".join(md) + "\n")

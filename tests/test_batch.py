@@ -1,0 +1,106 @@
+"""`roompainter batch`: manifests, the shorthand, and a real local Ray instance running three small jobs."""
+from __future__ import annotations
+
+import csv
+import json
+import subprocess
+import sys
+
+import pytest
+
+from conftest import fixture
+
+SMALL = ["--model", "tiny", "--quiet", "--set", "render.res=64", "--set", "sampler.steps=4",
+         "--set", "atlas.max_size=128", "--set", "atlas.texels_per_metre=32", "--set", "render.preview_res=64",
+         "--set", "rigs.room.views=4", "--set", "rigs.furniture.views=3", "--set", "rigs.furniture.top_views=1",
+         "--set", "rigs.fill.max_views=1"]
+
+
+def batch(*args, check=None):
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "batch", *args], capture_output=True,
+                       text=True, timeout=1200)
+    if check is not None:
+        assert r.returncode == check, r.stderr[-3000:]
+    return r
+
+
+def summary(out):
+    with open(out / "summary.csv") as f:
+        return {r["job"]: r for r in csv.DictReader(f)}
+
+
+def test_manifest_and_shorthand_rows(tmp_path):
+    from roompainter.batch import read_manifest, shorthand_jobs
+    from roompainter.errors import RoomPainterError
+
+    m = tmp_path / "m.jsonl"
+    m.write_text('{"scene": "sample", "prompt": "A Chinese style bedroom", "seed": 4, "sampler.steps": 7}\n'
+                 '# a comment\n'
+                 '{"scene": "rooms/a.glb", "room": "Bedroom-1", "prompt": "p", "sampler": {"cfg_start": 8}}\n')
+    a, b = read_manifest(m)
+    assert a.scene is None and a.seed == 4 and a.overrides == ["sampler.steps=7"] and a.id == "001_sample"
+    assert b.scene == str(tmp_path / "rooms" / "a.glb") and b.room == "Bedroom-1" and b.overrides == ["sampler.cfg_start=8"]
+    c = tmp_path / "m.csv"
+    c.write_text("scene,prompt,seed,overrides\nsample,A room,2,sampler.steps=3;render.res=64\n")
+    (j,) = read_manifest(c)
+    assert j.seed == 2 and j.overrides == ["sampler.steps=3", "render.res=64"]
+    (tmp_path / "scenes").mkdir()
+    for n in ("x.glb", "y.obj", "notes.txt"):
+        (tmp_path / "scenes" / n).write_text("")
+    jobs = shorthand_jobs(str(tmp_path / "scenes"), "a {style} living room", ["Chinese", "Japanese", "industrial"])
+    assert [j.id for j in jobs] == ["x-Chinese", "x-Japanese", "x-industrial", "y-Chinese", "y-Japanese",
+                                    "y-industrial"]
+    assert jobs[2].prompt == "a industrial living room"
+    for text, what in [('{"prompt": "p"}\n', "no 'scene'"), ('{"scene": "s", "colour": 1}\n', "unknown column"),
+                       ("not json\n", "line 1 is not JSON"), ('{"scene": "s", "seed": "x"}\n', "not an integer"),
+                       ('{"scene": "a", "id": "j"}\n{"scene": "b", "id": "j"}\n', "repeats")]:
+        m.write_text(text)
+        with pytest.raises(RoomPainterError, match=what):
+            read_manifest(m)
+
+
+def test_sequential_without_ray_reports_a_bad_manifest_in_one_line(tmp_path):
+    r = batch(str(tmp_path / "none.jsonl"), "--out", str(tmp_path / "o"), check=2)
+    assert r.stderr.strip().count("\n") == 0 and "cannot read manifest" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_ray_batch_three_jobs_one_broken_then_rerun_does_nothing(tmp_path):
+    pytest.importorskip("ray")
+    from roompainter.scene.compose import save_glb
+    from conftest import furnished_fixture_room
+
+    fixture("simple_room.glb")
+    room = tmp_path / "fixture_room.glb"
+    save_glb(furnished_fixture_room(), room)
+    manifest = tmp_path / "jobs.jsonl"
+    manifest.write_text("\n".join(json.dumps(r) for r in [
+        {"scene": "sample", "prompt": "A Chinese style bedroom", "seed": 1},
+        {"scene": room.name, "prompt": "A Japanese style kitchen", "id": "kitchen"},
+        {"scene": "missing/broken.glb", "prompt": "A broken room", "id": "broken"}]) + "\n")
+    out = tmp_path / "batch"
+    r = batch(str(manifest), "--out", str(out), "--local-cpus", "2", "--retries", "1", *SMALL, check=1)
+    assert "Traceback" not in r.stderr
+    rows = summary(out)
+    assert rows["001_sample"]["status"] == "done" and rows["kitchen"]["status"] == "done"
+    assert rows["broken"]["status"] == "failed" and "broken.glb: no such file" in rows["broken"]["error"]
+    assert rows["broken"]["attempts"] == "2"                       # tried once, retried once
+    for j in ("001_sample", "kitchen"):
+        m = json.loads((out / j / "metrics.json").read_text())
+        assert m["model"] == "tiny" and float(rows[j]["coverage_final"]) == pytest.approx(m["coverage_final"], abs=1e-5)
+        assert (out / j / "textured.glb").exists()
+    # Models are loaded once per worker process, not once per job.
+    ran = [r for r in rows.values() if r["worker"]]
+    assert sum(r["models_loaded"] == "yes" for r in ran) == len({r["worker"] for r in ran})
+    md = (out / "summary.md").read_text()
+    assert "2 of 3 jobs done" in md and "| kitchen |" in md
+
+    before = {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file() and p.parent != out}
+    loud = [a for a in SMALL if a != "--quiet"]
+    r2 = batch(str(manifest), "--out", str(out), "--local-cpus", "2", "--retries", "1", *loud, check=1)
+    rows2 = summary(out)
+    assert all(r["ran"] == "no" for r in rows2.values()), rows2
+    assert [rows2[j]["status"] for j in ("001_sample", "kitchen", "broken")] == ["done", "done", "failed"]
+    assert "3 of 3 jobs already finished or failed on unchanged input" in r2.stderr
+    assert "running" not in r2.stderr                               # nothing to run: no Ray started
+    after = {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file() and p.parent != out}
+    assert after == before                                          # no run folder was touched
