@@ -141,8 +141,11 @@ class RunFolder:
         self.root.mkdir(parents=True, exist_ok=True)
         for stale in self.root.rglob(".*.partial"):   # left by a run killed mid-write
             stale.unlink()
-        atomic_write(meta, json.dumps({"fingerprint": self.fp, "scene": self.opts.scene, "room": self.opts.room,
-                                       "future_dir": self.opts.future_dir, "created": time.time()}, indent=2))
+        # Absolute paths, so that `roompainter eval` finds the scene from any working directory.
+        absolute = lambda p: str(Path(p).resolve()) if p else None  # noqa: E731
+        atomic_write(meta, json.dumps({"fingerprint": self.fp, "scene": absolute(self.opts.scene),
+                                       "room": self.opts.room, "future_dir": absolute(self.opts.future_dir),
+                                       "created": time.time()}, indent=2))
         self.cfg.save(self.root / "config.json")
 
     def log(self, msg: str) -> None:

@@ -64,6 +64,23 @@ def test_sequential_without_ray_reports_a_bad_manifest_in_one_line(tmp_path):
     assert r.stderr.strip().count("\n") == 0 and "cannot read manifest" in r.stderr and "Traceback" not in r.stderr
 
 
+def test_sequential_batch_reports_a_failed_job_and_keeps_going(tmp_path):
+    """--no-ray runs the jobs here, one after another; a broken job fails cleanly and is recorded."""
+    m = tmp_path / "jobs.csv"
+    m.write_text("id,scene,prompt\nbad1,missing1.glb,A room\nbad2,missing2.glb,A room\n")
+    out = tmp_path / "o"
+    r = batch(str(m), "--out", str(out), "--no-ray", "--retries", "0", "--model", "tiny", check=1)
+    assert "Traceback" not in r.stderr and r.stderr.count("failed: bad") == 2
+    rows = summary(out)
+    assert [rows[j]["status"] for j in ("bad1", "bad2")] == ["failed", "failed"]
+    assert rows["bad2"]["attempts"] == "1" and "missing2.glb: no such file" in rows["bad2"]["error"]
+    # Fixing the input (the scene appears) makes the next run try the job again.
+    (tmp_path / "missing1.glb").write_bytes(b"not a glb")
+    batch(str(m), "--out", str(out), "--no-ray", "--retries", "0", "--model", "tiny", check=1)
+    rows = summary(out)
+    assert rows["bad1"]["ran"] == "yes" and rows["bad2"]["ran"] == "no"
+
+
 def test_ray_batch_three_jobs_one_broken_then_rerun_does_nothing(tmp_path):
     pytest.importorskip("ray")
     from roompainter.scene.compose import save_glb

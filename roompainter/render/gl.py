@@ -19,8 +19,8 @@ from .buffers import BACKFACE_BIAS, GBuffers, PackedGeometry, TexelMap
 from .context import get_context
 
 _FLIP_Y = np.diag([1.0, -1.0, 1.0, 1.0])
-# Views drawn before the first of them is read back (each has its own framebuffer: 44 MB at 1024^2).
-FRAMES_IN_FLIGHT = 4
+# Views queued ahead of the read-back, each in its own framebuffer (44 MB at 1024^2).
+FRAMES_IN_FLIGHT = 6
 
 
 def shader_source(name: str) -> str:
@@ -97,9 +97,10 @@ class GLRasterizer:
     def gbuffers(self, cameras: list[Camera]) -> GBuffers:
         """Render every camera (all of one size). Returns GBuffers of shape (N, H, W) on `self.device`.
 
-        Views are drawn in groups of `FRAMES_IN_FLIGHT`, each into its own framebuffer, before any is read
-        back: on llvmpipe the calling thread sets up and bins the next view's triangles while the raster
-        threads are still shading the previous one, and a read-back waits only for its own view.
+        Up to `FRAMES_IN_FLIGHT` views are queued, each in its own framebuffer of a ring, ahead of the
+        read-back: on llvmpipe the calling thread sets up and bins the next views' triangles (and copies
+        finished views out) while the raster threads are still shading, and a read-back waits only for its
+        own view.
         """
         if not cameras:
             raise ValueError("no cameras")
@@ -113,30 +114,37 @@ class GLRasterizer:
         nrm = torch.empty((n, h, w, 4), dtype=torch.float32, pin_memory=pin)
         geo_np, ids_np, nrm_np = geo.numpy(), ids.numpy(), nrm.numpy()
         ctx = self.ctx
-        group = max(1, min(FRAMES_IN_FLIGHT, n))
-        fbos = self._framebuffers(w, h, group)
+        ring = max(1, min(FRAMES_IN_FLIGHT, n))
+        fbos = self._framebuffers(w, h, ring)
         self._prog["u_backface_bias"].value = BACKFACE_BIAS
-        for start in range(0, n, group):
-            views = list(range(start, min(start + group, n)))
-            for k, (fbo, _, _) in zip(views, fbos):
-                cam = cameras[k]
-                fbo.use()
-                fbo.viewport = (0, 0, w, h)
-                ctx.disable(moderngl.DEPTH_TEST)  # the background pass writes every pixel of every target
-                self._bg_vao.render(mode=0x0004, vertices=3)
-                ctx.enable(moderngl.DEPTH_TEST)
-                self._depth_clear(fbo)
-                self._prog["u_view"].write(_f4(cam.view_matrix()))
-                # Flipping y in clip space puts the image's top row at framebuffer row 0, so the read-back
-                # needs no flip; winding flips too, which is harmless since nothing is culled.
-                self._prog["u_proj"].write(_f4(_FLIP_Y @ cam.projection_matrix()))
-                self._prog["u_eye"].value = tuple(float(x) for x in cam.eye)
-                self._vao.render(mode=0x0004)
-            for k, (_, tex, _) in zip(views, fbos):
-                # glGetTexImage on the attachments is several times faster than glReadPixels on llvmpipe.
-                tex[0].read_into(geo_np[k])
-                tex[1].read_into(ids_np[k])
-                tex[2].read_into(nrm_np[k])
+
+        def submit(k: int) -> None:
+            cam = cameras[k]
+            fbo = fbos[k % ring][0]
+            fbo.use()
+            fbo.viewport = (0, 0, w, h)
+            ctx.disable(moderngl.DEPTH_TEST)  # the background pass writes every pixel of every target
+            self._bg_vao.render(mode=0x0004, vertices=3)
+            ctx.enable(moderngl.DEPTH_TEST)
+            self._depth_clear(fbo)
+            self._prog["u_view"].write(_f4(cam.view_matrix()))
+            # Flipping y in clip space puts the image's top row at framebuffer row 0, so the read-back needs
+            # no flip; winding flips too, which is harmless since nothing is culled.
+            self._prog["u_proj"].write(_f4(_FLIP_Y @ cam.projection_matrix()))
+            self._prog["u_eye"].value = tuple(float(x) for x in cam.eye)
+            self._vao.render(mode=0x0004)
+
+        for k in range(ring):
+            submit(k)
+        for k in range(n):
+            tex = fbos[k % ring][1]
+            # glGetTexImage on the attachments is several times faster than glReadPixels on llvmpipe. It
+            # waits for view k only; the views queued after it keep the raster threads busy meanwhile.
+            tex[0].read_into(geo_np[k])
+            tex[1].read_into(ids_np[k])
+            tex[2].read_into(nrm_np[k])
+            if k + ring < n:
+                submit(k + ring)
         dev = self.device
         geo, ids, nrm = (t.to(dev, non_blocking=True) for t in (geo, ids, nrm))
         face = ids[..., 0]
