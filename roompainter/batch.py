@@ -374,7 +374,7 @@ def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions
 
     runner = _Runner(out, base, opts)
     attempts = {j.id: 0 for j in todo}
-    failed = 0
+    failed = finished = 0
     t0 = time.perf_counter()
     progress = not opts.quiet and sys.stderr.isatty()
     bar = tqdm(total=len(jobs), initial=skipped, desc="batch", unit="job", disable=not progress)
@@ -412,6 +412,14 @@ def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions
                 log.error("job %s failed after %d attempts: %s", job.id, attempts[job.id], rec["error"])
             bar.update(1)
             bar.set_postfix(running=runner.running, failed=failed)
+            finished += 1
+            if not progress and not opts.quiet:
+                # Without a terminal for the bar, one status line per finished job.
+                left = len(todo) - finished
+                eta = (time.perf_counter() - t0) / finished * left    # at the rate jobs have finished so far
+                log.info("jobs: %d done, %d running, %d failed, %d waiting; ETA %s",
+                         sum(r["status"] == "done" for r in rows.values()), runner.running, failed,
+                         max(left - runner.running, 0), f"{eta / 60:.1f} min" if left else "-")
             _write_summary(out, jobs, rows)
     finally:
         bar.close()

@@ -71,6 +71,7 @@ def test_sequential_batch_reports_a_failed_job_and_keeps_going(tmp_path):
     out = tmp_path / "o"
     r = batch(str(m), "--out", str(out), "--no-ray", "--retries", "0", "--model", "tiny", check=1)
     assert "Traceback" not in r.stderr and r.stderr.count("failed: bad") == 2
+    assert "jobs: 0 done, " in r.stderr and "1 failed, " in r.stderr and "ETA" in r.stderr   # status lines
     rows = summary(out)
     assert [rows[j]["status"] for j in ("bad1", "bad2")] == ["failed", "failed"]
     assert rows["bad2"]["attempts"] == "1" and "missing2.glb: no such file" in rows["bad2"]["error"]
