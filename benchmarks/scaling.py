@@ -108,7 +108,7 @@ def _timed(fn, sync, repeat=3):
 def point(kind: str, value: float, device: str, model: str) -> dict:
     import torch
 
-    from roompainter.atlas import texture_size_for, unwrap_scene
+    from roompainter.atlas import unwrap_scene
     from roompainter.batch import _models_for
     from roompainter.cameras import global_rig
     from roompainter.config import AtlasConfig, Config
@@ -220,13 +220,12 @@ def _plot(rows: list[dict], path: Path) -> None:
     except ImportError:
         print("matplotlib is not installed (pip install matplotlib): no plot", file=sys.stderr)
         return
-    xkey = {"instances": "instances", "triangles": "triangles", "res": "res", "texels": "texels"}
     fig, axes = plt.subplots(1, 4, figsize=(18, 4.2))
-    for ax, kind in zip(axes, xkey):
+    for ax, kind in zip(axes, SWEEPS):
         rs = [r for r in rows if r["kind"] == kind]
         if not rs:
             continue
-        x = [r[xkey[kind]] for r in rs]
+        x = [r[kind] for r in rs]     # each row holds its sweep's quantity under the sweep's name
         for p in PARTS:
             ax.plot(x, [r["ms"][p] for r in rs], marker="o", label=p)
         ax2 = ax.twinx()

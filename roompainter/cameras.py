@@ -84,6 +84,10 @@ class Camera:
         """(4, 4) world -> clip."""
         return self.projection_matrix() @ self.view_matrix()
 
+    def with_size(self, width: int, height: int | None = None) -> "Camera":
+        """The same camera rendering width x height pixels (height defaults to width)."""
+        return Camera(self.eye, self.target, self.fov_y, width, height or width, self.up, self.near, self.far)
+
     def azimuth_elevation(self, center: np.ndarray, front: np.ndarray | None = None) -> tuple[float, float]:
         """Azimuth (radians, 0 = in front of `front`, positive counter-clockwise seen from above) and
         elevation (radians above the horizontal) of this camera as seen from `center`."""
@@ -110,6 +114,11 @@ class Rig:
     def all_related(self) -> bool:
         n = len(self.cameras)
         return all(sorted(r) == list(range(n)) for r in self.related)
+
+    def with_views(self, cameras: list["Camera"]) -> "Rig":
+        """This rig plus `cameras`, every view related to every other (as in the stage-2 rigs)."""
+        cams = list(self.cameras) + list(cameras)
+        return Rig(self.name, cams, _all_related(len(cams)), instance=self.instance)
 
 
 def _ring_related(n: int, k: int) -> list[list[int]]:
@@ -316,3 +325,40 @@ def furniture_rig(scene: Scene, inst: Instance, cfg: RigsConfig | None = None, r
             fov = min(max(fov, need), np.radians(fc.max_fov_deg))
         cams.append(Camera(eye, center.astype(np.float64), float(fov), res, res, near=cfg.near, far=cfg.far))
     return Rig("furniture", cams, _all_related(fc.views), instance=inst.name)
+
+
+def _tangents(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two unit vectors orthogonal to unit n, the first horizontal where n is not vertical."""
+    h = np.cross(np.array([0.0, 1.0, 0.0]), n)
+    if np.linalg.norm(h) < 1e-3:
+        h = np.array([1.0, 0.0, 0.0])
+    h /= np.linalg.norm(h)
+    v = np.cross(n, h)
+    return h, v / np.linalg.norm(v)
+
+
+def hole_cameras(scene: Scene, inst: Instance, targets: list[tuple[np.ndarray, np.ndarray]], cfg: RigsConfig,
+                 fov_y: float, res: int) -> list[Camera]:
+    """Cameras looking at surface points of `inst` (targets: (point (3,), unit normal (3,)), metres): along
+    each normal and tilted four ways from it by 40 and 70 degrees (70 sees under and between furniture).
+
+    Each stands up to `cfg.fill.distance_m` from its target, kept inside the room and out of furniture as the
+    rigs' cameras are; one that cannot stand `cfg.fill.min_distance_m` away is left out (a candidate only).
+    """
+    fc = cfg.fill
+    occ = _Occluder(scene, exclude=None if inst.is_room_frame else inst.name)
+    bounds = scene.room_bounds if scene.room_frame is not None else None
+    cams = []
+    for c, n in targets:
+        h, v = _tangents(n)
+        start = c + 0.01 * n   # off the surface, so the casts do not hit the target's own triangle
+        dirs = [n] + [n + np.tan(np.radians(a)) * s * t for a in (40.0, 70.0) for t in (h, v) for s in (1, -1)]
+        for d in dirs:
+            d = d / np.linalg.norm(d)
+            t = fc.distance_m
+            if bounds is not None:
+                t = _inside_distance(start, d, t, bounds, cfg.wall_margin)
+            t = occ.free_distance(start, d, t, cfg.wall_margin)
+            if t >= fc.min_distance_m:
+                cams.append(Camera(start + t * d, c, fov_y, res, res, near=cfg.near, far=cfg.far))
+    return cams

@@ -33,6 +33,7 @@ class Run:
     textures: object         # final TextureSet (from textures/*.png)
     painted: torch.Tensor    # (sum T^2,) bool final painted texels
     painted1: torch.Tensor   # stage 1's
+    textures1: object        # stage 1's TextureSet (seam-padded, float)
 
 
 def load_run(root: str | Path, device: str = "cpu") -> Run:
@@ -40,6 +41,7 @@ def load_run(root: str | Path, device: str = "cpu") -> Run:
     from .atlas import unwrap_scene
     from .export import load_textures
     from .pipeline import slug
+    from .render.texturing import TextureSet
     from .scene import load_scene
 
     root = Path(root)
@@ -54,25 +56,25 @@ def load_run(root: str | Path, device: str = "cpu") -> Run:
     tex = load_textures(root / "textures", scene)
     with np.load(root / "stage1" / "painted.npz") as z:
         painted1 = torch.from_numpy(z["painted"])
+        tex1 = TextureSet(tex.sizes, torch.from_numpy(z["texels"]))
     painted = painted1.clone()
     offs = tex.offsets
     for k, inst in enumerate(scene.instances):
         p = root / "instances" / f"{k:03d}_{slug(inst.name)}.npz"
         if p.exists():
             with np.load(p) as z:
-                painted[offs[k]:offs[k] + tex.sizes[k] ** 2] = torch.from_numpy(z["painted"])
+                painted[offs[k]:offs[k + 1]] = torch.from_numpy(z["painted"])
     dev = torch.device(device)
-    return Run(root, cfg, metrics, scene, tex.to(dev), painted.to(dev),
-               painted1.to(dev))
+    return Run(root, cfg, metrics, scene, tex.to(dev), painted.to(dev), painted1.to(dev), tex1.to(dev))
 
 
 def model_free_metrics(run: Run, rast=None) -> tuple[dict, torch.Tensor]:
     """The recomputed metrics and the (10, H, W, 3) novel-view renders they were measured on."""
     from .cameras import global_rig
-    from .export import preview_cameras
+    from .export import render_previews
     from .metrics import coverage, seam_score
     from .render import make_rasterizer
-    from .render.texturing import TextureSet, render
+    from .render.texturing import render
     from .sampling.mvis import consistency_rmse
 
     scene, cfg = run.scene, run.cfg
@@ -80,15 +82,11 @@ def model_free_metrics(run: Run, rast=None) -> tuple[dict, torch.Tensor]:
     rast = rast or make_rasterizer(scene, cfg.render.backend, dev)
     maps = rast.texel_maps()
     sizes = run.textures.sizes
-    out = {"coverage_stage1": coverage(scene, maps, run.painted1), "coverage_final": coverage(scene, maps, run.painted)}
+    out = {"coverage_stage1": coverage(scene, maps, run.painted1),
+           "coverage_final": coverage(scene, maps, run.painted)}
 
-    cams = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews)
-    gb = rast.gbuffers(cams)
-    rgba = TextureSet(sizes, torch.cat([run.textures.data.to(dev), run.painted[:, None].float()], 1))
-    img = render(rgba, gb, background=(0.0, 0.0, 0.0, 0.0))
-    mask = gb.mask.to(dev)
-    out["novel_view_unpainted"] = float((img[..., 3][mask] < 0.5).float().mean()) if mask.any() else 0.0
-    out.update(seam_score(img[..., :3], gb, sizes))
+    gb, img, out["novel_view_unpainted"] = render_previews(scene, run.textures, run.painted, cfg, rast)
+    out.update(seam_score(img, gb, sizes))
 
     # Stage 1: each view's final image (stage1/views) against the stage-1 texture rendered into it.
     views = sorted((run.root / "stage1" / "views").glob("view*.png"))
@@ -97,11 +95,9 @@ def model_free_metrics(run: Run, rast=None) -> tuple[dict, torch.Tensor]:
         imgs = torch.from_numpy(np.stack([np.asarray(Image.open(v).convert("RGB"), np.float32) / 255 for v in views]))
         res = imgs.shape[1]
         g1 = rast.gbuffers(global_rig(scene, cfg.rigs, res).cameras)
-        with np.load(run.root / "stage1" / "painted.npz") as z:
-            t1 = TextureSet(sizes, torch.from_numpy(z["texels"]).to(dev))
-        r1 = render(t1, g1, background=cfg.texture.background)
-        out["consistency_rmse"] = consistency_rmse(imgs.to(dev), r1, g1.mask.to(dev) & (g1.instance.to(dev) >= 0))
-    return out, img[..., :3]
+        r1 = render(run.textures1, g1, background=cfg.texture.background)
+        out["consistency_rmse"] = consistency_rmse(imgs.to(dev), r1, g1.mask.to(dev))
+    return out, img
 
 
 # -- CLIP and aesthetic scores (only with local weights) ---------------------------------------------------

@@ -88,27 +88,33 @@ def preview_cameras(scene: Scene, cfg: Config, res: int, n: int = 10, seed: int 
     return cams
 
 
-def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor, sizes: list[int], cfg: Config,
-               rast) -> dict:
+def render_previews(scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: Config, rast):
+    """The novel views (`preview_cameras`) of a painting.
+
+    Returns:
+        gb: their G-buffers; images: (N, H, W, 3) renders, black background; unpainted: the share of their
+        foreground pixels that show unpainted texels (painted coverage below one half): novel_view_unpainted.
+    """
+    gb = rast.gbuffers(preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews))
+    out = render(tex.with_coverage(painted), gb, background=(0.0, 0.0, 0.0, 0.0))
+    mask = gb.mask.to(out.device)
+    unpainted = float((out[..., 3][mask] < 0.5).float().mean()) if mask.any() else 0.0
+    return gb, out[..., :3], unpainted
+
+
+def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: Config, rast) -> dict:
     """Write textured.glb, textured.obj/.mtl and previews/; returns the preview metrics."""
     export_glb(root / "textured.glb", scene, tex)
     export_obj(root / "textured.obj", scene, tex)
-    cams = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews)
-    gb = rast.gbuffers(cams)
-    dev = tex.data.device
-    rgba = TextureSet(tex.sizes, torch.cat([tex.data, painted[:, None].float()], 1))
-    out = render(rgba, gb, background=(0.0, 0.0, 0.0, 0.0))
-    imgs, cov = out[..., :3], out[..., 3]
-    mask = gb.mask.to(dev)
-    unpainted = float((cov[mask] < 0.5).float().mean()) if mask.any() else 0.0
+    _, imgs, unpainted = render_previews(scene, tex, painted, cfg, rast)
     arr = imgs.cpu().numpy()
     for i, im in enumerate(arr):
         save_png(root / "previews" / f"preview{i:02d}.png", im)
     rows = [list(arr[i:i + 5]) for i in range(0, len(arr), 5)]
     save_png(root / "previews" / "contact.png",
              contact_sheet(rows, ["", ""], [f"novel view {i}" for i in range(5)],
-                           title=f"{cfg.prompt}: {len(cams)} novel views", cell=256))
-    return {"novel_view_unpainted": unpainted, "previews": len(cams)}
+                           title=f"{cfg.prompt}: {len(arr)} novel views", cell=256))
+    return {"novel_view_unpainted": unpainted, "previews": len(arr)}
 
 
 def load_textures(folder: Path, scene: Scene) -> TextureSet:

@@ -7,10 +7,10 @@ from __future__ import annotations
 import resource
 import sys
 
-import numpy as np
 import torch
 
 from .render.buffers import TexelMap
+from .render.texturing import texel_offsets
 from .scene.model import Scene
 
 
@@ -21,7 +21,7 @@ def coverage(scene: Scene, texel_maps: list[TexelMap], painted: torch.Tensor, in
     charts at a near-uniform texel density, so texel counts stand for area within one atlas).
     """
     sizes = [int(i.texture_size or 0) for i in scene.instances]
-    offs = np.concatenate([[0], np.cumsum([s * s for s in sizes])])
+    offs = texel_offsets(sizes)
     num = den = 0.0
     for m in texel_maps:
         k = m.instance

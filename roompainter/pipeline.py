@@ -246,8 +246,8 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
         run.log(f"stage 1 done in {times['stage1']:.1f} s, consistency RMSE {rmse1:.4f}")
     cov1 = coverage(scene, maps, painted1)
 
-    metrics = {"fingerprint": run.fp, "model": models.name, "real_weights": models.real_weights, "device": str(dev), "seed": cfg.seed,
-               "res": res, "steps": s.steps, "nfe": denoiser.nfe, "consistency_rmse": rmse1,
+    metrics = {"fingerprint": run.fp, "model": models.name, "real_weights": models.real_weights,
+               "device": str(dev), "seed": cfg.seed, "res": res, "steps": s.steps, "consistency_rmse": rmse1,
                "consistency_rmse_stage1": rmse1, "coverage_stage1": cov1}
     final_tex, final_painted = tex1, painted1
     if not opts.stage1_only and s.use_mvrs:
@@ -263,7 +263,7 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
 
     if not opts.stage1_only:
         from .export import export_all
-        metrics.update(export_all(run.root, scene, final_tex, final_painted, sizes, cfg, rast))
+        metrics.update(export_all(run.root, scene, final_tex, final_painted, cfg, rast))
     metrics["peak_mem_bytes"] = peak_memory(dev)
     times["total"] = time.perf_counter() - t_start
     if opts.profile:

@@ -25,6 +25,7 @@ class RelatedViewAttnProcessor:
         self.related: list[list[int]] | None = None
         self.enabled = True
         self._index: torch.Tensor | None = None
+        self._mask: torch.Tensor | None = None     # (N, R) valid entries of _index; None when all are
         self._all = False
 
     def set_layout(self, related: list[list[int]] | None) -> None:
@@ -36,9 +37,9 @@ class RelatedViewAttnProcessor:
             self._all = all(sorted(set(r)) == list(range(n)) for r in related)
             width = max(len(r) for r in related)
             # Lists of different lengths are padded (with the view itself) and the padding masked out.
-            idx = torch.tensor([r + [r[0]] * (width - len(r)) for r in related], dtype=torch.long)
+            self._index = torch.tensor([r + [r[0]] * (width - len(r)) for r in related], dtype=torch.long)
             valid = torch.tensor([[True] * len(r) + [False] * (width - len(r)) for r in related])
-            self._index, self._valid = idx, valid
+            self._mask = None if bool(valid.all()) else valid
 
     def __call__(self, attn, hidden_states: torch.Tensor, encoder_hidden_states: torch.Tensor | None = None,
                  attention_mask: torch.Tensor | None = None, temb: torch.Tensor | None = None, *args, **kwargs):
@@ -72,13 +73,16 @@ class RelatedViewAttnProcessor:
             out = out.transpose(1, 2)
         else:
             g = batch // n
-            idx = self._index.to(q.device)
+            if self._index.device != q.device:     # once per layout: every layer reuses the moved copy
+                self._index = self._index.to(q.device)
+                self._mask = None if self._mask is None else self._mask.to(q.device)
+            idx = self._index
             r = idx.shape[1]
             kv = [x.view(g, n, length, heads, d)[:, idx] for x in (k, v)]     # (G, N, R, L, H, d)
             kr, vr = (x.permute(0, 1, 4, 2, 3, 5).reshape(g * n, heads, r * length, d) for x in kv)
             mask = None
-            if not bool(self._valid.all()):
-                m = self._valid.to(q.device)[:, :, None].expand(n, r, length).reshape(n, 1, 1, r * length)
+            if self._mask is not None:
+                m = self._mask[:, :, None].expand(n, r, length).reshape(n, 1, 1, r * length)
                 mask = m.repeat(g, 1, 1, 1)
             out = F.scaled_dot_product_attention(split(q), kr, vr, attn_mask=mask)
         out = out.transpose(1, 2).reshape(batch, -1, heads * d).to(q.dtype)

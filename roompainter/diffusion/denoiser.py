@@ -173,25 +173,25 @@ class Denoiser:
         return out
 
     # -- the VAE --------------------------------------------------------------------------------------------
-    @torch.no_grad()
+    def _vae_chunks(self, x: torch.Tensor, fn) -> torch.Tensor:
+        """fn over `chunk` views at a time (the VAE at full resolution is the memory peak), timed as vae."""
+        with torch.no_grad(), self._timed("vae"):
+            return torch.cat([fn(x[a:a + self.chunk]) for a in range(0, x.shape[0], self.chunk)])
+
     def decode(self, z: torch.Tensor) -> torch.Tensor:
         """(N, 4, h, w) latents -> (N, 8h, 8w, 3) float32 images in [0, 1]."""
-        vae = self.m.vae
-        outs = []
-        with self._timed("vae"):
-            for a in range(0, z.shape[0], self.chunk):
-                zz = (z[a:a + self.chunk] / self.m.vae_scale).to(self.m.vae_dtype)
-                img = vae.decode(zz, return_dict=False)[0].float()
-                outs.append(((img + 1) / 2).clamp(0, 1).permute(0, 2, 3, 1))
-        return torch.cat(outs)
+        m = self.m
 
-    @torch.no_grad()
+        def one(zz):
+            img = m.vae.decode((zz / m.vae_scale).to(m.vae_dtype), return_dict=False)[0].float()
+            return ((img + 1) / 2).clamp(0, 1).permute(0, 2, 3, 1)
+        return self._vae_chunks(z, one)
+
     def encode(self, images: torch.Tensor) -> torch.Tensor:
         """(N, H, W, 3) images in [0, 1] -> (N, 4, H/8, W/8) float32 latents (the posterior mean, no sampling)."""
-        vae = self.m.vae
-        outs = []
-        with self._timed("vae"):
-            for a in range(0, images.shape[0], self.chunk):
-                x = (images[a:a + self.chunk].permute(0, 3, 1, 2) * 2 - 1).to(self.m.vae_dtype)
-                outs.append(vae.encode(x).latent_dist.mean.float() * self.m.vae_scale)
-        return torch.cat(outs)
+        m = self.m
+
+        def one(x):
+            x = (x.permute(0, 3, 1, 2) * 2 - 1).to(m.vae_dtype)
+            return m.vae.encode(x).latent_dist.mean.float() * m.vae_scale
+        return self._vae_chunks(images, one)

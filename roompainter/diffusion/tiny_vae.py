@@ -69,6 +69,28 @@ def _pair_norm(norm):
     norm.bias.data.fill_(SHIFT)
 
 
+def _identity_1x1(conv, channels: int) -> None:
+    """A 1x1 convolution that passes its first `channels` inputs through."""
+    conv.weight.data.zero_()
+    conv.bias.data.zero_()
+    for i in range(channels):
+        conv.weight.data[i, i, 0, 0] = 1.0
+
+
+def _per_channel(conv, kernel: torch.Tensor) -> None:
+    """Each output channel = its own input channel filtered by `kernel` (k x k); no mixing, no bias."""
+    _zero(conv)
+    for i in range(conv.in_channels):
+        conv.weight.data[i, i] = kernel
+
+
+def _identity_mid(mid_block) -> None:
+    for r in mid_block.resnets:
+        _identity_resnet(r)
+    for a in mid_block.attentions:
+        _identity_attention(a)
+
+
 def build_tiny_vae(config: dict):
     """AutoencoderKL(**config) with the constructed weights (config's norm groups must hold a (c, -c) pair)."""
     from diffusers import AutoencoderKL
@@ -76,48 +98,33 @@ def build_tiny_vae(config: dict):
     vae = AutoencoderKL(**{**config, "scaling_factor": LATENT_SCALE})
     enc, dec = vae.encoder, vae.decoder
     with torch.no_grad():
+        # The stride-2 downsamplers (3 x 3 kernels) take the mean of a 2 x 2 block; the upsamplers blur.
+        mean2 = torch.zeros(3, 3)
+        mean2[:2, :2] = 0.25
+        blur = torch.tensor([1.0, 2.0, 1.0])
+        blur = torch.outer(blur, blur) / 16
         # Encoder: conv_in makes the pairs (r, -r, g, -g, b, -b).
         _make_pairs(enc.conv_in)
         for blk in enc.down_blocks:
             for r in blk.resnets:
                 _identity_resnet(r)
             for d in blk.downsamplers or []:
-                _zero(d.conv)
-                for i in range(d.conv.in_channels):
-                    for a in (0, 1):
-                        for b in (0, 1):
-                            d.conv.weight.data[i, i, a, b] = 0.25     # mean of a 2 x 2 block
-        for r in enc.mid_block.resnets:
-            _identity_resnet(r)
-        for a in enc.mid_block.attentions:
-            _identity_attention(a)
+                _per_channel(d.conv, mean2)
+        _identity_mid(enc.mid_block)
         _pair_norm(enc.conv_norm_out)
         _unpair(enc.conv_out)
         lat = vae.config.latent_channels
         enc.conv_out.bias.data[lat:] = -30.0                            # log-variance: a sharp posterior
-        vae.quant_conv.weight.data.zero_()
-        vae.quant_conv.bias.data.zero_()
-        for i in range(2 * lat):
-            vae.quant_conv.weight.data[i, i, 0, 0] = 1.0
-        vae.post_quant_conv.weight.data.zero_()
-        vae.post_quant_conv.bias.data.zero_()
-        for i in range(lat):
-            vae.post_quant_conv.weight.data[i, i, 0, 0] = 1.0
+        _identity_1x1(vae.quant_conv, 2 * lat)
+        _identity_1x1(vae.post_quant_conv, lat)
         # Decoder: conv_in makes the pairs from the colour latents.
         _make_pairs(dec.conv_in)
-        for r in dec.mid_block.resnets:
-            _identity_resnet(r)
-        for a in dec.mid_block.attentions:
-            _identity_attention(a)
-        blur = torch.tensor([1.0, 2.0, 1.0])
-        blur = torch.outer(blur, blur) / 16
+        _identity_mid(dec.mid_block)
         for blk in dec.up_blocks:
             for r in blk.resnets:
                 _identity_resnet(r)
             for u in blk.upsamplers or []:
-                _zero(u.conv)
-                for i in range(u.conv.in_channels):
-                    u.conv.weight.data[i, i] = blur
+                _per_channel(u.conv, blur)
                 u.conv.padding_mode = "replicate"
         _pair_norm(dec.conv_norm_out)
         _unpair(dec.conv_out)

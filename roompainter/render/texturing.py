@@ -14,6 +14,14 @@ import torch.nn.functional as F
 from .buffers import GBuffers
 
 
+def texel_offsets(sizes: list[int]) -> list[int]:
+    """(K + 1,) row offsets of the atlases in the flat texel order: atlas k owns rows [o[k], o[k + 1])."""
+    out = [0]
+    for s in sizes:
+        out.append(out[-1] + s * s)
+    return out
+
+
 @dataclass
 class TextureSet:
     """One square texture per instance, stored flat.
@@ -32,11 +40,8 @@ class TextureSet:
 
     @property
     def offsets(self) -> list[int]:
-        out, o = [], 0
-        for s in self.sizes:
-            out.append(o)
-            o += s * s
-        return out
+        """(K + 1,) see `texel_offsets`."""
+        return texel_offsets(self.sizes)
 
     @property
     def channels(self) -> int:
@@ -52,6 +57,11 @@ class TextureSet:
 
     def to(self, device) -> "TextureSet":
         return TextureSet(list(self.sizes), self.data.to(device))
+
+    def with_coverage(self, painted: torch.Tensor) -> "TextureSet":
+        """These texels plus `painted` ((sum T^2,) bool) as one more channel: rendered, that channel is the
+        painted coverage of each pixel, in [0, 1]."""
+        return TextureSet(list(self.sizes), torch.cat([self.data, painted[:, None].to(self.data.dtype)], 1))
 
 
 def bilinear_taps(uv: torch.Tensor, instance: torch.Tensor, sizes: list[int],

@@ -37,8 +37,7 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
     """Repaint the instance the rig's projector paints, starting from `base` (stage-1 textures, painted)."""
     tex1, painted1 = base
     # The painted views and mask (P^n), from the stage-1 texture.
-    rgba = TextureSet(tex1.sizes, torch.cat([tex1.data, painted1[:, None].float()], 1))
-    rendered = views.projector.render(rgba, background=(0.0, 0.0, 0.0, 0.0))
+    rendered = views.projector.render(tex1.with_coverage(painted1), background=(0.0, 0.0, 0.0, 0.0))
     cov = rendered[..., 3] * views.gb.mask.to(rendered.device)
     p_lat = latent_mask(cov)
     x_known = denoiser.encode(rendered[..., :3])
@@ -93,7 +92,7 @@ def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: Textu
     done_before = 0.0
     bar = tqdm(total=len(scene), desc="stage 2", unit="inst", disable=not progress)
     for k, inst in enumerate(scene.instances):
-        sl = slice(offs[k], offs[k] + sizes[k] * sizes[k])
+        sl = slice(offs[k], offs[k + 1])
         path = run.instance_path(k, inst.name)
         if path.exists():
             with np.load(path) as z:

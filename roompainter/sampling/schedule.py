@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from ..config import PhaseConfig, SamplerConfig, TextureConfig
 from ..texture.merge import merge_exponent
 
-PLAIN, INTEGRATE, REPAINT = "plain", "integrate", "repaint"
+PLAIN, INTEGRATE = "plain", "integrate"
 
 
 @dataclass

@@ -48,8 +48,7 @@ class RigViews:
         already premultiplied by M and the composite is R(T) + (1 - M) I. Pixels whose texels no view
         painted keep the view's image, and chart borders need no padding.
         """
-        rgba = TextureSet(tex.sizes, torch.cat([tex.data, painted[:, None].to(tex.data.dtype)], 1))
-        out = self.projector.render(rgba, background=(0.0, 0.0, 0.0, 0.0))
+        out = self.projector.render(tex.with_coverage(painted), background=(0.0, 0.0, 0.0, 0.0))
         cov = out[..., 3:4].clamp(0, 1)
         return out[..., :3] + (1 - cov) * images
 

@@ -78,7 +78,7 @@ def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tenso
     for k, s in enumerate(textures.sizes):
         if s == 0 or (instances is not None and k not in instances):
             continue
-        sl = slice(offs[k], offs[k] + s * s)
+        sl = slice(offs[k], offs[k + 1])
         p = painted[sl].view(s, s)
         if not p.any():
             continue

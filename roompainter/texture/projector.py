@@ -24,7 +24,7 @@ import torch
 from ..cameras import Camera
 from ..config import TextureConfig
 from ..render.buffers import GBuffers, TexelMap
-from ..render.texturing import TextureSet, bilinear_taps, gather_bilinear
+from ..render.texturing import TextureSet, bilinear_taps, gather_bilinear, texel_offsets
 from .merge import dynamic_merge
 
 
@@ -81,12 +81,8 @@ class Projector:
         self.cfg = cfg or TextureConfig()
         self.gb = gb
         self.sizes = list(sizes)
-        offsets, o = [], 0
-        for s in self.sizes:
-            offsets.append(o)
-            o += s * s
-        self.offsets = offsets
-        self.num_texels = o
+        self.offsets = offsets = texel_offsets(self.sizes)
+        self.num_texels = offsets[-1]
         dev = gb.device
         self.device = dev
         n, h, w = gb.shape
@@ -215,12 +211,8 @@ class Projector:
 
 def valid_texels(texel_maps: list[TexelMap], sizes: list[int], device) -> torch.Tensor:
     """(sum T^2,) bool: texels that lie on a chart, over all atlases (flat TextureSet order)."""
-    offs, o = [], 0
-    for s in sizes:
-        offs.append(o)
-        o += s * s
-    valid = torch.zeros(o, dtype=torch.bool, device=device)
+    offs = texel_offsets(sizes)
+    valid = torch.zeros(offs[-1], dtype=torch.bool, device=device)
     for m in texel_maps:
-        s = sizes[m.instance]
-        valid[offs[m.instance]:offs[m.instance] + s * s] = m.valid.to(device).reshape(-1)
+        valid[offs[m.instance]:offs[m.instance + 1]] = m.valid.to(device).reshape(-1)
     return valid

@@ -14,6 +14,7 @@ from ..cameras import Camera, global_rig
 from ..config import Config
 from ..render import make_rasterizer
 from ..render.buffers import GBuffers, TexelMap
+from ..render.texturing import texel_offsets
 from ..scene.model import Scene
 from .padding import pad_textures
 from .pattern import pattern_textures
@@ -33,10 +34,8 @@ def hidden_texels(texel_maps: list[TexelMap], sizes: list[int], gb: GBuffers, ca
     """
     dev = gb.device
     n, h, w = gb.shape
-    offs, o = [], 0
-    for s in sizes:
-        offs.append(o)
-        o += s * s
+    offs = texel_offsets(sizes)
+    o = offs[-1]
     seen = torch.zeros(o, dtype=torch.bool, device=dev)
     valid = torch.zeros(o, dtype=torch.bool, device=dev)
     for m in texel_maps:
