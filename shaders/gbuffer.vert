@@ -12,12 +12,14 @@ in vec3 in_position;
 in vec3 in_normal;
 in vec2 in_uv;
 in int in_instance;
+in int in_face;  // the face id on that face's last vertex, -1 on the others
 
 out vec3 v_position;
 out vec3 v_normal;
 out vec2 v_uv;
 out float v_depth;
 flat out int v_instance;
+flat out int v_face;  // taken from the last (provoking) vertex
 
 void main() {
     vec4 p_view = u_view * vec4(in_position, 1.0);
@@ -26,6 +28,7 @@ void main() {
     v_uv = in_uv;
     v_depth = -p_view.z;  // linear depth in metres, positive in front of the camera
     v_instance = in_instance;
+    v_face = in_face;
     gl_Position = u_proj * p_view;
     if (dot(in_normal, u_eye - in_position) < 0.0) {
         gl_Position.z += u_backface_bias * gl_Position.w;

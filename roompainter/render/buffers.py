@@ -65,6 +65,45 @@ class PackedGeometry:
                    np.concatenate(U).astype(np.float32), np.concatenate(I), np.concatenate(F).astype(np.int32),
                    np.concatenate(FI))
 
+    def with_face_per_last_vertex(self) -> tuple["PackedGeometry", np.ndarray]:
+        """The same triangles laid out so that every face's last vertex belongs to that face alone.
+
+        GL hands a `flat` vertex output to the fragment stage from the triangle's last vertex (the default
+        provoking vertex), so a per-vertex face id on that vertex gives each fragment its exact face id
+        without gl_PrimitiveID, which costs llvmpipe more (6-12 ms a view on the 280k-triangle benchmark room
+        at 1024^2, benchmarks/RESULTS.md). Faces keep their order and winding: each is rotated (a, b, c) -> (b, c, a) until a vertex no earlier face has
+        claimed comes last; where all three are claimed, the last one is duplicated. Flattened instances
+        already own their vertices; a closed smooth mesh (F ~ 2V) grows to about F vertices.
+
+        Returns:
+            (geometry, vertex_face): vertex_face (V',) int32 is the face whose last vertex each vertex is,
+            -1 for vertices that are last of none.
+        """
+        faces = self.faces.astype(np.int64)
+        nf, nv = len(faces), len(self.positions)
+        corner = np.full(nf, -1, np.int64)  # which corner becomes last
+        claimed = np.zeros(nv, bool)
+        for _ in range(2):  # a second round picks up faces whose candidate lost a tie in the first
+            for c in range(3):
+                todo = np.nonzero(corner < 0)[0]
+                v = faces[todo, c]
+                free = ~claimed[v]
+                todo, v = todo[free], v[free]
+                won_v, first = np.unique(v, return_index=True)
+                corner[todo[first]] = c
+                claimed[won_v] = True
+        rest = np.nonzero(corner < 0)[0]
+        src = np.concatenate([np.arange(nv), faces[rest, 2]])
+        faces[rest, 2] = np.arange(nv, nv + len(rest))
+        corner[rest] = 2
+        shift = (np.arange(3)[None, :] + corner[:, None] + 1) % 3  # rotation that puts `corner` last
+        faces = np.take_along_axis(faces, shift, 1)
+        vertex_face = np.full(len(src), -1, np.int32)
+        vertex_face[faces[:, 2]] = np.arange(nf, dtype=np.int32)
+        geom = PackedGeometry(self.positions[src], self.normals[src], self.uv[src], self.vertex_instance[src],
+                              faces.astype(np.int32), self.face_instance)
+        return geom, vertex_face
+
 
 @dataclass
 class GBuffers:

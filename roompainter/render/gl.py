@@ -1,8 +1,9 @@
 """The GL rasterizer: G-buffers and texel maps from the GLSL passes in shaders/, read back as torch tensors.
 
-The whole scene is one vertex/index buffer and one draw call, so gl_PrimitiveID is the global face id.
-Geometry is uploaded once per rasterizer; each view costs one background pass, one geometry pass and the
-read-back of three targets into preallocated (pinned, on CUDA) host memory.
+The whole scene is one vertex/index buffer and one draw call. The global face id rides on each face's last
+vertex as a `flat` attribute (see PackedGeometry.with_face_per_last_vertex). Geometry is uploaded once per
+rasterizer; each view costs one background pass, one geometry pass and the read-back of three targets into
+host memory (pinned on CUDA).
 """
 from __future__ import annotations
 
@@ -31,6 +32,15 @@ def shader_source(name: str) -> str:
         return (Path(__file__).resolve().parents[2] / "shaders" / name).read_text()
 
 
+def _host_empty(shape: tuple, dtype, pin: bool) -> torch.Tensor:
+    """Uninitialised host tensor for a read-back: pinned for a CUDA copy, else numpy-allocated, because numpy
+    asks for transparent huge pages on large blocks; with 4 kB pages the first touch of a 40 MB view costs
+    about as much page faulting as the copy itself."""
+    if pin:
+        return torch.empty(shape, dtype=torch.from_numpy(np.empty(0, dtype)).dtype, pin_memory=True)
+    return torch.from_numpy(np.empty(shape, dtype))
+
+
 def _f4(m: np.ndarray) -> bytes:
     return np.ascontiguousarray(m.T, dtype=np.float32).tobytes()  # GLSL matrices are column-major
 
@@ -49,7 +59,7 @@ class GLRasterizer:
         self.scene = scene
         self.device = torch.device(device)
         self.ctx = get_context(str(self.device))
-        self.geom = PackedGeometry.from_scene(scene)
+        self.geom, vertex_face = PackedGeometry.from_scene(scene).with_face_per_last_vertex()
         ctx = self.ctx
         g = self.geom
         self._prog = ctx.program(vertex_shader=shader_source("gbuffer.vert"),
@@ -60,11 +70,13 @@ class GLRasterizer:
         self._vbo_n = ctx.buffer(g.normals.tobytes())
         self._vbo_uv = ctx.buffer(g.uv.tobytes())
         self._vbo_i = ctx.buffer(g.vertex_instance.astype(np.int32).tobytes())
+        self._vbo_f = ctx.buffer(vertex_face.tobytes())
         self._ibo = ctx.buffer(g.faces.astype(np.uint32).tobytes())
         self._vao = ctx.vertex_array(self._prog, [(self._vbo_p, "3f", "in_position"),
                                                   (self._vbo_n, "3f", "in_normal"),
                                                   (self._vbo_uv, "2f", "in_uv"),
-                                                  (self._vbo_i, "i", "in_instance")],
+                                                  (self._vbo_i, "i", "in_instance"),
+                                                  (self._vbo_f, "i", "in_face")],
                                      index_buffer=self._ibo, index_element_size=4)
         self._bg_vao = ctx.vertex_array(self._bg, [])
         self._fbos: list = []
@@ -109,14 +121,15 @@ class GLRasterizer:
         if any((c.width, c.height) != (w, h) for c in cameras):
             raise ValueError("all cameras of one call must have the same image size")
         pin = self.device.type == "cuda"
-        geo = torch.empty((n, h, w, 4), dtype=torch.float32, pin_memory=pin)
-        ids = torch.empty((n, h, w, 2), dtype=torch.int32, pin_memory=pin)
-        nrm = torch.empty((n, h, w, 4), dtype=torch.float32, pin_memory=pin)
+        geo = _host_empty((n, h, w, 4), np.float32, pin)
+        ids = _host_empty((n, h, w, 2), np.int32, pin)
+        nrm = _host_empty((n, h, w, 4), np.float32, pin)
         geo_np, ids_np, nrm_np = geo.numpy(), ids.numpy(), nrm.numpy()
         ctx = self.ctx
         ring = max(1, min(FRAMES_IN_FLIGHT, n))
         fbos = self._framebuffers(w, h, ring)
         self._prog["u_backface_bias"].value = BACKFACE_BIAS
+        ctx.provoking_vertex = moderngl.LAST_VERTEX_CONVENTION  # v_face comes from the last vertex
 
         def submit(k: int) -> None:
             cam = cameras[k]
@@ -223,7 +236,8 @@ class GLRasterizer:
         return out
 
     def release(self) -> None:
-        for obj in (self._vao, self._bg_vao, self._vbo_p, self._vbo_n, self._vbo_uv, self._vbo_i, self._ibo,
+        for obj in (self._vao, self._bg_vao, self._vbo_p, self._vbo_n, self._vbo_uv, self._vbo_i, self._vbo_f,
+                    self._ibo,
                     self._prog, self._bg):
             obj.release()
         self._release_fbos()
