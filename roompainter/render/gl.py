@@ -32,12 +32,15 @@ def shader_source(name: str) -> str:
         return (Path(__file__).resolve().parents[2] / "shaders" / name).read_text()
 
 
+_TORCH_DTYPES = {np.dtype(np.float32): torch.float32, np.dtype(np.int32): torch.int32}
+
+
 def _host_empty(shape: tuple, dtype, pin: bool) -> torch.Tensor:
     """Uninitialised host tensor for a read-back: pinned for a CUDA copy, else numpy-allocated, because numpy
     asks for transparent huge pages on large blocks; with 4 kB pages the first touch of a 40 MB view costs
     about as much page faulting as the copy itself."""
     if pin:
-        return torch.empty(shape, dtype=torch.from_numpy(np.empty(0, dtype)).dtype, pin_memory=True)
+        return torch.empty(shape, dtype=_TORCH_DTYPES[np.dtype(dtype)], pin_memory=True)
     return torch.from_numpy(np.empty(shape, dtype))
 
 
