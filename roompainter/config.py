@@ -210,6 +210,27 @@ class Config:
             self.model.name = model
         return self
 
+    def validate(self) -> "Config":
+        """Raise ConfigError, naming the key, for a value no run can use (0 steps, a negative size, phase
+        boundaries out of order); returns self."""
+        for key, ok, want in _CHECKS:
+            node: Any = self
+            for part in key.split("."):
+                node = getattr(node, part)
+            if not ok(node):
+                raise ConfigError(f"config key '{key}' must be {want} (got {node!r})")
+        for name in ("mvis", "mvrs"):
+            ph = getattr(self.sampler, name)
+            if not 1.0 >= ph.first_end >= ph.integrate_end >= ph.alternate_end >= 0.0:
+                raise ConfigError(f"config keys 'sampler.{name}.*': phase boundaries must satisfy 1 >= first_end "
+                                  f">= integrate_end >= alternate_end >= 0 (got {ph.first_end}, "
+                                  f"{ph.integrate_end}, {ph.alternate_end})")
+        if self.rigs.far <= self.rigs.near:
+            raise ConfigError(f"config key 'rigs.far' must be larger than rigs.near ({self.rigs.near})")
+        if self.atlas.max_size < self.atlas.min_size:
+            raise ConfigError(f"config key 'atlas.max_size' must be at least atlas.min_size ({self.atlas.min_size})")
+        return self
+
     def override(self, assignments: list[str]) -> "Config":
         """Apply ``section.key=value`` strings in place (``rigs.global_.views=8``); returns self."""
         for a in assignments:
@@ -225,6 +246,46 @@ class Config:
             ftype = _field_types(type(node))[leaf]
             setattr(node, leaf, _coerce(value, ftype, key))
         return self
+
+
+def _at_least(lo: float):
+    return lambda v: v >= lo
+
+
+def _fov(v: float) -> bool:
+    return 0.0 < v < 180.0
+
+
+# (key, test, what the error says the value must be) for Config.validate.
+_CHECKS: list[tuple[str, Any, str]] = [
+    ("scene.scale", lambda v: v > 0, "positive"),
+    ("sampler.steps", _at_least(1), "at least 1"),
+    ("sampler.train_timesteps", _at_least(1), "at least 1"),
+    ("sampler.chunk", _at_least(1), "at least 1"),
+    ("sampler.sigma", lambda v: 0.0 <= v < 1.0, "in [0, 1)"),
+    ("render.res", _at_least(0), "0 (the model's size) or a positive multiple of 8"),
+    ("render.previews", _at_least(0), "at least 0"),
+    ("render.preview_res", _at_least(8), "at least 8"),
+    ("render.backend", lambda v: v in ("gl", "torch"), "'gl' or 'torch'"),
+    ("atlas.min_size", _at_least(8), "at least 8"),
+    ("atlas.size_multiple", _at_least(1), "at least 1"),
+    ("atlas.texels_per_metre", lambda v: v > 0, "positive"),
+    ("atlas.padding", _at_least(0), "at least 0"),
+    ("rigs.global_.views", _at_least(1), "at least 1"),
+    ("rigs.room.views", _at_least(1), "at least 1"),
+    ("rigs.furniture.views", _at_least(1), "at least 1"),
+    ("rigs.furniture.top_views", _at_least(0), "at least 0"),
+    ("rigs.fill.max_views", _at_least(0), "at least 0"),
+    ("rigs.fill.select_res", _at_least(8), "at least 8"),
+    ("rigs.global_.fov_deg", _fov, "between 0 and 180 degrees"),
+    ("rigs.room.fov_deg", _fov, "between 0 and 180 degrees"),
+    ("rigs.furniture.fov_deg", _fov, "between 0 and 180 degrees"),
+    ("rigs.furniture.max_fov_deg", _fov, "between 0 and 180 degrees"),
+    ("rigs.near", lambda v: v > 0, "positive"),
+    ("texture.pad_radius", _at_least(0), "at least 0"),
+    ("texture.gamma", lambda v: v > 0, "positive"),
+    ("texture.depth_tolerance", lambda v: v > 0, "positive"),
+]
 
 
 def _field_name(node: Any, name: str, full: str) -> str:

@@ -192,6 +192,7 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     from .texture.projector import valid_texels
 
     t_start = time.perf_counter()
+    cfg.validate()
     progress = not opts.quiet and sys.stderr.isatty()
     run = RunFolder(opts.out, cfg, opts)
     scene = load_scene(opts.scene, cfg.scene, room=opts.room, future_dir=opts.future_dir)

@@ -1,4 +1,5 @@
 import json
+import re
 
 import pytest
 
@@ -56,3 +57,15 @@ def test_bad_file(tmp_path):
     p.write_text(json.dumps({"sampler": {"bogus": 1}}))
     with pytest.raises(ConfigError, match="sampler.bogus"):
         Config.load(p)
+
+
+@pytest.mark.parametrize("bad, says", [("sampler.steps=0", "sampler.steps"), ("render.res=-8", "render.res"),
+                                       ("rigs.furniture.fov_deg=180", "rigs.furniture.fov_deg"),
+                                       ("sampler.mvrs.first_end=0.4", "phase boundaries"),
+                                       ("rigs.far=0.01", "rigs.far"), ("atlas.max_size=64", "atlas.max_size"),
+                                       ("render.backend=vulkan", "render.backend")])
+def test_validate_names_the_bad_key(bad, says):
+    assert Config().validate() is not None            # the paper's defaults are valid
+    with pytest.raises(ConfigError, match=re.escape(says)) as e:
+        Config().override([bad]).validate()
+    assert "\n" not in str(e.value)

@@ -164,6 +164,20 @@ def test_render_buffers_contract(tmp_path):
     assert r.returncode != 0 and "no instance 'sofa'" in r.stderr and "Traceback" not in r.stderr
 
 
+def test_render_buffers_bad_arguments(tmp_path):
+    # --instance alone means that instance's furniture rig; a name that is not there is an error, not ignored.
+    r = _gl_cli("render-buffers", "--out", str(tmp_path / "i"), "--instance", "desk", "--res", "32", "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert np.load(tmp_path / "i" / "buffers.npz")["depth"].shape[0] == 9
+    for args, says in ((["--instance", "sofa"], "no instance 'sofa'"),
+                       (["--rig", "room", "--instance", "desk"], "goes with --rig furniture"),
+                       (["--res", "-5"], "--res: must be at least 1"),
+                       (["--views", "0"], "--views: must be at least 1"),
+                       (["--set", "rigs.global_.views=0"], "'rigs.global_.views' must be at least 1")):
+        r = _gl_cli("render-buffers", "--out", str(tmp_path / "x"), "--res", "32", *args)
+        assert r.returncode == 2 and says in r.stderr.splitlines()[-1] and "Traceback" not in r.stderr, args
+
+
 def test_missing_egl_is_one_line_and_suggests_torch(tmp_path):
     env = dict(os.environ, __EGL_VENDOR_LIBRARY_FILENAMES=str(tmp_path / "none.json"))
     r = _gl_cli("render-buffers", "--out", str(tmp_path / "b"), "--res", "32", env=env)

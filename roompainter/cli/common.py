@@ -17,11 +17,42 @@ def add_scene_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("scene", nargs="?", default=None,
                    help="scene file (.glb .gltf .obj .ply, or a 3D-FRONT house .json); default: the sample room")
     p.add_argument("--up", choices=["auto", "y", "z"], default=None, help="the file's up axis (default: detect)")
-    p.add_argument("--scale", type=float, default=None, help="multiply coordinates (e.g. 0.01 for centimetres)")
+    p.add_argument("--scale", type=positive_float, default=None, help="multiply coordinates (e.g. 0.01 for centimetres)")
     p.add_argument("--split-components", action="store_true",
                    help="split a single mesh into connected components")
     p.add_argument("--room", default=None, help="3D-FRONT room instance id")
     p.add_argument("--future-dir", default=None, help="3D-FUTURE models folder (<jid>/raw_model.obj)")
+
+
+def positive_int(text: str) -> int:
+    """argparse type: a whole number of at least 1."""
+    return _int_at_least(text, 1)
+
+
+def nonnegative_int(text: str) -> int:
+    """argparse type: a whole number of at least 0."""
+    return _int_at_least(text, 0)
+
+
+def positive_float(text: str) -> float:
+    """argparse type: a number above 0."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+    if not v > 0:
+        raise argparse.ArgumentTypeError(f"must be above 0 (got {text})")
+    return v
+
+
+def _int_at_least(text: str, lo: int) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if v < lo:
+        raise argparse.ArgumentTypeError(f"must be at least {lo} (got {v})")
+    return v
 
 
 def add_config_args(p: argparse.ArgumentParser) -> None:
@@ -39,7 +70,7 @@ def build_config(args: argparse.Namespace) -> Config:
         cfg.scene.scale = args.scale
     if getattr(args, "split_components", False):
         cfg.scene.split_components = True
-    return cfg
+    return cfg.validate()
 
 
 def load_scene_from_args(args: argparse.Namespace, cfg: Config):

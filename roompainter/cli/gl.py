@@ -6,7 +6,8 @@ import json
 import sys
 from pathlib import Path
 
-from .common import add_config_args, add_scene_args, build_config, cli_main, load_scene_from_args, setup_logging
+from .common import (add_config_args, add_scene_args, build_config, cli_main, load_scene_from_args,
+                     nonnegative_int, positive_int, setup_logging)
 
 
 def _info(args) -> int:
@@ -31,6 +32,10 @@ def _rig(scene, cfg, args):
     from ..errors import RoomPainterError
 
     res = args.res
+    if args.rig is None:
+        args.rig = "furniture" if args.instance else "global"
+    elif args.instance and args.rig != "furniture":
+        raise RoomPainterError(f"--instance {args.instance} goes with --rig furniture, not --rig {args.rig}")
     if args.rig == "global":
         rig = global_rig(scene, cfg.rigs, res)
     elif args.rig == "room":
@@ -131,10 +136,11 @@ def build_parser() -> argparse.ArgumentParser:
     add_scene_args(p)
     add_config_args(p)
     p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--rig", choices=["global", "room", "furniture"], default="global")
+    p.add_argument("--rig", choices=["global", "room", "furniture"], default=None,
+                   help="which cameras (default: global, or furniture when --instance is given)")
     p.add_argument("--instance", default=None, help="furniture rig: the instance to look at (default: first)")
-    p.add_argument("--views", type=int, default=None, help="only the first N views")
-    p.add_argument("--res", type=int, default=512, help="view resolution, pixels")
+    p.add_argument("--views", type=positive_int, default=None, help="only the first N views")
+    p.add_argument("--res", type=positive_int, default=512, help="view resolution, pixels")
     p.add_argument("--backend", choices=["gl", "torch"], default="gl")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=_render_buffers)
@@ -142,8 +148,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("roundtrip", help="paint a pattern, render, back-project, merge and compare")
     add_scene_args(p)
     add_config_args(p)
-    p.add_argument("--res", type=int, default=512, help="view resolution, pixels")
-    p.add_argument("--texture-size", type=int, default=1024, help="side of every atlas, texels")
+    p.add_argument("--res", type=positive_int, default=512, help="view resolution, pixels")
+    p.add_argument("--texture-size", type=positive_int, default=1024, help="side of every atlas, texels")
     p.add_argument("--backend", choices=["gl", "torch"], default="gl")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--quiet", action="store_true")
@@ -151,8 +157,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("view", help="interactive window: orbit/walk, switch buffers (needs a display)")
     p.add_argument("target", nargs="?", default=None, help="scene file or run folder (default: sample room)")
-    p.add_argument("--res", type=int, default=768, help="window size, pixels")
-    p.add_argument("--frames", type=int, default=0, help="quit after N frames (0 = run until closed)")
+    p.add_argument("--res", type=positive_int, default=768, help="window size, pixels")
+    p.add_argument("--frames", type=nonnegative_int, default=0, help="quit after N frames (0 = run until closed)")
     p.add_argument("--screenshot", default=None, help="save the last frame to this PNG")
     p.set_defaults(func=_view)
     return ap

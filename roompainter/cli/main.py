@@ -5,7 +5,8 @@ import argparse
 import json
 import sys
 
-from .common import add_config_args, add_scene_args, build_config, cli_main, load_scene_from_args, setup_logging
+from .common import (add_config_args, add_scene_args, build_config, cli_main, load_scene_from_args,
+                     nonnegative_int, positive_float, positive_int, setup_logging)
 
 
 def _scene_info(args: argparse.Namespace) -> int:
@@ -130,8 +131,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=None)
     p.add_argument("--device", default="auto", help="torch device (default: cuda if available)")
     p.add_argument("--dtype", default=None, help="auto, fp32, bf16 or fp16")
-    p.add_argument("--res", type=int, default=None, help="view resolution (default: the model's native size)")
-    p.add_argument("--steps", type=int, default=None, help="sampling steps (default 50)")
+    p.add_argument("--res", type=positive_int, default=None, help="view resolution (default: the model's native size)")
+    p.add_argument("--steps", type=positive_int, default=None, help="sampling steps (default 50)")
     p.add_argument("--backend", choices=["gl", "torch"], default=None, help="rasterizer (default gl)")
     p.add_argument("--stage1-only", action="store_true", help="run stage 1 only (no exports)")
     p.add_argument("--no-attn", action="store_true", help="ablation: no related-view attention")
@@ -156,10 +157,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--prompt-template", default=None, help='shorthand: e.g. "a {style} living room"')
     p.add_argument("--styles", default=None, help="shorthand: comma-separated styles, e.g. Chinese,Japanese")
     p.add_argument("--address", default=None, help="join this Ray cluster (e.g. auto); default: a local Ray")
-    p.add_argument("--gpus-per-job", type=float, default=1.0, help="GPUs per job where the cluster has GPUs")
-    p.add_argument("--cpus-per-job", type=float, default=1.0, help="CPUs per job where it has none")
-    p.add_argument("--local-cpus", type=int, default=None, help="CPUs of the local Ray instance (default all)")
-    p.add_argument("--retries", type=int, default=2, help="retries of a failed job (default 2)")
+    p.add_argument("--gpus-per-job", type=positive_float, default=1.0, help="GPUs per job where the cluster has GPUs")
+    p.add_argument("--cpus-per-job", type=positive_float, default=1.0, help="CPUs per job where it has none")
+    p.add_argument("--local-cpus", type=positive_int, default=None, help="CPUs of the local Ray instance (default all)")
+    p.add_argument("--retries", type=nonnegative_int, default=2, help="retries of a failed job (default 2)")
     p.add_argument("--retry-failed", action="store_true", help="rerun jobs that failed on unchanged bad input")
     p.add_argument("--no-ray", action="store_true", help="run the jobs one after another in this process")
     p.add_argument("--model", default=None, help="model for rows that name none (default: the config's)")
