@@ -26,8 +26,10 @@ from roompainter.scene.compose import fixture_room, save_glb  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 VARIANTS = [("full", "RoomPainter (full)", []), ("no_attn", "w/o attention", ["sampler.attention=false"]),
-            ("no_mvis", "w/o MVIS", ["sampler.use_mvis=false"]), ("no_mvrs", "w/o MVRS", ["sampler.use_mvrs=false"])]
-ROOMS = [("sample bedroom", None, "A Chinese style bedroom"), ("fixture kitchen", "fixture", "A Japanese style kitchen")]
+            ("no_mvis", "w/o MVIS", ["sampler.use_mvis=false"]),
+            ("no_mvrs", "w/o MVRS", ["sampler.use_mvrs=false"])]
+ROOMS = [("sample bedroom", None, "A Chinese style bedroom"),
+         ("fixture kitchen", "fixture", "A Japanese style kitchen")]
 
 
 def main() -> None:
@@ -37,7 +39,8 @@ def main() -> None:
     ap.add_argument("--model", default="tiny")
     ap.add_argument("--device", default="auto")
     ap.add_argument("--out", default=str(ROOT / "runs" / "ablation"))
-    ap.add_argument("--fixtures", default=os.environ.get("ROOMPAINTER_FIXTURES", str(ROOT.parent / "shared" / "fixtures")))
+    ap.add_argument("--fixtures",
+                    default=os.environ.get("ROOMPAINTER_FIXTURES", str(ROOT.parent / "shared" / "fixtures")))
     ap.add_argument("--no-write", action="store_true", help="print the table, do not touch RESULTS.md")
     a = ap.parse_args()
     out = Path(a.out)
@@ -71,7 +74,8 @@ def main() -> None:
             lines.append(f"| {room_name} | {label} | {f('clip_score', '.2f')} | {f('aesthetic_score', '.2f')} | "
                          f"{f('time_min', '.2f')} | {f('consistency_rmse', '.4f')} | {f('seam_score', '.3f')} | "
                          f"{f('novel_view_unpainted', '.4f')} | {f('coverage_final', '.3f')} | {r['nfe']} |")
-    head = ["| room | method | CLIP ↑ | AS ↑ | time (min) ↓ | consistency RMSE ↓ | seam ↓ | unpainted ↓ | coverage ↑ | NFE |",
+    head = ["| room | method | CLIP ↑ | AS ↑ | time (min) ↓ | consistency RMSE ↓ | seam ↓ | unpainted ↓ | coverage ↑ "
+            "| NFE |",
             "|---|---|---|---|---|---|---|---|---|---|"]
     notes = [f"Machine: {describe()}. Model `{a.model}` (random weights: the image metrics measure the pipeline's "
              f"geometry and consistency, not painting quality), {a.res}² views, {a.steps} steps, seed 0; "

@@ -3,7 +3,9 @@
     python benchmarks/render_bench.py [--json] [--device cuda]
 
 Times are per view for the full G-buffer (depth, normal, similarity, instance, face, uv, mask) with the
-read-back into torch tensors on --device. Each figure is the median of --repeats runs after one warm-up run
+read-back into torch tensors on --device. `gl_ms` drops each result before the next call, as a loop over rigs
+does, so GL copies into the memory it used last time; `gl_kept_ms` holds every result, so each call writes
+into fresh memory (its first touch is page faults). Each figure is the median of --repeats runs after one warm-up run
 (llvmpipe compiles shader variants on first use). Targets on 2 CPU cores: GL <= 100 ms at 1024^2 on the
 200k-triangle scene and GL >= 10x faster than the reference; on a GPU: <= 2 ms for the sample room.
 """
@@ -29,9 +31,12 @@ from roompainter.scene import sample_room  # noqa: E402
 from roompainter.scene.sample import dense_room  # noqa: E402
 
 
-def per_view_ms(rast, cams, repeats: int, device: str) -> float:
-    rast.gbuffers(cams)
-    times = []
+def per_view_ms(rast, cams, repeats: int, device: str, keep: bool = False) -> float:
+    """Median ms per view. keep=False drops each result before the next call (so GL reuses its read-back
+    memory); keep=True holds every result, so each call writes into fresh memory."""
+    warm = rast.gbuffers(cams)
+    times, kept = [], [warm] if keep else []
+    del warm
     for _ in range(repeats):
         if device.startswith("cuda"):
             torch.cuda.synchronize()
@@ -40,6 +45,8 @@ def per_view_ms(rast, cams, repeats: int, device: str) -> float:
         if device.startswith("cuda"):
             torch.cuda.synchronize()
         times.append((time.perf_counter() - t0) / len(cams))
+        if keep:
+            kept.append(gb)
         del gb
     return 1000 * statistics.median(times)
 
@@ -61,20 +68,23 @@ def main() -> None:
         for res in a.res:
             cams = global_rig(scene, res=res).cameras
             g = per_view_ms(gl, cams, a.repeats, a.device)
+            g_kept = per_view_ms(gl, cams, a.repeats, a.device, keep=True)
             t = None if ref is None else per_view_ms(ref, cams, max(1, a.repeats // 2), a.device)
             row = {"scene": name, "triangles": scene.triangles, "res": res, "views": len(cams),
                    "gl_ms": round(g, 2), "torch_ms": None if t is None else round(t, 1),
-                   "ratio": None if t is None else round(t / g, 1)}
+                   "ratio": None if t is None else round(t / g, 1), "gl_kept_ms": round(g_kept, 2),
+                   "ratio_kept": None if t is None else round(t / g_kept, 1)}
             rows.append(row)
             if a.json:
                 print(json.dumps(row), flush=True)
     if not a.json:
         print(f"machine: {describe()}  device: {a.device}")
         print(f"{'scene':<8} {'triangles':>9} {'res':>5} {'views':>5} {'gl ms/view':>11} {'torch ms/view':>14} "
-              f"{'ratio':>6}")
+              f"{'ratio':>6} {'gl kept':>8} {'ratio kept':>10}")
         for r in rows:
             print(f"{r['scene']:<8} {r['triangles']:>9} {r['res']:>5} {r['views']:>5} {r['gl_ms']:>11.2f} "
-                  f"{(r['torch_ms'] or float('nan')):>14.1f} {(r['ratio'] or float('nan')):>6.1f}")
+                  f"{(r['torch_ms'] or float('nan')):>14.1f} {(r['ratio'] or float('nan')):>6.1f} "
+                  f"{r['gl_kept_ms']:>8.2f} {(r['ratio_kept'] or float('nan')):>10.1f}")
 
 
 if __name__ == "__main__":

@@ -263,7 +263,7 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("sampler.train_timesteps", _at_least(1), "at least 1"),
     ("sampler.chunk", _at_least(1), "at least 1"),
     ("sampler.sigma", lambda v: 0.0 <= v < 1.0, "in [0, 1)"),
-    ("render.res", _at_least(0), "0 (the model's size) or a positive multiple of 8"),
+    ("render.res", lambda v: v >= 0 and v % 8 == 0, "0 (the model's size) or a positive multiple of 8"),
     ("render.previews", _at_least(0), "at least 0"),
     ("render.preview_res", _at_least(8), "at least 8"),
     ("render.backend", lambda v: v in ("gl", "torch"), "'gl' or 'torch'"),

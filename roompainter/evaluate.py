@@ -40,7 +40,7 @@ def load_run(root: str | Path, device: str = "cpu") -> Run:
     """Read a run folder back: its config, scene (unwrapped as in the run), final textures and painted masks."""
     from .atlas import unwrap_scene
     from .export import load_textures
-    from .pipeline import slug
+    from .pipeline import instance_file
     from .render.texturing import TextureSet
     from .scene import load_scene
 
@@ -60,7 +60,7 @@ def load_run(root: str | Path, device: str = "cpu") -> Run:
     painted = painted1.clone()
     offs = tex.offsets
     for k, inst in enumerate(scene.instances):
-        p = root / "instances" / f"{k:03d}_{slug(inst.name)}.npz"
+        p = instance_file(root, k, inst.name)
         if p.exists():
             with np.load(p) as z:
                 painted[offs[k]:offs[k + 1]] = torch.from_numpy(z["painted"])

@@ -158,7 +158,12 @@ class RunFolder:
         return (self.root / "stage1" / "done.json").exists()
 
     def instance_path(self, k: int, name: str) -> Path:
-        return self.root / "instances" / f"{k:03d}_{slug(name)}.npz"
+        return instance_file(self.root, k, name)
+
+
+def instance_file(root: Path, k: int, name: str) -> Path:
+    """Where a run folder keeps instance k's stage-2 result (texels, painted, timings)."""
+    return Path(root) / "instances" / f"{k:03d}_{slug(name)}.npz"
 
 
 def texture_pngs(folder: Path, scene: Scene, tex: TextureSet) -> None:

@@ -36,10 +36,11 @@ def test_manifest_and_shorthand_rows(tmp_path):
     m = tmp_path / "m.jsonl"
     m.write_text('{"scene": "sample", "prompt": "A Chinese style bedroom", "seed": 4, "sampler.steps": 7}\n'
                  '# a comment\n'
-                 '{"scene": "rooms/a.glb", "room": "Bedroom-1", "prompt": "p", "sampler": {"cfg_start": 8}}\n')
+                 '{"scene": "rooms/a.glb", "room": "Bedroom-1", "prompt": "p", "sampler": {"guidance_start": 8}}\n')
     a, b = read_manifest(m)
     assert a.scene is None and a.seed == 4 and a.overrides == ["sampler.steps=7"] and a.id == "001_sample"
-    assert b.scene == str(tmp_path / "rooms" / "a.glb") and b.room == "Bedroom-1" and b.overrides == ["sampler.cfg_start=8"]
+    assert b.scene == str(tmp_path / "rooms" / "a.glb") and b.room == "Bedroom-1"
+    assert b.overrides == ["sampler.guidance_start=8"]
     c = tmp_path / "m.csv"
     c.write_text("scene,prompt,seed,overrides\nsample,A room,2,sampler.steps=3;render.res=64\n")
     (j,) = read_manifest(c)

@@ -214,3 +214,19 @@ def test_face_per_last_vertex_layout():
     rolled = np.stack([np.roll(a, s, axis=1) for s in range(3)])                   # (3, F, 3, 3)
     assert (np.abs(rolled - b[None]).max(axis=(2, 3)) == 0).any(axis=0).all()
     assert (g2.face_instance == g.face_instance).all()
+
+
+def test_readback_memory_is_reused_only_when_let_go(sample_unwrapped):
+    r = make_rasterizer(sample_unwrapped, "gl")
+    cams = global_rig(sample_unwrapped, res=64).cameras
+    a = r.gbuffers(cams)
+    ptr = a.depth.data_ptr()
+    del a
+    b = r.gbuffers(cams)
+    assert b.depth.data_ptr() == ptr                          # nothing held it: the same memory again
+    held = b.normal[2:3]                                      # a view keeps the whole block in use
+    before = held.clone()
+    del b
+    c = r.gbuffers(cams[::-1])                                # other views: an aliased block would change
+    assert c.depth.data_ptr() != ptr and torch.equal(held, before)
+    assert not torch.equal(c.normal[2:3], before)

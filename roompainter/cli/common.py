@@ -17,7 +17,8 @@ def add_scene_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("scene", nargs="?", default=None,
                    help="scene file (.glb .gltf .obj .ply, or a 3D-FRONT house .json); default: the sample room")
     p.add_argument("--up", choices=["auto", "y", "z"], default=None, help="the file's up axis (default: detect)")
-    p.add_argument("--scale", type=positive_float, default=None, help="multiply coordinates (e.g. 0.01 for centimetres)")
+    p.add_argument("--scale", type=positive_float, default=None,
+                   help="multiply coordinates (e.g. 0.01 for centimetres)")
     p.add_argument("--split-components", action="store_true",
                    help="split a single mesh into connected components")
     p.add_argument("--room", default=None, help="3D-FRONT room instance id")

@@ -32,13 +32,12 @@ def _rig(scene, cfg, args):
     from ..errors import RoomPainterError
 
     res = args.res
-    if args.rig is None:
-        args.rig = "furniture" if args.instance else "global"
-    elif args.instance and args.rig != "furniture":
-        raise RoomPainterError(f"--instance {args.instance} goes with --rig furniture, not --rig {args.rig}")
-    if args.rig == "global":
+    kind = args.rig or ("furniture" if args.instance else "global")
+    if args.instance and kind != "furniture":
+        raise RoomPainterError(f"--instance {args.instance} goes with --rig furniture, not --rig {kind}")
+    if kind == "global":
         rig = global_rig(scene, cfg.rigs, res)
-    elif args.rig == "room":
+    elif kind == "room":
         rig = room_rig(scene, cfg.rigs, res)
     else:
         name = args.instance or (scene.furniture[0].name if scene.furniture else None)
@@ -90,7 +89,7 @@ def _render_buffers(args) -> int:
             save_png(out / f"view{n:02d}_{key}.png", pic)
         rows.append(list(pics.values()))
         labels.append(f"view {n}")
-    title = (f"{Path(scene.source).name if scene.source != 'sample' else 'sample room'}: {args.rig} rig, "
+    title = (f"{Path(scene.source).name if scene.source != 'sample' else 'sample room'}: {rig.name} rig, "
              f"{len(rig)} views, {args.res}px, backend {args.backend}")
     save_png(out / "contact.png", contact_sheet(rows, labels, ["depth", "normal", "similarity", "instance",
                                                                "uv", "mask"], title=title))

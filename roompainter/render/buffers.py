@@ -70,10 +70,11 @@ class PackedGeometry:
 
         GL hands a `flat` vertex output to the fragment stage from the triangle's last vertex (the default
         provoking vertex), so a per-vertex face id on that vertex gives each fragment its exact face id
-        without gl_PrimitiveID, which costs llvmpipe more (6-12 ms a view on the 280k-triangle benchmark room
-        at 1024^2, benchmarks/RESULTS.md). Faces keep their order and winding: each is rotated (a, b, c) -> (b, c, a) until a vertex no earlier face has
-        claimed comes last; where all three are claimed, the last one is duplicated. Flattened instances
-        already own their vertices; a closed smooth mesh (F ~ 2V) grows to about F vertices.
+        without gl_PrimitiveID, which costs llvmpipe more (about 6 ms a view on the 280k-triangle benchmark
+        room at 1024^2, benchmarks/RESULTS.md). Faces keep their order and winding: each is rotated
+        (a, b, c) -> (b, c, a) until a vertex no earlier face has claimed comes last; where all three are
+        claimed, the last one is duplicated. Flattened instances already own their vertices; a closed smooth
+        mesh (F ~ 2V) grows to about F vertices.
 
         Returns:
             (geometry, vertex_face): vertex_face (V',) int32 is the face whose last vertex each vertex is,

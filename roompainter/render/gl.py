@@ -3,10 +3,11 @@
 The whole scene is one vertex/index buffer and one draw call. The global face id rides on each face's last
 vertex as a `flat` attribute (see PackedGeometry.with_face_per_last_vertex). Geometry is uploaded once per
 rasterizer; each view costs one background pass, one geometry pass and the read-back of three targets into
-host memory (pinned on CUDA).
+host memory (pinned on CUDA), reused between calls where the caller has let go of the last result.
 """
 from __future__ import annotations
 
+import sys
 from importlib import resources
 from pathlib import Path
 
@@ -35,13 +36,47 @@ def shader_source(name: str) -> str:
 _TORCH_DTYPES = {np.dtype(np.float32): torch.float32, np.dtype(np.int32): torch.int32}
 
 
-def _host_empty(shape: tuple, dtype, pin: bool) -> torch.Tensor:
-    """Uninitialised host tensor for a read-back: pinned for a CUDA copy, else numpy-allocated, because numpy
-    asks for transparent huge pages on large blocks; with 4 kB pages the first touch of a 40 MB view costs
-    about as much page faulting as the copy itself."""
-    if pin:
-        return torch.empty(shape, dtype=_TORCH_DTYPES[np.dtype(dtype)], pin_memory=True)
-    return torch.from_numpy(np.empty(shape, dtype))
+def _refs_when_free() -> int:
+    holder = (np.empty(1),)
+    return sys.getrefcount(holder[0])   # the same expression _ReadbackBuffers uses: the tuple's and the call's
+
+
+class _ReadbackBuffers:
+    """Host memory the read-backs copy into, given again to the next call of the same size once every tensor
+    of the last result is gone.
+
+    Fresh memory costs a page fault per 4 kB page on first touch: filling the 240 MB of six 1024^2 views
+    takes 84 ms in fresh memory against 31 ms in memory already mapped (benchmarks/RESULTS.md). A caller
+    that keeps its G-buffers (the sampler keeps each rig's) gets fresh memory on the next call; one that
+    drops them (candidate views, previews, a benchmark loop) gets the same pages back. The arrays go out
+    through torch.from_numpy, whose storage holds one reference to its array for as long as any tensor
+    viewing it lives, so an array that only this object references is free. Pinned memory (for a CUDA copy)
+    is always fresh. Holds at most one set: 40 bytes a pixel of the last call.
+    """
+
+    _FREE = _refs_when_free()
+
+    def __init__(self, pin: bool):
+        self.pin = pin
+        self._arrays: tuple[np.ndarray, ...] = ()
+
+    def take(self, specs: list[tuple[tuple[int, ...], type]]) -> list[torch.Tensor]:
+        """Uninitialised host tensors of these (shape, numpy dtype)."""
+        if self.pin:
+            return [torch.empty(shape, dtype=_TORCH_DTYPES[np.dtype(dt)], pin_memory=True) for shape, dt in specs]
+        if not self._free_for(specs):
+            # torch's allocator rather than numpy's: numpy asks for transparent huge pages on large blocks, and
+            # with them 20-40% of the calls on the development VM took up to twice as long.
+            self._arrays = tuple(torch.empty(shape, dtype=_TORCH_DTYPES[np.dtype(dt)]).numpy() for shape, dt in specs)
+        return [torch.from_numpy(a) for a in self._arrays]
+
+    def _free_for(self, specs) -> bool:
+        if [(a.shape, a.dtype) for a in self._arrays] != [(tuple(sh), np.dtype(dt)) for sh, dt in specs]:
+            return False
+        return all(sys.getrefcount(self._arrays[i]) <= self._FREE for i in range(len(specs)))
+
+    def clear(self) -> None:
+        self._arrays = ()
 
 
 def _f4(m: np.ndarray) -> bytes:
@@ -84,6 +119,7 @@ class GLRasterizer:
         self._bg_vao = ctx.vertex_array(self._bg, [])
         self._fbos: list = []
         self._fbo_size = None
+        self._host = _ReadbackBuffers(pin=self.device.type == "cuda")
 
     # -- view-space G-buffers ------------------------------------------------------------------------------
     def _framebuffers(self, w: int, h: int, count: int) -> list:
@@ -123,10 +159,8 @@ class GLRasterizer:
         n = len(cameras)
         if any((c.width, c.height) != (w, h) for c in cameras):
             raise ValueError("all cameras of one call must have the same image size")
-        pin = self.device.type == "cuda"
-        geo = _host_empty((n, h, w, 4), np.float32, pin)
-        ids = _host_empty((n, h, w, 2), np.int32, pin)
-        nrm = _host_empty((n, h, w, 4), np.float32, pin)
+        geo, ids, nrm = self._host.take([((n, h, w, 4), np.float32), ((n, h, w, 2), np.int32),
+                                         ((n, h, w, 4), np.float32)])
         geo_np, ids_np, nrm_np = geo.numpy(), ids.numpy(), nrm.numpy()
         ctx = self.ctx
         ring = max(1, min(FRAMES_IN_FLIGHT, n))
@@ -240,7 +274,7 @@ class GLRasterizer:
 
     def release(self) -> None:
         for obj in (self._vao, self._bg_vao, self._vbo_p, self._vbo_n, self._vbo_uv, self._vbo_i, self._vbo_f,
-                    self._ibo,
-                    self._prog, self._bg):
+                    self._ibo, self._prog, self._bg):
             obj.release()
         self._release_fbos()
+        self._host.clear()

@@ -6,8 +6,9 @@ windows, the sides of a piece that face a wall closely. Those texels stay black,
 
 `add_fill_views` appends up to `FillViewsConfig.max_views` cameras to an instance's rig. Candidates look at
 clusters of the instance's unseen texels from a few directions around the clusters' normals
-(`cameras.hole_cameras`: kept inside the room and out of furniture like every other camera); the choice is greedy, each time the candidate that sees
-the most still-unseen texels, and stops when the best one adds less than `min_gain_m2` of unseen surface.
+(`cameras.hole_cameras`: kept inside the room and out of furniture like every other camera). The choice is
+greedy, each time the candidate that sees the most still-unseen texels, and stops when the best one adds less
+than `min_gain_m2` of unseen surface.
 Everything is computed from the geometry alone, so a resumed run picks the same views.
 """
 from __future__ import annotations

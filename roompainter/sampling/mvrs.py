@@ -19,8 +19,8 @@ from ..diffusion.ddpm import DDPMSchedule
 from ..diffusion.denoiser import Denoiser
 from ..diffusion.prompts import direction_word, furniture_prompt, room_frame_prompt
 from ..render.texturing import TextureSet
-from .mvis import StageResult, finish, sample
 from .fill_views import add_fill_views
+from .mvis import StageResult, finish, sample
 from .schedule import plan
 from .views import RigViews, prepare
 
