@@ -1,5 +1,5 @@
 """The paper's ablation (Table 1 rows "w/o ..."), measured here: full, w/o attention, w/o MVIS, w/o MVRS on the
-sample room and on the shared fixtures assembled into a kitchen, with the tiny model.
+sample room and on the test meshes (tests/data) assembled into a kitchen, with the tiny model.
 
     python benchmarks/ablation.py [--res 128] [--steps 20] [--model tiny] [--out runs/ablation] [--no-write]
 
@@ -40,7 +40,7 @@ def main() -> None:
     ap.add_argument("--device", default="auto")
     ap.add_argument("--out", default=str(ROOT / "runs" / "ablation"))
     ap.add_argument("--fixtures",
-                    default=os.environ.get("ROOMPAINTER_FIXTURES", str(ROOT.parent / "shared" / "fixtures")))
+                    default=os.environ.get("ROOMPAINTER_FIXTURES", str(ROOT / "tests" / "data")))
     ap.add_argument("--no-write", action="store_true", help="print the table, do not touch RESULTS.md")
     a = ap.parse_args()
     out = Path(a.out)

@@ -39,6 +39,7 @@ from pathlib import Path
 
 from .config import Config
 from .errors import ConfigError, RoomPainterError, SceneError
+from .files import atomic_write, slug
 
 log = logging.getLogger("roompainter")
 
@@ -78,11 +79,6 @@ class BatchOptions:
 
 
 # -- jobs ---------------------------------------------------------------------------------------------------
-def _slug(s: str) -> str:
-    from .pipeline import slug
-    return slug(s)
-
-
 def _scene_path(value, base: Path) -> str | None:
     if value is None or str(value).strip().lower() in ("", "sample"):
         return None
@@ -132,7 +128,7 @@ def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
     scene = _scene_path(row.get("scene"), base)
     name = Path(scene).stem if scene else "sample"
     fd = opt("future_dir")
-    return Job(id=str(opt("id") or f"{index:03d}_{_slug(name)}"), scene=scene, prompt=opt("prompt"),
+    return Job(id=str(opt("id") or f"{index:03d}_{slug(name)}"), scene=scene, prompt=opt("prompt"),
                room=opt("room"), seed=seed, model=opt("model"),
                future_dir=str((base / fd).resolve()) if fd else None, overrides=overrides, source=where)
 
@@ -180,7 +176,7 @@ def shorthand_jobs(scenes: str, template: str, styles: list[str], overrides: lis
     jobs = []
     for f in files:
         for s in styles:
-            jid = _slug(Path(f).stem) + (f"-{_slug(s)}" if s else "")
+            jid = slug(Path(f).stem) + (f"-{slug(s)}" if s else "")
             jobs.append(Job(id=jid, scene=str(Path(f).resolve()), prompt=template.replace("{style}", s),
                             overrides=list(overrides or []), source=f"{f} ({s or 'no style'})"))
     _check_ids(jobs)
@@ -192,7 +188,7 @@ def _check_ids(jobs: list[Job]) -> None:
     for j in jobs:
         if j.id in seen:
             raise RoomPainterError(f"{j.source}: job id '{j.id}' repeats {seen[j.id]}")
-        if _slug(j.id) != j.id or j.id.startswith("."):
+        if slug(j.id) != j.id or j.id.startswith("."):
             raise RoomPainterError(f"{j.source}: job id '{j.id}' is not a plain folder name")
         seen[j.id] = j.source
 
@@ -349,7 +345,6 @@ def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions
     """Run every job not yet finished; returns one summary row per job (also written to summary.csv/.md)."""
     from tqdm import tqdm
 
-    from .pipeline import atomic_write
 
     opts = opts or BatchOptions()
     out = Path(out).resolve()
@@ -451,7 +446,6 @@ def _row(job: Job, status: str, metrics: dict | None, ran: bool, error: str = ""
 
 
 def _write_summary(out: Path, jobs: list[Job], rows: dict[str, dict]) -> None:
-    from .pipeline import atomic_write
 
     order = [rows[j.id] for j in jobs if j.id in rows]
     if not order:

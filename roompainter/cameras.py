@@ -165,10 +165,11 @@ class _Occluder:
     front of that box.
     """
 
-    def __init__(self, scene: Scene, exclude: str | None = None):
+    def __init__(self, scene: Scene, exclude: str | None = None, furniture: bool = True):
         rf = scene.room_frame
         self.tris = None if rf is None else rf.vertices[rf.faces].astype(np.float64)
-        self.boxes = [i.bbox.astype(np.float64) for i in scene.furniture if i.name != exclude]
+        # furniture=False: walls only (the room frame's decoupled rig, where no furniture is drawn).
+        self.boxes = [i.bbox.astype(np.float64) for i in scene.furniture if i.name != exclude] if furniture else []
 
     def free_distance(self, origin: np.ndarray, d: np.ndarray, dist: float, margin: float) -> float:
         """How far (<= dist) a camera may stand from `origin` along unit `d`."""
@@ -209,7 +210,9 @@ def _inside_distance(origin: np.ndarray, d: np.ndarray, dist: float, bounds: np.
 
 
 def _circle_rig(scene: Scene, views: int, radius_fraction: float, fov_deg: float, height_fraction: float,
-                cfg: RigsConfig, res: int) -> list[Camera]:
+                cfg: RigsConfig, res: int, furniture: bool = True) -> list[Camera]:
+    """Cameras on a circle around the room centre at the given height, looking at the centre; each stays
+    inside the room (and, with `furniture`, out of the furniture's boxes)."""
     b = scene.room_bounds
     center = (b[0] + b[1]) / 2
     ext = b[1] - b[0]
@@ -220,7 +223,7 @@ def _circle_rig(scene: Scene, views: int, radius_fraction: float, fov_deg: float
         radius = cfg.furniture.distance_factor * float(np.linalg.norm(ext))
         height = center[1] + radius * np.tan(np.radians(cfg.furniture.ring_elevation_deg))
         b = np.stack([center - 10 * radius, center + 10 * radius])
-    occ = _Occluder(scene) if scene.room_frame is not None else None
+    occ = _Occluder(scene, furniture=furniture) if scene.room_frame is not None else None
     origin = np.array([center[0], height, center[2]])
     look_at = origin if scene.room_frame is not None else center
     cams = []
@@ -245,22 +248,33 @@ def global_rig(scene: Scene, cfg: RigsConfig | None = None, res: int = 512) -> R
     return Rig("global", cams, _ring_related(g.views, g.neighbours))
 
 
-def room_rig(scene: Scene, cfg: RigsConfig | None = None, res: int = 512) -> Rig:
-    """Stage 2 for the room frame: the global placement with N = 12 and FOV 80 degrees; all views related."""
+def room_rig(scene: Scene, cfg: RigsConfig | None = None, res: int = 512, decoupled: bool = True) -> Rig:
+    """Stage 2 for the room frame: the global placement with N = 12 and FOV 80 degrees; all views related.
+
+    `decoupled` (the paper's stage 2, the room frame rendered alone): cameras keep out of the walls only;
+    otherwise (stage2.context = "scene") they keep out of the furniture's boxes too, as stage 1's do.
+    """
     cfg = cfg or RigsConfig()
     r: RoomRigConfig = cfg.room
-    cams = _circle_rig(scene, r.views, r.radius_fraction, r.fov_deg, r.height_fraction, cfg, res)
+    cams = _circle_rig(scene, r.views, r.radius_fraction, r.fov_deg, r.height_fraction, cfg, res,
+                       furniture=not decoupled)
     rf = scene.room_frame
     return Rig("room", cams, _all_related(r.views), instance=rf.name if rf is not None else None)
 
 
-def furniture_rig(scene: Scene, inst: Instance, cfg: RigsConfig | None = None, res: int = 512) -> Rig:
+def furniture_rig(scene: Scene, inst: Instance, cfg: RigsConfig | None = None, res: int = 512,
+                  decoupled: bool = True) -> Rig:
     """Stage 2 for one furniture piece: N = 9 cameras around it at 0.95 x its bounding-box diagonal.
 
     The ring views sit at `ring_elevation_deg` starting in front of the piece (its `front`, else facing the
-    room centre); the last `top_views` look down on it. A camera that would leave the room (or go below
-    the floor) is moved back inside along its line of sight, and its field of view widens so that the
-    piece's bounding sphere still fits (up to `max_fov_deg`). Nothing is skipped.
+    room centre); the last `top_views` look down on it.
+
+    `decoupled` (the paper's stage 2: the piece is rendered alone): every camera stands at exactly that
+    distance from the piece's centre, looking at it with `fov_deg`; nothing can block it.
+    Otherwise (stage2.context = "scene", rendered inside the furnished room) a camera that would leave the
+    room (or go below the floor) or stand in another piece is moved back along its line of sight or re-aimed,
+    and its field of view widens so that the piece's bounding sphere still fits (up to `max_fov_deg`).
+    Nothing is skipped.
     """
     cfg = cfg or RigsConfig()
     fc: FurnitureRigConfig = cfg.furniture
@@ -282,12 +296,18 @@ def furniture_rig(scene: Scene, inst: Instance, cfg: RigsConfig | None = None, r
     for k in range(n_top):
         a = base_az + 2 * np.pi * k / max(n_top, 1)
         dirs.append((a, np.radians(fc.top_elevation_deg)))
-    bounds = scene.room_bounds if scene.room_frame is not None else None
-    occ = _Occluder(scene, exclude=inst.name)
-    lo, hi = inst.bbox.astype(np.float64)
 
     def unit(a, e):
         return np.array([np.cos(e) * np.sin(a), np.sin(e), np.cos(e) * np.cos(a)])
+
+    if decoupled:
+        cams = [Camera(center + dist * unit(a, e), center.astype(np.float64), float(np.radians(fc.fov_deg)), res,
+                       res, near=cfg.near, far=cfg.far) for a, e in dirs]
+        return Rig("furniture", cams, _all_related(fc.views), instance=inst.name)
+
+    bounds = scene.room_bounds if scene.room_frame is not None else None
+    occ = _Occluder(scene, exclude=inst.name)
+    lo, hi = inst.bbox.astype(np.float64)
 
     def free(d):
         t = dist if bounds is None else _inside_distance(center, d, dist, bounds, cfg.wall_margin)
@@ -338,15 +358,18 @@ def _tangents(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def hole_cameras(scene: Scene, inst: Instance, targets: list[tuple[np.ndarray, np.ndarray]], cfg: RigsConfig,
-                 fov_y: float, res: int) -> list[Camera]:
+                 fov_y: float, res: int, decoupled: bool = False) -> list[Camera]:
     """Cameras looking at surface points of `inst` (targets: (point (3,), unit normal (3,)), metres): along
     each normal and tilted four ways from it by 40 and 70 degrees (70 sees under and between furniture).
 
     Each stands up to `cfg.fill.distance_m` from its target, kept inside the room and out of furniture as the
     rigs' cameras are; one that cannot stand `cfg.fill.min_distance_m` away is left out (a candidate only).
+    `decoupled` (the instance drawn alone): cameras keep inside the room but not out of the furniture, which
+    is not drawn. (Inside the room, because a camera below the floor or behind a wall would paint surface
+    that no one in the room can see.)
     """
     fc = cfg.fill
-    occ = _Occluder(scene, exclude=None if inst.is_room_frame else inst.name)
+    occ = _Occluder(scene, exclude=None if inst.is_room_frame else inst.name, furniture=not decoupled)
     bounds = scene.room_bounds if scene.room_frame is not None else None
     cams = []
     for c, n in targets:

@@ -80,7 +80,8 @@ class FurnitureRigConfig:
     ring_elevation_deg: float = 25.0  # all views but the top ones sit on a ring at this elevation
     top_views: int = 1                # views looking down on the piece
     top_elevation_deg: float = 70.0
-    max_fov_deg: float = 100.0        # a camera moved closer (to stay inside the room) widens up to this
+    # stage2.context = "scene" only: a camera moved closer (to stay inside the room) widens up to this
+    max_fov_deg: float = 100.0
 
 
 @dataclass
@@ -151,8 +152,28 @@ class SamplerConfig:
     negative_prompt: str = ""
     chunk: int = 8                    # views per UNet batch (x2 for guidance): bounds memory
     attention: bool = True            # related-view attention (--no-attn turns it off)
+    # The paper puts related-view attention in the denoising U-Net; true adds it to the ControlNet's
+    # self-attention layers too (what RoomPainter did before 0.2).
+    attention_in_controlnet: bool = False
+    repaint: bool = True              # MVRS keeps the painted latents under P (RePaint); false: an ablation
+    # A latent counts as painted (known) where at least this share of its 8x8 pixel block is painted: 1.0
+    # keeps black unpainted pixels at hole borders out of the known content.
+    repaint_threshold: float = 1.0
     use_mvis: bool = True             # --no-mvis: sample views independently, merge at the end
     use_mvrs: bool = True             # --no-mvrs: stage 1 only
+
+
+@dataclass
+class Stage2Config:
+    """Stage 2 (MVRS): what an instance's rig sees.
+
+    "instance" (the paper's decoupling, section 3.3): each instance is rendered alone, so nothing occludes it,
+    the background is empty, and its cameras stand where the paper puts them. "scene" (RoomPainter 0.1): the
+    rig renders inside the furnished room, with the other pieces as occluders and context; its cameras are
+    kept inside the room and out of furniture, and hole-filling views are added.
+    """
+
+    context: str = "instance"
 
 
 @dataclass
@@ -172,6 +193,7 @@ class Config:
     render: RenderConfig = field(default_factory=RenderConfig)
     texture: TextureConfig = field(default_factory=TextureConfig)
     sampler: SamplerConfig = field(default_factory=SamplerConfig)
+    stage2: Stage2Config = field(default_factory=Stage2Config)
     model: ModelConfig = field(default_factory=ModelConfig)
 
     # -- serialisation -------------------------------------------------------------------------------------
@@ -267,6 +289,8 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("render.previews", _at_least(0), "at least 0"),
     ("render.preview_res", _at_least(8), "at least 8"),
     ("render.backend", lambda v: v in ("gl", "torch"), "'gl' or 'torch'"),
+    ("stage2.context", lambda v: v in ("instance", "scene"), "'instance' or 'scene'"),
+    ("sampler.repaint_threshold", lambda v: 0.0 < v <= 1.0, "in (0, 1]"),
     ("atlas.min_size", _at_least(8), "at least 8"),
     ("atlas.size_multiple", _at_least(1), "at least 1"),
     ("atlas.texels_per_metre", lambda v: v > 0, "positive"),

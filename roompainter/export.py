@@ -15,14 +15,10 @@ import torch
 
 from .cameras import Camera
 from .config import Config
+from .files import atomic_write, slug
 from .imaging import contact_sheet, save_png, to_uint8
 from .render.texturing import TextureSet, render
 from .scene.model import Scene
-
-
-def _slug(name: str) -> str:
-    from .pipeline import slug
-    return slug(name)
 
 
 def texture_images(scene: Scene, tex: TextureSet) -> list[np.ndarray | None]:
@@ -37,20 +33,18 @@ def export_glb(path: Path, scene: Scene, tex: TextureSet) -> None:
     for k, (inst, img) in enumerate(zip(scene.instances, texture_images(scene, tex))):
         if img is None:
             continue
-        mat = trimesh.visual.material.PBRMaterial(name=f"{_slug(inst.name)}_material",
+        mat = trimesh.visual.material.PBRMaterial(name=f"{slug(inst.name)}_material",
                                                   baseColorTexture=Image.fromarray(img), metallicFactor=0.0,
                                                   roughnessFactor=1.0)
         vis = trimesh.visual.TextureVisuals(uv=inst.uv.astype(np.float64), material=mat)
         mesh = trimesh.Trimesh(inst.vertices, inst.faces, vertex_normals=inst.normals, visual=vis, process=False)
-        out.add_geometry(mesh, node_name=inst.name, geom_name=f"{k:03d}_{_slug(inst.name)}")
+        out.add_geometry(mesh, node_name=inst.name, geom_name=f"{k:03d}_{slug(inst.name)}")
     data = out.export(file_type="glb")
-    from .pipeline import atomic_write
     atomic_write(path, data)
 
 
 def export_obj(path: Path, scene: Scene, tex: TextureSet) -> None:
     """textured.obj + textured.mtl; textures go to textures/ beside them (written by the pipeline)."""
-    from .pipeline import atomic_write
 
     obj, mtl = io.StringIO(), io.StringIO()
     obj.write(f"# RoomPainter export: {len(scene)} instances\nmtllib {path.with_suffix('.mtl').name}\n")
@@ -58,7 +52,7 @@ def export_obj(path: Path, scene: Scene, tex: TextureSet) -> None:
     for k, inst in enumerate(scene.instances):
         if not tex.sizes[k]:
             continue
-        name = f"{k:03d}_{_slug(inst.name)}"
+        name = f"{k:03d}_{slug(inst.name)}"
         mtl.write(f"newmtl {name}\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd textures/{name}.png\n\n")
         obj.write(f"o {inst.name}\nusemtl {name}\n")
         np.savetxt(obj, inst.vertices, fmt="v %.6f %.6f %.6f")
@@ -124,7 +118,7 @@ def load_textures(folder: Path, scene: Scene) -> TextureSet:
     sizes = [int(i.texture_size or 0) for i in scene.instances]
     tex = TextureSet.zeros(sizes, 3)
     for k, inst in enumerate(scene.instances):
-        p = Path(folder) / f"{k:03d}_{_slug(inst.name)}.png"
+        p = Path(folder) / f"{k:03d}_{slug(inst.name)}.png"
         if sizes[k] and p.exists():
             img = np.asarray(Image.open(p).convert("RGB"), dtype=np.float32) / 255.0
             if img.shape[0] == sizes[k]:

@@ -20,10 +20,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
-import os
-import re
 import sys
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,6 +32,7 @@ from .atlas import unwrap_scene
 from .cameras import global_rig
 from .config import Config
 from .errors import RoomPainterError, SceneError
+from .files import atomic_npz, atomic_write, slug
 from .render import make_rasterizer
 from .render.texturing import TextureSet
 from .scene import load_scene
@@ -58,28 +56,6 @@ class RunOptions:
     quiet: bool = False
     device: str = "auto"
     profile: bool = False      # time the networks (synchronising the GPU) into metrics["profile_s"]
-
-
-def slug(name: str) -> str:
-    return re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("_") or "instance"
-
-
-def atomic_write(path: Path, data: bytes | str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".", suffix=".partial")
-    with os.fdopen(fd, "wb") as f:
-        f.write(data.encode() if isinstance(data, str) else data)
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
-
-
-def atomic_npz(path: Path, **arrays) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".", suffix=".partial")
-    with os.fdopen(fd, "wb") as f:   # a file object: numpy would append ".npz" to a name
-        np.savez_compressed(f, **arrays)
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
 
 
 def _file_digest(path: str | None) -> str:
@@ -221,7 +197,8 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     valid = valid_texels(maps, sizes, dev)
     s = cfg.sampler
     schedule = DDPMSchedule.make(s.steps, s.train_timesteps)
-    denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention, timing=opts.profile)
+    denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention, timing=opts.profile,
+                        attention_in_controlnet=s.attention_in_controlnet)
     times = {"stage1": 0.0, "stage2": 0.0, "instances": {}}
 
     # -- stage 1 ---------------------------------------------------------------------------------------------

@@ -1,4 +1,5 @@
-"""Shared test fixtures: the real meshes in ../shared/fixtures and a furnished room assembled from them."""
+"""Shared test fixtures: the real meshes in tests/data (sources and licences in its README) and a furnished room
+assembled from them."""
 from __future__ import annotations
 
 import os
@@ -8,7 +9,7 @@ import pytest
 import torch
 
 ROOT = Path(__file__).resolve().parents[1]
-FIXTURES = Path(os.environ.get("ROOMPAINTER_FIXTURES", ROOT.parent / "shared" / "fixtures"))
+FIXTURES = Path(os.environ.get("ROOMPAINTER_FIXTURES", ROOT / "tests" / "data"))
 MESH_FIXTURES = ["simple_room.glb", "chair.glb", "kitchen_counter.glb", "fridge_body.glb", "chair_model.obj"]
 
 torch.set_num_threads(min(2, os.cpu_count() or 1))
@@ -16,8 +17,8 @@ torch.set_num_threads(min(2, os.cpu_count() or 1))
 
 def fixture(name: str) -> Path:
     p = FIXTURES / name
-    if not p.exists():
-        pytest.skip(f"shared fixture {p} not present")
+    # The meshes are part of the repository: a missing one is a broken checkout, not a reason to skip.
+    assert p.exists(), f"test mesh {p} is missing (tests/data/README.md lists them)"
     return p
 
 

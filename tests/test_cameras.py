@@ -44,11 +44,33 @@ def test_room_rig():
     assert all(np.isclose(c.fov_y, np.radians(80)) for c in rig.cameras)
 
 
-def test_furniture_rig_distance_and_inside_room():
+def test_decoupled_furniture_rig_is_the_papers():
+    """Stage 2's default rig: 9 cameras at exactly 0.95 x the diagonal, looking at the centre with the
+    configured FOV, also for pieces against a wall (wardrobe, bed headboard, desk) and in the fixture room,
+    where a camera kept inside the room would have to come closer."""
+    cfg = RigsConfig()
+    cfg.furniture.fov_deg = 50.0
+    for s in (sample_room(), furnished_fixture_room()):
+        lo, hi = s.room_bounds
+        outside = 0
+        for inst in s.furniture:
+            rig = furniture_rig(s, inst, cfg)
+            assert len(rig) == 9 and rig.all_related and rig.instance == inst.name
+            for c in rig.cameras:
+                assert np.isclose(np.linalg.norm(c.eye - inst.center), 0.95 * inst.diagonal)
+                assert np.allclose(c.target, inst.center) and np.isclose(c.fov_y, np.radians(50.0))
+                outside += int(not ((c.eye > lo) & (c.eye < hi)).all())
+            elev = sorted(np.degrees(c.azimuth_elevation(inst.center)[1]) for c in rig.cameras)
+            assert np.allclose(elev[:8], cfg.furniture.ring_elevation_deg) and np.isclose(elev[8], 70.0)
+        # Nothing pulled them in: some stand outside the room's walls, which stage 2 does not draw.
+        assert outside > 0
+
+
+def test_furniture_rig_in_scene_context_stays_inside_room():
     s = sample_room()
     cfg = RigsConfig()
     for inst in s.furniture:
-        rig = furniture_rig(s, inst, cfg)
+        rig = furniture_rig(s, inst, cfg, decoupled=False)
         assert len(rig) == 9 and rig.all_related and rig.instance == inst.name
         b = s.room_bounds
         for c in rig.cameras:
@@ -63,7 +85,7 @@ def test_furniture_rig_distance_and_inside_room():
 def test_unobstructed_furniture_rig_uses_full_distance():
     s = sample_room()
     bed = s.instances[s.index("double_bed")]
-    rig = furniture_rig(s, bed)
+    rig = furniture_rig(s, bed, decoupled=False)
     d = [np.linalg.norm(c.eye - bed.center) for c in rig.cameras]
     assert np.isclose(max(d), 0.95 * bed.diagonal)
 
@@ -71,13 +93,14 @@ def test_unobstructed_furniture_rig_uses_full_distance():
 def test_rigs_on_fixture_room():
     s = furnished_fixture_room()
     for inst in s.furniture:
-        rig = furniture_rig(s, inst)
+        rig = furniture_rig(s, inst, decoupled=False)
         assert len(rig) == 9
         assert all(np.isfinite(c.eye).all() for c in rig.cameras)
 
 
 def test_fill_views_see_what_the_room_rig_misses(sample_unwrapped):
-    """Stage 2's hole-filling views: inside the room, aimed at room-frame surface no room-rig view sees."""
+    """Stage 2's hole-filling views in the "scene" context: inside the room, aimed at room-frame surface that
+    no room-rig view sees past the furniture. (Decoupled, the room rig alone sees it: tests/test_stage2.py.)"""
     from roompainter.config import Config
     from roompainter.render import make_rasterizer
     from roompainter.sampling.fill_views import add_fill_views
@@ -89,8 +112,10 @@ def test_fill_views_see_what_the_room_rig_misses(sample_unwrapped):
     maps = rast.texel_maps()
     sizes = [int(i.texture_size or 0) for i in scene.instances]
     cfg = Config()
+    cfg.stage2.context = "scene"
+    decoupled = False
     k = next(i for i, inst in enumerate(scene.instances) if inst.is_room_frame)
-    rig = room_rig(scene, cfg.rigs, 128)
+    rig = room_rig(scene, cfg.rigs, 128, decoupled=decoupled)
     filled = add_fill_views(rig, scene, k, rast, maps, sizes, cfg)
     assert len(rig) < len(filled) <= len(rig) + cfg.rigs.fill.max_views
     assert filled.cameras[:len(rig)] == rig.cameras and filled.all_related
@@ -99,7 +124,7 @@ def test_fill_views_see_what_the_room_rig_misses(sample_unwrapped):
         assert ((c.eye > lo) & (c.eye < hi)).all()
 
     def seen(cams):
-        p = Projector(rast.gbuffers(cams), cams, maps, sizes, cfg.texture, {k})
+        p = Projector(rast.gbuffers(cams, [k] if decoupled else None), cams, maps, sizes, cfg.texture, {k})
         return set(p.texels.texel[p.texels.weight > 0].tolist())
     before, after = seen(rig.cameras), seen(filled.cameras)
     assert before < after and len(after - before) > 0.01 * len(before)

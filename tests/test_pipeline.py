@@ -81,7 +81,11 @@ def test_full_run_outputs(full_run):
         assert {"name", "category", "kind", "coverage", "views", "time_s"} <= set(row)
         base = 12 if row["kind"] == "room_frame" else 9           # the paper's rigs, plus hole-filling views
         assert base <= row["views"] <= base + 4 and row["coverage"] > 0
-    assert m["coverage_final"] >= m["coverage_stage1"]
+    # Decoupled, the room frame's 12 views see the floor under and behind the furniture that stage 1's six
+    # views in the furnished room could not: its coverage rises by at least 0.2, to at least 0.95
+    # (measured 0.998 from 0.6 or so).
+    frame = next(r for r in m["instances"] if r["kind"] == "room_frame")
+    assert frame["coverage"] >= max(0.95, frame["coverage_stage1"] + 0.2), frame
     for f in ["textured.glb", "textured.obj", "textured.mtl", "config.json", "log.txt", "previews/contact.png"]:
         assert (full_run / f).exists(), f
     assert len(list((full_run / "previews").glob("preview*.png"))) == 10

@@ -35,10 +35,15 @@ def _rig(scene, cfg, args):
     kind = args.rig or ("furniture" if args.instance else "global")
     if args.instance and kind != "furniture":
         raise RoomPainterError(f"--instance {args.instance} goes with --rig furniture, not --rig {kind}")
+    decoupled = cfg.stage2.context == "instance"
+    draw = None   # the stage-2 rigs draw their instance alone in the decoupled context, as stage 2 does
     if kind == "global":
         rig = global_rig(scene, cfg.rigs, res)
     elif kind == "room":
-        rig = room_rig(scene, cfg.rigs, res)
+        rig = room_rig(scene, cfg.rigs, res, decoupled=decoupled)
+        rf = scene.room_frame
+        if decoupled and rf is not None:
+            draw = [scene.index(rf.name)]
     else:
         name = args.instance or (scene.furniture[0].name if scene.furniture else None)
         if name is None:
@@ -48,11 +53,13 @@ def _rig(scene, cfg, args):
         except KeyError:
             raise RoomPainterError(f"{scene.source}: no instance '{name}' (instances: "
                                    f"{', '.join(scene.names)})") from None
-        rig = furniture_rig(scene, inst, cfg.rigs, res)
+        rig = furniture_rig(scene, inst, cfg.rigs, res, decoupled=decoupled)
+        if decoupled:
+            draw = [scene.index(name)]
     if args.views:
         rig.cameras = rig.cameras[:args.views]
         rig.related = [[j for j in r if j < args.views] for r in rig.related[:args.views]]
-    return rig
+    return rig, draw
 
 
 def _render_buffers(args) -> int:
@@ -66,9 +73,9 @@ def _render_buffers(args) -> int:
     setup_logging(args.quiet)
     cfg = build_config(args)
     scene = unwrap_scene(load_scene_from_args(args, cfg), cfg.atlas)
-    rig = _rig(scene, cfg, args)
+    rig, draw = _rig(scene, cfg, args)
     rast = make_rasterizer(scene, args.backend, "cpu")
-    gb = rast.gbuffers(rig.cameras).numpy()
+    gb = rast.gbuffers(rig.cameras, draw).numpy()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     k = len(scene)

@@ -2,7 +2,8 @@
 values too, so views share appearance while they are sampled.
 
 `RelatedViewAttnProcessor` is a diffusers attention processor for the self-attention (attn1) layers of the
-UNet and the ControlNet; every other layer keeps the stock processor. One instance serves all layers and
+denoising UNet, where the paper puts it (and of the ControlNet with `sampler.attention_in_controlnet`); every
+other layer keeps the stock processor. One instance serves all layers and
 holds the current view layout, set by the denoiser before each forward pass:
 
 - the batch is G groups (classifier-free-guidance halves, or one) of N views each, view-major within a group;
@@ -95,14 +96,15 @@ class RelatedViewAttnProcessor:
         return out / attn.rescale_output_factor
 
 
-def install(model, processor: RelatedViewAttnProcessor) -> int:
-    """Give every attn1 layer of a UNet/ControlNet `processor`; returns how many layers got it."""
+def install(model, processor: RelatedViewAttnProcessor | None) -> int:
+    """Give every attn1 layer of a UNet/ControlNet `processor` (None: the stock processor everywhere, so a
+    model shared between denoisers never keeps an old one); returns how many layers got it."""
     from diffusers.models.attention_processor import AttnProcessor2_0
 
     procs = {}
     count = 0
     for name in model.attn_processors:
-        if name.endswith("attn1.processor"):
+        if processor is not None and name.endswith("attn1.processor"):
             procs[name] = processor
             count += 1
         else:

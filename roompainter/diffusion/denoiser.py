@@ -35,7 +35,7 @@ class Denoiser:
     """Counts its UNet evaluations in `nfe` (one per view and guidance half)."""
 
     def __init__(self, models: Models, controlnet_scale: float = 1.0, chunk: int = 8, attention: bool = True,
-                 timing: bool = False):
+                 timing: bool = False, attention_in_controlnet: bool = False):
         self.m = models
         # With timing on, the networks' wall time is summed in `times` (seconds; the GPU is synchronised
         # around each call, which costs a little, so it is off unless a benchmark asks).
@@ -47,7 +47,7 @@ class Denoiser:
         self.attn.enabled = attention
         install(models.unet, self.attn)
         if models.controlnet is not None:
-            install(models.controlnet, self.attn)
+            install(models.controlnet, self.attn if attention_in_controlnet else None)
         self.nfe = 0
         self._cache: dict[str, tuple] = {}
 

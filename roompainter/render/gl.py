@@ -8,6 +8,7 @@ host memory (pinned on CUDA), reused between calls where the caller has let go o
 from __future__ import annotations
 
 import sys
+from collections.abc import Sequence
 from importlib import resources
 from pathlib import Path
 
@@ -145,8 +146,12 @@ class GLRasterizer:
             depth.release()
         self._fbos = []
 
-    def gbuffers(self, cameras: list[Camera]) -> GBuffers:
+    def gbuffers(self, cameras: list[Camera], instances: Sequence[int] | None = None) -> GBuffers:
         """Render every camera (all of one size). Returns GBuffers of shape (N, H, W) on `self.device`.
+
+        `instances`: draw only these instance ids (stage 2's decoupled rigs); nothing else occludes them and
+        the rest of the image is background. Their triangles are index ranges of the one scene buffer, so
+        nothing is uploaded again. Default: the whole scene.
 
         Up to `FRAMES_IN_FLIGHT` views are queued, each in its own framebuffer of a ring, ahead of the
         read-back: on llvmpipe the calling thread sets up and bins the next views' triangles (and copies
@@ -165,6 +170,7 @@ class GLRasterizer:
         ctx = self.ctx
         ring = max(1, min(FRAMES_IN_FLIGHT, n))
         fbos = self._framebuffers(w, h, ring)
+        ranges = self._index_ranges(instances)
         self._prog["u_backface_bias"].value = BACKFACE_BIAS
         ctx.provoking_vertex = moderngl.LAST_VERTEX_CONVENTION  # v_face comes from the last vertex
 
@@ -182,7 +188,8 @@ class GLRasterizer:
             # no flip; winding flips too, which is harmless since nothing is culled.
             self._prog["u_proj"].write(_f4(_FLIP_Y @ cam.projection_matrix()))
             self._prog["u_eye"].value = tuple(float(x) for x in cam.eye)
-            self._vao.render(mode=0x0004)
+            for first, count in ranges:
+                self._vao.render(mode=0x0004, vertices=count, first=first)
 
         for k in range(ring):
             submit(k)
@@ -200,6 +207,17 @@ class GLRasterizer:
         face = ids[..., 0]
         return GBuffers(depth=geo[..., 0], normal=nrm[..., :3], similarity=geo[..., 1], instance=ids[..., 1],
                         face=face, uv=geo[..., 2:4], mask=face >= 0)
+
+    def _index_ranges(self, instances: Sequence[int] | None) -> list[tuple[int, int]]:
+        """(first index, index count) of the draws: the whole buffer, or the listed instances' faces
+        (faces keep the scene's instance order, so each instance is one contiguous range)."""
+        offs = self.scene.face_offsets
+        if instances is None:
+            return [(0, 3 * int(offs[-1]))]
+        ks = sorted(set(int(k) for k in instances))
+        if any(not 0 <= k < len(self.scene.instances) for k in ks):
+            raise ValueError(f"instance ids {ks} out of range for {len(self.scene.instances)} instances")
+        return [(3 * int(offs[k]), 3 * int(offs[k + 1] - offs[k])) for k in ks if offs[k + 1] > offs[k]]
 
     def _depth_clear(self, fbo) -> None:
         # Clear only the depth attachment: colour writes masked so the background pass's values stay.

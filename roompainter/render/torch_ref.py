@@ -13,6 +13,8 @@ does with the y-flipped projection.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import torch
 
@@ -222,11 +224,20 @@ class TorchRasterizer:
         self.face_instance = torch.from_numpy(g.face_instance.astype(np.int32)).to(dev)
         self.geom = g
 
-    def gbuffers(self, cameras: list[Camera]) -> GBuffers:
-        """Render every camera (all of one size). Returns GBuffers of shape (N, H, W) on `self.device`."""
-        return GBuffers.cat([self._view(c) for c in cameras])
+    def gbuffers(self, cameras: list[Camera], instances: Sequence[int] | None = None) -> GBuffers:
+        """Render every camera (all of one size). Returns GBuffers of shape (N, H, W) on `self.device`.
 
-    def _view(self, cam: Camera) -> GBuffers:
+        `instances`: draw only these instance ids (as `GLRasterizer.gbuffers`); default the whole scene.
+        """
+        ids = None
+        if instances is not None:
+            keep = torch.zeros(len(self.scene.instances), dtype=torch.bool, device=self.device)
+            keep[torch.as_tensor(sorted(set(int(k) for k in instances)), dtype=torch.long, device=self.device)] = True
+            ids = torch.nonzero(keep[self.face_instance.long()]).squeeze(1)
+        return GBuffers.cat([self._view(c, ids) for c in cameras])
+
+    def _view(self, cam: Camera, ids: torch.Tensor | None) -> GBuffers:
+        """One view; `ids` (F',) the global face ids to draw (None: all)."""
         dev = self.device
         h, w = cam.height, cam.width
         view = torch.as_tensor(cam.view_matrix(), dtype=torch.float32, device=dev)
@@ -237,7 +248,9 @@ class TorchRasterizer:
         eye = torch.as_tensor(cam.eye, dtype=torch.float32, device=dev)
         back = ((self.normals * (eye - self.positions)).sum(1) < 0).float()
         clip = torch.cat([clip[:, :2], clip[:, 2:3] + BACKFACE_BIAS * back[:, None] * clip[:, 3:4], clip[:, 3:]], 1)
-        fid, bary = rasterize(clip, self.faces, h, w)
+        fid, bary = rasterize(clip, self.faces if ids is None else self.faces[ids], h, w)
+        if ids is not None:   # back to the scene's face ids
+            fid = torch.where(fid >= 0, ids[fid.clamp_min(0)], fid)
         mask = fid >= 0
         depth = interpolate(-pv[:, 2:3], self.faces, fid, bary)[..., 0]
         pos = interpolate(self.positions, self.faces, fid, bary)

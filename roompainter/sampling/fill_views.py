@@ -6,7 +6,8 @@ windows, the sides of a piece that face a wall closely. Those texels stay black,
 
 `add_fill_views` appends up to `FillViewsConfig.max_views` cameras to an instance's rig. Candidates look at
 clusters of the instance's unseen texels from a few directions around the clusters' normals
-(`cameras.hole_cameras`: kept inside the room and out of furniture like every other camera). The choice is
+(`cameras.hole_cameras`: kept inside the room and, in the "scene" context, out of furniture like every other
+camera). The choice is
 greedy, each time the candidate that sees the most still-unseen texels, and stops when the best one adds less
 than `min_gain_m2` of unseen surface.
 Everything is computed from the geometry alone, so a resumed run picks the same views.
@@ -24,9 +25,10 @@ from ..texture.projector import Projector
 
 
 def _seen_pairs(rast, cams: list[Camera], maps: list[TexelMap], sizes: list[int], cfg: Config, k: int,
-                ) -> tuple[torch.Tensor, torch.Tensor]:
-    """(view, flat texel) of every pair through which `cams` would paint instance k."""
-    proj = Projector(rast.gbuffers(cams), cams, maps, sizes, cfg.texture, {k})
+                decoupled: bool) -> tuple[torch.Tensor, torch.Tensor]:
+    """(view, flat texel) of every pair through which `cams` would paint instance k (drawn alone when
+    `decoupled`, else inside the whole scene)."""
+    proj = Projector(rast.gbuffers(cams, [k] if decoupled else None), cams, maps, sizes, cfg.texture, {k})
     ok = proj.texels.weight > 0
     return proj.texels.view[ok].cpu(), proj.texels.texel[ok].cpu()
 
@@ -60,11 +62,13 @@ def hole_targets(position: torch.Tensor, normal: torch.Tensor, cell: float, coun
 
 
 def add_fill_views(rig: Rig, scene, k: int, rast, maps: list[TexelMap], sizes: list[int], cfg: Config) -> Rig:
-    """`rig` plus the hole-filling views for instance k (all views related, as in every stage-2 rig)."""
+    """`rig` plus the hole-filling views for instance k (all views related, as in every stage-2 rig). They
+    see the instance as the rig does: alone in stage2.context "instance", inside the scene in "scene"."""
     fc = cfg.rigs.fill
     m = next((m for m in maps if m.instance == k), None)
     if fc.max_views <= 0 or m is None or not len(rig):
         return rig
+    decoupled = cfg.stage2.context == "instance"
     res = rig.cameras[0].width
     sres = min(fc.select_res, res)
     valid = m.valid.reshape(-1).cpu()
@@ -75,7 +79,7 @@ def add_fill_views(rig: Rig, scene, k: int, rast, maps: list[TexelMap], sizes: l
     # Texel density varies between atlases (sizes are clamped), so the threshold is an area.
     need = max(1, int(np.ceil(fc.min_gain_m2 / max(scene.instances[k].area / total, 1e-12))))
 
-    _, seen_texels = _seen_pairs(rast, [c.with_size(sres) for c in rig.cameras], maps, sizes, cfg, k)
+    _, seen_texels = _seen_pairs(rast, [c.with_size(sres) for c in rig.cameras], maps, sizes, cfg, k, decoupled)
     unseen = valid.clone()
     unseen[seen_texels - off] = False
     if int(unseen.sum()) < need:
@@ -83,13 +87,13 @@ def add_fill_views(rig: Rig, scene, k: int, rast, maps: list[TexelMap], sizes: l
     idx = torch.nonzero(unseen).squeeze(1)
     targets = hole_targets(m.position.reshape(-1, 3)[idx].float().cpu(), m.normal.reshape(-1, 3)[idx].float().cpu(),
                            fc.cluster_m, fc.targets)
-    cands = hole_cameras(scene, scene.instances[k], targets, cfg.rigs, rig.cameras[0].fov_y, sres)
+    cands = hole_cameras(scene, scene.instances[k], targets, cfg.rigs, rig.cameras[0].fov_y, sres, decoupled)
     if not cands:
         return rig
     # (V, U): which candidate sees which unseen texel.
     lookup = torch.full((len(valid),), -1, dtype=torch.int64)
     lookup[idx] = torch.arange(len(idx))
-    view, texel = _seen_pairs(rast, cands, maps, sizes, cfg, k)
+    view, texel = _seen_pairs(rast, cands, maps, sizes, cfg, k, decoupled)
     u = lookup[texel - off]
     sees = torch.zeros((len(cands), len(idx)), dtype=torch.bool)
     sees[view[u >= 0], u[u >= 0]] = True

@@ -1,9 +1,13 @@
 """MVRS, the paper's Algorithm 2: repaint one instance from its own rig, keeping what stage 1 painted.
 
+The paper decouples the room into its K instances and runs MVRS on each alone: by default
+(stage2.context = "instance") the rig's G-buffers, depth control, painted mask P^n and rendered stage-1 image
+I_MVIS^n hold instance k only, on an empty background. With stage2.context = "scene" the rig renders inside
+the furnished room and the other instances take part as context and occluders (only k receives paint).
+
 The stage-1 texture is rendered into the instance's views (I_MVIS) with its painted coverage (P). Early steps
 are RePaint: the painted latents, noised to the step, replace the sampled ones under P. The middle steps add
-the texture merge of MVIS (with RePaint), then come alternating and plain steps. Only the instance being
-repainted receives paint; the others take part as context and occluders.
+the texture merge of MVIS (with RePaint), then come alternating and plain steps.
 """
 from __future__ import annotations
 
@@ -17,6 +21,7 @@ from ..cameras import furniture_rig, room_rig
 from ..config import Config
 from ..diffusion.ddpm import DDPMSchedule
 from ..diffusion.denoiser import Denoiser
+from ..files import atomic_npz
 from ..diffusion.prompts import direction_word, furniture_prompt, room_frame_prompt
 from ..render.texturing import TextureSet
 from .fill_views import add_fill_views
@@ -25,10 +30,12 @@ from .schedule import plan
 from .views import RigViews, prepare
 
 
-def latent_mask(coverage: torch.Tensor, factor: int = 8, threshold: float = 0.75) -> torch.Tensor:
-    """(N, H, W) painted coverage in [0, 1] -> (N, 1, H/8, W/8) float mask of latents that count as painted."""
+def latent_mask(coverage: torch.Tensor, factor: int = 8, threshold: float = 1.0) -> torch.Tensor:
+    """(N, H, W) painted coverage in [0, 1] -> (N, 1, H/8, W/8) float mask of the latents that count as
+    painted: those whose factor x factor pixel block has at least `threshold` mean coverage (1.0: the whole
+    block; a rounding slack of 1e-4 keeps bilinear sums of 0.99999994 in)."""
     m = F.avg_pool2d(coverage[:, None].float(), factor)
-    return (m >= threshold).float()
+    return (m >= threshold - 1e-4).float()
 
 
 def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, valid: torch.Tensor,
@@ -39,11 +46,11 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
     # The painted views and mask (P^n), from the stage-1 texture.
     rendered = views.projector.render(tex1.with_coverage(painted1), background=(0.0, 0.0, 0.0, 0.0))
     cov = rendered[..., 3] * views.gb.mask.to(rendered.device)
-    p_lat = latent_mask(cov)
+    p_lat = latent_mask(cov, threshold=cfg.sampler.repaint_threshold)
     x_known = denoiser.encode(rendered[..., :3])
 
     def repaint(st, x, noise):
-        if not st.repaint:
+        if not (st.repaint and cfg.sampler.repaint):
             return x
         known = schedule.add_noise(x_known, noise, schedule.prev(st.t))
         return p_lat * known + (1 - p_lat) * x
@@ -54,13 +61,30 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
 
 
 def instance_rig(scene, k: int, cfg: Config, res: int, rast=None, texel_maps=None, sizes=None):
-    """The stage-2 rig of instance k: the room rig or its furniture rig, plus the hole-filling views
-    (`sampling.fill_views`) when a rasterizer and the texel maps are given."""
+    """The stage-2 rig of instance k: the room rig or its furniture rig (placed for `stage2.context`), plus
+    the hole-filling views (`sampling.fill_views`) when a rasterizer and the texel maps are given and the
+    context takes them."""
     inst = scene.instances[k]
-    rig = room_rig(scene, cfg.rigs, res) if inst.is_room_frame else furniture_rig(scene, inst, cfg.rigs, res)
+    dec = decoupled(cfg)
+    rig = (room_rig(scene, cfg.rigs, res, decoupled=dec) if inst.is_room_frame
+           else furniture_rig(scene, inst, cfg.rigs, res, decoupled=dec))
     if rast is not None and texel_maps is not None:
         rig = add_fill_views(rig, scene, k, rast, texel_maps, sizes, cfg)
     return rig
+
+
+def decoupled(cfg: Config) -> bool:
+    """Stage 2 renders each instance alone (the paper), not inside the furnished room."""
+    return cfg.stage2.context == "instance"
+
+
+def instance_views(scene, k: int, cfg: Config, res: int, rast, maps, sizes) -> RigViews:
+    """Instance k's stage-2 rig and its views: the instance alone (decoupled) or inside the whole scene, only
+    instance k receiving paint."""
+    rig = instance_rig(scene, k, cfg, res, rast, maps, sizes)
+    prompts = instance_prompts(scene, k, rig, cfg.prompt)
+    return prepare(rig, rast, maps, sizes, cfg.texture, prompts, paint_instances={k},
+                   draw={k} if decoupled(cfg) else None)
 
 
 def instance_prompts(scene, k: int, rig, holistic: str) -> list[str]:
@@ -82,7 +106,6 @@ def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: Textu
     import numpy as np
 
     from ..metrics import coverage
-    from ..pipeline import atomic_npz
 
     final = tex1.clone()
     final_painted = painted1.clone()
@@ -106,10 +129,8 @@ def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: Textu
         else:
             t0 = time.perf_counter()
             nfe0 = denoiser.nfe
-            rig = instance_rig(scene, k, cfg, res, rast, maps, sizes)
-            n_views = len(rig)
-            prompts = instance_prompts(scene, k, rig, cfg.prompt)
-            views = prepare(rig, rast, maps, sizes, cfg.texture, prompts, paint_instances={k})
+            views = instance_views(scene, k, cfg, res, rast, maps, sizes)
+            n_views, prompts = len(views.rig), views.prompts
             bar.set_postfix_str(inst.name)
             r = mvrs(denoiser, schedule, views, cfg, valid, (tex1, painted1), generator_for(2, k), progress,
                      desc=inst.name)
@@ -122,6 +143,7 @@ def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: Textu
         times["instances"][inst.name] = t_inst
         rmses.append(rmse)
         rows.append({"name": inst.name, "category": inst.category, "kind": inst.kind,
+                     "coverage_stage1": coverage(scene, maps, painted1, {k}),
                      "coverage": coverage(scene, maps, final_painted, {k}), "views": n_views, "time_s": t_inst,
                      "consistency_rmse": rmse})
         bar.update(1)

@@ -54,7 +54,9 @@ class RigViews:
 
 
 def prepare(rig: Rig, rast, texel_maps: list[TexelMap], sizes: list[int], cfg: TextureConfig,
-            prompts: list[str], paint_instances: set[int] | None = None) -> RigViews:
-    gb = rast.gbuffers(rig.cameras)
+            prompts: list[str], paint_instances: set[int] | None = None, draw: set[int] | None = None) -> RigViews:
+    """The rig's views: G-buffers of the instances in `draw` (default the whole scene), the projector that
+    paints `paint_instances` (default all), the depth control images and the prompts."""
+    gb = rast.gbuffers(rig.cameras, None if draw is None else sorted(draw))
     proj = Projector(gb, rig.cameras, texel_maps, sizes, cfg, paint_instances)
     return RigViews(rig, gb, proj, depth_control(gb), prompts)

@@ -1,0 +1,54 @@
+"""File helpers every layer shares: slugs for file names, safe names for text formats, atomic writes.
+
+They sit below the whole data flow (scene loading, export, sampling, the pipeline and batch all use them),
+so that no layer reaches up into the orchestrator for them.
+"""
+from __future__ import annotations
+
+import os
+import re
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+# What a run writes while a file is on its way: `atomic_*` name their temporary files `.<random><suffix>`.
+PARTIAL_SUFFIX = ".partial"
+
+
+def slug(name: str) -> str:
+    """A file-name-safe form of an instance name: runs of anything but letters, digits, '.', '_' and '-'
+    become one '_' (never empty)."""
+    return re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("_") or "instance"
+
+
+def text_safe(name: str) -> str:
+    """A name as it may appear on one line of a text format (OBJ `o`, MTL `newmtl`): control characters and
+    line breaks become spaces, so a name can never start a directive of its own."""
+    return re.sub(r"[\x00-\x1f\x7f\u0085\u2028\u2029]+", " ", name).strip() or "instance"
+
+
+def _temp(path: Path):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return tempfile.mkstemp(dir=path.parent, prefix=".", suffix=PARTIAL_SUFFIX)
+
+
+def atomic_write(path: Path, data: bytes | str) -> None:
+    """Write `data` to `path` through a temporary file in the same folder and a rename: a reader (or a
+    resumed run) sees the old file or the whole new one, never a part."""
+    path = Path(path)
+    fd, tmp = _temp(path)
+    with os.fdopen(fd, "wb") as f:
+        f.write(data.encode() if isinstance(data, str) else data)
+    os.chmod(tmp, 0o644)
+    os.replace(tmp, path)
+
+
+def atomic_npz(path: Path, **arrays) -> None:
+    """np.savez_compressed, atomically (see `atomic_write`)."""
+    path = Path(path)
+    fd, tmp = _temp(path)
+    with os.fdopen(fd, "wb") as f:   # a file object: numpy would append ".npz" to a name
+        np.savez_compressed(f, **arrays)
+    os.chmod(tmp, 0o644)
+    os.replace(tmp, path)
