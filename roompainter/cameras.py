@@ -365,7 +365,7 @@ def hole_cameras(scene: Scene, inst: Instance, targets: list[tuple[np.ndarray, n
     Each stands up to `cfg.fill.distance_m` from its target, kept inside the room and out of furniture as the
     rigs' cameras are; one that cannot stand `cfg.fill.min_distance_m` away is left out (a candidate only).
     `decoupled` (the instance drawn alone): cameras keep inside the room but not out of the furniture, which
-    is not drawn. (Inside the room, because a camera below the floor or behind a wall would paint surface
+    is not drawn, and stand at least `cfg.fill.min_height_m` above the floor. (Inside the room, because a camera below the floor or behind a wall would paint surface
     that no one in the room can see.)
     """
     fc = cfg.fill
@@ -382,6 +382,7 @@ def hole_cameras(scene: Scene, inst: Instance, targets: list[tuple[np.ndarray, n
             if bounds is not None:
                 t = _inside_distance(start, d, t, bounds, cfg.wall_margin)
             t = occ.free_distance(start, d, t, cfg.wall_margin)
-            if t >= fc.min_distance_m:
+            low = decoupled and bounds is not None and start[1] + t * d[1] < bounds[0, 1] + fc.min_height_m
+            if t >= fc.min_distance_m and not low:
                 cams.append(Camera(start + t * d, c, fov_y, res, res, near=cfg.near, far=cfg.far))
     return cams

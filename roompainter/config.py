@@ -96,6 +96,9 @@ class FillViewsConfig:
     cluster_m: float = 0.5            # hole texels are grouped in cubes of this side, metres
     distance_m: float = 1.5           # candidates stand up to this far from the hole they look at, metres
     min_distance_m: float = 0.3       # ... and at least this far (closer views see too little)
+    # stage2.context = "instance": candidates stand at least this high above the floor. Lower ones look at the
+    # undersides of beds and tables, which no one standing in the room sees. ("scene" keeps 0.1's candidates.)
+    min_height_m: float = 0.5
     select_res: int = 128             # resolution of the candidate views used for the choice, pixels
 
 

@@ -15,7 +15,7 @@ import torch
 
 from .cameras import Camera
 from .config import Config
-from .files import atomic_write, slug
+from .files import atomic_write, slug, text_safe
 from .imaging import contact_sheet, save_png, to_uint8
 from .render.texturing import TextureSet, render
 from .scene.model import Scene
@@ -25,7 +25,39 @@ def texture_images(scene: Scene, tex: TextureSet) -> list[np.ndarray | None]:
     return [to_uint8(tex.view(k).cpu().numpy()) if tex.sizes[k] else None for k in range(len(scene))]
 
 
+def _shading_arrays(inst) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(vertices, faces, normals, uv) to export: the instance's own shading normals, or, where it has none,
+    each face with its own three vertices and its face normal (as the rasterizers shade it), so that no
+    viewer averages a box's normals across its edges."""
+    if inst.normals is not None:
+        return inst.vertices, inst.faces, inst.normals, inst.uv
+    f = inst.faces
+    return (inst.vertices[f].reshape(-1, 3), np.arange(3 * len(f), dtype=np.int64).reshape(-1, 3),
+            np.repeat(inst.face_normals, 3, axis=0), inst.uv[f].reshape(-1, 2))
+
+
+# glTF bufferView targets: vertex attributes and indices (images have none).
+_ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
+
+
+def _set_buffer_targets(tree: dict) -> None:
+    """Give every bufferView that holds vertex attributes or indices its `target` (the validator's hint)."""
+    views = tree.get("bufferViews", [])
+    accessors = tree.get("accessors", [])
+    for mesh in tree.get("meshes", []):
+        for prim in mesh.get("primitives", []):
+            uses = [(a, _ARRAY_BUFFER) for a in prim.get("attributes", {}).values()]
+            if "indices" in prim:
+                uses.append((prim["indices"], _ELEMENT_ARRAY_BUFFER))
+            for acc, target in uses:
+                bv = accessors[acc].get("bufferView")
+                if bv is not None:
+                    views[bv]["target"] = target
+
+
 def export_glb(path: Path, scene: Scene, tex: TextureSet) -> None:
+    """textured.glb: one node, mesh, material and embedded PNG texture per instance, with NORMAL. The node
+    keeps the instance's original name (glTF names are JSON strings, so any text is safe there)."""
     import trimesh
     from PIL import Image
 
@@ -36,10 +68,11 @@ def export_glb(path: Path, scene: Scene, tex: TextureSet) -> None:
         mat = trimesh.visual.material.PBRMaterial(name=f"{slug(inst.name)}_material",
                                                   baseColorTexture=Image.fromarray(img), metallicFactor=0.0,
                                                   roughnessFactor=1.0)
-        vis = trimesh.visual.TextureVisuals(uv=inst.uv.astype(np.float64), material=mat)
-        mesh = trimesh.Trimesh(inst.vertices, inst.faces, vertex_normals=inst.normals, visual=vis, process=False)
+        v, f, n, uv = _shading_arrays(inst)
+        vis = trimesh.visual.TextureVisuals(uv=uv.astype(np.float64), material=mat)
+        mesh = trimesh.Trimesh(v, f, vertex_normals=n, visual=vis, process=False)
         out.add_geometry(mesh, node_name=inst.name, geom_name=f"{k:03d}_{slug(inst.name)}")
-    data = out.export(file_type="glb")
+    data = out.export(file_type="glb", include_normals=True, tree_postprocessor=_set_buffer_targets)
     atomic_write(path, data)
 
 
@@ -54,7 +87,8 @@ def export_obj(path: Path, scene: Scene, tex: TextureSet) -> None:
             continue
         name = f"{k:03d}_{slug(inst.name)}"
         mtl.write(f"newmtl {name}\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd textures/{name}.png\n\n")
-        obj.write(f"o {inst.name}\nusemtl {name}\n")
+        # The name goes on one line of its own: control characters and line breaks could start directives.
+        obj.write(f"o {text_safe(inst.name)}\nusemtl {name}\n")
         np.savetxt(obj, inst.vertices, fmt="v %.6f %.6f %.6f")
         np.savetxt(obj, inst.uv, fmt="vt %.6f %.6f")
         f = inst.faces.astype(np.int64) + off
@@ -96,8 +130,10 @@ def render_previews(scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: C
     return gb, out[..., :3], unpainted
 
 
-def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: Config, rast) -> dict:
-    """Write textured.glb, textured.obj/.mtl and previews/; returns the preview metrics."""
+def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: Config, rast,
+               title_note: str = "") -> dict:
+    """Write textured.glb, textured.obj/.mtl and previews/; returns the preview metrics. `title_note` ends the
+    contact sheet's title (what model made it, where it has no real weights)."""
     export_glb(root / "textured.glb", scene, tex)
     export_obj(root / "textured.obj", scene, tex)
     _, imgs, unpainted = render_previews(scene, tex, painted, cfg, rast)
@@ -105,9 +141,10 @@ def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor,
     for i, im in enumerate(arr):
         save_png(root / "previews" / f"preview{i:02d}.png", im)
     rows = [list(arr[i:i + 5]) for i in range(0, len(arr), 5)]
+    labels = [[f"novel view {i + j}" for j in range(len(r))] for i, r in zip(range(0, len(arr), 5), rows)]
     save_png(root / "previews" / "contact.png",
-             contact_sheet(rows, ["", ""], [f"novel view {i}" for i in range(5)],
-                           title=f"{cfg.prompt}: {len(arr)} novel views", cell=256))
+             contact_sheet(rows, [""] * len(rows), [], title=f"{cfg.prompt}: {len(arr)} novel views{title_note}",
+                           cell=256, cell_labels=labels))
     return {"novel_view_unpainted": unpainted, "previews": len(arr)}
 
 

@@ -58,32 +58,67 @@ def uv_picture(uv: np.ndarray, mask: np.ndarray) -> np.ndarray:
     return np.where(mask[..., None], np.concatenate([uv, np.zeros_like(uv[..., :1])], -1), 0.0)
 
 
+def _wrap(text: str, width_px: int, char_px: int = 6) -> list[str]:
+    import textwrap
+
+    return textwrap.wrap(text, max(8, width_px // char_px)) or [""]
+
+
 def contact_sheet(rows: list[list[np.ndarray]], row_labels: list[str], col_labels: list[str],
-                  title: str = "", cell: int = 192) -> np.ndarray:
+                  title: str = "", cell: int = 192, cell_labels: list[list[str]] | None = None) -> np.ndarray:
     """A labelled grid: rows[r][c] is an image (any size, float [0,1] or uint8, grey or RGB).
 
-    Returns (H, W, 3) uint8 with a title line, column labels across the top and row labels on the left.
+    Returns (H, W, 3) uint8: the title (wrapped to the sheet's width), column labels across the top, row
+    labels on the left and, with `cell_labels[r][c]`, a label above every cell (for sheets whose rows are
+    not alike, e.g. views 0-4 and 5-9).
     """
     font = ImageFont.load_default()
     lw = max([len(s) for s in row_labels] + [4]) * 7 + 12
-    th = 22 if title else 0
-    ch = 18
     nr, nc = len(rows), max(len(r) for r in rows)
-    sheet = Image.new("RGB", (lw + nc * (cell + 4) + 4, th + ch + nr * (cell + 4) + 4), (32, 32, 32))
+    width = lw + nc * (cell + 4) + 4
+    title_lines = _wrap(title, width - 12) if title else []
+    th = 14 * len(title_lines) + 8 if title else 0
+    ch = 18 if any(col_labels[:nc]) else 2
+    lh = 14 if cell_labels else 0                   # label strip above each cell
+    sheet = Image.new("RGB", (width, th + ch + nr * (cell + lh + 4) + 4), (32, 32, 32))
     d = ImageDraw.Draw(sheet)
-    if title:
-        d.text((6, 5), title, fill=(240, 240, 240), font=font)
+    for i, line in enumerate(title_lines):
+        d.text((6, 5 + 14 * i), line, fill=(240, 240, 240), font=font)
     for c, lab in enumerate(col_labels[:nc]):
         d.text((lw + c * (cell + 4) + 4, th + 3), lab, fill=(220, 220, 220), font=font)
     for r, row in enumerate(rows):
-        y = th + ch + r * (cell + 4) + 2
-        d.text((6, y + cell // 2 - 6), row_labels[r] if r < len(row_labels) else "", fill=(220, 220, 220), font=font)
+        y = th + ch + r * (cell + lh + 4) + 2
+        d.text((6, y + lh + cell // 2 - 6), row_labels[r] if r < len(row_labels) else "", fill=(220, 220, 220),
+               font=font)
         for c, img in enumerate(row):
+            x = lw + c * (cell + 4) + 2
+            if cell_labels and r < len(cell_labels) and c < len(cell_labels[r]):
+                d.text((x + 2, y), cell_labels[r][c], fill=(230, 230, 120), font=font)
             a = np.asarray(img)
             if a.dtype != np.uint8:
                 a = to_uint8(a)
             if a.ndim == 2:
                 a = np.repeat(a[..., None], 3, -1)
             im = Image.fromarray(a[..., :3]).resize((cell, cell), Image.NEAREST)
-            sheet.paste(im, (lw + c * (cell + 4) + 2, y))
+            sheet.paste(im, (x, y + lh))
     return np.asarray(sheet)
+
+
+def views_sheet(control: np.ndarray, images: np.ndarray, rendered: np.ndarray, title: str,
+                known: np.ndarray | None = None, cell: int = 160) -> np.ndarray:
+    """One row per view of a sampling stage: its depth control image, the painted mask P it started from
+    (stage 2), its final image, and the merged texture rendered back into it (the pair whose difference is
+    the consistency RMSE).
+
+    Args:
+        control: (N, 3, H, W) or (N, H, W) depth conditioning in [0, 1]; images, rendered: (N, H, W, 3) in
+            [0, 1]; known: (N, H, W) painted coverage in [0, 1], or None (stage 1).
+    """
+    ctl = control[:, 0] if control.ndim == 4 else control
+    rows = []
+    for n in range(len(images)):
+        row = [ctl[n]] + ([known[n]] if known is not None else []) + [images[n], rendered[n]]
+        rows.append(row)
+    cols = ["depth control"] + (["painted mask P"] if known is not None else []) + ["final image",
+                                                                                    "texture rendered back"]
+    return contact_sheet(rows, [f"view {n}" for n in range(len(images))], cols, title=title, cell=cell)

@@ -40,6 +40,9 @@ from .scene.model import Scene
 
 log = logging.getLogger("roompainter")
 
+# Said in the title of every picture a model without real weights made.
+NO_REAL_WEIGHTS = " [{model} model: random weights, not a real painting]"
+
 TINY_BANNER = ("NOTE: the 'tiny' model has random weights: this texture shows the pipeline at work, not a real "
                "painting. For real textures use a CUDA GPU with --model sdxl (weights: `hf download "
                "stabilityai/stable-diffusion-xl-base-1.0` and `hf download diffusers/controlnet-depth-sdxl-1.0`).")
@@ -175,6 +178,7 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     t_start = time.perf_counter()
     cfg.validate()
     progress = not opts.quiet and sys.stderr.isatty()
+    lines = not opts.quiet and not progress     # no terminal for the bars: one log line per stage/instance
     run = RunFolder(opts.out, cfg, opts)
     scene = load_scene(opts.scene, cfg.scene, room=opts.room, future_dir=opts.future_dir)
     for w in scene.warnings:
@@ -187,6 +191,7 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     dev = models.device
     if not models.real_weights:
         print(TINY_BANNER, file=sys.stderr)
+    note = "" if models.real_weights else NO_REAL_WEIGHTS.format(model=models.name)
     scene = unwrap_scene(scene, cfg.atlas)
     res = cfg.render.res or models.native_res
     if res % 8:
@@ -220,13 +225,18 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
         prompts = [view_prompt(cfg.prompt, scene, views.gb.instance[k], s.sigma) for k in range(len(rig))]
         views.prompts = prompts
         nfe0 = denoiser.nfe
+        if lines:
+            log.info("stage 1 (MVIS): %d views, %d steps", len(rig), s.steps)
         r1 = mvis(denoiser, schedule, views, cfg, valid, _generator(dev, cfg.seed, 1), progress)
         tex1, painted1, rmse1 = r1.textures, r1.painted, r1.consistency_rmse
         times["stage1"] = time.perf_counter() - t0
-        _write_stage1(run, scene, r1, prompts)
+        _write_stage1(run, scene, r1, views, prompts, note)
         atomic_write(st1 / "done.json", json.dumps({"consistency_rmse": rmse1, "time_s": times["stage1"],
                                                     "nfe": denoiser.nfe - nfe0, "prompts": prompts}))
         run.log(f"stage 1 done in {times['stage1']:.1f} s, consistency RMSE {rmse1:.4f}")
+        if lines:
+            log.info("stage 1 done in %.1f s (consistency RMSE %.4f); elapsed %.1f s", times["stage1"], rmse1,
+                     time.perf_counter() - t_start)
     cov1 = coverage(scene, maps, painted1)
 
     metrics = {"fingerprint": run.fp, "model": models.name, "real_weights": models.real_weights,
@@ -236,8 +246,8 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     if not opts.stage1_only and s.use_mvrs:
         from .sampling.mvrs import repaint_scene
         final_tex, final_painted, inst_rows, rmse2 = repaint_scene(
-            run, scene, cfg, rast, maps, sizes, valid, tex1, painted1, denoiser, schedule, res, times, progress,
-            lambda *salt: _generator(dev, cfg.seed, *salt))
+            run, scene, cfg, rast, maps, sizes, valid, tex1, painted1, denoiser, schedule, res, times, opts.quiet,
+            lambda *salt: _generator(dev, cfg.seed, *salt), note)
         metrics["instances"] = inst_rows
         metrics["consistency_rmse_stage2"] = rmse2
     metrics["nfe"] = denoiser.nfe
@@ -246,7 +256,9 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
 
     if not opts.stage1_only:
         from .export import export_all
-        metrics.update(export_all(run.root, scene, final_tex, final_painted, cfg, rast))
+        if lines:
+            log.info("exports and previews")
+        metrics.update(export_all(run.root, scene, final_tex, final_painted, cfg, rast, note))
     metrics["peak_mem_bytes"] = peak_memory(dev)
     times["total"] = time.perf_counter() - t_start
     if opts.profile:
@@ -260,16 +272,16 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     return metrics
 
 
-def _write_stage1(run: RunFolder, scene: Scene, r1, prompts: list[str]) -> None:
-    from .imaging import contact_sheet, save_png
+def _write_stage1(run: RunFolder, scene: Scene, r1, views, prompts: list[str], note: str) -> None:
+    from .imaging import save_png, views_sheet
 
     st1 = run.root / "stage1"
     texture_pngs(st1 / "textures", scene, r1.textures)
     imgs = r1.images.cpu().numpy()
     for k, img in enumerate(imgs):
         save_png(st1 / "views" / f"view{k:02d}.png", img)
-    sheet = contact_sheet([[img] for img in imgs], [f"view {k}" for k in range(len(imgs))], ["final image"],
-                          title=f"stage 1 (MVIS): {prompts[0] if prompts else ''}", cell=256)
+    sheet = views_sheet(views.control.cpu().numpy(), imgs, r1.rendered.cpu().numpy(),
+                        f"stage 1 (MVIS): {prompts[0] if prompts else ''}{note}")
     save_png(st1 / "contact.png", sheet)
     # A stage-1-only run is complete with these; the full run's previews/contact.png comes with the exports.
     save_png(run.root / "contact.png", sheet)

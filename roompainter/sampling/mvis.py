@@ -24,7 +24,9 @@ class StageResult:
     textures: TextureSet        # merged from the final views, seam-padded
     painted: torch.Tensor       # (sum T^2,) bool
     images: torch.Tensor        # (N, H, W, 3) each view's final decoded image
+    rendered: torch.Tensor      # (N, H, W, 3) the merged, padded texture rendered back into each view
     consistency_rmse: float     # RMSE between final images and the texture rendered back, foreground pixels
+    known: torch.Tensor | None = None   # (N, H, W) stage 2: the painted coverage P the views started from
 
 
 def consistency_rmse(images: torch.Tensor, rendered: torch.Tensor, mask: torch.Tensor) -> float:
@@ -51,7 +53,7 @@ def finish(views: RigViews, images: torch.Tensor, valid: torch.Tensor, cfg: Conf
     padded = pad_textures(tex, valid, painted, cfg.texture.pad_radius, instances)
     rendered = views.projector.render(padded)
     fg = views.mask
-    return StageResult(padded, painted, images, consistency_rmse(images, rendered, fg))
+    return StageResult(padded, painted, images, rendered, consistency_rmse(images, rendered, fg))
 
 
 def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, steps: list,

@@ -15,14 +15,15 @@ import time
 
 import torch
 import torch.nn.functional as F
-from tqdm import tqdm
 
 from ..cameras import furniture_rig, room_rig
 from ..config import Config
 from ..diffusion.ddpm import DDPMSchedule
 from ..diffusion.denoiser import Denoiser
-from ..files import atomic_npz
 from ..diffusion.prompts import direction_word, furniture_prompt, room_frame_prompt
+from ..files import atomic_npz
+from ..imaging import save_png, views_sheet
+from ..progress import Progress
 from ..render.texturing import TextureSet
 from .fill_views import add_fill_views
 from .mvis import StageResult, finish, sample
@@ -57,7 +58,9 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
 
     steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvrs", use_integration=cfg.sampler.use_mvis)
     x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc, after_step=repaint)
-    return finish(views, denoiser.decode(x), valid, cfg, base=base, instances=views.projector.paint_instances)
+    r = finish(views, denoiser.decode(x), valid, cfg, base=base, instances=views.projector.paint_instances)
+    r.known = cov
+    return r
 
 
 def instance_rig(scene, k: int, cfg: Config, res: int, rast=None, texel_maps=None, sizes=None):
@@ -96,7 +99,8 @@ def instance_prompts(scene, k: int, rig, holistic: str) -> list[str]:
 
 
 def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: TextureSet, painted1: torch.Tensor,
-                  denoiser: Denoiser, schedule: DDPMSchedule, res: int, times: dict, progress: bool, generator_for):
+                  denoiser: Denoiser, schedule: DDPMSchedule, res: int, times: dict, quiet: bool, generator_for,
+                  title_note: str = ""):
     """Stage 2 over every instance (resuming from the run folder). Returns (textures, painted, instance rows,
     mean stage-2 consistency RMSE).
 
@@ -113,7 +117,7 @@ def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: Textu
     rows, rmses = [], []
     t_stage = time.perf_counter()
     done_before = 0.0
-    bar = tqdm(total=len(scene), desc="stage 2", unit="inst", disable=not progress)
+    prog = Progress(len(scene), "stage 2", "inst", quiet)
     for k, inst in enumerate(scene.instances):
         sl = slice(offs[k], offs[k + 1])
         path = run.instance_path(k, inst.name)
@@ -126,27 +130,32 @@ def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: Textu
             denoiser.nfe += nfe
             done_before += t_inst
             run.log(f"instance {inst.name}: already done, skipped")
+            what = f"{inst.name} done before (skipped)"
         else:
             t0 = time.perf_counter()
             nfe0 = denoiser.nfe
             views = instance_views(scene, k, cfg, res, rast, maps, sizes)
             n_views, prompts = len(views.rig), views.prompts
-            bar.set_postfix_str(inst.name)
-            r = mvrs(denoiser, schedule, views, cfg, valid, (tex1, painted1), generator_for(2, k), progress,
+            prog.set_postfix(inst.name)
+            r = mvrs(denoiser, schedule, views, cfg, valid, (tex1, painted1), generator_for(2, k), prog.bar_on,
                      desc=inst.name)
             t_inst, rmse, nfe = time.perf_counter() - t0, r.consistency_rmse, denoiser.nfe - nfe0
             final.data[sl] = r.textures.data[sl]
             final_painted[sl] = r.painted[sl]
+            save_png(path.with_suffix(".png"), views_sheet(
+                views.control.cpu().numpy(), r.images.cpu().numpy(), r.rendered.cpu().numpy(),
+                f"stage 2 (MVRS), {inst.name}: {n_views} views, {prompts[0]}{title_note}", r.known.cpu().numpy()))
             atomic_npz(path, texels=r.textures.data[sl].cpu().numpy(), painted=r.painted[sl].cpu().numpy(),
                        time_s=t_inst, consistency_rmse=rmse, nfe=nfe, prompts=np.array(prompts), views=n_views)
             run.log(f"instance {inst.name}: repainted in {t_inst:.1f} s ({n_views} views)")
+            what = f"{inst.name} repainted in {t_inst:.1f} s ({n_views} views)"
         times["instances"][inst.name] = t_inst
         rmses.append(rmse)
         rows.append({"name": inst.name, "category": inst.category, "kind": inst.kind,
                      "coverage_stage1": coverage(scene, maps, painted1, {k}),
                      "coverage": coverage(scene, maps, final_painted, {k}), "views": n_views, "time_s": t_inst,
                      "consistency_rmse": rmse})
-        bar.update(1)
-    bar.close()
+        prog.update(what, skipped=what.endswith("(skipped)"))
+    prog.close()
     times["stage2"] = time.perf_counter() - t_stage + done_before
     return final, final_painted, rows, float(sum(rmses) / max(len(rmses), 1))
