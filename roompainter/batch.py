@@ -73,6 +73,9 @@ class BatchOptions:
     local_cpus: int | None = None     # CPUs of a local Ray instance (default: all of this machine's)
     retries: int = 2
     retry_failed: bool = False
+    # Seconds a job may run before it is stopped and reported as timed out (never retried). None: the
+    # default, TINY_JOB_TIMEOUT_S for jobs of the tiny model and no limit for the others; 0: no limit.
+    job_timeout: float | None = None
     use_ray: bool = True
     device: str = "auto"
     quiet: bool = False
@@ -256,8 +259,9 @@ def _models_for(cfg: Config, device: str):
     return m, True
 
 
-def run_job(job: Job, out: str | Path, base: dict, device: str = "auto") -> dict:
-    """Run one job (resuming its folder). Never raises: returns {"status": "done" | "failed", ...}."""
+def run_job(job: Job, out: str | Path, base: dict, device: str = "auto", reraise: tuple = ()) -> dict:
+    """Run one job (resuming its folder). Never raises (but the `reraise` types): returns {"status": "done" |
+    "failed", ...}."""
     from .pipeline import paint
 
     out = Path(out)
@@ -273,6 +277,8 @@ def run_job(job: Job, out: str | Path, base: dict, device: str = "auto") -> dict
         res.update(status="failed", kind="input", error=str(e))
     except RoomPainterError as e:
         res.update(status="failed", kind="error", error=str(e))
+    except reraise:
+        raise
     except Exception as e:  # noqa: BLE001 - a job's failure must not stop the batch
         res.update(status="failed", kind="error", error=f"{type(e).__name__}: {e}", traceback=traceback.format_exc())
     res["time_s"] = time.perf_counter() - t0
@@ -280,6 +286,53 @@ def run_job(job: Job, out: str | Path, base: dict, device: str = "auto") -> dict
 
 
 # -- the batch ----------------------------------------------------------------------------------------------
+# The tiny model paints the sample room in about 8 minutes on 2 CPU cores: a tiny job still running after an
+# hour is stuck. Real models have no default limit (a large room on a slow GPU may take many hours).
+TINY_JOB_TIMEOUT_S = 3600.0
+
+
+class JobTimeout(BaseException):
+    """Raised by the alarm in a job past its time limit; a BaseException, so that no `except Exception` on
+    the way (a loader's fallback, a worker's error report) can swallow it."""
+
+
+def job_timeout(job: Job, base: dict, opts: BatchOptions) -> float | None:
+    """The time limit of `job` in seconds, or None for none (see BatchOptions.job_timeout)."""
+    if opts.job_timeout is not None:
+        return opts.job_timeout or None
+    model = job.model or base.get("model", {}).get("name", "auto")
+    return TINY_JOB_TIMEOUT_S if model == "tiny" else None
+
+
+def _timed_out(job: Job, limit: float, t: float) -> dict:
+    return {"id": job.id, "status": "failed", "kind": "timeout", "time_s": t,
+            "error": f"timed out after {limit:g} s (--job-timeout); stopped"}
+
+
+def _run_with_alarm(job: Job, out: Path, base: dict, device: str, limit: float | None) -> dict:
+    """run_job in this process, stopped by SIGALRM after `limit` seconds (the main thread only; a single
+    native call that never returns is stopped when it does)."""
+    import signal
+    import threading
+
+    if not limit or threading.current_thread() is not threading.main_thread() or not hasattr(signal, "SIGALRM"):
+        return run_job(job, out, base, device)
+
+    def alarm(signum, frame):
+        raise JobTimeout()
+
+    old = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_REAL, limit)
+    t0 = time.perf_counter()
+    try:
+        return run_job(job, out, base, device, reraise=(JobTimeout,))
+    except JobTimeout:
+        return _timed_out(job, limit, time.perf_counter() - t0)
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
 class _Runner:
     """Submits jobs and yields their results as they finish: Ray tasks, or one after another here."""
 
@@ -287,6 +340,7 @@ class _Runner:
         self.out, self.base, self.opts = out, base.to_dict(), opts
         self.ray = None
         self.pending: dict = {}
+        self.started: dict = {}           # Ray ref -> when it was submitted (its time limit counts from there)
         self.queue: list[Job] = []
         if opts.use_ray:
             try:
@@ -313,7 +367,9 @@ class _Runner:
         if self.ray is None:
             self.queue.append(job)
         else:
-            self.pending[self.task.remote(job, str(self.out), self.base, self.opts.device)] = job
+            ref = self.task.remote(job, str(self.out), self.base, self.opts.device)
+            self.pending[ref] = job
+            self.started[ref] = time.perf_counter()
 
     @property
     def running(self) -> int:
@@ -324,11 +380,22 @@ class _Runner:
         while self.queue or self.pending:
             if self.ray is None:
                 job = self.queue.pop(0)
-                yield job, run_job(job, self.out, self.base, self.opts.device)
+                yield job, _run_with_alarm(job, self.out, self.base, self.opts.device,
+                                           job_timeout(job, self.base, self.opts))
                 continue
-            ready, _ = self.ray.wait(list(self.pending), num_returns=1)
+            ready, _ = self.ray.wait(list(self.pending), num_returns=1, timeout=1.0)
+            now = time.perf_counter()
+            for ref in [r for r in self.pending if r not in ready]:
+                limit = job_timeout(self.pending[ref], self.base, self.opts)
+                if limit and now - self.started[ref] > limit:
+                    self.ray.cancel(ref, force=True)     # kills the worker process, whatever it is doing
+                    job = self.pending.pop(ref)
+                    yield job, _timed_out(job, limit, now - self.started.pop(ref))
+            if not ready:
+                continue
             ref = ready[0]
             job = self.pending.pop(ref)
+            self.started.pop(ref, None)
             try:
                 res = self.ray.get(ref)
             except Exception as e:  # noqa: BLE001 - the worker died (out of memory, a crash): retry it
@@ -382,7 +449,7 @@ def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions
             runner.submit(job)
         bar.set_postfix(running=runner.running, failed=failed)
         for job, res in runner.results():
-            if res["status"] != "done" and attempts[job.id] <= opts.retries:
+            if res["status"] != "done" and res.get("kind") != "timeout" and attempts[job.id] <= opts.retries:
                 log.warning("job %s failed (attempt %d of %d): %s; retrying", job.id, attempts[job.id],
                             opts.retries + 1, res.get("error", ""))
                 attempts[job.id] += 1

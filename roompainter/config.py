@@ -208,6 +208,8 @@ class Config:
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "Config":
+        if not isinstance(data, dict):
+            raise ConfigError(f"a config must be a table/object of keys (got a {type(data).__name__})")
         cfg = cls()
         _update(cfg, data, "")
         return cfg
@@ -250,6 +252,9 @@ class Config:
                 raise ConfigError(f"config keys 'sampler.{name}.*': phase boundaries must satisfy 1 >= first_end "
                                   f">= integrate_end >= alternate_end >= 0 (got {ph.first_end}, "
                                   f"{ph.integrate_end}, {ph.alternate_end})")
+        if self.sampler.steps > self.sampler.train_timesteps:
+            raise ConfigError(f"config key 'sampler.steps' must be at most sampler.train_timesteps "
+                              f"({self.sampler.train_timesteps}); got {self.sampler.steps}")
         if self.rigs.far <= self.rigs.near:
             raise ConfigError(f"config key 'rigs.far' must be larger than rigs.near ({self.rigs.near})")
         if self.atlas.max_size < self.atlas.min_size:
@@ -285,11 +290,11 @@ def _fov(v: float) -> bool:
 _CHECKS: list[tuple[str, Any, str]] = [
     ("scene.scale", lambda v: v > 0, "positive"),
     ("sampler.steps", _at_least(1), "at least 1"),
-    ("sampler.train_timesteps", _at_least(1), "at least 1"),
+    ("sampler.train_timesteps", _at_least(2), "at least 2"),
     ("sampler.chunk", _at_least(1), "at least 1"),
     ("sampler.sigma", lambda v: 0.0 <= v < 1.0, "in [0, 1)"),
     ("render.res", lambda v: v >= 0 and v % 8 == 0, "0 (the model's size) or a positive multiple of 8"),
-    ("render.previews", _at_least(0), "at least 0"),
+    ("render.previews", _at_least(1), "at least 1 (novel_view_unpainted is measured on them)"),
     ("render.preview_res", _at_least(8), "at least 8"),
     ("render.backend", lambda v: v in ("gl", "torch"), "'gl' or 'torch'"),
     ("stage2.context", lambda v: v in ("instance", "scene"), "'instance' or 'scene'"),
@@ -365,9 +370,38 @@ def _update(node: Any, data: dict[str, Any], prefix: str) -> None:
                 raise ConfigError(f"config key '{prefix}{k}' is a section; give it a table/object")
             _update(cur, v, f"{prefix}{name}.")
         else:
-            ftype = types[name]
-            if typing.get_origin(ftype) is tuple:
-                v = tuple(v)
-            elif ftype is float and isinstance(v, int):
-                v = float(v)
-            setattr(node, name, v)
+            setattr(node, name, _typed(v, types[name], prefix + k))
+
+
+def _typed(v: Any, ftype: Any, key: str) -> Any:
+    """A value from a config file, checked against its field's type: 2.5 is not a step count, "abc" is not
+    a resolution and 3 is not a prompt (JSON and TOML carry types, so nothing is converted but int -> float
+    and list -> tuple)."""
+    origin = typing.get_origin(ftype)
+
+    def bad(want: str):
+        return ConfigError(f"config key '{key}' must be {want} (got {v!r})")
+
+    if ftype is bool:
+        if not isinstance(v, bool):
+            raise bad("true or false")
+        return v
+    if ftype is int:
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise bad("a whole number")
+        return v
+    if ftype is float:
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise bad("a number")
+        return float(v)
+    if ftype is str:
+        if not isinstance(v, str):
+            raise bad("a string")
+        return v
+    if origin in (list, tuple):
+        if not isinstance(v, (list, tuple)):
+            raise bad("a list")
+        (inner, *_) = typing.get_args(ftype) or (str,)
+        items = [_typed(x, inner, key) for x in v]
+        return tuple(items) if origin is tuple else items
+    return v

@@ -21,3 +21,8 @@ class RenderError(RoomPainterError):
 
 class ModelError(RoomPainterError):
     pass
+
+
+class DamagedFileError(RoomPainterError):
+    """A file RoomPainter wrote earlier is truncated or garbage (a run killed mid-write on another tool, a
+    full disk): the message names it."""

@@ -8,7 +8,6 @@ this machine; otherwise the table says they are unavailable and why. They are ne
 """
 from __future__ import annotations
 
-import json
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,7 +16,8 @@ import numpy as np
 import torch
 
 from .config import Config
-from .errors import RoomPainterError
+from .errors import DamagedFileError, RoomPainterError
+from .files import read_json, read_npz, read_png
 
 CLIP_MODEL, CLIP_PRETRAINED = "ViT-B-32", "laion2b_s34b_b79k"
 AESTHETIC_CLIP = ("ViT-L-14", "openai")
@@ -49,21 +49,27 @@ def load_run(root: str | Path, device: str = "cpu") -> Run:
         if not (root / f).exists():
             raise RoomPainterError(f"{root}: not a finished RoomPainter run (no {f})")
     cfg = Config.load(root / "config.json")
-    meta = json.loads((root / "run.json").read_text())
-    metrics = json.loads((root / "metrics.json").read_text())
+    meta, metrics = read_json(root / "run.json"), read_json(root / "metrics.json")
+    for name, d in (("run.json", meta), ("metrics.json", metrics)):
+        if not isinstance(d, dict):
+            raise DamagedFileError(f"{root / name}: damaged (not a JSON object)")
     scene = unwrap_scene(load_scene(meta.get("scene"), cfg.scene, room=meta.get("room"),
                                     future_dir=meta.get("future_dir")), cfg.atlas)
     tex = load_textures(root / "textures", scene)
-    with np.load(root / "stage1" / "painted.npz") as z:
-        painted1 = torch.from_numpy(z["painted"])
-        tex1 = TextureSet(tex.sizes, torch.from_numpy(z["texels"]))
+    z = read_npz(root / "stage1" / "painted.npz", ("painted", "texels"))
+    if len(z["painted"]) != tex.data.shape[0] or z["texels"].shape != tuple(tex.data.shape):
+        raise DamagedFileError(f"{root / 'stage1' / 'painted.npz'}: its texels do not match the run's atlases")
+    painted1 = torch.from_numpy(z["painted"])
+    tex1 = TextureSet(tex.sizes, torch.from_numpy(z["texels"]))
     painted = painted1.clone()
     offs = tex.offsets
     for k, inst in enumerate(scene.instances):
         p = instance_file(root, k, inst.name)
         if p.exists():
-            with np.load(p) as z:
-                painted[offs[k]:offs[k + 1]] = torch.from_numpy(z["painted"])
+            part = read_npz(p, ("painted",))["painted"]
+            if len(part) != offs[k + 1] - offs[k]:
+                raise DamagedFileError(f"{p}: its texels do not match the run's atlas")
+            painted[offs[k]:offs[k + 1]] = torch.from_numpy(part)
     dev = torch.device(device)
     return Run(root, cfg, metrics, scene, tex.to(dev), painted.to(dev), painted1.to(dev), tex1.to(dev))
 
@@ -91,8 +97,7 @@ def model_free_metrics(run: Run, rast=None) -> tuple[dict, torch.Tensor]:
     # Stage 1: each view's final image (stage1/views) against the stage-1 texture rendered into it.
     views = sorted((run.root / "stage1" / "views").glob("view*.png"))
     if views:
-        from PIL import Image
-        imgs = torch.from_numpy(np.stack([np.asarray(Image.open(v).convert("RGB"), np.float32) / 255 for v in views]))
+        imgs = torch.from_numpy(np.stack([read_png(v).astype(np.float32) / 255 for v in views]))
         res = imgs.shape[1]
         g1 = rast.gbuffers(global_rig(scene, cfg.rigs, res).cameras)
         r1 = render(run.textures1, g1, background=cfg.texture.background)

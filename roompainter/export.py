@@ -15,7 +15,8 @@ import torch
 
 from .cameras import Camera
 from .config import Config
-from .files import atomic_write, slug, text_safe
+from .errors import DamagedFileError
+from .files import atomic_write, read_png, slug, text_safe
 from .imaging import contact_sheet, save_png, to_uint8
 from .render.texturing import TextureSet, render
 from .scene.model import Scene
@@ -149,15 +150,23 @@ def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor,
 
 
 def load_textures(folder: Path, scene: Scene) -> TextureSet:
-    """Read a run's textures/ back into a TextureSet for `scene` (unwrapped with the run's config)."""
-    from PIL import Image
+    """Read a run's textures/ back into a TextureSet for `scene` (unwrapped with the run's config).
 
+    Raises:
+        DamagedFileError: naming the folder or PNG that is missing, truncated or of the wrong size.
+    """
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise DamagedFileError(f"{folder}: missing (the run's final textures)")
     sizes = [int(i.texture_size or 0) for i in scene.instances]
     tex = TextureSet.zeros(sizes, 3)
     for k, inst in enumerate(scene.instances):
-        p = Path(folder) / f"{k:03d}_{slug(inst.name)}.png"
-        if sizes[k] and p.exists():
-            img = np.asarray(Image.open(p).convert("RGB"), dtype=np.float32) / 255.0
-            if img.shape[0] == sizes[k]:
-                tex.view(k)[:] = torch.from_numpy(img)
+        if not sizes[k]:
+            continue
+        p = folder / f"{k:03d}_{slug(inst.name)}.png"
+        img = read_png(p)
+        if img.shape[:2] != (sizes[k], sizes[k]):
+            raise DamagedFileError(f"{p}: {img.shape[1]}x{img.shape[0]} texels, but the run's atlas is "
+                                   f"{sizes[k]}x{sizes[k]}")
+        tex.view(k)[:] = torch.from_numpy(img.astype(np.float32) / 255.0)
     return tex

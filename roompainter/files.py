@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .errors import DamagedFileError
+
 # What a run writes while a file is on its way: `atomic_*` name their temporary files `.<random><suffix>`.
 PARTIAL_SUFFIX = ".partial"
 
@@ -52,3 +54,44 @@ def atomic_npz(path: Path, **arrays) -> None:
         np.savez_compressed(f, **arrays)
     os.chmod(tmp, 0o644)
     os.replace(tmp, path)
+
+
+def read_json(path: Path) -> object:
+    """A JSON file RoomPainter wrote; DamagedFileError naming it when it is missing, unreadable or garbage."""
+    import json
+
+    try:
+        return json.loads(Path(path).read_text())
+    except FileNotFoundError:
+        raise DamagedFileError(f"{path}: missing") from None
+    except (OSError, UnicodeDecodeError, ValueError) as e:
+        raise DamagedFileError(f"{path}: unreadable or damaged JSON ({type(e).__name__})") from None
+
+
+def read_npz(path: Path, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
+    """The named arrays of an .npz RoomPainter wrote, read whole; DamagedFileError naming the file when it is
+    missing, truncated or lacks one of them."""
+    import zipfile
+
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return {k: z[k] for k in keys}
+    except FileNotFoundError:
+        raise DamagedFileError(f"{path}: missing") from None
+    except KeyError as e:
+        raise DamagedFileError(f"{path}: damaged (no array {e})") from None
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:
+        raise DamagedFileError(f"{path}: truncated or damaged ({type(e).__name__})") from None
+
+
+def read_png(path: Path) -> np.ndarray:
+    """(H, W, 3) uint8 of a PNG RoomPainter wrote; DamagedFileError naming it when missing or truncated."""
+    from PIL import Image, UnidentifiedImageError
+
+    try:
+        with Image.open(path) as im:
+            return np.asarray(im.convert("RGB"))
+    except FileNotFoundError:
+        raise DamagedFileError(f"{path}: missing") from None
+    except (OSError, ValueError, UnidentifiedImageError, SyntaxError) as e:
+        raise DamagedFileError(f"{path}: truncated or damaged image ({type(e).__name__})") from None

@@ -2,8 +2,6 @@
 from __future__ import annotations
 
 import colorsys
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -17,16 +15,16 @@ def to_uint8(img: np.ndarray) -> np.ndarray:
 
 def save_png(path: str | Path, img: np.ndarray) -> None:
     """Write (H, W), (H, W, 3) or (H, W, 4), float in [0, 1] or uint8, atomically."""
+    import io
+
+    from .files import atomic_write
+
     a = np.asarray(img)
     if a.dtype != np.uint8:
         a = to_uint8(a)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".png.tmp")
-    os.close(fd)
-    Image.fromarray(a).save(tmp, format="PNG")
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
+    buf = io.BytesIO()
+    Image.fromarray(a).save(buf, format="PNG")
+    atomic_write(Path(path), buf.getvalue())
 
 
 def palette(k: int) -> np.ndarray:

@@ -20,22 +20,24 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import os
 import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
 import torch
 
 from .atlas import unwrap_scene
 from .cameras import global_rig
 from .config import Config
-from .errors import RoomPainterError, SceneError
-from .files import atomic_npz, atomic_write, slug
+from .devices import resolve_device
+from .errors import DamagedFileError, RoomPainterError, SceneError
+from .files import PARTIAL_SUFFIX, atomic_npz, atomic_write, read_json, read_npz, slug
 from .render import make_rasterizer
 from .render.texturing import TextureSet
 from .scene import load_scene
+from .scene.load import check_scene_path
 from .scene.model import Scene
 
 log = logging.getLogger("roompainter")
@@ -84,14 +86,28 @@ def fingerprint(cfg: Config, opts: RunOptions) -> str:
     return hashlib.sha256(key.encode()).hexdigest()[:16]
 
 
+# What a run writes into its folder, relative paths with glob patterns: --force removes these and nothing else.
+RUN_OUTPUTS = ("config.json", "run.json", "metrics.json", "log.txt", "contact.png", "textured.glb", "textured.obj",
+               "textured.mtl", "stage1/done.json", "stage1/painted.npz", "stage1/contact.png", "stage1/textures/*.png",
+               "stage1/views/view*.png", "instances/*.npz", "instances/*.png", "textures/*.png",
+               "previews/preview*.png", "previews/contact.png")
+RUN_FOLDERS = ("", "stage1", "stage1/textures", "stage1/views", "instances", "textures", "previews")
+
+
 class RunFolder:
-    """The run folder: settings check, atomic writes, and what is already done."""
+    """The run folder: settings check, atomic writes, and what is already done.
+
+    Every finished piece (stage 1's done.json, each instance's npz) carries the fingerprint of the settings
+    it was made with, so a resumed run trusts only pieces that are whole and made with its own settings, and
+    recomputes the others, saying why in log.txt.
+    """
 
     def __init__(self, root: str | Path, cfg: Config, opts: RunOptions):
         self.root = Path(root)
         self.cfg = cfg
         self.opts = opts
         self.fp = fingerprint(cfg, opts)
+        self._notes: list[str] = []     # said in log.txt once the folder is open
 
     @property
     def complete(self) -> bool:
@@ -99,42 +115,105 @@ class RunFolder:
         p = self.root / "metrics.json"
         try:
             return json.loads(p.read_text()).get("fingerprint") == self.fp
-        except (OSError, ValueError):
+        except (OSError, ValueError, AttributeError):
             return False
+
+    def _has_work(self) -> bool:
+        return (self.root / "stage1" / "done.json").exists() or any((self.root / "instances").glob("*.npz"))
+
+    def _clear(self) -> None:
+        """Remove what a run writes (RUN_OUTPUTS), never anything else, then the run's folders left empty."""
+        for pattern in RUN_OUTPUTS:
+            for p in self.root.glob(pattern):
+                if p.is_file() or p.is_symlink():
+                    p.unlink()
+        for sub in sorted(RUN_FOLDERS, key=len, reverse=True):
+            d = self.root / sub
+            if sub and d.is_dir() and not any(d.iterdir()):
+                d.rmdir()
+
+    def _check_writable(self) -> None:
+        root = self.root
+        if root.exists() and not root.is_dir():
+            raise RoomPainterError(f"--out {root}: is a file, not a folder")
+        try:
+            root.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise RoomPainterError(f"--out {root}: cannot create the run folder ({e.strerror or e})") from None
+        try:
+            probe = root / f".write-test-{os.getpid()}.partial"
+            probe.write_bytes(b"")
+            probe.unlink()
+        except OSError as e:
+            raise RoomPainterError(f"--out {root}: cannot write into the folder ({e.strerror or e})") from None
 
     def open(self) -> None:
         meta = self.root / "run.json"
+        if self.root.is_dir() and any(self.root.iterdir()) and not meta.exists():
+            raise RoomPainterError(f"{self.root}: folder exists, is not empty and holds no RoomPainter run "
+                                   f"(no run.json); --force only replaces run folders; use another --out")
         if meta.exists():
-            old = json.loads(meta.read_text())
-            if old.get("fingerprint") != self.fp:
-                if not self.opts.force:
+            try:
+                old = json.loads(meta.read_text())
+                old_fp = old.get("fingerprint") if isinstance(old, dict) else None
+            except (OSError, ValueError):
+                old_fp = None
+                self._notes.append("run.json was unreadable: rewritten; finished pieces are checked one by one")
+            if old_fp is not None and old_fp != self.fp:
+                if self._has_work() and not self.opts.force:
                     raise RoomPainterError(
                         f"{self.root}: holds a run made with different settings or scene; use another --out, or "
                         f"--force to discard it")
-                for sub in ("stage1", "instances"):
-                    for p in sorted((self.root / sub).rglob("*"), reverse=True) if (self.root / sub).exists() else []:
-                        p.unlink() if p.is_file() else p.rmdir()
-        elif self.root.exists() and any(self.root.iterdir()) and not self.opts.force:
-            raise RoomPainterError(f"{self.root}: folder exists and is not a RoomPainter run; use another --out "
-                                   f"or --force")
-        self.root.mkdir(parents=True, exist_ok=True)
-        for stale in self.root.rglob(".*.partial"):   # left by a run killed mid-write
-            stale.unlink()
+                self._clear()
+                self._notes.append("the folder held a run with other settings: "
+                                   + ("discarded (--force)" if self.opts.force else "it had no finished work"))
+        self._check_writable()
+        for sub in RUN_FOLDERS:   # temporary files of a run killed mid-write
+            d = self.root / sub
+            for stale in d.glob(f".*{PARTIAL_SUFFIX}") if d.is_dir() else []:
+                stale.unlink()
         # Absolute paths, so that `roompainter eval` finds the scene from any working directory.
         absolute = lambda p: str(Path(p).resolve()) if p else None  # noqa: E731
         atomic_write(meta, json.dumps({"fingerprint": self.fp, "scene": absolute(self.opts.scene),
                                        "room": self.opts.room, "future_dir": absolute(self.opts.future_dir),
                                        "created": time.time()}, indent=2))
         self.cfg.save(self.root / "config.json")
+        for note in self._notes:
+            self.log(note)
 
     def log(self, msg: str) -> None:
         with open(self.root / "log.txt", "a") as f:
             f.write(f"{time.strftime('%Y-%m-%d %H:%M:%S')} {msg}\n")
 
-    # stage 1
-    @property
-    def stage1_done(self) -> bool:
-        return (self.root / "stage1" / "done.json").exists()
+    def load_stage1(self) -> dict | None:
+        """Stage 1's saved result ({done.json's keys, texels, painted}) when whole and made with these
+        settings; None (with the reason in log.txt) when it must be computed."""
+        st1 = self.root / "stage1"
+        if not (st1 / "done.json").exists():
+            return None
+        try:
+            done = read_json(st1 / "done.json")
+            if not isinstance(done, dict) or done.get("fingerprint") != self.fp:
+                raise DamagedFileError(f"{st1 / 'done.json'}: made with other settings or damaged")
+            arrays = read_npz(st1 / "painted.npz", ("texels", "painted"))
+        except DamagedFileError as e:
+            self.log(f"stage 1: recomputed: {e}")
+            return None
+        return {**done, **arrays}
+
+    def load_instance(self, k: int, name: str) -> dict | None:
+        """Instance k's saved stage-2 result when whole and made with these settings, else None (logged)."""
+        path = self.instance_path(k, name)
+        if not path.exists():
+            return None
+        try:
+            z = read_npz(path, ("texels", "painted", "time_s", "consistency_rmse", "nfe", "views", "fingerprint"))
+            if str(z["fingerprint"]) != self.fp:
+                raise DamagedFileError(f"{path}: made with other settings")
+        except DamagedFileError as e:
+            self.log(f"instance {name}: recomputed: {e}")
+            return None
+        return z
 
     def instance_path(self, k: int, name: str) -> Path:
         return instance_file(self.root, k, name)
@@ -160,6 +239,30 @@ def _generator(device: torch.device, seed: int, *salt: int) -> torch.Generator:
     return g
 
 
+# Host/GPU bytes per pixel of one view that a sampling stage holds at once: G-buffers (40), depth control,
+# images and renders (about 60), the projector's taps (about 100) and the networks' activations at the
+# smallest widths (the rest); a lower bound, used only to refuse sizes that cannot fit.
+BYTES_PER_VIEW_PIXEL = 400
+
+
+def check_memory(cfg: Config, device) -> None:
+    """RoomPainterError with the estimate when `render.res` cannot fit in this machine's memory (a view
+    resolution of 100000 would ask for terabytes)."""
+    res = cfg.render.res
+    if not res:
+        return
+    views = max(cfg.rigs.global_.views, cfg.rigs.room.views, cfg.rigs.furniture.views) + cfg.rigs.fill.max_views
+    need = BYTES_PER_VIEW_PIXEL * res * res * views
+    if getattr(device, "type", str(device)) == "cuda":
+        import torch
+        have, what = torch.cuda.mem_get_info(device)[1], "GPU memory"
+    else:
+        have, what = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"), "memory"
+    if need > have:
+        raise RoomPainterError(f"--res {res} needs at least {need / 2**30:.0f} GiB for {views} views "
+                               f"({what} here: {have / 2**30:.0f} GiB); lower --res")
+
+
 def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     """Run (or resume) a painting into opts.out. Returns metrics.json's content.
 
@@ -179,6 +282,11 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     cfg.validate()
     progress = not opts.quiet and sys.stderr.isatty()
     lines = not opts.quiet and not progress     # no terminal for the bars: one log line per stage/instance
+    # Everything that can be refused is refused before any file is written or any model loads.
+    if opts.scene is not None:
+        check_scene_path(opts.scene)
+    device = resolve_device(opts.device) if models is None else models.device
+    check_memory(cfg, device)
     run = RunFolder(opts.out, cfg, opts)
     scene = load_scene(opts.scene, cfg.scene, room=opts.room, future_dir=opts.future_dir)
     for w in scene.warnings:
@@ -187,7 +295,7 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     run.log(f"scene {scene.source}: {len(scene)} instances, {scene.triangles} triangles")
     reset_peak_memory()
     if models is None:
-        models = load_models(cfg.model.name, opts.device, cfg.model.dtype, cfg.model.fp16_fix_vae)
+        models = load_models(cfg.model.name, device, cfg.model.dtype, cfg.model.fp16_fix_vae)
     dev = models.device
     if not models.real_weights:
         print(TINY_BANNER, file=sys.stderr)
@@ -208,11 +316,10 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
 
     # -- stage 1 ---------------------------------------------------------------------------------------------
     st1 = run.root / "stage1"
-    if run.stage1_done:
-        done = json.loads((st1 / "done.json").read_text())
-        with np.load(st1 / "painted.npz") as z:
-            tex1 = TextureSet(sizes, torch.from_numpy(z["texels"]).to(dev))
-            painted1 = torch.from_numpy(z["painted"]).to(dev)
+    done = run.load_stage1()
+    if done is not None:
+        tex1 = TextureSet(sizes, torch.from_numpy(done["texels"]).to(dev))
+        painted1 = torch.from_numpy(done["painted"]).to(dev)
         rmse1 = done["consistency_rmse"]
         times["stage1"] = done["time_s"]
         denoiser.nfe += done["nfe"]
@@ -232,7 +339,8 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
         times["stage1"] = time.perf_counter() - t0
         _write_stage1(run, scene, r1, views, prompts, note)
         atomic_write(st1 / "done.json", json.dumps({"consistency_rmse": rmse1, "time_s": times["stage1"],
-                                                    "nfe": denoiser.nfe - nfe0, "prompts": prompts}))
+                                                    "nfe": denoiser.nfe - nfe0, "prompts": prompts,
+                                                    "fingerprint": run.fp}))
         run.log(f"stage 1 done in {times['stage1']:.1f} s, consistency RMSE {rmse1:.4f}")
         if lines:
             log.info("stage 1 done in %.1f s (consistency RMSE %.4f); elapsed %.1f s", times["stage1"], rmse1,

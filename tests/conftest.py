@@ -43,3 +43,15 @@ def sample_unwrapped(tmp_path_factory):
     from roompainter.scene import sample_room
 
     return unwrap_scene(sample_room(), AtlasConfig(cache_dir=str(tmp_path_factory.mktemp("atlas")), max_size=512))
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """With ROOMPAINTER_FAIL_ON_SKIP=1 (CI sets it), a skipped test fails the run: CI installs every system
+    program the suite needs, so a skip there means a test silently stopped checking anything."""
+    if not os.environ.get("ROOMPAINTER_FAIL_ON_SKIP") or exitstatus != 0:
+        return
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+    skipped = reporter.stats.get("skipped", []) if reporter else []
+    if skipped:
+        reporter.write_line(f"ROOMPAINTER_FAIL_ON_SKIP: {len(skipped)} tests skipped; failing the run", red=True)
+        session.exitstatus = 1

@@ -230,3 +230,27 @@ def test_readback_memory_is_reused_only_when_let_go(sample_unwrapped):
     c = r.gbuffers(cams[::-1])                                # other views: an aliased block would change
     assert c.depth.data_ptr() != ptr and torch.equal(held, before)
     assert not torch.equal(c.normal[2:3], before)
+
+
+def test_llvm_packages_load_before_the_first_egl_context(tmp_path):
+    """triton (brought by torch's CUDA wheels) segfaults when imported after llvmpipe has started; RoomPainter
+    imports it before its first EGL context. A stand-in package records which came first; where the real
+    triton is installed, the crashing order is run for real."""
+    fake = tmp_path / "fake" / "triton"
+    fake.mkdir(parents=True)
+    marker = tmp_path / "order.txt"
+    (fake / "__init__.py").write_text(
+        "import sys\n"
+        "ctx = sys.modules.get('roompainter.render.context')\n"
+        f"open({str(marker)!r}, 'w').write('after' if ctx is not None and ctx._CONTEXTS else 'before')\n")
+    code = "from roompainter.render.context import get_context; get_context('cpu'); import triton"
+    env = dict(os.environ, PYTHONPATH=str(tmp_path / "fake"))
+    r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert marker.read_text() == "before"
+
+    import importlib.util
+    if importlib.util.find_spec("triton") is not None:   # torch's CUDA wheel: the real thing
+        r = subprocess.run([sys.executable, "-c", code + "; import diffusers"], capture_output=True, text=True,
+                           timeout=300)
+        assert r.returncode == 0, (r.returncode, r.stderr[-1000:])

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import os
 import sys
 from collections.abc import Callable
@@ -11,6 +12,14 @@ from ..config import Config
 from ..errors import RoomPainterError
 
 log = logging.getLogger("roompainter")
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with the CLIs' error contract: a bad option is one line on stderr (no usage block) and
+    exit code 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"error: {self.prog}: {message} (see {self.prog} --help)\n")
 
 
 def add_scene_args(p: argparse.ArgumentParser) -> None:
@@ -41,8 +50,32 @@ def positive_float(text: str) -> float:
         v = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
-    if not v > 0:
-        raise argparse.ArgumentTypeError(f"must be above 0 (got {text})")
+    if not (v > 0 and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"must be a finite number above 0 (got {text})")
+    return v
+
+
+# The largest image or texture side the CLIs accept: GL's limit on llvmpipe and most GPUs is 16384, and a
+# 8192^2 view already holds 2.7 GB of G-buffers.
+MAX_SIDE = 8192
+
+
+def image_side(text: str) -> int:
+    """argparse type: an image or texture side in pixels, 8 .. MAX_SIDE."""
+    v = _int_at_least(text, 8)
+    if v > MAX_SIDE:
+        raise argparse.ArgumentTypeError(f"must be at most {MAX_SIDE} (got {v})")
+    return v
+
+
+def nonnegative_float(text: str) -> float:
+    """argparse type: a finite number of at least 0."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+    if not (v >= 0 and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"must be a finite number of at least 0 (got {text})")
     return v
 
 

@@ -6,7 +6,7 @@ import json
 import sys
 from pathlib import Path
 
-from .common import (add_config_args, add_scene_args, build_config, cli_main, load_scene_from_args,
+from .common import (Parser, add_config_args, add_scene_args, build_config, cli_main, image_side, load_scene_from_args,
                      nonnegative_int, positive_int, setup_logging)
 
 
@@ -131,7 +131,7 @@ def _view(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="roompainter-gl", description="Debug the GL renderer and its buffers.")
+    ap = Parser(prog="roompainter-gl", description="Debug the GL renderer and its buffers.")
     sub = ap.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("info", help="GL vendor, renderer, version, device and max texture size")
@@ -146,7 +146,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="which cameras (default: global, or furniture when --instance is given)")
     p.add_argument("--instance", default=None, help="furniture rig: the instance to look at (default: first)")
     p.add_argument("--views", type=positive_int, default=None, help="only the first N views")
-    p.add_argument("--res", type=positive_int, default=512, help="view resolution, pixels")
+    p.add_argument("--res", type=image_side, default=512, help="view resolution, pixels (8 .. 8192)")
     p.add_argument("--backend", choices=["gl", "torch"], default="gl")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=_render_buffers)
@@ -154,8 +154,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("roundtrip", help="paint a pattern, render, back-project, merge and compare")
     add_scene_args(p)
     add_config_args(p)
-    p.add_argument("--res", type=positive_int, default=512, help="view resolution, pixels")
-    p.add_argument("--texture-size", type=positive_int, default=1024, help="side of every atlas, texels")
+    p.add_argument("--res", type=image_side, default=512, help="view resolution, pixels (8 .. 8192)")
+    p.add_argument("--texture-size", type=image_side, default=1024, help="side of every atlas, texels (8 .. 8192)")
     p.add_argument("--backend", choices=["gl", "torch"], default="gl")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--quiet", action="store_true")

@@ -5,8 +5,8 @@ import argparse
 import json
 import sys
 
-from .common import (add_config_args, add_scene_args, build_config, cli_main, load_scene_from_args,
-                     nonnegative_int, positive_float, positive_int, setup_logging)
+from .common import (Parser, add_config_args, add_scene_args, build_config, cli_main, load_scene_from_args,
+                     nonnegative_float, nonnegative_int, positive_float, positive_int, setup_logging)
 
 
 def _scene_info(args: argparse.Namespace) -> int:
@@ -102,7 +102,8 @@ def _batch(args: argparse.Namespace) -> int:
             j.model = args.model
     opts = BatchOptions(address=args.address, gpus_per_job=args.gpus_per_job, cpus_per_job=args.cpus_per_job,
                         local_cpus=args.local_cpus, retries=args.retries, retry_failed=args.retry_failed,
-                        use_ray=not args.no_ray, device=args.device, quiet=args.quiet)
+                        use_ray=not args.no_ray, device=args.device, quiet=args.quiet,
+                        job_timeout=args.job_timeout)
     rows = run_batch(jobs, args.out, cfg, opts)
     failed = [r for r in rows if r["status"] != "done"]
     if not args.quiet:
@@ -113,7 +114,7 @@ def _batch(args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="roompainter", description="Paint consistent textures onto an indoor scene.")
+    ap = Parser(prog="roompainter", description="Paint consistent textures onto an indoor scene.")
     sub = ap.add_subparsers(dest="command", required=True)
     p = sub.add_parser("scene-info", help="list the instances, categories, bounds and atlas sizes of a scene")
     add_scene_args(p)
@@ -162,6 +163,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--local-cpus", type=positive_int, default=None, help="CPUs of the local Ray instance (default all)")
     p.add_argument("--retries", type=nonnegative_int, default=2, help="retries of a failed job (default 2)")
     p.add_argument("--retry-failed", action="store_true", help="rerun jobs that failed on unchanged bad input")
+    p.add_argument("--job-timeout", type=nonnegative_float, default=None, metavar="SECONDS",
+                   help="stop a job after this long and report it timed out (default: 3600 for the tiny model, "
+                        "none for others; 0: no limit)")
     p.add_argument("--no-ray", action="store_true", help="run the jobs one after another in this process")
     p.add_argument("--model", default=None, help="model for rows that name none (default: the config's)")
     p.add_argument("--device", default="auto", help="torch device in each worker (default: cuda if available)")

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import torch
 
+from ..devices import resolve_device
 from ..errors import ModelError
 from . import configs
 from .tiny_vae import build_tiny_vae
@@ -283,7 +284,7 @@ def load_models(name: str = "auto", device: str | torch.device = "auto", dtype: 
 
     `auto` picks `sdxl` when CUDA is available and its weights load, and `tiny` otherwise.
     """
-    dev = torch.device("cuda" if torch.cuda.is_available() else "cpu") if device in ("auto", None) else torch.device(device)
+    dev = device if isinstance(device, torch.device) else resolve_device(device)
     dt = resolve_dtype(dtype, dev)
     if name == "auto":
         if dev.type == "cuda":

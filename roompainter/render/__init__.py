@@ -9,18 +9,13 @@ from __future__ import annotations
 
 import torch
 
+from ..devices import resolve_device
 from ..errors import RenderError
 from ..scene.model import Scene
 from .buffers import GBuffers, PackedGeometry, TexelMap
 from .texturing import TextureSet, render
 
 BACKENDS = ("gl", "torch")
-
-
-def resolve_device(device: str | None) -> torch.device:
-    if device in (None, "", "auto"):
-        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
-    return torch.device(device)
 
 
 def make_rasterizer(scene: Scene, backend: str = "gl", device: str | torch.device | None = "cpu"):

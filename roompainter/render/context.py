@@ -8,8 +8,11 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
+import importlib
+import importlib.util
 import logging
 import os
+import sys
 
 from ..errors import RenderError
 
@@ -61,6 +64,23 @@ def choose_egl_device(torch_device: str | None = None) -> int | None:
     return None
 
 
+# Packages that carry an LLVM of their own and crash the process (SIGSEGV) when imported after Mesa's
+# llvmpipe has started inside it; imported first, both work. torch's CUDA wheels bring triton, which diffusers
+# imports through peft, so a user who renders before loading a model would die there.
+LLVM_FIRST = ("triton",)
+
+
+def _import_llvm_users_first() -> None:
+    """Import the installed LLVM_FIRST packages before the first EGL context (a no-op where none is)."""
+    for name in LLVM_FIRST:
+        if name in sys.modules or importlib.util.find_spec(name) is None:
+            continue
+        try:
+            importlib.import_module(name)
+        except Exception as e:  # a broken optional package must not stop rendering
+            log.debug("could not import %s before EGL: %s", name, e)
+
+
 def get_context(torch_device: str | None = None):
     """A cached standalone moderngl context on EGL (one per EGL device).
 
@@ -76,6 +96,7 @@ def get_context(torch_device: str | None = None):
         raise RenderError(f"moderngl is not installed ({e}); pip install moderngl, or use --backend torch") from None
     if ctypes.util.find_library("EGL") is None and not os.path.exists("/usr/lib/x86_64-linux-gnu/libEGL.so.1"):
         raise RenderError(f"libEGL.so.1 not found: {EGL_HELP}")
+    _import_llvm_users_first()
     kw = {"standalone": True, "backend": "egl", "require": 330}
     if dev is not None:
         kw["device_index"] = dev

@@ -121,12 +121,12 @@ def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: Textu
     for k, inst in enumerate(scene.instances):
         sl = slice(offs[k], offs[k + 1])
         path = run.instance_path(k, inst.name)
-        if path.exists():
-            with np.load(path) as z:
-                final.data[sl] = torch.from_numpy(z["texels"]).to(final.data.device)
-                final_painted[sl] = torch.from_numpy(z["painted"]).to(final.data.device)
-                t_inst, rmse, nfe = float(z["time_s"]), float(z["consistency_rmse"]), int(z["nfe"])
-                n_views = int(z["views"]) if "views" in z else len(z["prompts"])
+        z = run.load_instance(k, inst.name)
+        if z is not None:
+            final.data[sl] = torch.from_numpy(z["texels"]).to(final.data.device)
+            final_painted[sl] = torch.from_numpy(z["painted"]).to(final.data.device)
+            t_inst, rmse, nfe = float(z["time_s"]), float(z["consistency_rmse"]), int(z["nfe"])
+            n_views = int(z["views"])
             denoiser.nfe += nfe
             done_before += t_inst
             run.log(f"instance {inst.name}: already done, skipped")
@@ -146,7 +146,8 @@ def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: Textu
                 views.control.cpu().numpy(), r.images.cpu().numpy(), r.rendered.cpu().numpy(),
                 f"stage 2 (MVRS), {inst.name}: {n_views} views, {prompts[0]}{title_note}", r.known.cpu().numpy()))
             atomic_npz(path, texels=r.textures.data[sl].cpu().numpy(), painted=r.painted[sl].cpu().numpy(),
-                       time_s=t_inst, consistency_rmse=rmse, nfe=nfe, prompts=np.array(prompts), views=n_views)
+                       time_s=t_inst, consistency_rmse=rmse, nfe=nfe, prompts=np.array(prompts), views=n_views,
+                       fingerprint=np.array(run.fp))
             run.log(f"instance {inst.name}: repainted in {t_inst:.1f} s ({n_views} views)")
             what = f"{inst.name} repainted in {t_inst:.1f} s ({n_views} views)"
         times["instances"][inst.name] = t_inst

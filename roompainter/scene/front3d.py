@@ -74,8 +74,31 @@ def _model_categories(future_dir: Path | None) -> dict[str, str]:
 def _read_obj(path: Path) -> tuple[np.ndarray, np.ndarray]:
     import trimesh
 
-    m = trimesh.load(str(path), force="mesh", process=False)
-    return np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int64)
+    try:
+        m = trimesh.load(str(path), file_type="obj", force="mesh", process=False)
+        v, f = np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int64).reshape(-1, 3)
+    except Exception as e:  # trimesh raises many types for malformed files
+        msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise SceneError(f"{path}: cannot read the furniture model ({msg[:160]})") from None
+    if len(f) == 0:
+        raise SceneError(f"{path}: the furniture model holds no triangles (damaged or not an OBJ file)")
+    return v, f
+
+
+def _numbers(value, count: int | None, what: str) -> np.ndarray:
+    """`value` as float64 numbers (exactly `count` of them, or a multiple of 3 for count=None)."""
+    if isinstance(value, (str, bytes)) or not isinstance(value, (list, tuple)):
+        raise ValueError(f"{what} must be a list of numbers (got {type(value).__name__})")
+    if not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in value):
+        raise ValueError(f"{what} must hold numbers only")
+    a = np.asarray(value, dtype=np.float64)
+    if count is not None and a.size != count:
+        raise ValueError(f"{what} must have {count} numbers (got {a.size})")
+    if count is None and a.size % 3:
+        raise ValueError(f"{what} must have a multiple of 3 numbers (got {a.size})")
+    if not np.isfinite(a).all():
+        raise ValueError(f"{what} holds NaN or infinity")
+    return a
 
 
 def load_front3d(path: Path, room: str | None, future_dir: str | Path | None, cfg: SceneConfig) -> Scene:
@@ -83,10 +106,18 @@ def load_front3d(path: Path, room: str | None, future_dir: str | Path | None, cf
         house = json.loads(Path(path).read_text())
     except (OSError, ValueError) as e:
         raise SceneError(f"{path}: not a readable JSON file ({e})") from None
-    if not isinstance(house, dict) or "scene" not in house or "room" not in house.get("scene", {}):
-        raise SceneError(f"{path}: not a 3D-FRONT house (no scene.room list)")
+    if not isinstance(house, dict) or not isinstance(house.get("scene"), dict) \
+            or not isinstance(house["scene"].get("room"), list) \
+            or not all(isinstance(r, dict) for r in house["scene"]["room"]):
+        raise SceneError(f"{path}: not a 3D-FRONT house (scene.room must be a list of rooms)")
+    for key in ("mesh", "furniture"):
+        if not isinstance(house.get(key, []), list) or not all(isinstance(m, dict) for m in house.get(key, [])):
+            raise SceneError(f"{path}: '{key}' must be a list of objects")
     rooms = house["scene"]["room"]
-    ids = [r.get("instanceid", "?") for r in rooms]
+    for r in rooms:
+        if not isinstance(r.get("children", []), list) or not all(isinstance(c, dict) for c in r.get("children", [])):
+            raise SceneError(f"{path}: room '{r.get('instanceid', '?')}': children must be a list of objects")
+    ids = [str(r.get("instanceid", "?")) for r in rooms]
     if room is None:
         listing = ", ".join(f"{r.get('instanceid', '?')} ({len(r.get('children', []))} parts)" for r in rooms)
         raise RoomListError(f"{path}: choose a room with --room ID; rooms: {listing}")
@@ -95,6 +126,15 @@ def load_front3d(path: Path, room: str | None, future_dir: str | Path | None, cf
         raise SceneError(f"{path}: no room '{room}' (rooms: {', '.join(ids)})")
     rm = match[0]
     fdir = Path(future_dir) if future_dir else None
+    if fdir is not None and not fdir.is_dir():
+        raise SceneError(f"--future-dir {fdir}: no such folder (leave it out to stand boxes in for the furniture)")
+    try:
+        return _build(path, room, rm, house, fdir, cfg)
+    except (TypeError, ValueError, KeyError, AttributeError) as e:
+        raise SceneError(f"{path}: room '{room}': {e}") from None
+
+
+def _build(path: Path, room: str, rm: dict, house: dict, fdir: Path | None, cfg: SceneConfig) -> Scene:
     meshes = {m["uid"]: m for m in house.get("mesh", []) if "uid" in m}
     furn = {f["uid"]: f for f in house.get("furniture", []) if "uid" in f}
     cats_by_jid = _model_categories(fdir)
@@ -103,13 +143,19 @@ def load_front3d(path: Path, room: str | None, future_dir: str | Path | None, cf
     seen: dict[str, int] = {}
     for k, child in enumerate(rm.get("children", [])):
         ref = child.get("ref")
-        rot = _quat_to_matrix(child.get("rot", [0, 0, 0, 1]))
-        scale = np.asarray(child.get("scale", [1, 1, 1]), dtype=np.float64)
-        pos = np.asarray(child.get("pos", [0, 0, 0]), dtype=np.float64)
+        where = f"child {k} (ref {str(ref)[:40]})"
+        rot = _quat_to_matrix(_numbers(child.get("rot", [0, 0, 0, 1]), 4, f"{where}: rot"))
+        scale = _numbers(child.get("scale", [1, 1, 1]), 3, f"{where}: scale")
+        pos = _numbers(child.get("pos", [0, 0, 0]), 3, f"{where}: pos")
+        if not isinstance(ref, (str, int)):
+            raise ValueError(f"{where}: ref must be a string")
         if ref in meshes:
             m = meshes[ref]
-            v = np.asarray(m.get("xyz", []), dtype=np.float64).reshape(-1, 3)
-            f = np.asarray(m.get("faces", []), dtype=np.int64).reshape(-1, 3)
+            v = _numbers(m.get("xyz", []), None, f"mesh {ref}: xyz").reshape(-1, 3)
+            faces = _numbers(m.get("faces", []), None, f"mesh {ref}: faces")
+            if (faces != np.round(faces)).any():
+                raise ValueError(f"mesh {ref}: faces must be whole numbers")
+            f = faces.astype(np.int64).reshape(-1, 3)
             mtype = str(m.get("type", "Mesh"))
             name = f"{mtype}_{ref}/{k}"
             v = (v * scale) @ rot.T + pos
@@ -130,7 +176,7 @@ def load_front3d(path: Path, room: str | None, future_dir: str | Path | None, cf
                 if mp.exists():
                     v, f = _read_obj(mp)
             if v is None:
-                size = item.get("bbox") or item.get("size") or [0.5, 0.5, 0.5]
+                size = _numbers(item.get("bbox") or item.get("size") or [0.5, 0.5, 0.5], 3, f"furniture {ref}: size")
                 v, f = _box(size)
                 replaced.append(cat)
             v = (v * scale) @ rot.T + pos

@@ -40,19 +40,24 @@ def load_scene(path: str | Path | None = None, cfg: SceneConfig | None = None, *
     """
     cfg = cfg or SceneConfig()
     if path is None:
+        for opt, val in (("--room", room), ("--future-dir", future_dir)):
+            if val is not None:
+                raise SceneError(f"{opt} is for 3D-FRONT house files; the built-in sample room has no rooms or "
+                                 f"models folder")
         from .sample import sample_room
         return sample_room()
-    path = Path(path)
-    if not path.exists():
-        raise SceneError(f"{path}: no such file")
-    if path.is_dir():
-        raise SceneError(f"{path}: is a folder, not a scene file")
+    path = check_scene_path(path)
     ext = path.suffix.lower()
     if ext == ".json":
         from .front3d import load_front3d
         return load_front3d(path, room=room, future_dir=future_dir, cfg=cfg)
     if ext not in MESH_FORMATS:
         raise SceneError(f"{path}: unknown format '{ext or path.name}' (expected one of {', '.join(FORMATS)})")
+    for opt, val in (("--room", room), ("--future-dir", future_dir)):
+        if val is not None:
+            raise SceneError(f"{path}: {opt} is for 3D-FRONT house files (.json), not {ext} scenes")
+    if ext in (".gltf", ".glb"):
+        check_gltf_uris(path)
     parts = _read_trimesh(path, MESH_FORMATS[ext], cfg)
     scene = build_scene(parts, cfg, source=str(path), default_up="y")
     # Names that say nothing ("mesh20-geometry") get the file's name instead ("chair_model.obj" -> "chair").
@@ -61,6 +66,92 @@ def load_scene(path: str | Path | None = None, cfg: SceneConfig | None = None, *
         if inst.category == "object" and stem_cat != "object":
             inst.category = stem_cat
     return scene
+
+
+def check_scene_path(path: str | Path) -> Path:
+    """The scene file as a Path, or SceneError: missing, a folder, or not a regular file (a FIFO or device
+    would block every reader)."""
+    path = Path(path)
+    if not path.exists():
+        raise SceneError(f"{path}: no such file")
+    if path.is_dir():
+        raise SceneError(f"{path}: is a folder, not a scene file")
+    if not path.is_file():
+        raise SceneError(f"{path}: not a regular file (a pipe, socket or device); give a scene file")
+    return path
+
+
+def _gltf_json(path: Path) -> dict:
+    """The JSON of a .gltf, or the JSON chunk of a .glb."""
+    import json
+    import struct
+
+    data = path.read_bytes()
+    try:
+        if path.suffix.lower() == ".glb":
+            if len(data) < 20 or data[:4] != b"glTF":
+                raise ValueError("no glTF header")
+            (n,) = struct.unpack_from("<I", data, 12)
+            if data[16:20] != b"JSON":
+                raise ValueError("first chunk is not JSON")
+            tree = json.loads(data[20:20 + n])
+        else:
+            tree = json.loads(data)
+    except (ValueError, struct.error, UnicodeDecodeError) as e:
+        raise SceneError(f"{path}: cannot read {path.suffix[1:].upper()} file ({e})") from None
+    if not isinstance(tree, dict):
+        raise SceneError(f"{path}: cannot read {path.suffix[1:].upper()} file (its JSON is not an object)")
+    return tree
+
+
+def check_gltf_uris(path: Path) -> None:
+    """Refuse a glTF whose buffers or images point outside the scene's folder (`../`, absolute paths, a
+    symlink out, URLs), whatever the installed trimesh would do with them. `data:` URIs are embedded."""
+    from urllib.parse import unquote, urlparse
+
+    tree = _gltf_json(path)
+    root = path.resolve().parent
+    for kind in ("buffers", "images"):
+        items = tree.get(kind, [])
+        if not isinstance(items, list):
+            raise SceneError(f"{path}: '{kind}' is not a list")
+        for i, item in enumerate(items):
+            uri = item.get("uri") if isinstance(item, dict) else None
+            if uri is None:
+                continue
+            if not isinstance(uri, str):
+                raise SceneError(f"{path}: {kind}[{i}].uri is not a string")
+            if uri.startswith("data:"):
+                continue
+            scheme = urlparse(uri).scheme
+            rel = unquote(uri)
+            target = (root / rel).resolve()
+            if (scheme and len(scheme) > 1) or Path(rel).is_absolute() or (target != root and root not in target.parents):
+                raise SceneError(f"{path}: {kind}[{i}] refers to '{uri[:120]}', outside the scene's folder; "
+                                 f"only files beside the scene (or embedded data) are read")
+
+
+# A room is metres across: what lies outside these extents is a unit or --scale mistake (and coordinates of
+# 1e20 m make xatlas loop on an assertion).
+MAX_EXTENT_M = 1e4
+MIN_EXTENT_M = 1e-2
+
+
+def check_extent(lo: np.ndarray, hi: np.ndarray, source: str) -> None:
+    """SceneError for a scene (corners lo, hi (3,), metres) whose size is absurd for a room, or that is flat
+    (nothing to stand around and look at)."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        ext = np.asarray(hi, np.float64) - np.asarray(lo, np.float64)
+    big = float(np.max(ext)) if np.isfinite(ext).all() else float("inf")
+    if big > MAX_EXTENT_M:
+        raise SceneError(f"{source}: the scene is {big:.3g} m across, too large for a room (at most "
+                         f"{MAX_EXTENT_M:g} m); check --scale (e.g. 0.01 for centimetres)")
+    if big < MIN_EXTENT_M:
+        raise SceneError(f"{source}: the scene is {big:.3g} m across, too small for a room (at least "
+                         f"{MIN_EXTENT_M:g} m); check --scale")
+    if float(np.min(ext)) < 1e-3 * big:
+        raise SceneError(f"{source}: the scene is flat ({float(np.min(ext)):.3g} m thick, {big:.3g} m across): "
+                         f"a room or object needs volume to be seen and painted")
 
 
 def _read_trimesh(path: Path, file_type: str, cfg: SceneConfig) -> list[Part]:
@@ -177,6 +268,12 @@ def build_scene(parts: list[Part], cfg: SceneConfig, source: str, default_up: st
     if empty:
         warn.append(f"{source}: skipped {len(empty)} node(s) with no faces: {', '.join(empty[:5])}")
 
+    if not (np.isfinite(cfg.scale) and cfg.scale > 0):
+        raise SceneError(f"{source}: --scale / scene.scale must be a finite number above 0 (got {cfg.scale})")
+    # Checked in float64 before anything is cast to float32 (where 1e300 m would silently become inf).
+    with np.errstate(over="ignore", invalid="ignore"):
+        check_extent(np.min([v[f.reshape(-1)].min(0) for _, v, f, _, _ in cleaned], 0) * cfg.scale,
+                     np.max([v[f.reshape(-1)].max(0) for _, v, f, _, _ in cleaned], 0) * cfg.scale, source)
     frame_parts, furniture = [], []
     used: dict[str, int] = {}
     for name, v, f, n, uv in cleaned:

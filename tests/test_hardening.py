@@ -1,0 +1,413 @@
+"""Bad input and faults, as a careless or hostile user makes them: every case ends with a non-zero exit and
+exactly one line on stderr that names the file or option, never a traceback and never a hang. Inputs are made
+in tmp_path by the test. Then the security cases: OBJ/MTL injection, --force, and the recovery of damaged run
+folders."""
+import json
+import os
+import shutil
+import struct
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import FIXTURES
+
+SMALL = ["--model", "tiny", "--res", "64", "--steps", "2", "--quiet", "--set", "atlas.max_size=128",
+         "--set", "atlas.texels_per_metre=32", "--set", "render.preview_res=64", "--set", "render.previews=2",
+         "--set", "rigs.fill.max_views=0"]
+
+
+def _cli(*args, timeout=120, cwd=None):
+    mod = "roompainter.cli.gl" if args and args[0] == "gl" else "roompainter.cli.main"
+    argv = list(args[1:]) if args and args[0] == "gl" else list(args)
+    return subprocess.run([sys.executable, "-m", mod, *argv], capture_output=True, text=True, timeout=timeout,
+                          cwd=cwd)
+
+
+# -- inputs, made in tmp_path -------------------------------------------------------------------------------
+def _write(p: Path, text: str | bytes) -> str:
+    p.parent.mkdir(parents=True, exist_ok=True)
+    (p.write_bytes if isinstance(text, bytes) else p.write_text)(text)
+    return str(p)
+
+
+def _obj(p: Path, verts, faces) -> str:
+    lines = [f"v {a} {b} {c}" for a, b, c in verts] + [f"f {a} {b} {c}" for a, b, c in faces]
+    return _write(p, "\n".join(lines) + "\n")
+
+
+CUBE_V = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
+CUBE_F = [(1, 2, 4), (1, 4, 3), (5, 7, 8), (5, 8, 6), (1, 5, 6), (1, 6, 2), (3, 4, 8), (3, 8, 7), (1, 3, 7),
+          (1, 7, 5), (2, 6, 8), (2, 8, 4)]
+
+
+def _cube(t, scale=1.0, name="big.obj"):
+    return _obj(t / name, [(a * scale, b * scale, c * scale) for a, b, c in CUBE_V], CUBE_F)
+
+
+def _gltf(t: Path, uri: str) -> str:
+    """A tetrahedron in glTF whose buffer lives at `uri`."""
+    p = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+    tris = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
+    data = struct.pack("<36f", *[c for t in tris for i in t for c in p[i]])
+    tree = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0, "name": "tet"}],
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+            "accessors": [{"bufferView": 0, "componentType": 5126, "count": 12, "type": "VEC3",
+                           "min": [0, 0, 0], "max": [1, 1, 1]}],
+            "bufferViews": [{"buffer": 0, "byteLength": 144}], "buffers": [{"byteLength": 144, "uri": uri}]}
+    (t / "outside").mkdir(exist_ok=True)
+    (t / "outside" / "secret.bin").write_bytes(data)
+    return _write(t / "scene" / "room.gltf", json.dumps(tree))
+
+
+def _symlink_gltf(t: Path) -> str:
+    p = _gltf(t, "link/secret.bin")
+    os.symlink(t / "outside", t / "scene" / "link")
+    return p
+
+
+def _house(t: Path, room_value=None, mesh=None, child=None, furniture=None) -> str:
+    mesh = mesh or {"uid": "m1", "type": "Floor", "xyz": [0, 0, 0, 4, 0, 0, 4, 0, 4, 0, 0, 4],
+                    "faces": [0, 1, 2, 0, 2, 3]}
+    child = child or {"ref": "m1", "instanceid": "c1"}
+    rooms = room_value if room_value is not None else [{"instanceid": "Bedroom-1", "children": [child]}]
+    house = {"mesh": [mesh], "furniture": furniture or [], "scene": {"room": rooms}}
+    return _write(t / "house.json", json.dumps(house))
+
+
+def _fifo(t: Path) -> str:
+    p = t / "pipe.glb"
+    os.mkfifo(p)
+    return str(p)
+
+
+def _furniture_house(t: Path, jid="chair1", model: bytes | None = b"garbage\x00\xff", mkdir=True):
+    furn = [{"uid": "f1", "jid": jid, "title": "chair", "size": [0.5, 0.9, 0.5]}]
+    child = {"ref": "f1", "instanceid": "c2", "pos": [1, 0, 1]}
+    house = _house(t, child=child, furniture=furn)
+    fut = t / "future"
+    if mkdir:
+        fut.mkdir()
+    if model is not None:
+        _write(fut / jid / "raw_model.obj", model)
+    return house, str(fut)
+
+
+def _config(t: Path, data, name="cfg.json") -> str:
+    return _write(t / name, json.dumps(data) if name.endswith(".json") else data)
+
+
+# (id, builder(tmp) -> argv, what the error line must name). "gl" first runs roompainter-gl.
+CASES = [
+    # scene files
+    ("missing-file", lambda t: ["scene-info", str(t / "nope.glb")], "nope.glb"),
+    ("folder-as-scene", lambda t: ["scene-info", str(t)], "folder"),
+    ("unknown-format", lambda t: ["scene-info", _write(t / "room.txt", "hello")], "unknown format"),
+    ("empty-glb", lambda t: ["scene-info", _write(t / "e.glb", b"")], "e.glb"),
+    ("garbage-glb", lambda t: ["scene-info", _write(t / "g.glb", os.urandom(300))], "g.glb"),
+    ("garbage-gltf", lambda t: ["scene-info", _write(t / "g.gltf", "{not json")], "g.gltf"),
+    ("binary-obj", lambda t: ["scene-info", _write(t / "b.obj", bytes(range(256)) * 4)], "b.obj"),
+    ("obj-vertices-only", lambda t: ["scene-info", _write(t / "v.obj", "v 0 0 0\nv 1 0 0\n")], "v.obj"),
+    ("ply-point-cloud", lambda t: ["scene-info", _write(t / "p.ply", "ply\nformat ascii 1.0\nelement vertex 2\n"
+                                                       "property float x\nproperty float y\nproperty float z\n"
+                                                       "end_header\n0 0 0\n1 1 1\n")], "p.ply"),
+    ("obj-nan", lambda t: ["scene-info", _obj(t / "n.obj", [(0, 0, 0), (1, 0, 0), ("nan", 1, 0)], [(1, 2, 3)])],
+     "n.obj"),
+    ("obj-bad-index", lambda t: ["scene-info", _obj(t / "i.obj", [(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(1, 2, 9)])],
+     "i.obj"),
+    ("fifo-scene-info", lambda t: ["scene-info", _fifo(t)], "not a regular file"),
+    ("fifo-paint", lambda t: ["paint", _fifo(t), "--out", str(t / "run"), *SMALL], "not a regular file"),
+    ("gltf-parent-uri", lambda t: ["scene-info", _gltf(t, "../outside/secret.bin")], "outside the scene's folder"),
+    ("gltf-absolute-uri", lambda t: ["scene-info", _gltf(t, str(t / "outside" / "secret.bin"))], "outside"),
+    ("gltf-file-url", lambda t: ["scene-info", _gltf(t, f"file://{t}/outside/secret.bin")], "outside"),
+    ("gltf-encoded-parent", lambda t: ["scene-info", _gltf(t, "%2e%2e%2foutside%2fsecret.bin")], "outside"),
+    ("gltf-symlink-out", lambda t: ["scene-info", _symlink_gltf(t)], "outside"),
+    ("gltf-http-uri", lambda t: ["scene-info", _gltf(t, "http://example.com/secret.bin")], "outside"),
+    ("scale-inf", lambda t: ["scene-info", "--scale", "inf"], "--scale"),
+    ("scale-nan", lambda t: ["scene-info", "--scale", "nan"], "--scale"),
+    ("scale-negative", lambda t: ["scene-info", "--scale", "-1"], "--scale"),
+    ("scale-1e300", lambda t: ["scene-info", str(FIXTURES / "chair.glb"), "--scale", "1e300"], "m across"),
+    ("scale-1e-300", lambda t: ["scene-info", str(FIXTURES / "chair.glb"), "--scale", "1e-300"], "m across"),
+    ("coords-1e20", lambda t: ["paint", _cube(t, 1e20), "--out", str(t / "run"), *SMALL], "m across"),
+    ("coords-1e30", lambda t: ["scene-info", _cube(t, 1e30)], "m across"),
+    ("flat-plane", lambda t: ["paint", _obj(t / "floor.obj", [(0, 0, 0), (4, 0, 0), (4, 0, 4), (0, 0, 4)],
+                                            [(1, 2, 3), (1, 3, 4)]), "--out", str(t / "run"), *SMALL], "flat"),
+    ("room-on-glb", lambda t: ["scene-info", str(FIXTURES / "chair.glb"), "--room", "Bedroom-1"], "--room"),
+    ("future-dir-on-glb", lambda t: ["scene-info", str(FIXTURES / "chair.glb"), "--future-dir", str(t)],
+     "--future-dir"),
+    ("room-on-sample", lambda t: ["paint", "--room", "x", "--out", str(t / "run"), *SMALL], "--room"),
+    # 3D-FRONT
+    ("front-room-object", lambda t: ["scene-info", _house(t, room_value={"instanceid": "a"}), "--room", "a"],
+     "house.json"),
+    ("front-room-string", lambda t: ["scene-info", _house(t, room_value="Bedroom"), "--room", "a"], "house.json"),
+    ("front-xyz-not-3", lambda t: ["scene-info", _house(t, mesh={"uid": "m1", "type": "Floor", "xyz": [0, 0, 0, 1],
+                                                                  "faces": [0, 0, 0]}), "--room", "Bedroom-1"], "xyz"),
+    ("front-strings-for-numbers", lambda t: ["scene-info", _house(t, child={"ref": "m1", "pos": ["a", "b", "c"]}),
+                                             "--room", "Bedroom-1"], "pos"),
+    ("front-rotation-2", lambda t: ["scene-info", _house(t, child={"ref": "m1", "rot": [0, 1]}), "--room",
+                                    "Bedroom-1"], "rot"),
+    ("front-faces-strings", lambda t: ["scene-info", _house(t, mesh={"uid": "m1", "type": "Floor", "xyz": [0] * 9,
+                                                                     "faces": "012"}), "--room", "Bedroom-1"], "faces"),
+    ("front-unhashable-uid", lambda t: ["scene-info", _house(t, child={"ref": ["m1"]}), "--room", "Bedroom-1"],
+     "ref"),
+    ("front-unreadable-model", lambda t: ["scene-info", *(lambda h, f: [h, "--room", "Bedroom-1", "--future-dir", f])(
+        *_furniture_house(t))], "raw_model.obj"),
+    ("front-missing-future-dir", lambda t: ["scene-info", *(lambda h, f: [h, "--room", "Bedroom-1", "--future-dir",
+                                                                          f])(*_furniture_house(t, mkdir=False,
+                                                                                                model=None))],
+     "--future-dir"),
+    ("front-jid-escapes", lambda t: ["scene-info", *(lambda h, f: [h, "--room", "Bedroom-1", "--future-dir", f])(
+        *_furniture_house(t, jid="../../etc", model=None))], "escape"),
+    ("front-unknown-room", lambda t: ["scene-info", _house(t), "--room", "Kitchen-9"], "Kitchen-9"),
+    ("front-no-room", lambda t: ["scene-info", _house(t)], "--room"),
+    ("front-not-json", lambda t: ["scene-info", _write(t / "h.json", "{oops")], "h.json"),
+    ("front-not-a-house", lambda t: ["scene-info", _write(t / "h.json", "[1, 2]")], "h.json"),
+    # config values
+    ("cfg-steps-float", lambda t: ["paint", "--config", _config(t, {"sampler": {"steps": 2.5}}), "--out",
+                                   str(t / "run")], "sampler.steps"),
+    ("cfg-steps-string", lambda t: ["paint", "--config", _config(t, {"sampler": {"steps": "abc"}}), "--out",
+                                    str(t / "run")], "sampler.steps"),
+    ("cfg-res-string", lambda t: ["paint", "--config", _config(t, {"render": {"res": "512"}}), "--out",
+                                  str(t / "run")], "render.res"),
+    ("cfg-top-level-list", lambda t: ["paint", "--config", _config(t, [1, 2]), "--out", str(t / "run")], "config"),
+    ("cfg-numeric-prompt", lambda t: ["paint", "--config", _config(t, {"prompt": 3}), "--out", str(t / "run")],
+     "prompt"),
+    ("cfg-bool-as-int", lambda t: ["paint", "--config", _config(t, {"sampler": {"attention": 1}}), "--out",
+                                   str(t / "run")], "sampler.attention"),
+    ("cfg-section-as-value", lambda t: ["paint", "--config", _config(t, {"sampler": 3}), "--out", str(t / "run")],
+     "sampler"),
+    ("cfg-unknown-key", lambda t: ["paint", "--config", _config(t, {"sampler": {"stepz": 3}}), "--out",
+                                   str(t / "run")], "sampler.stepz"),
+    ("cfg-missing-file", lambda t: ["paint", "--config", str(t / "none.json"), "--out", str(t / "run")], "none.json"),
+    ("cfg-bad-json", lambda t: ["paint", "--config", _write(t / "c.json", "{x"), "--out", str(t / "run")], "c.json"),
+    ("cfg-bad-toml", lambda t: ["paint", "--config", _write(t / "c.toml", "a = = 1"), "--out", str(t / "run")],
+     "c.toml"),
+    ("set-train-timesteps-1", lambda t: ["paint", "--set", "sampler.train_timesteps=1", "--out", str(t / "run")],
+     "sampler.train_timesteps"),
+    ("steps-100000", lambda t: ["paint", "--steps", "100000", "--out", str(t / "run"), "--model", "tiny"],
+     "sampler.steps"),
+    ("res-100000", lambda t: ["paint", "--res", "100000", "--out", str(t / "run"), "--model", "tiny"], "--res"),
+    ("res-not-multiple-of-8", lambda t: ["paint", "--res", "100", "--out", str(t / "run")], "render.res"),
+    ("previews-0", lambda t: ["paint", "--set", "render.previews=0", "--out", str(t / "run")], "render.previews"),
+    ("set-not-a-number", lambda t: ["paint", "--set", "sampler.steps=abc", "--out", str(t / "run")],
+     "sampler.steps"),
+    ("set-no-equals", lambda t: ["paint", "--set", "sampler.steps", "--out", str(t / "run")], "sampler.steps"),
+    ("set-unknown-key", lambda t: ["paint", "--set", "nope.key=1", "--out", str(t / "run")], "nope.key"),
+    ("set-bad-context", lambda t: ["paint", "--set", "stage2.context=room", "--out", str(t / "run")],
+     "stage2.context"),
+    ("set-fov-200", lambda t: ["paint", "--set", "rigs.furniture.fov_deg=200", "--out", str(t / "run")],
+     "rigs.furniture.fov_deg"),
+    ("steps-zero", lambda t: ["paint", "--steps", "0", "--out", str(t / "run")], "--steps"),
+    ("unknown-model", lambda t: ["paint", "--model", "sdxxl", "--out", str(t / "run"), "--res", "64"], "sdxxl"),
+    # devices
+    ("device-bogus", lambda t: ["paint", "--device", "bogus", "--out", str(t / "run"), *SMALL], "--device"),
+    ("device-cuda7", lambda t: ["paint", "--device", "cuda:7", "--out", str(t / "run"), *SMALL], "--device"),
+    ("device-cuda", lambda t: ["paint", "--device", "cuda", "--out", str(t / "run"), *SMALL], "--device"),
+    # run folders
+    ("out-is-a-file", lambda t: ["paint", "--out", _write(t / "f.txt", "x"), *SMALL], "f.txt"),
+    ("out-below-a-file", lambda t: ["paint", "--out", str(Path(_write(t / "f.txt", "x")) / "run"), *SMALL],
+     "f.txt"),
+    ("out-unwritable", lambda t: ["paint", "--out", "/proc/roompainter-run", *SMALL], "/proc/roompainter-run"),
+    ("out-foreign-folder-force", lambda t: ["paint", "--out", str(Path(_write(t / "mine" / "notes.txt", "keep"))
+                                                                 .parent), "--force", *SMALL], "no RoomPainter run"),
+    # roompainter-gl
+    ("gl-texture-size-huge", lambda t: ["gl", "roundtrip", "--texture-size", "100000"], "--texture-size"),
+    ("gl-texture-size-1", lambda t: ["gl", "roundtrip", "--texture-size", "1"], "--texture-size"),
+    ("gl-res-huge", lambda t: ["gl", "render-buffers", "--out", str(t / "b"), "--res", "100000"], "--res"),
+    ("gl-unknown-instance", lambda t: ["gl", "render-buffers", "--out", str(t / "b"), "--instance", "sofa"], "sofa"),
+    # batch
+    ("batch-missing-manifest", lambda t: ["batch", str(t / "none.jsonl"), "--out", str(t / "b"), "--no-ray"],
+     "none.jsonl"),
+    ("batch-negative-timeout", lambda t: ["batch", str(t / "m.jsonl"), "--out", str(t / "b"), "--job-timeout", "-1"],
+     "--job-timeout"),
+]
+
+
+def _damaged(kind):
+    def make(t, run):
+        dst = t / "run"
+        shutil.copytree(run, dst)
+        if kind == "truncated-npz":
+            p = dst / "stage1" / "painted.npz"
+            p.write_bytes(p.read_bytes()[:200])
+        elif kind == "truncated-instance-npz":
+            p = next((dst / "instances").glob("*.npz"))
+            p.write_bytes(p.read_bytes()[:100])
+        elif kind == "corrupt-metrics":
+            (dst / "metrics.json").write_text('{"model": ')
+        elif kind == "truncated-png":
+            p = sorted((dst / "textures").glob("*.png"))[1]
+            p.write_bytes(p.read_bytes()[:150])
+        elif kind == "missing-textures":
+            shutil.rmtree(dst / "textures")
+        elif kind == "not-a-run":
+            (dst / "metrics.json").unlink()
+        return ["eval", str(dst)]
+    return make
+
+
+EVAL_CASES = [("truncated-npz", "painted.npz"), ("truncated-instance-npz", ".npz"), ("corrupt-metrics", "metrics.json"),
+              ("truncated-png", ".png"), ("missing-textures", "textures"), ("not-a-run", "metrics.json")]
+
+
+def _check(r, names):
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+    assert r.returncode != 0, (r.returncode, r.stderr[-500:])
+    assert "Traceback" not in r.stderr, r.stderr[-2000:]
+    assert len(lines) == 1, lines
+    assert names in lines[0], (names, lines[0])
+
+
+def test_enough_cases():
+    assert len(CASES) + len(EVAL_CASES) >= 60
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c[0] for c in CASES])
+def test_bad_input_is_one_line(case, tmp_path):
+    _, build, names = case
+    _check(_cli(*build(tmp_path), timeout=60), names)
+
+
+@pytest.fixture(scope="module")
+def finished_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("hard") / "run"
+    r = _cli("paint", "--out", str(out), *SMALL)
+    assert r.returncode == 0, r.stderr[-2000:]
+    return out
+
+
+@pytest.mark.parametrize("case", EVAL_CASES, ids=[c[0] for c in EVAL_CASES])
+def test_eval_of_a_damaged_run_is_one_line(case, finished_run, tmp_path):
+    kind, names = case
+    _check(_cli(*_damaged(kind)(tmp_path, finished_run), timeout=120), names)
+
+
+# -- security ---------------------------------------------------------------------------------------------
+EVIL = "chair\nmtllib ../../../etc/passwd\nv 1e9 1e9 1e9"
+
+
+def test_names_cannot_inject_obj_or_mtl_directives(tmp_path):
+    import trimesh
+
+    from roompainter.atlas import unwrap_scene
+    from roompainter.config import AtlasConfig
+    from roompainter.export import export_glb, export_obj
+    from roompainter.render.texturing import TextureSet
+    from roompainter.scene import load_scene
+
+    sc = trimesh.Scene()
+    sc.add_geometry(trimesh.creation.box(extents=(4, 2.5, 4)), node_name="Floor_wall")
+    sc.add_geometry(trimesh.creation.box(extents=(0.5, 1, 0.5)), node_name=EVIL)
+    src = tmp_path / "evil.glb"
+    sc.export(src)
+    scene = unwrap_scene(load_scene(src), AtlasConfig(max_size=64, cache=False))
+    assert EVIL in scene.names
+    tex = TextureSet.zeros([i.texture_size for i in scene.instances], 3)
+    export_obj(tmp_path / "textured.obj", scene, tex)
+    export_glb(tmp_path / "textured.glb", scene, tex)
+    obj = (tmp_path / "textured.obj").read_text().splitlines()
+    assert sum(ln.startswith("mtllib") for ln in obj) == 1 and obj[1] == "mtllib textured.mtl"
+    # The whole name stays on its own `o` line, as text; no line of its own becomes a directive.
+    assert not any(("1e9" in ln or "passwd" in ln) and not ln.startswith(("o ", "usemtl ")) for ln in obj)
+    assert all(len(ln.split()) == 2 for ln in obj if ln.startswith("usemtl "))   # a slug: one word
+    assert any(ln.startswith("o chair mtllib ../../../etc/passwd v 1e9") for ln in obj)
+    assert sum(ln.startswith("v ") for ln in obj) == sum(len(i.vertices) for i in scene.instances)
+    mtl = (tmp_path / "textured.mtl").read_text()
+    assert "passwd" not in mtl and all(ln.split()[0] in ("newmtl", "Ka", "Kd", "Ks", "d", "illum", "map_Kd")
+                                       for ln in mtl.splitlines() if ln.strip())
+    back = trimesh.load(tmp_path / "textured.glb", force="scene")
+    assert EVIL in back.graph.nodes                     # the GLB keeps the name, as data
+
+
+def test_force_removes_only_what_a_run_writes(tmp_path):
+    from roompainter.config import Config
+    from roompainter.pipeline import RunFolder, RunOptions
+
+    root = tmp_path / "run"
+    (root / "stage1").mkdir(parents=True)
+    (root / "run.json").write_text(json.dumps({"fingerprint": "another"}))
+    (root / "stage1" / "done.json").write_text("{}")
+    (root / "textured.glb").write_text("old")
+    mine = [root / "notes.txt", root / "stage1" / "my.partial", root / "data" / ".x.partial",
+            root / "previews" / "holiday.jpg"]
+    for p in mine:
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_text("keep")
+    cfg = Config()
+    with pytest.raises(Exception, match="different settings"):
+        RunFolder(root, cfg, RunOptions(out=str(root))).open()
+    RunFolder(root, cfg, RunOptions(out=str(root), force=True)).open()
+    assert all(p.read_text() == "keep" for p in mine)
+    assert not (root / "stage1" / "done.json").exists() and not (root / "textured.glb").exists()
+    # A folder that holds no run is never taken over, --force or not.
+    other = tmp_path / "other"
+    other.mkdir()
+    (other / "thesis.tex").write_text("keep")
+    with pytest.raises(Exception, match="no RoomPainter run"):
+        RunFolder(other, cfg, RunOptions(out=str(other), force=True)).open()
+    assert (other / "thesis.tex").read_text() == "keep"
+
+
+def test_glb_uri_inside_the_folder_still_loads(tmp_path):
+    from roompainter.scene import load_scene
+
+    p = _gltf(tmp_path, "data.bin")
+    shutil.copy(tmp_path / "outside" / "secret.bin", tmp_path / "scene" / "data.bin")
+    r = _cli("scene-info", p, "--json")
+    assert r.returncode == 0, r.stderr
+    assert load_scene(p).triangles == 4
+
+
+# -- damaged run folders recover ------------------------------------------------------------------------------
+def _textures(root):
+    from PIL import Image
+    return {p.name: np.asarray(Image.open(p)) for p in sorted((root / "textures").glob("*.png"))}
+
+
+def test_damaged_run_folder_recovers(finished_run, tmp_path):
+    run = tmp_path / "run"
+    shutil.copytree(finished_run, run)
+    st1 = run / "stage1" / "painted.npz"
+    st1.write_bytes(st1.read_bytes()[:300])
+    inst = sorted((run / "instances").glob("*.npz"))[2]
+    inst.write_bytes(b"garbage")
+    (run / "stage1" / "done.json").write_text("{oops")
+    (run / "run.json").write_text("[not json")
+    (run / "metrics.json").unlink()
+    r = _cli("paint", "--out", str(run), *SMALL)
+    assert r.returncode == 0, r.stderr[-1500:]
+    log = (run / "log.txt").read_text()
+    assert "run.json was unreadable" in log and "stage 1: recomputed" in log
+    assert f"instance {inst.stem.split('_', 1)[1]}: recomputed" in log.replace("_", " ").replace(" ", "_", 0) or \
+        "recomputed: " + str(inst) in log
+    assert log.count("already done, skipped") == 7
+    ref = _textures(finished_run)
+    got = _textures(run)
+    assert ref.keys() == got.keys() and all(np.array_equal(ref[k], got[k]) for k in ref)
+
+
+def test_a_failed_start_does_not_lock_the_folder(tmp_path):
+    out = tmp_path / "run"
+    r = _cli("paint", "--out", str(out), *SMALL[:0], "--model", "sdxxl", "--res", "64")
+    assert r.returncode != 0
+    r = _cli("paint", "--out", str(out), "--stage1-only", *SMALL)     # corrected, no --force
+    assert r.returncode == 0, r.stderr[-1500:]
+    assert (out / "stage1" / "done.json").exists()
+
+
+def test_batch_job_timeout_stops_a_job_and_goes_on(tmp_path):
+    manifest = tmp_path / "m.jsonl"
+    manifest.write_text(json.dumps({"id": "slow", "scene": "sample", "model": "tiny"}) + "\n"
+                        + json.dumps({"id": "missing", "scene": str(tmp_path / "nope.glb"), "model": "tiny"}) + "\n")
+    out = tmp_path / "b"
+    r = _cli("batch", str(manifest), "--out", str(out), "--no-ray", "--job-timeout", "3", "--retries", "1",
+             timeout=300)
+    assert r.returncode == 1
+    import csv
+    rows = {row["job"]: row for row in csv.DictReader(open(out / "summary.csv"))}
+    assert rows["slow"]["status"] == "failed" and "timed out after 3 s" in rows["slow"]["error"]
+    assert rows["slow"]["attempts"] == "1"                        # a timeout is not retried
+    assert rows["missing"]["status"] == "failed" and "no such file" in rows["missing"]["error"]
