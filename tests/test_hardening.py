@@ -316,8 +316,10 @@ def test_names_cannot_inject_obj_or_mtl_directives(tmp_path):
     assert any(ln.startswith("o chair mtllib ../../../etc/passwd v 1e9") for ln in obj)
     assert sum(ln.startswith("v ") for ln in obj) == sum(len(i.vertices) for i in scene.instances)
     mtl = (tmp_path / "textured.mtl").read_text()
-    assert "passwd" not in mtl and all(ln.split()[0] in ("newmtl", "Ka", "Kd", "Ks", "d", "illum", "map_Kd")
-                                       for ln in mtl.splitlines() if ln.strip())
+    assert all(ln.split()[0] in ("newmtl", "Ka", "Kd", "Ks", "d", "illum", "map_Kd") and
+               (ln.split()[0] not in ("newmtl", "map_Kd") or len(ln.split()) == 2)
+               for ln in mtl.splitlines() if ln.strip())
+    assert "../" not in mtl.replace("_.._", "")
     back = trimesh.load(tmp_path / "textured.glb", force="scene")
     assert EVIL in back.graph.nodes                     # the GLB keeps the name, as data
 
