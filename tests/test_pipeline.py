@@ -217,3 +217,90 @@ def test_eval_recomputes_saved_metrics_and_says_what_is_unavailable(full_run, tm
         table = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "eval", str(full_run)],
                                capture_output=True, text=True, timeout=600).stdout
         assert table.startswith("| run |") and "| n/a |" in table and "CLIP: unavailable here" in table
+
+
+NOTE = " [tiny model: random weights, not a real painting]"
+
+
+def test_preview_sheet_labels_every_cell_and_says_no_real_weights(full_run):
+    """previews/contact.png is exactly the sheet of the saved previews with the expected title (the prompt and
+    the no-real-weights note) and a label over every one of the ten cells, the second row included."""
+    from roompainter.imaging import contact_sheet
+
+    sheet = np.asarray(Image.open(full_run / "previews" / "contact.png").convert("RGB"))
+    imgs = [np.asarray(Image.open(full_run / "previews" / f"preview{i:02d}.png").convert("RGB")) for i in range(10)]
+    labels = [[f"novel view {i + j}" for j in range(5)] for i in (0, 5)]
+    want = contact_sheet([imgs[:5], imgs[5:]], ["", ""], [], title=f"A Chinese style bedroom: 10 novel views{NOTE}",
+                         cell=256, cell_labels=labels)
+    assert np.array_equal(sheet, want)
+    blank = contact_sheet([imgs[:5], imgs[5:]], ["", ""], [], title=f"A Chinese style bedroom: 10 novel views{NOTE}",
+                          cell=256, cell_labels=[[""] * 5, [""] * 5])
+    # Every cell's label strip holds text.
+    diff = (sheet != blank).any(-1)
+    rows = np.nonzero(diff.any(1))[0]
+    bands = np.split(rows, np.nonzero(np.diff(rows) > 1)[0] + 1)
+    assert len(bands) == 2
+    for band in bands:
+        cols = np.nonzero(diff[band].any(0))[0]
+        assert len(np.split(cols, np.nonzero(np.diff(cols) > 40)[0] + 1)) == 5
+
+
+def _title_lines(sheet: np.ndarray) -> int:
+    """Lines of title text: bands of rows above the first label with near-white title pixels."""
+    white = (sheet[:80] >= 235).all(-1).any(1)
+    rows = np.nonzero(white)[0]
+    return 0 if not len(rows) else len(np.split(rows, np.nonzero(np.diff(rows) > 3)[0] + 1))
+
+
+def test_stage_sheets_show_depth_final_and_rendered_per_view(full_run):
+    from roompainter.imaging import _wrap
+
+    st1 = np.asarray(Image.open(full_run / "stage1" / "contact.png").convert("RGB"))
+    prompts = json.loads((full_run / "stage1" / "done.json").read_text())["prompts"]
+    title = f"stage 1 (MVIS): {prompts[0]}{NOTE}"
+    cell, lw = 160, 6 * 7 + 12
+    assert st1.shape[1] == lw + 3 * (cell + 4) + 4                       # depth, final, rendered back
+    lines = len(_wrap(title, st1.shape[1] - 12))
+    assert lines >= 2 and _title_lines(st1) == lines                     # wrapped, not cut off
+    assert st1.shape[0] == 14 * lines + 8 + 18 + 6 * (cell + 4) + 4      # six views
+    from roompainter.files import slug
+
+    for k, row in enumerate(metrics(full_run)["instances"]):
+        base = full_run / "instances" / f"{k:03d}_{slug(row['name'])}"
+        sheet = np.asarray(Image.open(base.with_suffix(".png")).convert("RGB"))
+        first = str(np.load(base.with_suffix(".npz"))["prompts"][0])
+        lines = len(_wrap(f"stage 2 (MVRS), {row['name']}: {row['views']} views, {first}{NOTE}", sheet.shape[1] - 12))
+        lw_k = len(f"view {row['views'] - 1}") * 7 + 12                  # the row labels' column
+        assert sheet.shape[1] == lw_k + 4 * (cell + 4) + 4               # depth, P, final, rendered back
+        assert sheet.shape[0] == 14 * lines + 8 + 18 + row["views"] * (cell + 4) + 4   # one row per view
+
+
+def test_glb_has_normals_and_buffer_targets(full_run):
+    import struct
+
+    data = (full_run / "textured.glb").read_bytes()
+    (n,) = struct.unpack_from("<I", data, 12)
+    tree = json.loads(data[20:20 + n])
+    for mesh in tree["meshes"]:
+        for prim in mesh["primitives"]:
+            assert {"POSITION", "NORMAL", "TEXCOORD_0"} <= set(prim["attributes"])
+            for a in list(prim["attributes"].values()) + [prim["indices"]]:
+                assert tree["bufferViews"][tree["accessors"][a]["bufferView"]].get("target") in (34962, 34963)
+    back = trimesh.load(full_run / "textured.glb", force="scene")
+    for g in back.geometry.values():
+        nrm = np.asarray(g.vertex_normals)
+        assert np.allclose(np.linalg.norm(nrm, axis=1), 1, atol=1e-3)
+        # Flat pieces keep their faces' normals (no averaging across box edges).
+        assert np.allclose(nrm[g.faces[:, 0]], g.face_normals, atol=1e-3)
+
+
+def test_progress_lines_without_a_terminal(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "paint", "--out", str(tmp_path / "p"),
+                        *[a for a in SMALL if a != "--quiet"], "--steps", "2", "--set", "rigs.fill.max_views=0"],
+                       capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stderr[-2000:]
+    lines = r.stderr.splitlines()
+    assert any(ln.startswith("roompainter: stage 1 done in ") for ln in lines)
+    stage2 = [ln for ln in lines if ln.startswith("roompainter: stage 2: ")]
+    assert len(stage2) == 8 and "1/8 room_frame repainted in" in stage2[0]
+    assert all("elapsed" in ln and "ETA" in ln for ln in stage2) and stage2[-1].endswith("ETA -")

@@ -171,7 +171,7 @@ def test_render_buffers_bad_arguments(tmp_path):
     assert np.load(tmp_path / "i" / "buffers.npz")["depth"].shape[0] == 9
     for args, says in ((["--instance", "sofa"], "no instance 'sofa'"),
                        (["--rig", "room", "--instance", "desk"], "goes with --rig furniture"),
-                       (["--res", "-5"], "--res: must be at least 1"),
+                       (["--res", "-5"], "--res: must be at least 8"),
                        (["--views", "0"], "--views: must be at least 1"),
                        (["--set", "rigs.global_.views=0"], "'rigs.global_.views' must be at least 1")):
         r = _gl_cli("render-buffers", "--out", str(tmp_path / "x"), "--res", "32", *args)
