@@ -156,7 +156,7 @@ def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: Textu
                      "coverage_stage1": coverage(scene, maps, painted1, {k}),
                      "coverage": coverage(scene, maps, final_painted, {k}), "views": n_views, "time_s": t_inst,
                      "consistency_rmse": rmse})
-        prog.update(what, skipped=what.endswith("(skipped)"))
+        prog.update(what, skipped=z is not None)
     prog.close()
     times["stage2"] = time.perf_counter() - t_stage + done_before
     return final, final_painted, rows, float(sum(rmses) / max(len(rmses), 1))
