@@ -3,8 +3,8 @@
     python benchmarks/stage2_context.py [--rooms sample,fixture,simple] [--res 0] [--steps 50] [--model tiny]
                                         [--out runs/stage2] [--no-write]
 
-Variants: "instance" (the default: each instance rendered alone, the paper's rigs plus up to 4 hole-filling
-views where they see unseen surface), "instance, paper's rigs only" (rigs.fill.max_views=0) and "scene" (0.1:
+Variants: "instance" (the default: each instance rendered alone, the paper's rigs), "instance + fill views" (up
+to 4 hole-filling views per rig where they see unseen surface, rigs.fill.contexts=instance,scene) and "scene" (0.1:
 rendered in the furnished room, cameras kept out of furniture, fill views). Rooms: the built-in sample bedroom,
 the test meshes assembled into a kitchen (`fixture`) and habitat-sim's simple_room.glb as it is (`simple`,
 seven real boxes: walls, floor and blocks). Every run is a normal run folder (rerunning resumes); the table
@@ -27,8 +27,8 @@ from roompainter.scene.compose import fixture_room, save_glb  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data"
-VARIANTS = [("instance", "instance (default)", []),
-            ("instance_paper", "instance, paper's rigs only", ["rigs.fill.max_views=0"]),
+VARIANTS = [("instance", "instance, the paper's rigs (default)", []),
+            ("instance_fill", "instance + fill views", ["rigs.fill.contexts=instance,scene"]),
             ("scene", "scene (0.1)", ["stage2.context=scene"])]
 ROOMS = {"sample": ("sample bedroom", "A Chinese style bedroom"),
          "fixture": ("fixture kitchen", "A Japanese style kitchen"),

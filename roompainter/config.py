@@ -91,6 +91,10 @@ class FillViewsConfig:
     an instance's rig, chosen greedily by how much unseen surface each one sees."""
 
     max_views: int = 4                # per instance; 0 = the paper's rigs exactly
+    # The stage-2 contexts (stage2.context) whose rigs get fill views. Decoupled ("instance"), the paper's rigs
+    # alone reach the unpainted-pixel target on the sample room and fill views change nothing measurable on
+    # the real rooms (benchmarks/RESULTS.md), so by default only "scene" (0.1's rigs) gets them.
+    contexts: list[str] = field(default_factory=lambda: ["scene"])
     min_gain_m2: float = 0.1          # stop when the best view sees less than this much unseen surface, m^2
     targets: int = 12                 # hole clusters a candidate can aim at
     cluster_m: float = 0.5            # hole texels are grouped in cubes of this side, metres
@@ -308,6 +312,7 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("rigs.furniture.views", _at_least(1), "at least 1"),
     ("rigs.furniture.top_views", _at_least(0), "at least 0"),
     ("rigs.fill.max_views", _at_least(0), "at least 0"),
+    ("rigs.fill.contexts", lambda v: set(v) <= {"instance", "scene"}, "a list of 'instance' and 'scene'"),
     ("rigs.fill.select_res", _at_least(8), "at least 8"),
     ("rigs.global_.fov_deg", _fov, "between 0 and 180 degrees"),
     ("rigs.room.fov_deg", _fov, "between 0 and 180 degrees"),

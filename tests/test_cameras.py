@@ -132,3 +132,8 @@ def test_fill_views_see_what_the_room_rig_misses(sample_unwrapped):
     assert len(instance_rig(scene, k, cfg, 128, rast, maps, sizes)) == len(filled)
     cfg.rigs.fill.max_views = 0
     assert len(instance_rig(scene, k, cfg, 128, rast, maps, sizes)) == len(rig)
+    # Fill views go only to the contexts rigs.fill.contexts names (by default "scene", not the decoupled one).
+    cfg.rigs.fill.max_views = 4
+    cfg.rigs.fill.contexts = ["instance"]
+    assert len(instance_rig(scene, k, cfg, 128, rast, maps, sizes)) == len(rig)
+    assert Config().rigs.fill.contexts == ["scene"]

@@ -79,8 +79,8 @@ def test_full_run_outputs(full_run):
     assert len(names) == 8 == len(set(names))                    # every instance repainted, once
     for row in m["instances"]:
         assert {"name", "category", "kind", "coverage", "views", "time_s"} <= set(row)
-        base = 12 if row["kind"] == "room_frame" else 9           # the paper's rigs, plus hole-filling views
-        assert base <= row["views"] <= base + 4 and row["coverage"] > 0
+        base = 12 if row["kind"] == "room_frame" else 9           # the paper's rigs (no fill views decoupled)
+        assert row["views"] == base and row["coverage"] > 0
     # Decoupled, the room frame's 12 views see the floor under and behind the furniture that stage 1's six
     # views in the furnished room could not: its coverage rises by at least 0.2, to at least 0.95
     # (measured 0.998 from 0.6 or so).

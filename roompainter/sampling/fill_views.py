@@ -62,11 +62,12 @@ def hole_targets(position: torch.Tensor, normal: torch.Tensor, cell: float, coun
 
 
 def add_fill_views(rig: Rig, scene, k: int, rast, maps: list[TexelMap], sizes: list[int], cfg: Config) -> Rig:
-    """`rig` plus the hole-filling views for instance k (all views related, as in every stage-2 rig). They
-    see the instance as the rig does: alone in stage2.context "instance", inside the scene in "scene"."""
+    """`rig` plus the hole-filling views for instance k (all views related, as in every stage-2 rig), where
+    `rigs.fill.contexts` holds the run's stage2.context. They see the instance as the rig does: alone in
+    "instance", inside the scene in "scene"."""
     fc = cfg.rigs.fill
     m = next((m for m in maps if m.instance == k), None)
-    if fc.max_views <= 0 or m is None or not len(rig):
+    if fc.max_views <= 0 or m is None or not len(rig) or cfg.stage2.context not in fc.contexts:
         return rig
     decoupled = cfg.stage2.context == "instance"
     res = rig.cameras[0].width
