@@ -36,3 +36,21 @@ def write_section(name: str, text: str) -> None:
     else:
         body = body.rstrip() + "\n\n" + block + "\n"
     path.write_text(body)
+
+
+def paint_variant(prompt: str, model: str, res: int, steps: int, sets: list[str], scene: str | None,
+                  run_dir, device: str, label: str) -> dict:
+    """Paint (or resume) one benchmark run: the paper's config with these overrides; returns its metrics."""
+    import sys
+
+    from roompainter.batch import _models_for
+    from roompainter.config import Config
+    from roompainter.pipeline import RunOptions, paint
+
+    cfg = Config().set_run(prompt=prompt, model=model)
+    cfg.render.res = res
+    cfg.sampler.steps = steps
+    cfg.override(sets)
+    models, _ = _models_for(cfg, device)
+    print(f"{label} -> {run_dir}", file=sys.stderr, flush=True)
+    return paint(cfg, RunOptions(scene=scene, out=str(run_dir), quiet=True, device=device), models=models)

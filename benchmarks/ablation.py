@@ -16,12 +16,9 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import describe, write_section  # noqa: E402
+from _machine import describe, paint_variant, write_section  # noqa: E402
 
-from roompainter.batch import _models_for  # noqa: E402
-from roompainter.config import Config  # noqa: E402
 from roompainter.evaluate import LearnedScores, evaluate  # noqa: E402
-from roompainter.pipeline import RunOptions, paint  # noqa: E402
 from roompainter.scene.compose import fixture_room, save_glb  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -55,16 +52,8 @@ def main() -> None:
                 save_glb(fixture_room(a.fixtures), scene)
         runs = []
         for key, label, sets in VARIANTS:
-            cfg = Config()
-            cfg.prompt = prompt
-            cfg.model.name = a.model
-            cfg.render.res = a.res
-            cfg.sampler.steps = a.steps
-            cfg.override(sets)
             run_dir = out / f"{which or 'sample'}_{key}"
-            models, _ = _models_for(cfg, a.device)
-            print(f"{room_name}: {label} -> {run_dir}", file=sys.stderr)
-            paint(cfg, RunOptions(scene=scene, out=str(run_dir), quiet=True, device=a.device), models=models)
+            paint_variant(prompt, a.model, a.res, a.steps, sets, scene, run_dir, a.device, f"{room_name}: {label}")
             runs.append((label, run_dir))
         res = evaluate([str(d) for _, d in runs], "cpu", learned)
         for (label, _), r in zip(runs, res["runs"]):

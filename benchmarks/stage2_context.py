@@ -13,16 +13,12 @@ goes into RESULTS.md between markers named after the rooms and settings.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import describe, write_section  # noqa: E402
+from _machine import describe, paint_variant, write_section  # noqa: E402
 
-from roompainter.batch import _models_for  # noqa: E402
-from roompainter.config import Config  # noqa: E402
-from roompainter.pipeline import RunOptions, paint  # noqa: E402
 from roompainter.scene.compose import fixture_room, save_glb  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -64,17 +60,9 @@ def main() -> None:
         label_room, prompt = ROOMS[which]
         scene = scene_path(which, out)
         for key, label, sets in VARIANTS:
-            cfg = Config()
-            cfg.prompt = prompt
-            cfg.model.name = a.model
-            cfg.render.res = a.res
-            cfg.sampler.steps = a.steps
-            cfg.override(sets)
             run_dir = out / f"{which}_{key}_r{a.res}_s{a.steps}"
-            models, _ = _models_for(cfg, a.device)
-            print(f"{label_room}: {label} -> {run_dir}", file=sys.stderr, flush=True)
-            m = paint(cfg, RunOptions(scene=scene, out=str(run_dir), quiet=True, device=a.device), models=models)
-            m = json.loads((run_dir / "metrics.json").read_text())
+            m = paint_variant(prompt, a.model, a.res, a.steps, sets, scene, run_dir, a.device,
+                              f"{label_room}: {label}")
             views = [r["views"] for r in m["instances"]]
             frame = [r for r in m["instances"] if r["kind"] == "room_frame"]
             lines.append(f"| {label_room} | {label} | {m['novel_view_unpainted']:.4f} | {m['coverage_stage1']:.3f} | "
