@@ -383,8 +383,7 @@ def test_damaged_run_folder_recovers(finished_run, tmp_path):
     assert r.returncode == 0, r.stderr[-1500:]
     log = (run / "log.txt").read_text()
     assert "run.json was unreadable" in log and "stage 1: recomputed" in log
-    assert f"instance {inst.stem.split('_', 1)[1]}: recomputed" in log.replace("_", " ").replace(" ", "_", 0) or \
-        "recomputed: " + str(inst) in log
+    assert f"recomputed: {inst}: truncated or damaged" in log
     assert log.count("already done, skipped") == 7
     ref = _textures(finished_run)
     got = _textures(run)
