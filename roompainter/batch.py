@@ -301,7 +301,7 @@ def job_timeout(job: Job, base: dict, opts: BatchOptions) -> float | None:
     if opts.job_timeout is not None:
         return opts.job_timeout or None
     model = job.model or base.get("model", {}).get("name", "auto")
-    return TINY_JOB_TIMEOUT_S if model == "tiny" else None
+    return TINY_JOB_TIMEOUT_S if model in ("tiny", "demo") else None
 
 
 def _timed_out(job: Job, limit: float, t: float) -> dict:

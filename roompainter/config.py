@@ -185,7 +185,7 @@ class Stage2Config:
 
 @dataclass
 class ModelConfig:
-    name: str = "auto"                # auto, sdxl, sdxl-small, sd15, tiny, sdxl-random, or a local folder
+    name: str = "auto"                # auto, demo, tiny, sdxl, sdxl-small, sd15, sdxl-random, or a local folder
     dtype: str = "auto"               # auto = bf16 on CUDA, fp32 on CPU
     fp16_fix_vae: bool = False
 

@@ -42,14 +42,6 @@ from .scene.model import Scene
 
 log = logging.getLogger("roompainter")
 
-# Said in the title of every picture a model without real weights made.
-NO_REAL_WEIGHTS = " [{model} model: random weights, not a real painting]"
-
-TINY_BANNER = ("NOTE: the 'tiny' model has random weights: this texture shows the pipeline at work, not a real "
-               "painting. For real textures use a CUDA GPU with --model sdxl (weights: `hf download "
-               "stabilityai/stable-diffusion-xl-base-1.0` and `hf download diffusers/controlnet-depth-sdxl-1.0`).")
-
-
 @dataclass
 class RunOptions:
     scene: str | None = None
@@ -271,7 +263,7 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     """
     from .diffusion.ddpm import DDPMSchedule
     from .diffusion.denoiser import Denoiser
-    from .diffusion.models import load_models
+    from .diffusion.models import banner, load_models, weights_note
     from .diffusion.prompts import view_prompt
     from .metrics import coverage, peak_memory, reset_peak_memory
     from .sampling.mvis import mvis
@@ -297,9 +289,9 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     if models is None:
         models = load_models(cfg.model.name, device, cfg.model.dtype, cfg.model.fp16_fix_vae)
     dev = models.device
-    if not models.real_weights:
-        print(TINY_BANNER, file=sys.stderr)
-    note = "" if models.real_weights else NO_REAL_WEIGHTS.format(model=models.name)
+    if banner(models):
+        print(banner(models), file=sys.stderr)
+    note = weights_note(models)
     scene = unwrap_scene(scene, cfg.atlas)
     res = cfg.render.res or models.native_res
     if res % 8:
@@ -375,8 +367,8 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
                          "instances": times["instances"]}
     atomic_write(run.root / "metrics.json", json.dumps(metrics, indent=2))
     run.log(f"finished in {times['total']:.1f} s")
-    if not models.real_weights:
-        print(TINY_BANNER, file=sys.stderr)
+    if banner(models):
+        print(banner(models), file=sys.stderr)
     return metrics
 
 

@@ -58,3 +58,22 @@ TINY_VAE = dict(
 )
 TINY_TEXT = dict(hidden_size=32, intermediate_size=37, num_attention_heads=4, num_hidden_layers=5, hidden_act="gelu",
                  max_position_embeddings=77, projection_dim=32)
+
+# The demo model (`--model demo`, trained here on procedural rooms: roompainter/training): three UNet levels of
+# 32/64/96 channels with one resnet each (faster per step on a CPU than tiny's two levels of two), tiny's text
+# width and ControlNet embedding, and tiny's VAE architecture with trained weights.
+DEMO_UNET = dict(
+    TINY_UNET, down_block_types=("DownBlock2D", "CrossAttnDownBlock2D", "CrossAttnDownBlock2D"),
+    up_block_types=("CrossAttnUpBlock2D", "CrossAttnUpBlock2D", "UpBlock2D"), block_out_channels=(32, 64, 96),
+    layers_per_block=1, attention_head_dim=(2, 4, 6), transformer_layers_per_block=(1, 1, 1),
+)
+DEMO_VAE = dict(TINY_VAE, scaling_factor=1.0)
+DEMO_TEXT = TINY_TEXT
+# Words the demo tokenizer keeps whole (every word of the training prompts and a few common ones); any other
+# word falls back to its letters.
+DEMO_WORDS = (
+    "a an the with and without of in style furniture view front side rear top down chinese japanese industrial "
+    "scandinavian modern rustic bedroom room living study kitchen bathroom office double single bed night table "
+    "lamp wardrobe desk chair bookshelf armchair floor sofa cabinet counter fridge shelf stool dresser mirror "
+    "wall ceiling door window red leather wood wooden metal fabric white black blue green grey brown"
+).split()

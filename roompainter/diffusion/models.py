@@ -38,7 +38,10 @@ REGISTRY = {
              "controlnet": "lllyasviel/control_v11f1p_sd15_depth", "family": "sd15", "res": 512},
 }
 FP16_FIX_VAE = "madebyollin/sdxl-vae-fp16-fix"
-NATIVE_RES = {"tiny": 256, "sdxl-random": 1024}
+NATIVE_RES = {"tiny": 256, "demo": 256, "sdxl-random": 1024}
+# The demo model's weights ship inside the package (trained by roompainter.training; see benchmarks/RESULTS.md).
+DEMO_FOLDER = Path(__file__).resolve().parents[1] / "weights" / "demo"
+NAMES = "auto, demo, tiny, sdxl, sdxl-small, sd15, sdxl-random, or a local diffusers folder"
 
 
 @dataclass
@@ -121,6 +124,54 @@ def offline_tokenizer(folder: str | Path | None = None):
                                                               "pad_token": "<|endoftext|>",
                                                               "unk_token": "<|endoftext|>"}))
     return CLIPTokenizer.from_pretrained(str(folder), model_max_length=77, local_files_only=True)
+
+
+def _write_tokenizer(folder: Path, words: list[str]):
+    from transformers import CLIPTokenizer
+
+    chars = list(_bytes_to_unicode().values())
+    vocab = {c: i for i, c in enumerate(chars)}
+    vocab.update({c + "</w>": i + 256 for i, c in enumerate(chars)})
+    vocab["<|startoftext|>"] = 512
+    vocab["<|endoftext|>"] = 513
+    merges: list[str] = []
+    seen: set[str] = set()
+    for w in words:
+        sym = list(w[:-1]) + [w[-1] + "</w>"]
+        cur = sym[0]
+        for nxt in sym[1:]:
+            pair = f"{cur} {nxt}"
+            cur = cur + nxt
+            if pair not in seen:
+                seen.add(pair)
+                merges.append(pair)
+            vocab.setdefault(cur, len(vocab))
+    (folder / "vocab.json").write_text(json.dumps(vocab))
+    (folder / "merges.txt").write_text("#version: 0.2\n" + "\n".join(merges) + "\n")
+    (folder / "tokenizer_config.json").write_text(json.dumps({"model_max_length": 77, "bos_token": "<|startoftext|>",
+                                                              "eos_token": "<|endoftext|>",
+                                                              "pad_token": "<|endoftext|>",
+                                                              "unk_token": "<|endoftext|>"}))
+    return CLIPTokenizer.from_pretrained(str(folder), model_max_length=77, local_files_only=True)
+
+
+def word_tokenizer(words, folder: str | Path | None = None):
+    """The offline byte-level tokenizer plus BPE merges that make each of `words` one token (lower case).
+
+    Each word gets the chain of merges that builds it from its first letter rightwards. BPE applies the
+    lowest-ranked pair first, so one word's merges can split another: the chains are ordered longest word
+    first, and a word that still splits moves to the front until none does. Other text falls back to bytes.
+    """
+    folder = Path(folder or tempfile.mkdtemp(prefix="rp-tok-"))
+    folder.mkdir(parents=True, exist_ok=True)
+    order = sorted(dict.fromkeys(x.lower() for x in words), key=lambda w: (-len(w), w))
+    for _ in range(20):
+        tok = _write_tokenizer(folder, order)
+        split = [w for w in order if len(tok(w).input_ids) != 3]
+        if not split:
+            break
+        order = split + [w for w in order if w not in split]
+    return tok
 
 
 # -- weightless builds -------------------------------------------------------------------------------------
@@ -236,8 +287,7 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
     else:
         folder = Path(name)
         if not folder.is_dir():
-            raise ModelError(f"unknown model '{name}' (expected auto, sdxl, sdxl-small, sd15, tiny, sdxl-random, "
-                             f"or a local diffusers folder)")
+            raise ModelError(f"unknown model '{name}' (expected {NAMES})")
         base = str(folder)
         cn_id = str(folder / "controlnet") if (folder / "controlnet").is_dir() else None
         family = "sdxl" if (folder / "text_encoder_2").is_dir() else "sd15"
@@ -278,11 +328,43 @@ def save_models(m: Models, folder: str | Path) -> Path:
     return folder
 
 
+def load_demo(device: torch.device, dtype: torch.dtype) -> Models:
+    """The demo model from the package folder (diffusers layout, loaded like any local folder)."""
+    if not (DEMO_FOLDER / "roompainter.json").exists():
+        raise ModelError(f"the demo model's weights are not in the package ({DEMO_FOLDER}); reinstall RoomPainter, "
+                         f"or train them with `python -m roompainter.training --out DIR` and use --model DIR/model")
+    m = load_pretrained(str(DEMO_FOLDER), device, dtype)
+    m.name = "demo"
+    return m
+
+
+def weights_note(m: Models) -> str:
+    """What a picture made by this model is, for titles: "" for real weights."""
+    if m.real_weights:
+        return ""
+    if m.name == "demo":
+        return " [demo model: trained on procedural rooms, not SDXL]"
+    return f" [{m.name} model: random weights, not a real painting]"
+
+
+def banner(m: Models) -> str:
+    """The note printed before and after a run with a model that is not SDXL-class ("" for real weights)."""
+    if m.real_weights:
+        return ""
+    real = ("For real textures use a CUDA GPU with --model sdxl (weights: `hf download "
+            "stabilityai/stable-diffusion-xl-base-1.0` and `hf download diffusers/controlnet-depth-sdxl-1.0`).")
+    if m.name == "demo":
+        return ("NOTE: the 'demo' model is a small model trained by RoomPainter on procedural rooms (Chinese, Japanese, "
+                "industrial and Scandinavian materials), not SDXL: it paints those simple materials. " + real)
+    return (f"NOTE: the '{m.name}' model has random weights: this texture shows the pipeline at work, not a real "
+            f"painting. " + real)
+
+
 def load_models(name: str = "auto", device: str | torch.device = "auto", dtype: str = "auto",
                 fp16_fix_vae: bool = False) -> Models:
     """Load a model by registry name or folder.
 
-    `auto` picks `sdxl` when CUDA is available and its weights load, and `tiny` otherwise.
+    `auto` picks `sdxl` when CUDA is available and its weights load, and the packaged `demo` model otherwise.
     """
     dev = device if isinstance(device, torch.device) else resolve_device(device)
     dt = resolve_dtype(dtype, dev)
@@ -291,8 +373,10 @@ def load_models(name: str = "auto", device: str | torch.device = "auto", dtype: 
             try:
                 return load_pretrained("sdxl", dev, dt, fp16_fix_vae)
             except ModelError as e:
-                log.warning("%s; using the tiny random model instead", e)
-        return build_tiny(dev)
+                log.warning("%s; using the demo model instead", e)
+        return load_demo(dev, dt)
+    if name == "demo":
+        return load_demo(dev, dt)
     if name == "tiny":
         return build_tiny(dev)
     if name == "sdxl-random":

@@ -87,11 +87,19 @@ def _cylinder(center, radius, y0, y1, radius_top=None, segments=24) -> tuple[np.
     return v, np.asarray(f, dtype=np.int64)
 
 
-def _room_frame() -> tuple[np.ndarray, np.ndarray]:
+def room_frame(w: float = W, d: float = D, h: float = H, door=DOOR, window=WINDOW, rows: int = WALL_ROWS,
+               wall_t: float = WALL_T) -> tuple[np.ndarray, np.ndarray]:
+    """Floor, ceiling and four walls of a w x d x h room centred on x = z = 0 (metres), with a door in the wall
+    at z = +d/2 and a window in the wall at x = +w/2, both with reveals of depth `wall_t`.
+
+    door: (x0, x1, y0, y1) along that wall; window: (z0, z1, y0, y1). Openings should sit on the cell grid
+    (CELL along the floor, h / rows up the walls) so that the holes match the reveals.
+    """
+    W, D, H, WALL_ROWS = w, d, h, rows
     x0, x1, z0, z1 = -W / 2, W / 2, -D / 2, D / 2
     X, Y, Z = np.eye(3)
-    dx0, dx1, dy0, dy1 = DOOR
-    wz0, wz1, wy0, wy1 = WINDOW
+    dx0, dx1, dy0, dy1 = door
+    wz0, wz1, wy0, wy1 = window
     parts = [
         _grid_quad((x0, 0, z0), Z * D, X * W, _cells(D), _cells(W)),              # floor, normal +y
         _grid_quad((x0, H, z0), X * W, Z * D, _cells(W), _cells(D)),              # ceiling, normal -y
@@ -103,7 +111,7 @@ def _room_frame() -> tuple[np.ndarray, np.ndarray]:
                    skip=lambda s, t: wz0 < z0 + s * D < wz1 and wy0 < t * H < wy1),
     ]
     # Door reveal (jambs and lintel, facing into the opening) and the door leaf, recessed by the wall thickness.
-    t = WALL_T
+    t = wall_t
     parts += [
         _grid_quad((dx0, dy0, z1), Y * (dy1 - dy0), Z * t, _cells(dy1 - dy0), 1),        # left jamb, +x
         _grid_quad((dx1, dy0, z1), Z * t, Y * (dy1 - dy0), 1, _cells(dy1 - dy0)),        # right jamb, -x
@@ -182,7 +190,7 @@ def _lamp(cx):
 def sample_room() -> Scene:
     """The built-in bedroom (see the module docstring). Same output on every call."""
     pieces = [
-        ("room_frame", "room", True, _room_frame(), None),
+        ("room_frame", "room", True, room_frame(), None),
         ("double_bed", "double bed", False, _bed(), (0, 0, 1)),
         ("wardrobe", "wardrobe", False, _wardrobe(), (1, 0, 0)),
         ("night_table_left", "night table", False, _night_table(-1.12), (0, 0, 1)),
@@ -212,3 +220,7 @@ def dense_room(max_edge: float = 0.05) -> Scene:
         insts.append(Instance(name=inst.name, category=inst.category, vertices=v.astype(np.float32),
                               faces=f.astype(np.int32), is_room_frame=inst.is_room_frame, front=inst.front))
     return Scene(instances=insts, up="y", source=f"sample (dense, max edge {max_edge} m)")
+
+
+# Builders for other rooms made of the same parts (the demo model's procedural training rooms).
+box, cylinder, concat = _box, _cylinder, _concat

@@ -1,0 +1,329 @@
+"""Train the demo model on procedural rooms: seeded, resumable, with a progress bar and a loss log.
+
+    python -m roompainter.training --out runs/demo-train --seed 0 [--rooms 24] [--vae-steps 3000]
+                                   [--steps 3000] [--minutes 90]
+
+Stages, each resumable from the output folder (a rerun continues where the last one stopped):
+  1. data/room_XXX.npz: the training views of each random room (data.py);
+  2. the VAE (tiny's AutoencoderKL architecture, trained: L1 + image-gradient L1 + a small KL), then the
+     latents of every view and its mirror image (latents.npz), with the scaling factor that gives them unit
+     spread;
+  3. UNet + ControlNet + both text encoders together: epsilon prediction on SDXL's noise schedule, 10% of the
+     captions dropped to the zero embedding the sampler uses for an empty negative prompt, an EMA of the
+     weights (the EMA is what is saved);
+  4. model/: the components in diffusers' folder layout (safetensors) with roompainter.json, loadable by
+     `load_models(folder)`; loss.csv holds the loss log and train.json the run's record.
+
+Results depend only on the seed and the step counts (the data order, noise and dropout come from one
+seeded generator whose state is checkpointed), up to float rounding that differs with the CPU thread count;
+`--threads` is recorded. `--minutes` is a safety stop: a run that hits it saves a checkpoint and says so.
+"""
+from __future__ import annotations
+
+import argparse
+import copy
+import csv
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from ..files import atomic_npz, atomic_write
+from .materials import STYLES
+
+DEFAULTS = dict(rooms=24, res=256, vae_steps=3000, vae_batch=8, vae_crop=128, vae_lr=1e-3, steps=3000, batch=16,
+                lr=5e-4, warmup=200, ema=0.999, cfg_drop=0.1, ckpt_every=200)
+
+
+def bar(total: int, desc: str, initial: int = 0):
+    """A tqdm bar; without a terminal it prints a line every 30 s (a log file stays readable)."""
+    from tqdm import tqdm
+
+    tty = sys.stderr.isatty()
+    return tqdm(total=total, desc=desc, initial=initial, unit="step", mininterval=0.5 if tty else 30.0,
+                ascii=not tty, dynamic_ncols=tty)
+
+
+def _log(msg: str) -> None:
+    print(f"[train {time.strftime('%H:%M:%S')}] {msg}", file=sys.stderr, flush=True)
+
+
+def _torch_save(obj, path: Path) -> None:
+    tmp = path.with_name(path.name + ".partial")
+    torch.save(obj, tmp)
+    tmp.replace(path)
+
+
+# -- 1. data ---------------------------------------------------------------------------------------------------
+def build_data(out: Path, seed: int, rooms: int, res: int) -> dict:
+    from .data import room_views
+
+    d = out / "data"
+    d.mkdir(parents=True, exist_ok=True)
+    for r in range(rooms):
+        f = d / f"room_{r:03d}.npz"
+        if f.exists():
+            continue
+        t0 = time.perf_counter()
+        v = room_views(seed * 1000 + r, res)
+        atomic_npz(f, images=v.images, control=v.control, prompts=np.array(v.prompts), style=v.style, room=v.room)
+        _log(f"data: room {r + 1}/{rooms}: {len(v)} views in {time.perf_counter() - t0:.1f} s")
+    parts = [np.load(d / f"room_{r:03d}.npz") for r in range(rooms)]
+    return {"images": np.concatenate([p["images"] for p in parts]),
+            "control": np.concatenate([p["control"] for p in parts]),
+            "prompts": [str(s) for p in parts for s in p["prompts"]],
+            "style": np.concatenate([p["style"] for p in parts])}
+
+
+# -- 2. VAE ----------------------------------------------------------------------------------------------------
+def _grad_l1(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    dx = lambda t: t[..., :, 1:] - t[..., :, :-1]   # noqa: E731
+    dy = lambda t: t[..., 1:, :] - t[..., :-1, :]   # noqa: E731
+    return (dx(a) - dx(b)).abs().mean() + (dy(a) - dy(b)).abs().mean()
+
+
+def train_vae(out: Path, data: dict, seed: int, p: dict, deadline: float):
+    from diffusers import AutoencoderKL
+
+    from ..diffusion import configs
+
+    torch.manual_seed(seed)
+    vae = AutoencoderKL(**configs.DEMO_VAE)
+    opt = torch.optim.Adam(vae.parameters(), lr=p["vae_lr"])
+    gen = torch.Generator().manual_seed(seed + 1)
+    step = 0
+    ck = out / "vae_ckpt.pt"
+    if ck.exists():
+        s = torch.load(ck, weights_only=False)
+        vae.load_state_dict(s["model"])
+        opt.load_state_dict(s["opt"])
+        gen.set_state(s["gen"])
+        step = s["step"]
+    if step >= p["vae_steps"]:
+        return vae.eval()
+    imgs = data["images"]
+    n, h, w, _ = imgs.shape
+    c = p["vae_crop"]
+    logf = open(out / "vae_loss.csv", "a")
+    pb = bar(p["vae_steps"], "vae", initial=step)
+    vae.train()
+    while step < p["vae_steps"]:
+        idx = torch.randint(n, (p["vae_batch"],), generator=gen)
+        oy = torch.randint(h - c + 1, (p["vae_batch"],), generator=gen)
+        ox = torch.randint(w - c + 1, (p["vae_batch"],), generator=gen)
+        x = torch.stack([torch.from_numpy(imgs[int(i), int(a):int(a) + c, int(b):int(b) + c])
+                         for i, a, b in zip(idx, oy, ox)]).permute(0, 3, 1, 2).float() / 127.5 - 1
+        post = vae.encode(x).latent_dist
+        z = post.sample(generator=gen)
+        rec = vae.decode(z).sample
+        kl = post.kl().mean() / (c * c)
+        loss = (rec - x).abs().mean() + 0.5 * _grad_l1(rec, x) + 1e-4 * kl
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        step += 1
+        logf.write(f"{step},{loss.item():.5f}\n")
+        pb.set_postfix(loss=f"{loss.item():.4f}")
+        pb.update(1)
+        if step % p["ckpt_every"] == 0 or step == p["vae_steps"] or time.time() > deadline:
+            _torch_save({"model": vae.state_dict(), "opt": opt.state_dict(), "gen": gen.get_state(), "step": step}, ck)
+            logf.flush()
+            if time.time() > deadline:
+                break
+    pb.close()
+    logf.close()
+    return vae.eval()
+
+
+@torch.no_grad()
+def encode_all(out: Path, vae, data: dict) -> tuple[np.ndarray, float]:
+    f = out / "latents.npz"
+    if f.exists():
+        z = np.load(f)
+        return z["latents"], float(z["scale"])
+    lat = []
+    for flip in (False, True):
+        for a in range(0, len(data["images"]), 32):
+            x = torch.from_numpy(data["images"][a:a + 32]).permute(0, 3, 1, 2).float() / 127.5 - 1
+            if flip:
+                x = x.flip(-1)
+            lat.append(vae.encode(x).latent_dist.mean)
+    z = torch.cat(lat)
+    scale = float(1.0 / z.std())
+    z = z.numpy().astype(np.float32)
+    atomic_npz(f, latents=z, scale=scale)
+    return z, scale
+
+
+# -- 3. UNet + ControlNet + text encoders ----------------------------------------------------------------------
+def build_networks(seed: int):
+    from diffusers import ControlNetModel, UNet2DConditionModel
+    from transformers import CLIPTextConfig, CLIPTextModel, CLIPTextModelWithProjection
+
+    from ..diffusion import configs
+    from ..diffusion.models import word_tokenizer
+
+    torch.manual_seed(seed + 2)
+    tok = word_tokenizer(configs.DEMO_WORDS)
+    unet = UNet2DConditionModel(**configs.DEMO_UNET)
+    cn = ControlNetModel.from_unet(unet, conditioning_embedding_out_channels=configs.TINY_CONTROLNET_EMBED)
+    tcfg = CLIPTextConfig(vocab_size=len(tok), bos_token_id=512, eos_token_id=513, pad_token_id=513,
+                          **configs.DEMO_TEXT)
+    return tok, unet, cn, CLIPTextModel(tcfg), CLIPTextModelWithProjection(tcfg)
+
+
+class _Nets(torch.nn.Module):
+    def __init__(self, unet, cn, te1, te2):
+        super().__init__()
+        self.unet, self.cn, self.te1, self.te2 = unet, cn, te1, te2
+
+    def text(self, ids: torch.Tensor):
+        o1 = self.te1(ids, output_hidden_states=True)
+        o2 = self.te2(ids, output_hidden_states=True)
+        return torch.cat([o1.hidden_states[-2], o2.hidden_states[-2]], -1), o2.text_embeds
+
+    def forward(self, x, t, ids, drop, control, res: int):
+        hidden, pooled = self.text(ids)
+        keep = (~drop).float()
+        hidden = hidden * keep[:, None, None]
+        pooled = pooled * keep[:, None]
+        b = x.shape[0]
+        added = {"text_embeds": pooled, "time_ids": torch.tensor([[res, res, 0, 0, res, res]],
+                                                                  dtype=x.dtype).expand(b, -1)}
+        down, mid = self.cn(x, t, encoder_hidden_states=hidden, controlnet_cond=control, added_cond_kwargs=added,
+                            return_dict=False)
+        return self.unet(x, t, encoder_hidden_states=hidden, added_cond_kwargs=added,
+                         down_block_additional_residuals=down, mid_block_additional_residual=mid,
+                         return_dict=False)[0]
+
+
+def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: dict, deadline: float):
+    from ..diffusion.configs import SCHEDULER
+
+    tok, unet, cn, te1, te2 = build_networks(seed)
+    nets = _Nets(unet, cn, te1, te2)
+    ema = copy.deepcopy(nets).requires_grad_(False)
+    opt = torch.optim.AdamW(nets.parameters(), lr=p["lr"], weight_decay=0.01)
+    gen = torch.Generator().manual_seed(seed + 3)
+    step = 0
+    ck = out / "diffusion_ckpt.pt"
+    if ck.exists():
+        s = torch.load(ck, weights_only=False)
+        nets.load_state_dict(s["model"])
+        ema.load_state_dict(s["ema"])
+        opt.load_state_dict(s["opt"])
+        gen.set_state(s["gen"])
+        step = s["step"]
+    # SDXL's schedule: scaled-linear betas over 1000 steps.
+    T = SCHEDULER["num_train_timesteps"]
+    betas = torch.linspace(SCHEDULER["beta_start"] ** 0.5, SCHEDULER["beta_end"] ** 0.5, T) ** 2
+    abar = torch.cumprod(1 - betas, 0)
+    ids_all = tok(data["prompts"], padding="max_length", max_length=77, truncation=True,
+                  return_tensors="pt").input_ids
+    n = len(data["prompts"])
+    lat = torch.from_numpy(latents)
+    ctrl = data["control"]
+    res = int(ctrl.shape[-1])
+    logf = open(out / "loss.csv", "a")
+    pb = bar(p["steps"], "unet+controlnet", initial=step)
+    nets.train()
+    stopped = False
+    while step < p["steps"]:
+        idx = torch.randint(n, (p["batch"],), generator=gen)
+        flip = torch.rand(p["batch"], generator=gen) < 0.5
+        z0 = lat[idx + flip.long() * n]
+        c = torch.from_numpy(ctrl[idx.numpy()]).float() / 255
+        c = torch.where(flip[:, None, None], c.flip(-1), c)
+        c = c[:, None].expand(-1, 3, -1, -1)
+        t = torch.randint(T, (p["batch"],), generator=gen)
+        eps = torch.randn(z0.shape, generator=gen)
+        a = abar[t][:, None, None, None]
+        xt = a.sqrt() * z0 + (1 - a).sqrt() * eps
+        drop = torch.rand(p["batch"], generator=gen) < p["cfg_drop"]
+        pred = nets(xt, t, ids_all[idx], drop, c, res)
+        loss = F.mse_loss(pred, eps)
+        lr = p["lr"] * min(1.0, (step + 1) / p["warmup"]) * (0.5 + 0.5 * math.cos(math.pi * step / p["steps"]))
+        for g in opt.param_groups:
+            g["lr"] = lr
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(nets.parameters(), 1.0)
+        opt.step()
+        with torch.no_grad():
+            d = min(p["ema"], (1 + step) / (10 + step))
+            for pe, pm in zip(ema.parameters(), nets.parameters()):
+                pe.mul_(d).add_(pm.detach(), alpha=1 - d)
+        step += 1
+        logf.write(f"{step},{loss.item():.5f},{lr:.6f}\n")
+        pb.set_postfix(loss=f"{loss.item():.4f}")
+        pb.update(1)
+        if step % p["ckpt_every"] == 0 or step == p["steps"] or time.time() > deadline:
+            _torch_save({"model": nets.state_dict(), "ema": ema.state_dict(), "opt": opt.state_dict(),
+                         "gen": gen.get_state(), "step": step}, ck)
+            logf.flush()
+            if time.time() > deadline and step < p["steps"]:
+                stopped = True
+                break
+    pb.close()
+    logf.close()
+    return tok, ema.eval(), step, stopped
+
+
+def _final_loss(path: Path, last: int = 200) -> float | None:
+    if not path.exists():
+        return None
+    rows = [r for r in csv.reader(open(path)) if r]
+    vals = [float(r[1]) for r in rows[-last:]]
+    return float(sum(vals) / len(vals)) if vals else None
+
+
+def export(out: Path, folder: Path, tok, ema: _Nets, vae, scale: float, record: dict) -> Path:
+    from ..diffusion.models import NATIVE_RES, Models, save_models
+
+    vae.register_to_config(scaling_factor=scale)
+    m = Models("demo", "sdxl", ema.unet, ema.cn, vae, [tok, tok], [ema.te1, ema.te2], real_weights=False,
+               native_res=NATIVE_RES["demo"])
+    save_models(m, folder)
+    meta = json.loads((folder / "roompainter.json").read_text())
+    meta.update({"trained_on": "procedural rooms (roompainter.training)", "styles": list(STYLES),
+                 "source": "demo"})
+    atomic_write(folder / "roompainter.json", json.dumps(meta, indent=2))
+    atomic_write(folder / "training.json", json.dumps(record, indent=2))
+    return folder
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m roompainter.training", description=__doc__.splitlines()[0])
+    ap.add_argument("--out", required=True, help="training folder (resumable)")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--minutes", type=float, default=90.0, help="safety stop for the whole run")
+    ap.add_argument("--threads", type=int, default=2, help="torch CPU threads (recorded; rounding depends on it)")
+    for k in ("rooms", "vae_steps", "steps", "batch"):
+        ap.add_argument("--" + k.replace("_", "-"), type=int, default=DEFAULTS[k])
+    ap.add_argument("--model-dir", default=None, help="where the model goes (default OUT/model)")
+    a = ap.parse_args(argv)
+    torch.set_num_threads(a.threads)
+    p = dict(DEFAULTS, rooms=a.rooms, vae_steps=a.vae_steps, steps=a.steps, batch=a.batch)
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.time()
+    deadline = t0 + 60 * a.minutes
+    data = build_data(out, a.seed, p["rooms"], p["res"])
+    _log(f"data: {len(data['prompts'])} views from {p['rooms']} rooms")
+    vae = train_vae(out, data, a.seed, p, deadline)
+    latents, scale = encode_all(out, vae, data)
+    _log(f"vae: latent scale {scale:.4f}")
+    tok, ema, step, stopped = train_diffusion(out, data, latents, a.seed, p, deadline)
+    record = {"command": "python -m roompainter.training " + " ".join(argv if argv is not None else sys.argv[1:]),
+              "seed": a.seed, "threads": a.threads, "params": p, "views": len(data["prompts"]),
+              "vae_final_loss": _final_loss(out / "vae_loss.csv"), "steps_done": step,
+              "final_loss": _final_loss(out / "loss.csv"), "stopped_by_minutes": stopped,
+              "minutes_this_session": (time.time() - t0) / 60, "torch": torch.__version__}
+    folder = export(out, Path(a.model_dir) if a.model_dir else out / "model", tok, ema, vae, scale, record)
+    _log(f"saved {folder} (steps {step}, final loss {record['final_loss']})")
+    return 0
