@@ -44,7 +44,8 @@ from .files import atomic_write, slug
 log = logging.getLogger("roompainter")
 
 SCENE_SUFFIXES = (".glb", ".gltf", ".obj", ".ply", ".json")
-_KEYS = ("id", "scene", "room", "prompt", "seed", "model", "future_dir", "overrides")
+_KEYS = ("id", "scene", "room", "prompt", "seed", "model", "future_dir", "overrides", "instance_prompts", "edit",
+         "instances", "strength")
 # The metrics.json values the summary shows, in this order.
 SUMMARY_METRICS = ("model", "device", "novel_view_unpainted", "coverage_stage1", "coverage_final",
                    "consistency_rmse", "nfe", "peak_mem_bytes")
@@ -63,6 +64,10 @@ class Job:
     future_dir: str | None = None
     overrides: list[str] = field(default_factory=list)
     source: str = ""                  # where the row came from, for error messages
+    instance_prompts: dict[str, str] = field(default_factory=dict)   # paint jobs: instance name -> own text
+    edit: str | None = None           # edit jobs: the finished run folder to edit (absolute)
+    instances: list[str] = field(default_factory=list)   # edit jobs: the instances to repaint
+    strength: float = 1.0             # edit jobs
 
 
 @dataclass
@@ -103,14 +108,35 @@ def _flatten(d: dict, prefix: str = "") -> dict:
     return out
 
 
+def _pairs(v, where: str) -> dict[str, str]:
+    """instance_prompts from a JSON object or a CSV cell "name=text;name=text"."""
+    if v is None or (isinstance(v, str) and not v.strip()):
+        return {}
+    if isinstance(v, dict):
+        if not all(isinstance(a, str) and isinstance(b, str) for a, b in v.items()):
+            raise RoomPainterError(f"{where}: instance_prompts must map instance names to strings")
+        return dict(v)
+    out = {}
+    for item in str(v).split(";"):
+        if item.strip():
+            if "=" not in item:
+                raise RoomPainterError(f"{where}: instance_prompts item '{item.strip()}' is not NAME=TEXT")
+            a, b = item.split("=", 1)
+            out[a.strip()] = b.strip()
+    return out
+
+
 def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
-    row = _flatten({k.strip(): v for k, v in row.items() if k is not None})
+    row = {k.strip(): v for k, v in row.items() if k is not None}
+    prompts = _pairs(row.pop("instance_prompts", None), where)
+    row = _flatten(row)
     unknown = [k for k in row if k not in _KEYS and "." not in k]
     if unknown:
         raise RoomPainterError(f"{where}: unknown column '{unknown[0]}' (expected {', '.join(_KEYS)} or a config "
                                f"key such as sampler.steps)")
-    if "scene" not in row:
-        raise RoomPainterError(f"{where}: no 'scene'")
+    is_edit = row.get("edit") not in (None, "")
+    if "scene" not in row and not is_edit:
+        raise RoomPainterError(f"{where}: no 'scene' (or 'edit': a finished run folder)")
 
     def opt(k):
         v = row.get(k)
@@ -128,12 +154,27 @@ def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
             seed = int(seed)
         except (TypeError, ValueError):
             raise RoomPainterError(f"{where}: seed '{seed}' is not an integer") from None
+    if is_edit:
+        src = Path(str(row["edit"])).expanduser()
+        src = (src if src.is_absolute() else base / src).resolve()
+        inst = opt("instances")
+        names = inst if isinstance(inst, list) else [x.strip() for x in str(inst or "").split(";") if x.strip()]
+        if not names:
+            raise RoomPainterError(f"{where}: an edit row needs 'instances' (the instances to repaint)")
+        try:
+            strength = float(opt("strength") if opt("strength") is not None else 1.0)
+        except (TypeError, ValueError):
+            raise RoomPainterError(f"{where}: strength '{opt('strength')}' is not a number") from None
+        return Job(id=str(opt("id") or f"{index:03d}_edit_{slug(src.name)}"), scene=None, prompt=opt("prompt"),
+                   seed=seed, overrides=overrides, source=where, edit=str(src), instances=[str(n) for n in names],
+                   strength=strength)
     scene = _scene_path(row.get("scene"), base)
     name = Path(scene).stem if scene else "sample"
     fd = opt("future_dir")
     return Job(id=str(opt("id") or f"{index:03d}_{slug(name)}"), scene=scene, prompt=opt("prompt"),
                room=opt("room"), seed=seed, model=opt("model"),
-               future_dir=str((base / fd).resolve()) if fd else None, overrides=overrides, source=where)
+               future_dir=str((base / fd).resolve()) if fd else None, overrides=overrides, source=where,
+               instance_prompts=prompts)
 
 
 def read_manifest(path: str | Path) -> list[Job]:
@@ -196,12 +237,28 @@ def _check_ids(jobs: list[Job]) -> None:
         seen[j.id] = j.source
 
 
-def job_config(base: Config, job: Job) -> Config:
-    return Config.from_dict(base.to_dict()).override(job.overrides).set_run(job.prompt, job.seed, job.model)
+def _edit_options(job: Job, out: Path, device: str):
+    from .editing import EditOptions
+    return EditOptions(instances=list(job.instances), prompt=job.prompt, seed=job.seed, strength=job.strength,
+                       out=str(out / job.id), quiet=True, device=device)
+
+
+def job_config(base: Config, job: Job, out: Path | None = None, device: str = "auto") -> Config:
+    """A paint job's config (the batch's, with the row's keys), or an edit job's (the edited run's, with
+    the edit)."""
+    if job.edit:
+        from .editing import plan_edit
+        return plan_edit(Path(job.edit), _edit_options(job, out or Path("."), device))[0]
+    cfg = Config.from_dict(base.to_dict()).override(job.overrides).set_run(job.prompt, job.seed, job.model)
+    cfg.instance_prompts.update(job.instance_prompts)
+    return cfg
 
 
 def _options(job: Job, out: Path, device: str):
     from .pipeline import RunOptions
+    if job.edit:
+        from .editing import plan_edit
+        return plan_edit(Path(job.edit), _edit_options(job, out, device))[1]
     return RunOptions(scene=job.scene, room=job.room, future_dir=job.future_dir, out=str(out / job.id), quiet=True,
                       device=device)
 
@@ -227,7 +284,7 @@ def job_state(job: Job, out: Path, base: Config, device: str = "auto") -> tuple[
     """('done', metrics) | ('failed', failure record: bad input, unchanged since) | ('pending', None)."""
     from .pipeline import RunFolder
     try:
-        cfg = job_config(base, job)
+        cfg = job_config(base, job, out, device)
     except RoomPainterError:
         cfg = None
     if cfg is not None:
@@ -268,10 +325,14 @@ def run_job(job: Job, out: str | Path, base: dict, device: str = "auto", reraise
     t0 = time.perf_counter()
     res = {"id": job.id, "pid": os.getpid(), "models_loaded": False}
     try:
-        cfg = job_config(Config.from_dict(base), job)
+        cfg = job_config(Config.from_dict(base), job, out, device)
         models, loaded = _models_for(cfg, device)
         res["models_loaded"] = loaded
-        metrics = paint(cfg, _options(job, out, device), models=models)
+        if job.edit:
+            from .editing import edit
+            metrics = edit(job.edit, _edit_options(job, out, device), models=models)
+        else:
+            metrics = paint(cfg, _options(job, out, device), models=models)
         res.update(status="done", metrics=metrics)
     except (SceneError, ConfigError) as e:    # bad input: rerunning cannot help until it changes
         res.update(status="failed", kind="input", error=str(e))
@@ -498,7 +559,7 @@ def _row(job: Job, status: str, metrics: dict | None, ran: bool, error: str = ""
          time_s: float | None = None, res: dict | None = None) -> dict:
     m = metrics or {}
     t = m.get("time_s", {}).get("total") if isinstance(m.get("time_s"), dict) else None
-    row = {"job": job.id, "scene": job.scene or "sample", "room": job.room or "", "prompt": job.prompt or "",
+    row = {"job": job.id, "scene": job.scene or (f"edit of {job.edit}" if job.edit else "sample"), "room": job.room or "", "prompt": job.prompt or "",
            "seed": job.seed if job.seed is not None else m.get("seed", ""), "status": status,
            "ran": "yes" if ran else "no", "attempts": attempts,
            "time_s": round(float(time_s if time_s is not None else (t or 0.0)), 2), "error": error}
@@ -506,6 +567,7 @@ def _row(job: Job, status: str, metrics: dict | None, ran: bool, error: str = ""
         v = m.get(k, "")
         row[k] = round(v, 6) if isinstance(v, float) else v
     row["run_time_s"] = round(float(t), 2) if t is not None else ""
+    row["edited"] = ";".join(m.get("edited", []))
     # Which worker process ran the job and whether it had to load the models for it (once per worker).
     row["worker"] = (res or {}).get("pid", "")
     row["models_loaded"] = {True: "yes", False: "no"}.get((res or {}).get("models_loaded"), "")

@@ -191,9 +191,22 @@ class ModelConfig:
 
 
 @dataclass
+class EditConfig:
+    """Set by `roompainter edit` (empty for a paint run): the finished run this one edits and how."""
+
+    source: str = ""                  # the edited run folder (absolute)
+    instances: list[str] = field(default_factory=list)   # the repainted instances
+    strength: float = 1.0             # 1: regenerate; S < 1: start from the old texture noised to S x T
+    prompt: str = ""                  # --prompt of the edit ("" = the room's style and the category)
+
+
+@dataclass
 class Config:
     prompt: str = "A Chinese style bedroom"
     seed: int = 0
+    # Instance name -> its own text in stage-2 prompts, in place of its category ("red leather double bed":
+    # "A Chinese-style red leather double bed, side view"). Stage 1 names pieces by category as before.
+    instance_prompts: dict[str, str] = field(default_factory=dict)
     scene: SceneConfig = field(default_factory=SceneConfig)
     atlas: AtlasConfig = field(default_factory=AtlasConfig)
     rigs: RigsConfig = field(default_factory=RigsConfig)
@@ -202,6 +215,7 @@ class Config:
     sampler: SamplerConfig = field(default_factory=SamplerConfig)
     stage2: Stage2Config = field(default_factory=Stage2Config)
     model: ModelConfig = field(default_factory=ModelConfig)
+    edit: EditConfig = field(default_factory=EditConfig)
 
     # -- serialisation -------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
@@ -322,6 +336,7 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("texture.pad_radius", _at_least(0), "at least 0"),
     ("texture.gamma", lambda v: v > 0, "positive"),
     ("texture.depth_tolerance", lambda v: v > 0, "positive"),
+    ("edit.strength", lambda v: 0.0 < v <= 1.0, "in (0, 1]"),
 ]
 
 
@@ -354,12 +369,16 @@ def _coerce(text: str, ftype: Any, key: str) -> Any:
             return tuple(value) if origin is tuple else value
     except (ValueError, TypeError):
         raise ConfigError(f"config key '{key}': cannot read '{text}' as {getattr(ftype, '__name__', ftype)}") from None
+    if origin is dict:
+        raise ConfigError(f"config key '{key}' is a table: give it in a config file (or --instance-prompt NAME=TEXT)")
     raise ConfigError(f"config key '{key}' is a section, not a value")
 
 
 def _to_dict(obj: Any) -> Any:
     if dataclasses.is_dataclass(obj):
         return {f.name: _to_dict(getattr(obj, f.name)) for f in dataclasses.fields(obj)}
+    if isinstance(obj, dict):
+        return {k: _to_dict(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
         return [_to_dict(v) for v in obj]
     return obj
@@ -403,6 +422,10 @@ def _typed(v: Any, ftype: Any, key: str) -> Any:
         if not isinstance(v, str):
             raise bad("a string")
         return v
+    if origin is dict:
+        if not isinstance(v, dict) or not all(isinstance(a, str) and isinstance(b, str) for a, b in v.items()):
+            raise bad("a table of names to strings")
+        return dict(v)
     if origin in (list, tuple):
         if not isinstance(v, (list, tuple)):
             raise bad("a list")

@@ -178,7 +178,8 @@ class LearnedScores:
 COLUMNS = [("run", "run"), ("model", "model"), ("real_weights", "real weights"),
            ("coverage_final", "coverage"), ("novel_view_unpainted", "unpainted"),
            ("consistency_rmse", "consistency RMSE"), ("seam_score", "seam"),
-           ("clip_score", "CLIP"), ("aesthetic_score", "AS"), ("time_min", "time (min)"), ("nfe", "NFE")]
+           ("clip_score", "CLIP"), ("aesthetic_score", "AS"), ("time_min", "time (min)"), ("nfe", "NFE"),
+           ("edited", "edited")]
 
 
 def evaluate(roots: list[str | Path], device: str = "cpu", learned: LearnedScores | None = None) -> dict:
@@ -193,7 +194,8 @@ def evaluate(roots: list[str | Path], device: str = "cpu", learned: LearnedScore
         t = saved.get("time_s", {}).get("total")
         rows.append({"run": str(root), "prompt": run.cfg.prompt, "model": saved.get("model"),
                      "real_weights": saved.get("real_weights"), "time_min": t / 60 if t is not None else None,
-                     "nfe": saved.get("nfe"), **m,
+                     "nfe": saved.get("nfe"), **m, "edited": ", ".join(saved.get("edited", [])),
+                     "edit_source": saved.get("edit_source"),
                      "saved": {k: saved.get(k) for k in ("coverage_final", "novel_view_unpainted",
                                                          "consistency_rmse")}})
     unavailable = {}

@@ -55,6 +55,14 @@ class RunOptions:
     profile: bool = False      # time the networks (synchronising the GPU) into metrics["profile_s"]
 
 
+def check_instance_names(scene: Scene, names, what: str) -> None:
+    """A one-line error for a name that is no instance of the scene, listing the instances."""
+    known = [i.name for i in scene.instances]
+    for n in names:
+        if n not in known:
+            raise RoomPainterError(f"{what} {n}: no such instance (instances: {', '.join(known)})")
+
+
 def _file_digest(path: str | None) -> str:
     if path is None:
         return "sample"
@@ -283,6 +291,7 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     scene = load_scene(opts.scene, cfg.scene, room=opts.room, future_dir=opts.future_dir)
     for w in scene.warnings:
         log.warning("%s", w)
+    check_instance_names(scene, cfg.instance_prompts, "--instance-prompt")
     run.open()
     run.log(f"scene {scene.source}: {len(scene)} instances, {scene.triangles} triangles")
     reset_peak_memory()

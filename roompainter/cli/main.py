@@ -57,6 +57,7 @@ def _paint(args: argparse.Namespace) -> int:
         cfg.sampler.use_mvis = False
     if args.no_mvrs:
         cfg.sampler.use_mvrs = False
+    cfg.instance_prompts.update(args.instance_prompt or {})
     opts = RunOptions(scene=args.scene, room=args.room, future_dir=args.future_dir, out=args.out,
                       stage1_only=args.stage1_only, force=args.force, quiet=args.quiet, device=args.device)
     m = paint(cfg, opts)
@@ -66,6 +67,44 @@ def _paint(args: argparse.Namespace) -> int:
         print(f"painted {opts.out} in {t:.1f} s with {m['model']} on {m['device']}: consistency RMSE "
               f"{m['consistency_rmse']:.4f}, coverage {m['coverage_final']:.3f}{extra}")
     return 0
+
+
+def _edit(args: argparse.Namespace) -> int:
+    from ..editing import EditOptions, edit
+
+    setup_logging(args.quiet)
+    opts = EditOptions(instances=args.instance, prompt=args.prompt, seed=args.seed, strength=args.strength,
+                       out=args.out, quiet=args.quiet, device=args.device, force=args.force)
+    m = edit(args.run_dir, opts)
+    if not args.quiet:
+        print(f"edited {', '.join(m['edited'])} of {args.run_dir} into {opts.out} in {m['time_s']['total']:.1f} s "
+              f"with {m['model']}: coverage {m['coverage_final']:.3f}, unpainted in novel views "
+              f"{m['novel_view_unpainted']:.4f}")
+    return 0
+
+
+def unit_interval(text: str) -> float:
+    """argparse type: a number in (0, 1]."""
+    v = positive_float(text)
+    if v > 1:
+        raise argparse.ArgumentTypeError(f"must be in (0, 1] (got {text})")
+    return v
+
+
+def _instance_prompt(text: str) -> tuple[str, str]:
+    if "=" not in text or not text.split("=", 1)[0].strip() or not text.split("=", 1)[1].strip():
+        raise argparse.ArgumentTypeError(f"'{text}' is not NAME=TEXT (e.g. double_bed=red leather double bed)")
+    name, value = text.split("=", 1)
+    return name.strip(), value.strip()
+
+
+class _Pairs(argparse.Action):
+    """Repeatable NAME=TEXT into one dict (a later NAME wins)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        d = dict(getattr(namespace, self.dest) or {})
+        d[values[0]] = values[1]
+        setattr(namespace, self.dest, d)
 
 
 def _eval(args: argparse.Namespace) -> int:
@@ -140,10 +179,29 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-attn", action="store_true", help="ablation: no related-view attention")
     p.add_argument("--no-mvis", action="store_true", help="ablation: sample views independently, merge at the end")
     p.add_argument("--no-mvrs", action="store_true", help="ablation: stage 1 only, exported like a full run")
+    p.add_argument("--instance-prompt", type=_instance_prompt, action=_Pairs, default=None, metavar="NAME=TEXT",
+                   help="stage-2 text of one instance in place of its category (repeatable), e.g. "
+                        "double_bed=\"red leather double bed\"")
     p.add_argument("--resume", action="store_true", help="resume the run in --out (also the default when it exists)")
     p.add_argument("--force", action="store_true", help="discard a run in --out made with other settings")
     p.add_argument("--quiet", action="store_true", help="no progress bars or summary")
     p.set_defaults(func=_paint)
+
+    p = sub.add_parser("edit", help="repaint instances of a finished run (MVRS), keeping the others exactly")
+    p.add_argument("run_dir", metavar="RUN_DIR", help="a finished run folder (it is never modified)")
+    p.add_argument("--instance", action="append", required=True, metavar="NAME",
+                   help="instance to repaint (repeatable; names as in `roompainter scene-info`)")
+    p.add_argument("--prompt", default=None,
+                   help="the instances' own text in place of their category (the style stays the room's unless "
+                        "the text names one)")
+    p.add_argument("--seed", type=int, default=None, help="default: the run's seed + 1")
+    p.add_argument("--strength", type=unit_interval, default=1.0,
+                   help="1 (default): regenerate; S < 1: start from the old texture noised to S x T")
+    p.add_argument("--out", default=None, help="new run folder (default RUN_DIR/edits/<n>/); rerunning resumes")
+    p.add_argument("--device", default="auto", help="torch device (default: cuda if available)")
+    p.add_argument("--force", action="store_true", help="discard a run in --out made with other settings")
+    p.add_argument("--quiet", action="store_true", help="no progress bars or summary")
+    p.set_defaults(func=_edit)
 
     p = sub.add_parser("eval", help="recompute metrics of saved runs and print a comparison table (markdown)")
     p.add_argument("runs", nargs="+", metavar="RUN_DIR", help="run folders written by `roompainter paint`")

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import torch
@@ -36,9 +37,18 @@ def view_prompt(holistic: str, scene: Scene, instance_map: torch.Tensor, sigma: 
     return f"{base} with {_join(names)}." if names else f"{base}."
 
 
-def room_frame_prompt(holistic: str) -> str:
-    """Stage 2, room frame: "A Chinese style bedroom, without furniture." """
-    return f"{holistic.strip().rstrip('.')}, without furniture."
+def names_style(text: str) -> bool:
+    """Whether a piece's own text says its style ("A Japanese-style wardrobe", "a wardrobe in Shaker style")."""
+    return re.search(r"\bstyle\b|-style\b", text, re.IGNORECASE) is not None
+
+
+def room_frame_prompt(holistic: str, text: str | None = None) -> str:
+    """Stage 2, room frame: "A Chinese style bedroom, without furniture."; with the frame's own text
+    ("white marble walls"): "A Chinese style bedroom, white marble walls, without furniture." """
+    base = holistic.strip().rstrip(".")
+    if text:
+        base = f"{base}, {text.strip().rstrip('.')}"
+    return f"{base}, without furniture."
 
 
 def direction_word(cam: Camera, center: np.ndarray, front: np.ndarray | None, top_deg: float = 60.0) -> str:
@@ -57,8 +67,16 @@ def direction_word(cam: Camera, center: np.ndarray, front: np.ndarray | None, to
     return "rear"
 
 
-def furniture_prompt(holistic: str, category: str, direction: str) -> str:
-    """Stage 2, furniture: "A Chinese-style single bed, front view"."""
+def furniture_prompt(holistic: str, category: str, direction: str, text: str | None = None) -> str:
+    """Stage 2, furniture: "A Chinese-style single bed, front view".
+
+    `text`, the piece's own prompt, takes the category's place ("red leather double bed": "A Chinese-style red
+    leather double bed, side view"); a text that names its own style is used as it is, plus the view.
+    """
+    text = text.strip().rstrip(".") if text else ""
+    if text and names_style(text):
+        return f"{text}, {direction} view"
     style = style_word(holistic)
-    head = f"A {style}-style {category}" if style else f"A {category}"
+    what = text or category
+    head = f"A {style}-style {what}" if style else f"A {what}"
     return f"{head}, {direction} view"

@@ -57,9 +57,11 @@ def finish(views: RigViews, images: torch.Tensor, valid: torch.Tensor, cfg: Conf
 
 
 def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, steps: list,
-           generator: torch.Generator, progress: bool, desc: str, after_step=None) -> torch.Tensor:
+           generator: torch.Generator, progress: bool, desc: str, after_step=None,
+           x_init: torch.Tensor | None = None) -> torch.Tensor:
     """The sampling loop both stages share: noise -> guided eps -> x0 (texture-integrated at the integration
     steps) -> posterior step. `after_step(step, x, noise)` may rewrite the new latents (MVRS's RePaint).
+    `x_init`: the latents at the first of `steps` (default pure noise; an edit's noised old texture).
 
     Returns the final latents (N, 4, H/8, W/8).
     """
@@ -67,7 +69,7 @@ def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Con
     dev = denoiser.device
     n, h, w = views.gb.shape
     shape = (n, 4, h // 8, w // 8)
-    x = torch.randn(shape, generator=generator, device=dev)
+    x = torch.randn(shape, generator=generator, device=dev) if x_init is None else x_init
     emb = denoiser.encode_prompts(views.prompts, s.negative_prompt)
     related = views.rig.related if s.attention else None
     control = views.control.to(dev)

@@ -41,8 +41,13 @@ def latent_mask(coverage: torch.Tensor, factor: int = 8, threshold: float = 1.0)
 
 def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, valid: torch.Tensor,
          base: tuple[TextureSet, torch.Tensor], generator: torch.Generator, progress: bool = False,
-         desc: str = "stage 2") -> StageResult:
-    """Repaint the instance the rig's projector paints, starting from `base` (stage-1 textures, painted)."""
+         desc: str = "stage 2", init: TextureSet | None = None, strength: float = 1.0) -> StageResult:
+    """Repaint the instance the rig's projector paints, starting from `base` (stage-1 textures, painted).
+
+    Editing (SDEdit): with `strength` S < 1, `init` (the instance's old texture) rendered into the views and
+    noised to the first step at or below S x T starts the sampling, and the steps above it are skipped, so
+    the old layout stays and its look changes; S = 1 samples from pure noise.
+    """
     tex1, painted1 = base
     # The painted views and mask (P^n), from the stage-1 texture.
     rendered = views.projector.render(tex1.with_coverage(painted1), background=(0.0, 0.0, 0.0, 0.0))
@@ -57,7 +62,14 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
         return p_lat * known + (1 - p_lat) * x
 
     steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvrs", use_integration=cfg.sampler.use_mvis)
-    x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc, after_step=repaint)
+    x_init = None
+    if init is not None and strength < 1.0:
+        steps = [st for st in steps if st.t <= strength * cfg.sampler.train_timesteps] or steps[-1:]
+        z_old = denoiser.encode(views.projector.render(init, background=(0.0, 0.0, 0.0)))
+        noise = torch.randn(z_old.shape, generator=generator, device=z_old.device)
+        x_init = schedule.add_noise(z_old, noise, steps[0].t)
+    x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc, after_step=repaint,
+               x_init=x_init)
     r = finish(views, denoiser.decode(x), valid, cfg, base=base, instances=views.projector.paint_instances)
     r.known = cov
     return r
@@ -85,16 +97,19 @@ def instance_views(scene, k: int, cfg: Config, res: int, rast, maps, sizes) -> R
     """Instance k's stage-2 rig and its views: the instance alone (decoupled) or inside the whole scene, only
     instance k receiving paint."""
     rig = instance_rig(scene, k, cfg, res, rast, maps, sizes)
-    prompts = instance_prompts(scene, k, rig, cfg.prompt)
+    prompts = instance_prompts(scene, k, rig, cfg.prompt, cfg.instance_prompts)
     return prepare(rig, rast, maps, sizes, cfg.texture, prompts, paint_instances={k},
                    draw={k} if decoupled(cfg) else None)
 
 
-def instance_prompts(scene, k: int, rig, holistic: str) -> list[str]:
+def instance_prompts(scene, k: int, rig, holistic: str, texts: dict[str, str] | None = None) -> list[str]:
+    """The stage-2 prompt of each view of instance k's rig; `texts` (cfg.instance_prompts) gives a piece
+    its own text in place of its category."""
     inst = scene.instances[k]
+    text = (texts or {}).get(inst.name)
     if inst.is_room_frame:
-        return [room_frame_prompt(holistic)] * len(rig)
-    return [furniture_prompt(holistic, inst.category, direction_word(c, inst.center, inst.front))
+        return [room_frame_prompt(holistic, text)] * len(rig)
+    return [furniture_prompt(holistic, inst.category, direction_word(c, inst.center, inst.front), text)
             for c in rig.cameras]
 
 

@@ -1,11 +1,12 @@
 """Train the demo model on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
-    python -m roompainter.training --out runs/demo-train --seed 0 [--rooms 24] [--vae-steps 3000]
-                                   [--steps 3000] [--minutes 90]
+    python -m roompainter.training --out runs/demo-train --seed 0 [--rooms 24] [--vae-steps 0]
+                                   [--steps 2000] [--minutes 90]
 
 Stages, each resumable from the output folder (a rerun continues where the last one stopped):
   1. data/room_XXX.npz: the training views of each random room (data.py);
-  2. the VAE (tiny's AutoencoderKL architecture, trained: L1 + image-gradient L1 + a small KL), then the
+  2. the VAE: by default tiny's constructed x8 VAE (8 x 8 block colours, exact); with --vae-steps N > 0 an
+     AutoencoderKL of the same architecture trained for N steps (L1 + image-gradient L1 + a small KL). Then the
      latents of every view and its mirror image (latents.npz), with the scaling factor that gives them unit
      spread;
   3. UNet + ControlNet + both text encoders together: epsilon prediction on SDXL's noise schedule, 10% of the
@@ -36,7 +37,7 @@ import torch.nn.functional as F
 from ..files import atomic_npz, atomic_write
 from .materials import STYLES
 
-DEFAULTS = dict(rooms=24, res=256, vae_steps=3000, vae_batch=8, vae_crop=128, vae_lr=1e-3, steps=3000, batch=16,
+DEFAULTS = dict(rooms=24, res=256, vae_steps=0, vae_batch=8, vae_crop=128, vae_lr=1e-3, steps=2000, batch=16,
                 lr=5e-4, warmup=200, ema=0.999, cfg_drop=0.1, ckpt_every=200)
 
 
@@ -92,6 +93,11 @@ def train_vae(out: Path, data: dict, seed: int, p: dict, deadline: float):
 
     from ..diffusion import configs
 
+    if p["vae_steps"] <= 0:
+        # The constructed x8 VAE (tiny_vae.py): 8 x 8 block colours, exact. A VAE of this size trained here
+        # for 3000 steps (12 min) reconstructed the training views worse (see RESULTS.md), so it is the default.
+        from ..diffusion.tiny_vae import build_tiny_vae
+        return build_tiny_vae(configs.TINY_VAE).eval()
     torch.manual_seed(seed)
     vae = AutoencoderKL(**configs.DEMO_VAE)
     opt = torch.optim.Adam(vae.parameters(), lr=p["vae_lr"])
@@ -128,7 +134,7 @@ def train_vae(out: Path, data: dict, seed: int, p: dict, deadline: float):
         opt.step()
         step += 1
         logf.write(f"{step},{loss.item():.5f}\n")
-        pb.set_postfix(loss=f"{loss.item():.4f}")
+        pb.set_postfix(loss=f"{loss.item():.4f}", refresh=False)
         pb.update(1)
         if step % p["ckpt_every"] == 0 or step == p["vae_steps"] or time.time() > deadline:
             _torch_save({"model": vae.state_dict(), "opt": opt.state_dict(), "gen": gen.get_state(), "step": step}, ck)
@@ -260,7 +266,7 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
                 pe.mul_(d).add_(pm.detach(), alpha=1 - d)
         step += 1
         logf.write(f"{step},{loss.item():.5f},{lr:.6f}\n")
-        pb.set_postfix(loss=f"{loss.item():.4f}")
+        pb.set_postfix(loss=f"{loss.item():.4f}", refresh=False)
         pb.update(1)
         if step % p["ckpt_every"] == 0 or step == p["steps"] or time.time() > deadline:
             _torch_save({"model": nets.state_dict(), "ema": ema.state_dict(), "opt": opt.state_dict(),
