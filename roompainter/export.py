@@ -8,6 +8,7 @@ reader flips it back), so the same arrays serve both files.
 from __future__ import annotations
 
 import io
+import json
 from pathlib import Path
 
 import numpy as np
@@ -117,6 +118,13 @@ def preview_cameras(scene: Scene, cfg: Config, res: int, n: int = 10, seed: int 
     return cams
 
 
+def camera_dict(c: Camera) -> dict:
+    """A camera as JSON: eye, target and up (metres, world Y up), vertical FOV in degrees, size in pixels."""
+    return {"eye": [float(x) for x in c.eye], "target": [float(x) for x in c.target], "up": [float(x) for x in c.up],
+            "fov_deg": float(np.degrees(c.fov_y)), "width": int(c.width), "height": int(c.height),
+            "near": float(c.near), "far": float(c.far)}
+
+
 def render_previews(scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: Config, rast):
     """The novel views (`preview_cameras`) of a painting.
 
@@ -124,7 +132,8 @@ def render_previews(scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: C
         gb: their G-buffers; images: (N, H, W, 3) renders, black background; unpainted: the share of their
         foreground pixels that show unpainted texels (painted coverage below one half): novel_view_unpainted.
     """
-    gb = rast.gbuffers(preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews))
+    cams = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews)
+    gb = rast.gbuffers(cams)
     out = render(tex.with_coverage(painted), gb, background=(0.0, 0.0, 0.0, 0.0))
     mask = gb.mask.to(out.device)
     unpainted = float((out[..., 3][mask] < 0.5).float().mean()) if mask.any() else 0.0
@@ -139,6 +148,9 @@ def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor,
     export_obj(root / "textured.obj", scene, tex)
     _, imgs, unpainted = render_previews(scene, tex, painted, cfg, rast)
     arr = imgs.cpu().numpy()
+    # The preview cameras, for viewers that show the same views (roompainter serve).
+    cams = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews)
+    atomic_write(root / "previews" / "cameras.json", json.dumps([camera_dict(c) for c in cams], indent=1))
     for i, im in enumerate(arr):
         save_png(root / "previews" / f"preview{i:02d}.png", im)
     rows = [list(arr[i:i + 5]) for i in range(0, len(arr), 5)]

@@ -90,7 +90,7 @@ def fingerprint(cfg: Config, opts: RunOptions) -> str:
 RUN_OUTPUTS = ("config.json", "run.json", "metrics.json", "log.txt", "contact.png", "textured.glb", "textured.obj",
                "textured.mtl", "stage1/done.json", "stage1/painted.npz", "stage1/contact.png", "stage1/textures/*.png",
                "stage1/views/view*.png", "instances/*.npz", "instances/*.png", "textures/*.png",
-               "previews/preview*.png", "previews/contact.png")
+               "previews/preview*.png", "previews/contact.png", "previews/cameras.json")
 RUN_FOLDERS = ("", "stage1", "stage1/textures", "stage1/views", "instances", "textures", "previews")
 
 

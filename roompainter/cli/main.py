@@ -1,4 +1,5 @@
-"""`roompainter`: paint a room (paint), describe a scene (scene-info), evaluate runs (eval), batch (batch)."""
+"""`roompainter`: paint a room (paint), edit a run (edit), describe a scene (scene-info), evaluate runs (eval),
+batch (batch), look at runs in a browser (serve)."""
 from __future__ import annotations
 
 import argparse
@@ -83,6 +84,17 @@ def _edit(args: argparse.Namespace) -> int:
     return 0
 
 
+def port_number(text: str) -> int:
+    """argparse type: a TCP port, 0..65535."""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a port number") from None
+    if not 0 <= v <= 65535:
+        raise argparse.ArgumentTypeError(f"must be in 0..65535 (got {text})")
+    return v
+
+
 def unit_interval(text: str) -> float:
     """argparse type: a number in (0, 1]."""
     v = positive_float(text)
@@ -105,6 +117,14 @@ class _Pairs(argparse.Action):
         d = dict(getattr(namespace, self.dest) or {})
         d[values[0]] = values[1]
         setattr(namespace, self.dest, d)
+
+
+def _serve(args: argparse.Namespace) -> int:
+    from ..web.server import serve
+
+    setup_logging(True)
+    serve(args.runs, args.host, args.port)
+    return 0
 
 
 def _eval(args: argparse.Namespace) -> int:
@@ -202,6 +222,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--force", action="store_true", help="discard a run in --out made with other settings")
     p.add_argument("--quiet", action="store_true", help="no progress bars or summary")
     p.set_defaults(func=_edit)
+
+    p = sub.add_parser("serve", help="look at runs in a browser: a local web page per run (three.js)")
+    p.add_argument("runs", nargs="+", metavar="RUN_DIR",
+                   help="run folders, or a folder of run folders (a batch output): an index page lists them")
+    p.add_argument("--port", type=port_number, default=8000, help="TCP port (default 8000; 0: any free port)")
+    p.add_argument("--host", default="127.0.0.1",
+                   help="address to listen on (default 127.0.0.1: this machine only; use an SSH tunnel)")
+    p.set_defaults(func=_serve)
 
     p = sub.add_parser("eval", help="recompute metrics of saved runs and print a comparison table (markdown)")
     p.add_argument("runs", nargs="+", metavar="RUN_DIR", help="run folders written by `roompainter paint`")

@@ -1,0 +1,323 @@
+"""`roompainter serve RUN_DIR [RUN_DIR...]`: the painted room in the browser, from the run folders alone.
+
+    server = make_server([Path("runs/sample")], "127.0.0.1", 8000)
+    server.serve_forever()
+
+Pages and data, all read from the run folders on every request (a run still painting is followed live):
+    /                         the index of the runs (a single run redirects to its page)
+    /run/<i>/                 the viewer page of run i (static/viewer.html)
+    /run/<i>/api/info         JSON: prompt, model (and what its weights are), metrics, instances, preview cameras
+    /run/<i>/api/status       JSON: painting progress (stage, instances done, ETA) read from the run folder
+    /run/<i>/api/mask/<k>.png instance k's final texture with unpainted texels in magenta
+    /run/<i>/files/<path>     a file of run i (textured.glb, textures/, stage1/, previews/)
+    /static/<path>            the page's scripts (three.js and the viewer)
+
+Only files inside the given folders are served: a path with "..", an absolute path, a backslash, an encoded
+slash or a NUL, and anything whose real path (symlinks resolved) leaves the folder, answers 404.
+"""
+from __future__ import annotations
+
+import html
+import io
+import json
+import mimetypes
+import re
+import time
+from http import HTTPStatus
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from pathlib import Path
+from urllib.parse import unquote, urlsplit
+
+import numpy as np
+
+STATIC = Path(__file__).resolve().parent / "static"
+MAGENTA = (255, 0, 255)
+_TEX = re.compile(r"^(\d{3})_(.+)\.png$")
+mimetypes.add_type("text/javascript", ".js")
+mimetypes.add_type("model/gltf-binary", ".glb")
+
+
+def find_runs(paths: list[Path]) -> list[Path]:
+    """The run folders among `paths`: a run folder itself (it has run.json), or every run folder one level
+    below a folder that is not one (a batch output folder). Raises ValueError naming a path with none."""
+    runs: list[Path] = []
+    for p in paths:
+        p = Path(p)
+        if not p.is_dir():
+            raise ValueError(f"{p}: no such folder")
+        if (p / "run.json").exists():
+            runs.append(p.resolve())
+            continue
+        inner = sorted(d.resolve() for d in p.iterdir() if d.is_dir() and (d / "run.json").exists())
+        if not inner:
+            raise ValueError(f"{p}: not a run folder (no run.json) and holds no run folders")
+        runs += inner
+    return runs
+
+
+def safe_file(root: Path, rel: str) -> Path | None:
+    """The file `rel` (percent-decoded, '/'-separated) inside `root`, or None when it would leave the folder
+    or is not a plain file."""
+    if not rel or "\\" in rel or "\x00" in rel or rel.startswith("/"):
+        return None
+    parts = rel.split("/")
+    if any(p in ("", ".", "..") for p in parts):
+        return None
+    base = root.resolve()
+    try:
+        real = (base / rel).resolve(strict=True)
+    except (OSError, RuntimeError):
+        return None
+    if not real.is_relative_to(base) or not real.is_file():
+        return None
+    return real
+
+
+def _read_json(p: Path):
+    try:
+        return json.loads(p.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def textures(root: Path, sub: str = "textures") -> list[tuple[int, str, str]]:
+    """(k, slug, relative path) of the PNG textures in root/sub, by instance index."""
+    d = root / sub
+    out = []
+    for p in sorted(d.glob("*.png")) if d.is_dir() else []:
+        m = _TEX.match(p.name)
+        if m:
+            out.append((int(m.group(1)), m.group(2), f"{sub}/{p.name}"))
+    return out
+
+
+def run_status(root: Path) -> dict:
+    """Where a run stands, from its folder: {"complete", "stage", "instances_done", "instances", "eta_s",
+    "message", "stamp"}. `stamp` changes whenever the run writes a result (the page reloads on it)."""
+    meta = _read_json(root / "run.json") or {}
+    metrics = _read_json(root / "metrics.json")
+    complete = isinstance(metrics, dict) and metrics.get("fingerprint") == meta.get("fingerprint") and \
+        (root / "textured.glb").exists()
+    log = (root / "log.txt").read_text(errors="replace").splitlines() if (root / "log.txt").exists() else []
+    total = None
+    for line in log:
+        m = re.search(r": (\d+) instances, \d+ triangles", line)
+        if m:
+            total = int(m.group(1))
+    done_files = sorted((root / "instances").glob("*.npz")) if (root / "instances").is_dir() else []
+    times = [float(m.group(1)) for line in log for m in [re.search(r"repainted in ([\d.]+) s", line)] if m]
+    stage1 = (root / "stage1" / "done.json").exists()
+    n = len(done_files)
+    if complete:
+        stage, msg = "done", "finished"
+    elif not stage1:
+        stage, msg = "stage 1", "stage 1 (MVIS): painting the whole room"
+    elif total is not None and n < total:
+        stage, msg = "stage 2", f"stage 2 (MVRS): {n}/{total} instances repainted"
+    else:
+        stage, msg = "exports", "writing the exports and previews"
+    eta = None
+    if stage == "stage 2" and times and total:
+        eta = sum(times) / len(times) * (total - n)
+        msg += f", ETA {eta / 60:.1f} min" if eta >= 90 else f", ETA {eta:.0f} s"
+    stamp = max([p.stat().st_mtime for p in [root / "metrics.json", root / "textured.glb", *done_files]
+                 if p.exists()] or [0.0])
+    latest = next((ln.split(" ", 2)[-1] for ln in reversed(log) if "instance " in ln), "")
+    return {"complete": bool(complete), "stage": stage, "instances_done": n, "instances": total, "eta_s": eta,
+            "message": msg + (f" (latest: {latest})" if latest and not complete else ""), "latest": latest,
+            "stamp": stamp}
+
+
+def run_info(root: Path) -> dict:
+    """What the page shows of a run (see the module docstring)."""
+    from ..config import Config
+    from ..errors import RoomPainterError
+
+    try:
+        cfg = Config.load(root / "config.json")
+        prompt, model_cfg = cfg.prompt, cfg.model.name
+    except RoomPainterError:
+        prompt, model_cfg = "", ""
+    metrics = _read_json(root / "metrics.json")
+    metrics = metrics if isinstance(metrics, dict) else {}
+    model = metrics.get("model", model_cfg)
+    real = metrics.get("real_weights")
+    if real is False:
+        note = ("demo model: a small model trained by RoomPainter on procedural rooms, not SDXL" if model == "demo"
+                else f"{model} model: random weights, not a real painting")
+    else:
+        note = ""
+    rows = {r.get("name"): r for r in metrics.get("instances", []) if isinstance(r, dict)}
+    st1 = {k: rel for k, _, rel in textures(root, "stage1/textures")}
+    insts = []
+    names = list(rows)
+    for k, sl, rel in textures(root):
+        row = rows.get(names[k]) if k < len(names) else None
+        insts.append({"index": k, "name": row["name"] if row else sl, "category": row.get("category", "") if row
+                      else "", "kind": row.get("kind", "") if row else "", "texture": rel,
+                      "stage1_texture": st1.get(k), "mask": f"api/mask/{k}.png",
+                      "edited": bool(row.get("edited")) if row else False})
+    keys = ("consistency_rmse", "coverage_stage1", "coverage_final", "novel_view_unpainted", "nfe", "res", "steps",
+            "seed", "device")
+    shown = {k: metrics[k] for k in keys if k in metrics}
+    if isinstance(metrics.get("time_s"), dict):
+        shown["time_s"] = metrics["time_s"].get("total")
+    cams = _read_json(root / "previews" / "cameras.json") or []
+    sheets = {k: v for k, v in (("previews", "previews/contact.png"), ("stage 1", "stage1/contact.png"))
+              if (root / v).exists()}
+    previews = sorted(f"previews/{p.name}" for p in (root / "previews").glob("preview*.png")) \
+        if (root / "previews").is_dir() else []
+    return {"title": root.name, "prompt": prompt, "model": model, "real_weights": real, "note": note,
+            "metrics": shown, "instances": insts, "cameras": cams, "previews": previews, "sheets": sheets,
+            "glb": "textured.glb" if (root / "textured.glb").exists() else None,
+            "edited": metrics.get("edited", []), "status": run_status(root)}
+
+
+def mask_png(root: Path, k: int) -> bytes | None:
+    """Instance k's final texture with its unpainted texels in magenta (PNG bytes), or None."""
+    from PIL import Image
+
+    tex = {i: rel for i, _, rel in textures(root)}
+    if k not in tex:
+        return None
+    img = np.asarray(Image.open(root / tex[k]).convert("RGB")).copy()
+    side = img.shape[0]
+    painted = None
+    inst = sorted((root / "instances").glob(f"{k:03d}_*.npz")) if (root / "instances").is_dir() else []
+    try:
+        if inst:
+            painted = np.load(inst[0])["painted"]
+        elif (root / "stage1" / "painted.npz").exists():
+            all_p = np.load(root / "stage1" / "painted.npz")["painted"]
+            sizes = [np.asarray(Image.open(root / rel)).shape[0] for _, _, rel in textures(root)]
+            off = int(sum(s * s for s in sizes[:k]))
+            painted = all_p[off:off + side * side]
+    except (OSError, ValueError, KeyError):
+        painted = None
+    if painted is None or painted.size != side * side:
+        return None
+    img[~painted.reshape(side, side).astype(bool)] = MAGENTA
+    buf = io.BytesIO()
+    Image.fromarray(img).save(buf, format="PNG")
+    return buf.getvalue()
+
+
+def index_html(runs: list[Path]) -> str:
+    rows = []
+    for i, r in enumerate(runs):
+        st = run_status(r)
+        info = _read_json(r / "metrics.json") or {}
+        cfg = _read_json(r / "config.json") or {}
+        rows.append(f'<tr><td><a href="/run/{i}/">{html.escape(r.name)}</a></td>'
+                    f'<td>{html.escape(str(cfg.get("prompt", "")))}</td>'
+                    f'<td>{html.escape(str(info.get("model", "")))}</td>'
+                    f'<td>{html.escape(st["message"])}</td></tr>')
+    return ("<!doctype html><html><head><meta charset='utf-8'><title>RoomPainter runs</title>"
+            "<link rel='icon' href='data:,'><link rel='stylesheet' href='/static/viewer.css'></head><body class='index'>"
+            f"<h1>RoomPainter: {len(runs)} runs</h1><table id='runs'><tr><th>run</th><th>prompt</th><th>model</th>"
+            f"<th>status</th></tr>{''.join(rows)}</table></body></html>")
+
+
+class Handler(BaseHTTPRequestHandler):
+    runs: list[Path] = []
+    server_version = "RoomPainter"
+
+    def log_message(self, fmt, *args):   # quiet: the terminal shows the URL, not every request
+        pass
+
+    def _send(self, code: int, body: bytes, ctype: str, extra: dict | None = None):
+        self.send_response(code)
+        self.send_header("Content-Type", ctype)
+        self.send_header("Content-Length", str(len(body)))
+        self.send_header("Cache-Control", "no-store")
+        self.send_header("X-Content-Type-Options", "nosniff")
+        for k, v in (extra or {}).items():
+            self.send_header(k, v)
+        self.end_headers()
+        if self.command != "HEAD":
+            self.wfile.write(body)
+
+    def _not_found(self):
+        self._send(HTTPStatus.NOT_FOUND, b"not found\n", "text/plain; charset=utf-8")
+
+    def _file(self, path: Path | None):
+        if path is None:
+            return self._not_found()
+        ctype = mimetypes.guess_type(path.name)[0] or "application/octet-stream"
+        self._send(HTTPStatus.OK, path.read_bytes(), ctype)
+
+    def _json(self, obj):
+        self._send(HTTPStatus.OK, json.dumps(obj).encode(), "application/json")
+
+    def do_HEAD(self):
+        self.do_GET()
+
+    def do_GET(self):
+        raw = urlsplit(self.path).path
+        low = raw.lower()
+        # Encoded slashes, backslashes and dots never name a file of a run: refuse before decoding.
+        if any(x in low for x in ("%2f", "%5c", "%00", "%2e")) or "\\" in raw:
+            return self._not_found()
+        path = unquote(raw)
+        if path in ("/", "/index.html"):
+            if len(self.runs) == 1:
+                return self._send(HTTPStatus.FOUND, b"", "text/plain", {"Location": "/run/0/"})
+            return self._send(HTTPStatus.OK, index_html(self.runs).encode(), "text/html; charset=utf-8")
+        if path.startswith("/static/"):
+            return self._file(safe_file(STATIC, path[len("/static/"):]))
+        m = re.match(r"^/run/(\d+)(/.*)?$", path)
+        if not m or int(m.group(1)) >= len(self.runs):
+            return self._not_found()
+        root, rest = self.runs[int(m.group(1))], m.group(2) or "/"
+        if rest == "/":
+            return self._file(STATIC / "viewer.html")
+        if rest == "/api/info":
+            return self._json(run_info(root))
+        if rest == "/api/status":
+            return self._json(run_status(root))
+        mm = re.match(r"^/api/mask/(\d+)\.png$", rest)
+        if mm:
+            body = mask_png(root, int(mm.group(1)))
+            return self._not_found() if body is None else self._send(HTTPStatus.OK, body, "image/png")
+        if rest.startswith("/files/"):
+            return self._file(safe_file(root, rest[len("/files/"):]))
+        return self._not_found()
+
+
+def make_server(runs: list[Path], host: str = "127.0.0.1", port: int = 8000) -> ThreadingHTTPServer:
+    """An HTTP server for these run folders (port 0: any free port; see server.server_address)."""
+    handler = type("RunHandler", (Handler,), {"runs": list(runs)})
+    srv = ThreadingHTTPServer((host, port), handler)
+    srv.daemon_threads = True
+    return srv
+
+
+def serve(paths: list[str], host: str = "127.0.0.1", port: int = 8000, out=None) -> None:
+    """Serve until interrupted, printing the URL (and a warning for a non-local bind)."""
+    import sys
+
+    from ..errors import RoomPainterError
+
+    out = out or sys.stdout
+    try:
+        runs = find_runs([Path(p) for p in paths])
+    except ValueError as e:
+        raise RoomPainterError(str(e)) from None
+    try:
+        srv = make_server(runs, host, port)
+    except OSError as e:
+        raise RoomPainterError(f"cannot listen on {host}:{port} ({e.strerror or e})") from None
+    if host not in ("127.0.0.1", "localhost", "::1"):
+        print(f"WARNING: serving on {host}: anyone who can reach this machine can see these runs; the default "
+              f"127.0.0.1 with an SSH tunnel (ssh -L {port}:localhost:{port} HOST) keeps them private",
+              file=sys.stderr)
+    shown = "localhost" if host in ("127.0.0.1", "0.0.0.0", "::") else host
+    print(f"serving {len(runs)} run{'s' if len(runs) != 1 else ''} at http://{shown}:{srv.server_address[1]}/ "
+          f"(Ctrl-C stops)", file=out, flush=True)
+    try:
+        srv.serve_forever(poll_interval=0.5)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        srv.server_close()
+    time.sleep(0)

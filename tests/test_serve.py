@@ -1,0 +1,224 @@
+"""`roompainter serve` (issue #18): the HTTP server's refusals, the progress read from a run folder, and the page
+in a real headless Chromium (Debian's chromium, driven by Playwright; nothing is downloaded)."""
+import http.client
+import io
+import json
+import shutil
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from roompainter.web.server import find_runs, make_server, run_status
+from test_pipeline import paint
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+CHROMIUM_ARGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist",
+                 "--disable-background-networking"]
+
+
+class Served:
+    def __init__(self, runs):
+        self.srv = make_server(find_runs([Path(r) for r in runs]), "127.0.0.1", 0)
+        self.port = self.srv.server_address[1]
+        threading.Thread(target=self.srv.serve_forever, daemon=True).start()
+
+    def get(self, raw_path: str) -> tuple[int, bytes]:
+        """GET the path exactly as written (no client-side normalisation of '..' or escapes)."""
+        c = http.client.HTTPConnection("127.0.0.1", self.port, timeout=30)
+        c.putrequest("GET", raw_path, skip_accept_encoding=True)
+        c.endheaders()
+        r = c.getresponse()
+        body = r.read()
+        c.close()
+        return r.status, body
+
+    def close(self):
+        self.srv.shutdown()
+        self.srv.server_close()
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory):
+    batch = tmp_path_factory.mktemp("serve")
+    out = batch / "sample"
+    paint(out, "--seed", "2")
+    return out
+
+
+def fake_run(root: Path) -> Path:
+    (root / "textures").mkdir(parents=True)
+    (root / "run.json").write_text(json.dumps({"fingerprint": "abc"}))
+    (root / "textures" / "000_room_frame.png").write_bytes(b"png")
+    return root
+
+
+def test_only_files_inside_the_run_folder_are_served(tmp_path):
+    run = fake_run(tmp_path / "run")
+    secret = tmp_path / "secret.txt"
+    secret.write_text("secret")
+    (run / "link_out").symlink_to(secret)
+    (run / "textures" / "dir_out").symlink_to(tmp_path, target_is_directory=True)
+    s = Served([run])
+    try:
+        assert s.get("/run/0/files/run.json")[0] == 200
+        assert s.get("/run/0/files/textures/000_room_frame.png") == (200, b"png")
+        for bad in ["/run/0/files/../secret.txt", "/run/0/files/textures/../../secret.txt",
+                    "/run/0/files/%2e%2e/secret.txt", "/run/0/files/..%2fsecret.txt", "/run/0/files/..%2Fsecret.txt",
+                    "/run/0/files/textures%2f000_room_frame.png", "/run/0/files/..%5csecret.txt",
+                    "/run/0/files/..\\secret.txt", "/run/0/files//etc/passwd", "/run/0/files/%2fetc%2fpasswd",
+                    "/run/0/files/link_out", "/run/0/files/textures/dir_out/secret.txt", "/run/0/files/",
+                    "/run/0/files/textures", "/run/0/files/run.json%00.png", "/run/1/files/run.json",
+                    "/static/../server.py", "/static/%2e%2e/server.py", "/run/0/api/mask/9.png", "/nothing"]:
+            code, body = s.get(bad)
+            assert code == 404, bad
+            assert b"secret" not in body
+    finally:
+        s.close()
+
+
+def test_progress_of_a_run_still_painting(tmp_path):
+    run = fake_run(tmp_path / "run")
+    (run / "log.txt").write_text("2026-01-01 00:00:00 scene sample: 8 instances, 10216 triangles\n")
+    assert run_status(run)["stage"] == "stage 1"
+    (run / "stage1").mkdir()
+    (run / "stage1" / "done.json").write_text("{}")
+    (run / "instances").mkdir()
+    for k, name in enumerate(["room_frame", "double_bed"]):
+        (run / "instances" / f"{k:03d}_{name}.npz").write_bytes(b"")
+    with open(run / "log.txt", "a") as f:
+        f.write("2026-01-01 00:01:00 instance room_frame: repainted in 30.0 s (12 views)\n"
+                "2026-01-01 00:01:30 instance double_bed: repainted in 30.0 s (9 views)\n")
+    st = run_status(run)
+    assert st["stage"] == "stage 2" and st["instances_done"] == 2 and st["instances"] == 8
+    assert st["eta_s"] == pytest.approx(180.0)
+    assert "2/8" in st["message"] and "ETA 3.0 min" in st["message"] and "double_bed" in st["message"]
+    assert not st["complete"]
+
+
+def test_serve_cli_warns_off_localhost_and_refuses_non_runs(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "serve", str(tmp_path)], capture_output=True,
+                       text=True, timeout=60)
+    assert r.returncode != 0 and "not a run folder" in r.stderr and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+    run = fake_run(tmp_path / "run")
+    p = subprocess.Popen([sys.executable, "-m", "roompainter.cli.main", "serve", str(run), "--host", "0.0.0.0",
+                          "--port", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        warn = p.stderr.readline()
+        url = p.stdout.readline()
+        assert "WARNING" in warn and "0.0.0.0" in warn and "ssh -L" in warn
+        assert url.startswith("serving 1 run at http://")
+    finally:
+        p.terminate()
+        p.wait(timeout=30)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    assert CHROMIUM, "Debian's chromium is not installed (apt-get install chromium)"
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        yield b
+        b.close()
+
+
+def open_page(browser, url, size):
+    page = browser.new_page(viewport={"width": size, "height": size})
+    msgs = []
+    page.on("console", lambda m: msgs.append(f"{m.type}: {m.text}") if m.type in ("error", "warning") else None)
+    page.on("pageerror", lambda e: msgs.append(f"pageerror: {e}"))
+    page.goto(url)
+    page.wait_for_function("window.roompainter && window.roompainter.ready", timeout=120_000)
+    page.wait_for_timeout(300)
+    return page, msgs
+
+
+def test_the_page_shows_the_room_as_the_previews_do(finished, browser):
+    info = json.loads((finished / "metrics.json").read_text())
+    cams = json.loads((finished / "previews" / "cameras.json").read_text())
+    size = cams[0]["width"]
+    s = Served([finished])
+    try:
+        for view in (0, 4):
+            page, msgs = open_page(browser, f"http://127.0.0.1:{s.port}/run/0/?view={view}&ui=0", size)
+            state = page.evaluate("window.roompainter")
+            n = len(info["instances"])
+            assert state["meshes"] == n and state["textures"] == n and state["instances"] == n, state
+            assert state["errors"] == [] and msgs == [], (state, msgs)
+            shot = np.asarray(Image.open(io.BytesIO(page.screenshot())).convert("RGB")).astype(np.float32)
+            ref = np.asarray(Image.open(finished / "previews" / f"preview{view:02d}.png").convert("RGB"))
+            diff = np.abs(shot - ref).mean() / 255
+            assert diff < 0.03, diff
+            # Not a blank page: the preview itself differs from black by far more.
+            assert np.abs(ref.astype(np.float32)).mean() / 255 > 5 * diff
+            page.close()
+        # The panel: prompt, model with its warning, instances with categories, the toggles and the sheets.
+        page, msgs = open_page(browser, f"http://127.0.0.1:{s.port}/run/0/", 900)
+        assert "Chinese style bedroom" in page.inner_text("#prompt")
+        assert "tiny" in page.inner_text("#model") and "random weights" in page.inner_text("#note")
+        names = page.inner_text("#instances")
+        assert all(r["name"] in names and r["category"] in names for r in info["instances"])
+        assert page.locator("#sheets img").count() == 2
+        before = page.screenshot()
+        page.check("input[value=mask]")
+        page.wait_for_timeout(500)
+        page.check("input[value=stage1]")
+        page.wait_for_timeout(500)
+        page.uncheck("#instances input[data-index='0']")
+        page.wait_for_timeout(300)
+        assert page.screenshot() != before
+        assert page.evaluate("window.roompainter.errors") == [] and msgs == [], msgs
+        page.close()
+    finally:
+        s.close()
+
+
+def test_a_batch_folder_is_an_index_of_its_runs(finished, browser):
+    batch = finished.parent
+    shutil.copytree(finished, batch / "copy", symlinks=True)
+    s = Served([batch])
+    try:
+        code, body = s.get("/")
+        assert code == 200 and body.count(b'href="/run/') == 2
+        page = browser.new_page()
+        page.goto(f"http://127.0.0.1:{s.port}/")
+        page.click("text=copy")
+        page.wait_for_function("window.roompainter && window.roompainter.ready", timeout=120_000)
+        assert page.evaluate("window.roompainter.meshes") == len(json.loads(
+            (finished / "metrics.json").read_text())["instances"])
+        page.close()
+    finally:
+        s.close()
+
+
+def test_the_page_follows_a_run_until_it_finishes(finished, browser, tmp_path):
+    live = tmp_path / "live"
+    shutil.copytree(finished, live)
+    for f in ("metrics.json", "textured.glb"):
+        (live / f).unlink()
+    for p in sorted((live / "instances").glob("*.npz"))[3:]:
+        p.unlink()
+    s = Served([live])
+    try:
+        page, msgs = open_page(browser, f"http://127.0.0.1:{s.port}/run/0/", 600)
+        assert page.evaluate("window.roompainter.meshes") == 0
+        page.wait_for_function("document.getElementById('status').textContent.includes('stage 2')", timeout=30_000)
+        assert "3/8 instances" in page.inner_text("#status")
+        shutil.copy(finished / "textured.glb", live / "textured.glb")
+        for p in (finished / "instances").glob("*.npz"):
+            shutil.copy(p, live / "instances" / p.name)
+        shutil.copy(finished / "metrics.json", live / "metrics.json")
+        page.wait_for_function("window.roompainter.meshes === 8", timeout=60_000)
+        assert "finished" in page.inner_text("#status")
+        assert msgs == [], msgs
+        page.close()
+    finally:
+        s.close()
