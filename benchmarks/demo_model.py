@@ -1,0 +1,154 @@
+"""The demo model's evidence (issue #14): style and material accuracy, texture detail, the ablation over seeds,
+and its time against `tiny`, on the sample bedroom and on the test meshes assembled into a kitchen (a room the
+demo model never saw in training).
+
+    python benchmarks/demo_model.py [--steps 20] [--seeds 0,1,2] [--parts time,styles,fixture,ablation]
+                                    [--out runs/demo-bench] [--no-write]
+
+Every run is a normal run folder (rerunning resumes and skips finished runs). Style, material and detail come
+from `roompainter.training.style.style_report` (per part: the room frame's floor, walls and ceiling, and each
+piece): the share of parts whose mean colour is nearest to the prompt's style's palette for their material
+class (chance: 1 / number of styles), the share nearest to their own class's palette within the style, and the
+mean gradient of the painted texture over that of the procedural training texture on the same atlas. The time
+part paints the sample room with the defaults (50 steps, native resolution) once with `demo` and once with
+`tiny`. Tables go into RESULTS.md between the demo markers.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _machine import describe, paint_variant, write_section  # noqa: E402
+
+from roompainter.evaluate import LearnedScores, evaluate, load_run  # noqa: E402
+from roompainter.files import slug  # noqa: E402
+from roompainter.scene.compose import fixture_room, save_glb  # noqa: E402
+from roompainter.training.materials import STYLES  # noqa: E402
+from roompainter.training.style import style_report  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+VARIANTS = [("full", "RoomPainter (full)", []), ("no_attn", "w/o attention", ["sampler.attention=false"]),
+            ("no_mvis", "w/o MVIS", ["sampler.use_mvis=false"]), ("no_mvrs", "w/o MVRS", ["sampler.use_mvrs=false"])]
+
+
+def styles_table(out: Path, room: str, scene: str | None, steps: int, device: str, word: str) -> tuple[list, dict]:
+    lines, tot = [], {"parts": 0, "style": 0, "material": 0, "ratios": []}
+    for style in STYLES:
+        run_dir = out / f"{room}_{slug(style)}"
+        paint_variant(f"A {style} style {word}", "demo", 0, steps, [], scene, run_dir, device, f"{room}: {style}")
+        rep = style_report(load_run(run_dir), style)
+        n = len(rep["parts"])
+        tot["parts"] += n
+        tot["style"] += sum(p["style"] == style for p in rep["parts"])
+        tot["material"] += sum(p["material"] == p["class"] for p in rep["parts"])
+        ratios = [p["gradient_ratio"] for p in rep["parts"] if p["gradient_ratio"] is not None]
+        tot["ratios"] += ratios
+        wrong = ", ".join(f"{p['part']} ({p['style']})" for p in rep["parts"] if p["style"] != style) or "none"
+        lines.append(f"| {room} | {style} | {n} | {rep['style_accuracy']:.2f} | {rep['material_accuracy']:.2f} | "
+                     f"{min(ratios):.2f} | {statistics.mean(ratios):.2f} | {wrong} |")
+    return lines, tot
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--steps", type=int, default=20)
+    ap.add_argument("--seeds", default="0,1,2")
+    ap.add_argument("--parts", default="time,styles,fixture,ablation")
+    ap.add_argument("--device", default="cpu")
+    ap.add_argument("--out", default=str(ROOT / "runs" / "demo-bench"))
+    ap.add_argument("--fixtures", default=os.environ.get("ROOMPAINTER_FIXTURES", str(ROOT / "tests" / "data")))
+    ap.add_argument("--no-write", action="store_true")
+    a = ap.parse_args()
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    parts = a.parts.split(",")
+    text = ["### The demo model (benchmarks/demo_model.py)", "",
+            f"Machine: {describe()}. Command `python benchmarks/demo_model.py --steps {a.steps} --seeds {a.seeds}`."]
+
+    if "time" in parts:
+        rows = []
+        for model in ("demo", "tiny"):
+            run_dir = out / f"time_{model}"
+            t0 = time.perf_counter()
+            m = paint_variant("A Chinese style bedroom", model, 0, 50, [], None, run_dir, a.device, f"time: {model}")
+            rows.append((model, m["time_s"]["total"], m["nfe"], m["res"], time.perf_counter() - t0))
+        ratio = rows[0][1] / rows[1][1]
+        text += ["", "Sample room with the defaults (50 steps, the model's native resolution), one after the other on "
+                 "this machine:", "", "| model | paint time (s) | NFE | res |", "|---|---|---|---|"]
+        text += [f"| {m} | {t:.1f} | {n} | {r} |" for m, t, n, r, _ in rows]
+        text += ["", f"demo / tiny time: {ratio:.2f} (target at most 1.5)."]
+
+    tot_lines = []
+    if "styles" in parts or "fixture" in parts:
+        text += ["", f"Style, material and detail per style ({a.steps} steps, native resolution 256, seed 0). "
+                 "Parts: the room frame's floor, walls and ceiling and every piece; style = share of parts whose "
+                 "mean colour is nearest to the prompt's style's palette of their class (chance 0.25); material = "
+                 "share nearest to their own class's palette within the style; gradient = painted texture's mean "
+                 "gradient / the training texture's on the same atlas.", "",
+                 "| room | style | parts | style acc. | material acc. | min gradient ratio | mean gradient ratio | "
+                 "parts in another style |", "|---|---|---|---|---|---|---|---|"]
+        for room, which, word in (("sample bedroom", None, "bedroom"), ("fixture kitchen", "fixture", "kitchen")):
+            if (which is None and "styles" not in parts) or (which == "fixture" and "fixture" not in parts):
+                continue
+            scene = None
+            if which == "fixture":
+                scene = str(out / "fixture_kitchen.glb")
+                if not Path(scene).exists():
+                    save_glb(fixture_room(a.fixtures), scene)
+            lines, tot = styles_table(out, "sample" if which is None else "fixture", scene, a.steps, a.device, word)
+            text += lines
+            tot_lines.append(f"{room}: style accuracy {tot['style'] / tot['parts']:.2f} over {tot['parts']} parts "
+                             f"and {len(STYLES)} styles, material accuracy {tot['material'] / tot['parts']:.2f}, "
+                             f"gradient ratio min {min(tot['ratios']):.2f} / mean "
+                             f"{statistics.mean(tot['ratios']):.2f}.")
+        text += [""] + tot_lines
+
+    if "ablation" in parts:
+        seeds = [int(s) for s in a.seeds.split(",") if s.strip()]
+        learned = LearnedScores("cpu")
+        per = {k: [] for k, _, _ in VARIANTS}
+        for key, label, sets in VARIANTS:
+            for seed in seeds:
+                run_dir = out / f"abl_{key}_s{seed}"
+                paint_variant("A Chinese style bedroom", "demo", 0, a.steps, sets + [f"seed={seed}"], None, run_dir,
+                              a.device, f"ablation {label} seed {seed}")
+                r = evaluate([str(run_dir)], "cpu", learned)["runs"][0]
+                rep = style_report(load_run(run_dir), "Chinese")
+                per[key].append({"rmse": r["consistency_rmse"], "seam": r["seam_score"],
+                                 "unpainted": r["novel_view_unpainted"], "style": rep["style_accuracy"]})
+        text += ["", f"Ablation on the sample bedroom, \"A Chinese style bedroom\", {a.steps} steps, seeds {a.seeds}: "
+                 "mean ± standard deviation over the seeds.", "",
+                 "| method | consistency RMSE ↓ | seam ↓ | unpainted ↓ | style acc. ↑ |", "|---|---|---|---|---|"]
+
+        def ms(key, m):
+            v = [x[m] for x in per[key]]
+            return statistics.mean(v), (statistics.stdev(v) if len(v) > 1 else 0.0)
+        for key, label, _ in VARIANTS:
+            cells = [f"{ms(key, m)[0]:.4f} ± {ms(key, m)[1]:.4f}" for m in ("rmse", "seam", "unpainted", "style")]
+            text.append(f"| {label} | " + " | ".join(cells) + " |")
+        notes = []
+        for key, label, _ in VARIANTS[1:]:
+            for m, name in (("rmse", "consistency RMSE"), ("seam", "seam"), ("unpainted", "unpainted"),
+                            ("style", "style accuracy")):
+                (a0, s0), (a1, s1) = ms("full", m), ms(key, m)
+                if abs(a1 - a0) > 2 * max(s0, s1, 1e-9):
+                    notes.append(f"{label}: {name} {a1:.4f} vs full {a0:.4f}")
+        ratio = ms("no_mvis", "rmse")[0] / max(ms("full", "rmse")[0], 1e-9)
+        each = [x["rmse"] / max(y["rmse"], 1e-9) for x, y in zip(per["no_mvis"], per["full"])]
+        text += ["", "Differences larger than twice the larger seed-to-seed standard deviation: "
+                 + ("; ".join(notes) if notes else "none") + ".",
+                 f"w/o MVIS / full consistency RMSE: {ratio:.2f} on the means; per seed "
+                 + ", ".join(f"{x:.2f}" for x in each) + " (target at least 1.5)."]
+    block = "\n".join(text)
+    print(block)
+    if not a.no_write:
+        write_section("demo", block)
+
+
+if __name__ == "__main__":
+    main()
