@@ -289,11 +289,11 @@ def _final_loss(path: Path, last: int = 200) -> float | None:
 
 
 def export(out: Path, folder: Path, tok, ema: _Nets, vae, scale: float, record: dict) -> Path:
-    from ..diffusion.models import NATIVE_RES, Models, save_models
+    from ..diffusion.models import Models, save_models
 
     vae.register_to_config(scaling_factor=scale)
     m = Models("demo", "sdxl", ema.unet, ema.cn, vae, [tok, tok], [ema.te1, ema.te2], real_weights=False,
-               native_res=NATIVE_RES["demo"])
+               native_res=int(record["params"]["res"]))
     save_models(m, folder)
     meta = json.loads((folder / "roompainter.json").read_text())
     meta.update({"trained_on": "procedural rooms (roompainter.training)", "styles": list(STYLES),
@@ -309,12 +309,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--minutes", type=float, default=90.0, help="safety stop for the whole run")
     ap.add_argument("--threads", type=int, default=2, help="torch CPU threads (recorded; rounding depends on it)")
-    for k in ("rooms", "vae_steps", "steps", "batch"):
+    for k in ("rooms", "vae_steps", "steps", "batch", "res", "ckpt_every"):
         ap.add_argument("--" + k.replace("_", "-"), type=int, default=DEFAULTS[k])
     ap.add_argument("--model-dir", default=None, help="where the model goes (default OUT/model)")
     a = ap.parse_args(argv)
     torch.set_num_threads(a.threads)
-    p = dict(DEFAULTS, rooms=a.rooms, vae_steps=a.vae_steps, steps=a.steps, batch=a.batch)
+    p = dict(DEFAULTS, rooms=a.rooms, vae_steps=a.vae_steps, steps=a.steps, batch=a.batch, res=a.res,
+             ckpt_every=a.ckpt_every)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.time()

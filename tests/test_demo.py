@@ -1,0 +1,133 @@
+"""The demo model (issue #14): procedural training data, the training command, the packaged weights and what
+they paint. The paint tests use small settings; the full figures are in benchmarks/RESULTS.md."""
+import hashlib
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from roompainter.diffusion.models import DEMO_FOLDER
+from roompainter.training.materials import CLASSES, STYLES, category_class
+from roompainter.training.style import palettes
+
+
+def test_palettes_are_apart_between_styles_and_classes():
+    pal = palettes()
+    for c in CLASSES:
+        cols = [np.array(pal[s][c]) for s in STYLES]
+        d = min(np.linalg.norm(a - b) for i, a in enumerate(cols) for b in cols[i + 1:])
+        assert d > 0.15, c
+    for s in STYLES:
+        cols = [np.array(pal[s][c]) for c in CLASSES]
+        d = min(np.linalg.norm(a - b) for i, a in enumerate(cols) for b in cols[i + 1:])
+        assert d > 0.15, s
+    assert category_class("double bed") == "fabric" and category_class("table lamp") == "metal"
+    assert category_class("wardrobe") == "wood" and category_class("kitchen counter") == "wood"
+
+
+def test_training_views_cover_both_stages_with_the_pipelines_prompts():
+    from roompainter.training.data import room_views
+    from roompainter.training.rooms import random_room
+
+    a, b = random_room(3), random_room(3)
+    assert [i.name for i in a.instances] == [i.name for i in b.instances]
+    assert all(np.array_equal(x.vertices, y.vertices) for x, y in zip(a.instances, b.instances))
+    v = room_views(3, res=64)
+    pieces = len(a.instances) - 1
+    assert len(v) == len(STYLES) * (6 + 12 + 9 * pieces)
+    assert v.images.shape == (len(v), 64, 64, 3) and v.control.shape == (len(v), 64, 64)
+    assert any(p.endswith(", without furniture.") for p in v.prompts)
+    assert any(" with " in p and p.endswith(".") for p in v.prompts)                     # stage-1 view prompts
+    assert any(p.startswith("A Japanese-style ") and p.endswith(" view") for p in v.prompts)
+    # Each style paints differently; the control images are the same geometry in every style.
+    per = len(v) // len(STYLES)
+    assert np.array_equal(v.control[:per], v.control[per:2 * per])
+    assert np.abs(v.images[:per].astype(float) - v.images[per:2 * per]).mean() > 20
+
+
+def test_word_tokenizer_keeps_prompt_words_whole():
+    from roompainter.diffusion.configs import DEMO_WORDS
+    from roompainter.diffusion.models import word_tokenizer
+
+    tok = word_tokenizer(DEMO_WORDS)
+    for w in DEMO_WORDS:
+        assert len(tok(w).input_ids) == 3, w                     # start, the word, end
+    ids = tok("A Scandinavian style bedroom with wardrobe").input_ids
+    assert len(ids) == 2 + 6
+
+
+def test_the_training_command_is_seeded_resumable_and_loadable(tmp_path):
+    from roompainter.diffusion.models import load_models
+
+    args = ["--rooms", "1", "--res", "64", "--steps", "2", "--batch", "2", "--ckpt-every", "1", "--seed", "4"]
+
+    def train(out):
+        r = subprocess.run([sys.executable, "-m", "roompainter.training", "--out", str(out), *args],
+                           capture_output=True, text=True, timeout=900)
+        assert r.returncode == 0, r.stderr[-2000:]
+        return r
+
+    train(tmp_path / "a")
+    train(tmp_path / "b")
+    digest = lambda d: hashlib.sha256((d / "model" / "unet" / "diffusion_pytorch_model.safetensors")  # noqa: E731
+                                      .read_bytes()).hexdigest()
+    assert digest(tmp_path / "a") == digest(tmp_path / "b")           # same seed, same weights
+    rec = json.loads((tmp_path / "a" / "model" / "training.json").read_text())
+    assert rec["steps_done"] == 2 and rec["final_loss"] > 0 and rec["seed"] == 4
+    assert len((tmp_path / "a" / "loss.csv").read_text().splitlines()) == 2
+    train(tmp_path / "a")                                              # rerun: resumes, nothing left to do
+    assert len((tmp_path / "a" / "loss.csv").read_text().splitlines()) == 2
+    assert digest(tmp_path / "a") == digest(tmp_path / "b")
+    m = load_models(str(tmp_path / "a" / "model"), device="cpu")
+    assert m.real_weights is False and m.native_res == 64 and m.controlnet is not None
+
+
+def test_packaged_demo_weights_load_through_from_pretrained():
+    from roompainter.diffusion.models import load_models
+
+    size = sum(p.stat().st_size for p in DEMO_FOLDER.rglob("*") if p.is_file())
+    assert size <= 30 * 2 ** 20, size
+    m = load_models("demo", device="cpu")
+    assert m.name == "demo" and m.real_weights is False and m.native_res == 256
+    assert m.unet.config.block_out_channels == (32, 64, 96) or list(m.unet.config.block_out_channels) == [32, 64, 96]
+    auto = load_models("auto", device="cpu")
+    assert auto.name == "demo"
+    meta = json.loads((DEMO_FOLDER / "training.json").read_text())
+    assert meta["steps_done"] >= 1000 and meta["command"].startswith("python -m roompainter.training")
+
+
+@pytest.fixture(scope="module")
+def style_runs(tmp_path_factory):
+    """The sample room painted by the demo model in two styles at small settings (128 px, 12 steps)."""
+    base = tmp_path_factory.mktemp("demo")
+    out = {}
+    for style in ("Japanese", "industrial"):
+        d = base / style
+        r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "paint", "--out", str(d), "--model", "demo",
+                            "--prompt", f"A {style} style bedroom", "--res", "128", "--steps", "12", "--quiet",
+                            "--set", "atlas.max_size=512", "--set", "render.preview_res=128"],
+                           capture_output=True, text=True, timeout=1800)
+        assert r.returncode == 0, r.stderr[-2000:]
+        assert "demo" in r.stderr and "procedural rooms" in r.stderr         # the banner says what ran
+        out[style] = d
+    return out
+
+
+def test_demo_paints_follow_the_prompts_style_and_the_geometry(style_runs):
+    from roompainter.evaluate import load_run
+    from roompainter.training.style import style_report
+
+    reports = {s: style_report(load_run(d), s) for s, d in style_runs.items()}
+    for s, rep in reports.items():
+        m = json.loads((style_runs[s] / "metrics.json").read_text())
+        assert m["model"] == "demo" and m["real_weights"] is False
+        assert rep["style_accuracy"] >= 0.7, (s, [(p["part"], p["style"]) for p in rep["parts"]])
+        assert rep["material_accuracy"] >= 0.5, (s, [(p["part"], p["material"]) for p in rep["parts"]])
+    # The same part differs between the styles: the floor is tatami-green in one and concrete-grey in the other.
+    floor = {s: np.array(next(p["mean_rgb"] for p in rep["parts"] if p["part"].endswith(":floor")))
+             for s, rep in reports.items()}
+    assert np.linalg.norm(floor["Japanese"] - floor["industrial"]) > 0.1
