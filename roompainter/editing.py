@@ -30,7 +30,8 @@ import torch
 from .config import Config, EditConfig
 from .errors import RoomPainterError
 from .files import atomic_npz, atomic_write, read_json, slug
-from .pipeline import RunFolder, RunOptions, _generator, check_instance_names, fingerprint, instance_file
+from .pipeline import (RunFolder, RunOptions, _generator, check_instance_names, fingerprint, instance_file,
+                       sampling_context)
 
 EDITS = "edits"
 
@@ -148,17 +149,13 @@ def plan_edit(src: Path, opts: EditOptions, device: str | None = None) -> tuple[
 
 def edit(run_dir: str | Path, opts: EditOptions, models=None) -> dict:
     """Repaint `opts.instances` of the finished run in `run_dir` into a new run folder; returns its metrics."""
-    from .diffusion.ddpm import DDPMSchedule
-    from .diffusion.denoiser import Denoiser
     from .diffusion.models import banner, load_models, weights_note
     from .evaluate import load_run
     from .export import export_all
     from .imaging import save_png, views_sheet
     from .metrics import coverage, peak_memory, reset_peak_memory
     from .progress import Progress
-    from .render import make_rasterizer
     from .sampling.mvrs import instance_views, mvrs
-    from .texture.projector import valid_texels
 
     t_start = time.perf_counter()
     src = Path(run_dir)
@@ -182,15 +179,10 @@ def edit(run_dir: str | Path, opts: EditOptions, models=None) -> dict:
     if banner(models) and not opts.quiet:
         print(banner(models), file=sys.stderr)
     note = weights_note(models)
-    res = cfg.render.res or models.native_res
-    rast = make_rasterizer(scene, cfg.render.backend, dev)
-    maps = rast.texel_maps()
-    sizes = [int(i.texture_size or 0) for i in scene.instances]
-    valid = valid_texels(maps, sizes, dev)
+    sc = sampling_context(scene, cfg, models)
+    res, rast, maps, sizes, valid, schedule, denoiser = (sc.res, sc.rast, sc.maps, sc.sizes, sc.valid, sc.schedule,
+                                                         sc.denoiser)
     s = cfg.sampler
-    schedule = DDPMSchedule.make(s.steps, s.train_timesteps)
-    denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention,
-                        attention_in_controlnet=s.attention_in_controlnet)
 
     final = src_run.textures.to(dev)
     final_painted = src_run.painted.to(dev).clone()

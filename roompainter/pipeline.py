@@ -263,20 +263,52 @@ def check_memory(cfg: Config, device) -> None:
                                f"({what} here: {have / 2**30:.0f} GiB); lower --res")
 
 
+@dataclass
+class SamplingContext:
+    """What both stages (and an edit) sample with: view size, rasterizer, texel maps, atlas sizes, valid
+    texels, the step schedule and the denoiser."""
+
+    res: int
+    rast: object
+    maps: list
+    sizes: list[int]
+    valid: torch.Tensor
+    schedule: object
+    denoiser: object
+
+
+def sampling_context(scene: Scene, cfg: Config, models, timing: bool = False) -> SamplingContext:
+    """The sampling context of an unwrapped scene on the models' device."""
+    from .diffusion.ddpm import DDPMSchedule
+    from .diffusion.denoiser import Denoiser
+    from .texture.projector import valid_texels
+
+    dev = models.device
+    res = cfg.render.res or models.native_res
+    if res % 8:
+        raise RoomPainterError(f"view resolution {res} is not a multiple of 8")
+    rast = make_rasterizer(scene, cfg.render.backend, dev)
+    maps = rast.texel_maps()
+    sizes = [int(i.texture_size or 0) for i in scene.instances]
+    valid = valid_texels(maps, sizes, dev)
+    s = cfg.sampler
+    schedule = DDPMSchedule.make(s.steps, s.train_timesteps)
+    denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention, timing=timing,
+                        attention_in_controlnet=s.attention_in_controlnet)
+    return SamplingContext(res, rast, maps, sizes, valid, schedule, denoiser)
+
+
 def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     """Run (or resume) a painting into opts.out. Returns metrics.json's content.
 
     `models`: already loaded models to use (a batch worker loads them once for all its jobs); by default they
     are loaded from cfg.model.
     """
-    from .diffusion.ddpm import DDPMSchedule
-    from .diffusion.denoiser import Denoiser
     from .diffusion.models import banner, load_models, weights_note
     from .diffusion.prompts import view_prompt
     from .metrics import coverage, peak_memory, reset_peak_memory
     from .sampling.mvis import mvis
     from .sampling.views import prepare
-    from .texture.projector import valid_texels
 
     t_start = time.perf_counter()
     cfg.validate()
@@ -302,17 +334,10 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
         print(banner(models), file=sys.stderr)
     note = weights_note(models)
     scene = unwrap_scene(scene, cfg.atlas)
-    res = cfg.render.res or models.native_res
-    if res % 8:
-        raise RoomPainterError(f"view resolution {res} is not a multiple of 8")
-    rast = make_rasterizer(scene, cfg.render.backend, dev)
-    maps = rast.texel_maps()
-    sizes = [int(i.texture_size or 0) for i in scene.instances]
-    valid = valid_texels(maps, sizes, dev)
+    sc = sampling_context(scene, cfg, models, timing=opts.profile)
+    res, rast, maps, sizes, valid, schedule, denoiser = (sc.res, sc.rast, sc.maps, sc.sizes, sc.valid, sc.schedule,
+                                                         sc.denoiser)
     s = cfg.sampler
-    schedule = DDPMSchedule.make(s.steps, s.train_timesteps)
-    denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention, timing=opts.profile,
-                        attention_in_controlnet=s.attention_in_controlnet)
     times = {"stage1": 0.0, "stage2": 0.0, "instances": {}}
 
     # -- stage 1 ---------------------------------------------------------------------------------------------
