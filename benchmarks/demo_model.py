@@ -58,6 +58,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=20)
     ap.add_argument("--seeds", default="0,1,2")
+    ap.add_argument("--ablation-res", type=int, default=128, help="view size of the ablation runs (0: native)")
     ap.add_argument("--parts", default="time,styles,fixture,ablation")
     ap.add_argument("--device", default="cpu")
     ap.add_argument("--out", default=str(ROOT / "runs" / "demo-bench"))
@@ -68,7 +69,8 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     parts = a.parts.split(",")
     text = ["### The demo model (benchmarks/demo_model.py)", "",
-            f"Machine: {describe()}. Command `python benchmarks/demo_model.py --steps {a.steps} --seeds {a.seeds}`."]
+            f"Machine: {describe()}. Command `python benchmarks/demo_model.py --steps {a.steps} --seeds {a.seeds} "
+            f"--ablation-res {a.ablation_res}`."]
 
     if "time" in parts:
         rows = []
@@ -115,14 +117,15 @@ def main() -> None:
         for key, label, sets in VARIANTS:
             for seed in seeds:
                 run_dir = out / f"abl_{key}_s{seed}"
-                paint_variant("A Chinese style bedroom", "demo", 0, a.steps, sets + [f"seed={seed}"], None, run_dir,
-                              a.device, f"ablation {label} seed {seed}")
+                paint_variant("A Chinese style bedroom", "demo", a.ablation_res, a.steps, sets + [f"seed={seed}"], None,
+                              run_dir, a.device, f"ablation {label} seed {seed}")
                 r = evaluate([str(run_dir)], "cpu", learned)["runs"][0]
                 rep = style_report(load_run(run_dir), "Chinese")
                 per[key].append({"rmse": r["consistency_rmse"], "seam": r["seam_score"],
                                  "unpainted": r["novel_view_unpainted"], "style": rep["style_accuracy"]})
-        text += ["", f"Ablation on the sample bedroom, \"A Chinese style bedroom\", {a.steps} steps, seeds {a.seeds}: "
-                 "mean ± standard deviation over the seeds.", "",
+        text += ["", f"Ablation on the sample bedroom, \"A Chinese style bedroom\", {a.steps} steps, "
+                 f"{a.ablation_res or 'native'} px views, seeds {a.seeds}: mean ± standard deviation over the seeds.",
+                 "",
                  "| method | consistency RMSE ↓ | seam ↓ | unpainted ↓ | style acc. ↑ |", "|---|---|---|---|---|"]
 
         def ms(key, m):

@@ -298,6 +298,13 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
     unet = _from_pretrained(UNet2DConditionModel, base, subfolder="unet", **kw)
     vae_id = FP16_FIX_VAE if (fp16_fix_vae and family == "sdxl") else base
     vae = _from_pretrained(AutoencoderKL, vae_id, **({} if vae_id != base else {"subfolder": "vae"}), **kw)
+    extra = json.loads((Path(name) / "roompainter.json").read_text()) if name not in REGISTRY and \
+        (Path(name) / "roompainter.json").exists() else {}
+    if vae_id == base:
+        mods = dict(vae.named_modules())
+        for mod_name, eps in extra.get("vae_norm_eps", {}).items():
+            if isinstance(mods.get(mod_name), torch.nn.GroupNorm):
+                mods[mod_name].eps = float(eps)
     controlnet = _from_pretrained(ControlNetModel, cn_id, **kw) if cn_id else None
     toks = [_from_pretrained(CLIPTokenizer, base, subfolder="tokenizer", use_safetensors=None)]
     encs = [_from_pretrained(CLIPTextModel, base, subfolder="text_encoder", **kw)]
@@ -306,7 +313,8 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
         encs.append(_from_pretrained(CLIPTextModelWithProjection, base, subfolder="text_encoder_2", **kw))
     real = not (Path(name).is_dir() and (Path(name) / "roompainter.json").exists()
                 and not json.loads((Path(name) / "roompainter.json").read_text()).get("real_weights", True))
-    m = Models(name, family, unet, controlnet, vae, toks, encs, real_weights=real, native_res=res)
+    m = Models(name, family, unet, controlnet, vae, toks, encs, real_weights=real, native_res=res,
+               extra={k: v for k, v in extra.items() if k in ("source", "trained_on", "styles")})
     return to_device(m, device, dtype)
 
 
@@ -323,8 +331,14 @@ def save_models(m: Models, folder: str | Path) -> Path:
     if m.family == "sdxl":
         m.tokenizers[1].save_pretrained(folder / "tokenizer_2")
         m.text_encoders[1].save_pretrained(folder / "text_encoder_2")
+    # GroupNorm eps is not part of a diffusers config, and the constructed VAE (tiny_vae.py) depends on it:
+    # record every norm whose eps differs from the config's, so loading restores it.
+    default_eps = float(getattr(m.vae.config, "norm_eps", 1e-6) or 1e-6)
+    eps = {name: float(mod.eps) for name, mod in m.vae.named_modules()
+           if isinstance(mod, torch.nn.GroupNorm) and float(mod.eps) != default_eps}
     (folder / "roompainter.json").write_text(json.dumps({"family": m.family, "native_res": m.native_res,
-                                                         "real_weights": m.real_weights, "source": m.name}))
+                                                         "real_weights": m.real_weights, "source": m.name,
+                                                         **({"vae_norm_eps": eps} if eps else {})}))
     return folder
 
 
@@ -342,7 +356,7 @@ def weights_note(m: Models) -> str:
     """What a picture made by this model is, for titles: "" for real weights."""
     if m.real_weights:
         return ""
-    if m.name == "demo":
+    if m.name == "demo" or m.extra.get("source") == "demo":
         return " [demo model: trained on procedural rooms, not SDXL]"
     return f" [{m.name} model: random weights, not a real painting]"
 
@@ -353,7 +367,7 @@ def banner(m: Models) -> str:
         return ""
     real = ("For real textures use a CUDA GPU with --model sdxl (weights: `hf download "
             "stabilityai/stable-diffusion-xl-base-1.0` and `hf download diffusers/controlnet-depth-sdxl-1.0`).")
-    if m.name == "demo":
+    if m.name == "demo" or m.extra.get("source") == "demo":
         return ("NOTE: the 'demo' model is a small model trained by RoomPainter on procedural rooms (Chinese, Japanese, "
                 "industrial and Scandinavian materials), not SDXL: it paints those simple materials. " + real)
     return (f"NOTE: the '{m.name}' model has random weights: this texture shows the pipeline at work, not a real "

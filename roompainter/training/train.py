@@ -7,8 +7,8 @@ Stages, each resumable from the output folder (a rerun continues where the last 
   1. data/room_XXX.npz: the training views of each random room (data.py);
   2. the VAE: by default tiny's constructed x8 VAE (8 x 8 block colours, exact); with --vae-steps N > 0 an
      AutoencoderKL of the same architecture trained for N steps (L1 + image-gradient L1 + a small KL). Then the
-     latents of every view and its mirror image (latents.npz), with the scaling factor that gives them unit
-     spread;
+     latents of every view and its mirror image (latents.npz), used as they come (the exported VAE has scaling
+     factor 1, so the sampler sees what the networks were trained on; their spread is recorded);
   3. UNet + ControlNet + both text encoders together: epsilon prediction on SDXL's noise schedule, 10% of the
      captions dropped to the zero embedding the sampler uses for an empty negative prompt, an EMA of the
      weights (the EMA is what is saved);
@@ -291,7 +291,10 @@ def _final_loss(path: Path, last: int = 200) -> float | None:
 def export(out: Path, folder: Path, tok, ema: _Nets, vae, scale: float, record: dict) -> Path:
     from ..diffusion.models import Models, save_models
 
-    vae.register_to_config(scaling_factor=scale)
+    # The networks were trained on the VAE's latents as they come (latents.npz, unscaled), so the sampler must
+    # see them the same way: scaling factor 1. `scale` (1 / their spread) is recorded, not applied.
+    vae.register_to_config(scaling_factor=1.0)
+    record = {**record, "latent_std": 1.0 / scale}
     m = Models("demo", "sdxl", ema.unet, ema.cn, vae, [tok, tok], [ema.te1, ema.te2], real_weights=False,
                native_res=int(record["params"]["res"]))
     save_models(m, folder)
