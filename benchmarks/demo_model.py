@@ -64,6 +64,7 @@ def main() -> None:
     ap.add_argument("--out", default=str(ROOT / "runs" / "demo-bench"))
     ap.add_argument("--fixtures", default=os.environ.get("ROOMPAINTER_FIXTURES", str(ROOT / "tests" / "data")))
     ap.add_argument("--no-write", action="store_true")
+    ap.add_argument("--section", default="demo", help="RESULTS.md section to write")
     a = ap.parse_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -150,7 +151,7 @@ def main() -> None:
     block = "\n".join(text)
     print(block)
     if not a.no_write:
-        write_section("demo", block)
+        write_section(a.section, block)
 
 
 if __name__ == "__main__":
