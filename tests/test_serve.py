@@ -67,6 +67,7 @@ def test_only_files_inside_the_run_folder_are_served(tmp_path):
     s = Served([run])
     try:
         assert s.get("/run/0/files/run.json")[0] == 200
+        assert s.get("/run/0")[0] == 302                       # to /run/0/, where the page's relative URLs work
         assert s.get("/run/0/files/textures/000_room_frame.png") == (200, b"png")
         for bad in ["/run/0/files/../secret.txt", "/run/0/files/textures/../../secret.txt",
                     "/run/0/files/%2e%2e/secret.txt", "/run/0/files/..%2fsecret.txt", "/run/0/files/..%2Fsecret.txt",

@@ -268,7 +268,9 @@ class Handler(BaseHTTPRequestHandler):
         m = re.match(r"^/run/(\d+)(/.*)?$", path)
         if not m or int(m.group(1)) >= len(self.runs):
             return self._not_found()
-        root, rest = self.runs[int(m.group(1))], m.group(2) or "/"
+        if m.group(2) is None:            # the page's relative URLs need the slash
+            return self._send(HTTPStatus.FOUND, b"", "text/plain", {"Location": f"/run/{m.group(1)}/"})
+        root, rest = self.runs[int(m.group(1))], m.group(2)
         if rest == "/":
             return self._file(STATIC / "viewer.html")
         if rest == "/api/info":
