@@ -4,11 +4,9 @@ import hashlib
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
-import torch
 
 from roompainter.diffusion.models import DEMO_FOLDER
 from roompainter.training.materials import CLASSES, STYLES, category_class
