@@ -246,9 +246,8 @@ def edit(run_dir: str | Path, opts: EditOptions, models=None) -> dict:
                 _copy(p, run.root / sub / (name + ext))
         all_rows.append({**src_rows.get(inst.name, {"name": inst.name, "category": inst.category,
                                                      "kind": inst.kind}), "edited": False})
-    from .imaging import save_png as _save
     for k in edited:
-        _save(run.root / "textures" / f"{k:03d}_{slug(scene.instances[k].name)}.png",
+        save_png(run.root / "textures" / f"{k:03d}_{slug(scene.instances[k].name)}.png",
               final.view(k).cpu().numpy())
     metrics = {key: src_metrics[key] for key in ("consistency_rmse", "consistency_rmse_stage1", "coverage_stage1")
                if key in src_metrics}

@@ -22,7 +22,6 @@ import io
 import json
 import mimetypes
 import re
-import time
 from http import HTTPStatus
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
@@ -322,4 +321,3 @@ def serve(paths: list[str], host: str = "127.0.0.1", port: int = 8000, out=None)
         pass
     finally:
         srv.server_close()
-    time.sleep(0)
