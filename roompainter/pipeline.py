@@ -294,7 +294,7 @@ def sampling_context(scene: Scene, cfg: Config, models, timing: bool = False) ->
     s = cfg.sampler
     schedule = DDPMSchedule.make(s.steps, s.train_timesteps)
     denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention, timing=timing,
-                        attention_in_controlnet=s.attention_in_controlnet)
+                        attention_in_controlnet=s.attention_in_controlnet, alpha_bars=schedule.alphas_cumprod)
     return SamplingContext(res, rast, maps, sizes, valid, schedule, denoiser)
 
 

@@ -82,6 +82,11 @@ def test_the_training_command_is_seeded_resumable_and_loadable(tmp_path):
     assert digest(tmp_path / "a") == digest(tmp_path / "b")
     m = load_models(str(tmp_path / "a" / "model"), device="cpu")
     assert m.real_weights is False and m.native_res == 64 and m.controlnet is not None
+    assert m.prediction_type == "v_prediction" and rec["params"]["prediction"] == "v_prediction"
+    # A checkpoint is never resumed with the other target.
+    r = subprocess.run([sys.executable, "-m", "roompainter.training", "--out", str(tmp_path / "a"), *args,
+                        "--steps", "3", "--prediction", "epsilon"], capture_output=True, text=True, timeout=900)
+    assert r.returncode != 0 and "trained for v_prediction" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_packaged_demo_weights_load_through_from_pretrained():
@@ -93,7 +98,7 @@ def test_packaged_demo_weights_load_through_from_pretrained():
     assert m.name == "demo" and m.real_weights is False and m.native_res == 256
     assert m.unet.config.block_out_channels == (32, 64, 96) or list(m.unet.config.block_out_channels) == [32, 64, 96]
     auto = load_models("auto", device="cpu")
-    assert auto.name == "demo"
+    assert auto.name == "demo" and m.prediction_type == "v_prediction"
     meta = json.loads((DEMO_FOLDER / "training.json").read_text())
     assert meta["steps_done"] >= 1000 and meta["command"].startswith("python -m roompainter.training")
 

@@ -127,6 +127,38 @@ def test_save_and_load_by_folder(tiny, tmp_path):
     assert torch.allclose(outs[0], outs[1], atol=1e-5)
 
 
+def test_v_prediction_round_trips_and_is_turned_into_epsilon(tiny, tmp_path):
+    """The identity behind eps_from_v, and a folder whose scheduler config says v_prediction: its raw output
+    (here tiny's own) reaches the sampler as sqrt(abar) v + sqrt(1 - abar) x_t after guidance."""
+    import dataclasses
+    import json
+
+    from roompainter.diffusion.ddpm import alphas_cumprod, eps_from_v
+    from roompainter.diffusion.denoiser import Denoiser
+    from roompainter.diffusion.models import load_models, save_models
+
+    g = torch.Generator().manual_seed(3)
+    x0, eps = torch.randn(2, 4, 8, 8, generator=g), torch.randn(2, 4, 8, 8, generator=g)
+    a = float(alphas_cumprod()[700])
+    x_t = a ** 0.5 * x0 + (1 - a) ** 0.5 * eps
+    v = a ** 0.5 * eps - (1 - a) ** 0.5 * x0
+    assert torch.allclose(eps_from_v(v, x_t, a), eps, atol=1e-5)
+
+    folder = save_models(dataclasses.replace(tiny, prediction_type="v_prediction"), tmp_path / "v-pipe")
+    cfg = json.loads((folder / "scheduler" / "scheduler_config.json").read_text())
+    assert cfg["prediction_type"] == "v_prediction" and cfg["beta_schedule"] == "scaled_linear"
+    vm = load_models(str(folder), device="cpu")
+    assert vm.prediction_type == "v_prediction"
+    assert load_models(str(save_models(tiny, tmp_path / "e-pipe")), device="cpu").prediction_type == "epsilon"
+    ctrl = torch.rand(2, 3, 64, 64, generator=g)
+    outs = []
+    for m in (tiny, vm):
+        d = Denoiser(m)
+        outs.append(d.eps(x_t, 700, d.encode_prompts(["a room", "a bed"], ""), ctrl, 7.5, None))
+    assert torch.allclose(outs[1], eps_from_v(outs[0], x_t, a), atol=1e-5)
+    assert not torch.allclose(outs[1], outs[0], atol=1e-3)
+
+
 def test_missing_weights_fail_fast_with_a_useful_message(tmp_path):
     code = ("import time; from roompainter.diffusion.models import load_models\n"
             "t = time.time()\n"

@@ -11,6 +11,19 @@ from dataclasses import dataclass
 import torch
 
 
+def alphas_cumprod(train_timesteps: int = 1000, beta_start: float = 0.00085, beta_end: float = 0.012
+                   ) -> torch.Tensor:
+    """(T,) float64 cumulative products of 1 - beta for the scaled-linear betas (training and sampling share it)."""
+    betas = torch.linspace(beta_start ** 0.5, beta_end ** 0.5, train_timesteps, dtype=torch.float64) ** 2
+    return torch.cumprod(1.0 - betas, 0)
+
+
+def eps_from_v(v: torch.Tensor, x_t: torch.Tensor, alpha_bar: float) -> torch.Tensor:
+    """A v-prediction model's output as the noise it implies: eps = sqrt(abar) v + sqrt(1 - abar) x_t
+    (v = sqrt(abar) eps - sqrt(1 - abar) x0). The map is affine in v, so guidance may be applied before it."""
+    return alpha_bar ** 0.5 * v + (1 - alpha_bar) ** 0.5 * x_t
+
+
 @dataclass
 class DDPMSchedule:
     """alphas_cumprod (T,) float64 and the sampling timesteps (S,) int64, descending."""
@@ -22,8 +35,7 @@ class DDPMSchedule:
     @classmethod
     def make(cls, steps: int = 50, train_timesteps: int = 1000, beta_start: float = 0.00085,
              beta_end: float = 0.012, steps_offset: int = 1) -> "DDPMSchedule":
-        betas = torch.linspace(beta_start ** 0.5, beta_end ** 0.5, train_timesteps, dtype=torch.float64) ** 2
-        ac = torch.cumprod(1.0 - betas, 0)
+        ac = alphas_cumprod(train_timesteps, beta_start, beta_end)
         ratio = train_timesteps // steps
         ts = (torch.arange(steps, dtype=torch.int64) * ratio).flip(0) + steps_offset
         return cls(ac, ts, train_timesteps)

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import torch
 
 from .attention import RelatedViewAttnProcessor, install
+from .ddpm import alphas_cumprod, eps_from_v
 from .models import Models
 
 
@@ -35,8 +36,12 @@ class Denoiser:
     """Counts its UNet evaluations in `nfe` (one per view and guidance half)."""
 
     def __init__(self, models: Models, controlnet_scale: float = 1.0, chunk: int = 8, attention: bool = True,
-                 timing: bool = False, attention_in_controlnet: bool = False):
+                 timing: bool = False, attention_in_controlnet: bool = False,
+                 alpha_bars: torch.Tensor | None = None):
+        """alpha_bars: (T,) the training schedule's cumulative alphas, needed to turn a v-prediction model's
+        output into epsilon (default: Stable Diffusion's schedule)."""
         self.m = models
+        self.alpha_bars = alphas_cumprod() if alpha_bars is None else alpha_bars
         # With timing on, the networks' wall time is summed in `times` (seconds; the GPU is synchronised
         # around each call, which costs a little, so it is off unless a benchmark asks).
         self.timing = timing
@@ -146,7 +151,10 @@ class Denoiser:
             k = len(views)
             for j, half in enumerate(halves):
                 (out_u if half == 0 else out_c)[idx] = e[j * k:(j + 1) * k].float()
-        return out_u + guidance * (out_c - out_u)
+        out = out_u + guidance * (out_c - out_u)
+        if self.m.prediction_type == "v_prediction":
+            out = eps_from_v(out, x_t.float(), float(self.alpha_bars[int(t)]))
+        return out
 
     def _forward(self, x, t, hidden, pooled, control):
         with self._timed("unet_controlnet"):

@@ -56,6 +56,8 @@ class Models:
         real_weights: False for tiny and sdxl-random.
         native_res: the resolution the model was trained at, pixels.
         dtype: compute dtype of unet/controlnet; vae_dtype: the VAE's (float32 where it needs an upcast).
+        prediction_type: what the UNet predicts, as a diffusers scheduler config says it: "epsilon" (SDXL,
+            SD 1.5) or "v_prediction" (the demo model, SD 2.x); the denoiser turns either into epsilon.
     """
 
     name: str
@@ -70,6 +72,7 @@ class Models:
     dtype: torch.dtype = torch.float32
     vae_dtype: torch.dtype = torch.float32
     extra: dict = field(default_factory=dict)
+    prediction_type: str = "epsilon"
 
     @property
     def device(self) -> torch.device:
@@ -314,8 +317,21 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
     real = not (Path(name).is_dir() and (Path(name) / "roompainter.json").exists()
                 and not json.loads((Path(name) / "roompainter.json").read_text()).get("real_weights", True))
     m = Models(name, family, unet, controlnet, vae, toks, encs, real_weights=real, native_res=res,
-               extra={k: v for k, v in extra.items() if k in ("source", "trained_on", "styles")})
+               extra={k: v for k, v in extra.items() if k in ("source", "trained_on", "styles")},
+               prediction_type=_prediction_type(base))
     return to_device(m, device, dtype)
+
+
+def _prediction_type(base: str) -> str:
+    """A local folder's scheduler/scheduler_config.json says what its UNet predicts; hub entries and folders
+    without one are epsilon models (SDXL, SD 1.5)."""
+    f = Path(base) / "scheduler" / "scheduler_config.json"
+    if not f.is_file():
+        return "epsilon"
+    kind = json.loads(f.read_text()).get("prediction_type", "epsilon")
+    if kind not in ("epsilon", "v_prediction"):
+        raise ModelError(f"{f}: prediction_type '{kind}' is not supported (epsilon or v_prediction)")
+    return kind
 
 
 def save_models(m: Models, folder: str | Path) -> Path:
@@ -336,6 +352,11 @@ def save_models(m: Models, folder: str | Path) -> Path:
     default_eps = float(getattr(m.vae.config, "norm_eps", 1e-6) or 1e-6)
     eps = {name: float(mod.eps) for name, mod in m.vae.named_modules()
            if isinstance(mod, torch.nn.GroupNorm) and float(mod.eps) != default_eps}
+    from .configs import SCHEDULER
+
+    (folder / "scheduler").mkdir(exist_ok=True)
+    (folder / "scheduler" / "scheduler_config.json").write_text(json.dumps(
+        {"_class_name": "DDPMScheduler", **SCHEDULER, "prediction_type": m.prediction_type}, indent=2))
     (folder / "roompainter.json").write_text(json.dumps({"family": m.family, "native_res": m.native_res,
                                                          "real_weights": m.real_weights, "source": m.name,
                                                          **({"vae_norm_eps": eps} if eps else {})}))

@@ -1,7 +1,7 @@
 """Train the demo model on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
     python -m roompainter.training --out runs/demo-train --seed 0 [--rooms 24] [--vae-steps 0]
-                                   [--steps 2000] [--minutes 90]
+                                   [--steps 2500] [--minutes 90]
 
 Stages, each resumable from the output folder (a rerun continues where the last one stopped):
   1. data/room_XXX.npz: the training views of each random room (data.py);
@@ -9,9 +9,11 @@ Stages, each resumable from the output folder (a rerun continues where the last 
      AutoencoderKL of the same architecture trained for N steps (L1 + image-gradient L1 + a small KL). Then the
      latents of every view and its mirror image (latents.npz), used as they come (the exported VAE has scaling
      factor 1, so the sampler sees what the networks were trained on; their spread is recorded);
-  3. UNet + ControlNet + both text encoders together: epsilon prediction on SDXL's noise schedule, 10% of the
-     captions dropped to the zero embedding the sampler uses for an empty negative prompt, an EMA of the
-     weights (the EMA is what is saved);
+  3. UNet + ControlNet + both text encoders together on SDXL's noise schedule, 10% of the captions dropped to
+     the zero embedding the sampler uses for an empty negative prompt, an EMA of the weights (the EMA is what
+     is saved). The target is v = sqrt(abar) eps - sqrt(1 - abar) x0 by default (`--prediction epsilon` for
+     SDXL's own target): an epsilon model this small never learned x0 at the noisiest steps, where the
+     room's colours are decided (its x0 error there was above that of predicting the data mean; RESULTS.md);
   4. model/: the components in diffusers' folder layout (safetensors) with roompainter.json, loadable by
      `load_models(folder)`; loss.csv holds the loss log and train.json the run's record.
 
@@ -34,11 +36,13 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from ..diffusion.ddpm import alphas_cumprod
 from ..files import atomic_npz, atomic_write
 from .materials import STYLES
 
-DEFAULTS = dict(rooms=24, res=256, vae_steps=0, vae_batch=8, vae_crop=128, vae_lr=1e-3, steps=2000, batch=16,
-                lr=5e-4, warmup=200, ema=0.999, cfg_drop=0.1, ckpt_every=200)
+DEFAULTS = dict(rooms=24, res=256, vae_steps=0, vae_batch=8, vae_crop=128, vae_lr=1e-3, steps=2500, batch=16,
+                lr=5e-4, warmup=200, ema=0.999, cfg_drop=0.1, ckpt_every=200, prediction="v_prediction")
+PREDICTIONS = ("v_prediction", "epsilon")
 
 
 def bar(total: int, desc: str, initial: int = 0):
@@ -220,6 +224,9 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
     ck = out / "diffusion_ckpt.pt"
     if ck.exists():
         s = torch.load(ck, weights_only=False)
+        if s.get("prediction", "epsilon") != p["prediction"]:
+            raise SystemExit(f"{ck}: a checkpoint trained for {s.get('prediction', 'epsilon')}, not "
+                             f"{p['prediction']}; use another --out or the same --prediction")
         nets.load_state_dict(s["model"])
         ema.load_state_dict(s["ema"])
         opt.load_state_dict(s["opt"])
@@ -227,8 +234,7 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
         step = s["step"]
     # SDXL's schedule: scaled-linear betas over 1000 steps.
     T = SCHEDULER["num_train_timesteps"]
-    betas = torch.linspace(SCHEDULER["beta_start"] ** 0.5, SCHEDULER["beta_end"] ** 0.5, T) ** 2
-    abar = torch.cumprod(1 - betas, 0)
+    abar = alphas_cumprod(T, SCHEDULER["beta_start"], SCHEDULER["beta_end"]).float()
     ids_all = tok(data["prompts"], padding="max_length", max_length=77, truncation=True,
                   return_tensors="pt").input_ids
     n = len(data["prompts"])
@@ -252,7 +258,8 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
         xt = a.sqrt() * z0 + (1 - a).sqrt() * eps
         drop = torch.rand(p["batch"], generator=gen) < p["cfg_drop"]
         pred = nets(xt, t, ids_all[idx], drop, c, res)
-        loss = F.mse_loss(pred, eps)
+        target = eps if p["prediction"] == "epsilon" else a.sqrt() * eps - (1 - a).sqrt() * z0
+        loss = F.mse_loss(pred, target)
         lr = p["lr"] * min(1.0, (step + 1) / p["warmup"]) * (0.5 + 0.5 * math.cos(math.pi * step / p["steps"]))
         for g in opt.param_groups:
             g["lr"] = lr
@@ -270,7 +277,7 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
         pb.update(1)
         if step % p["ckpt_every"] == 0 or step == p["steps"] or time.time() > deadline:
             _torch_save({"model": nets.state_dict(), "ema": ema.state_dict(), "opt": opt.state_dict(),
-                         "gen": gen.get_state(), "step": step}, ck)
+                         "gen": gen.get_state(), "step": step, "prediction": p["prediction"]}, ck)
             logf.flush()
             if time.time() > deadline and step < p["steps"]:
                 stopped = True
@@ -296,7 +303,7 @@ def export(out: Path, folder: Path, tok, ema: _Nets, vae, scale: float, record: 
     vae.register_to_config(scaling_factor=1.0)
     record = {**record, "latent_std": 1.0 / scale}
     m = Models("demo", "sdxl", ema.unet, ema.cn, vae, [tok, tok], [ema.te1, ema.te2], real_weights=False,
-               native_res=int(record["params"]["res"]))
+               native_res=int(record["params"]["res"]), prediction_type=record["params"]["prediction"])
     save_models(m, folder)
     meta = json.loads((folder / "roompainter.json").read_text())
     meta.update({"trained_on": "procedural rooms (roompainter.training)", "styles": list(STYLES),
@@ -314,11 +321,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--threads", type=int, default=2, help="torch CPU threads (recorded; rounding depends on it)")
     for k in ("rooms", "vae_steps", "steps", "batch", "res", "ckpt_every"):
         ap.add_argument("--" + k.replace("_", "-"), type=int, default=DEFAULTS[k])
+    ap.add_argument("--prediction", choices=PREDICTIONS, default=DEFAULTS["prediction"],
+                    help="the UNet's target (default v_prediction; epsilon is SDXL's)")
     ap.add_argument("--model-dir", default=None, help="where the model goes (default OUT/model)")
     a = ap.parse_args(argv)
     torch.set_num_threads(a.threads)
     p = dict(DEFAULTS, rooms=a.rooms, vae_steps=a.vae_steps, steps=a.steps, batch=a.batch, res=a.res,
-             ckpt_every=a.ckpt_every)
+             ckpt_every=a.ckpt_every, prediction=a.prediction)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
