@@ -60,6 +60,8 @@ def main() -> None:
     ap.add_argument("--seeds", default="0,1,2")
     ap.add_argument("--ablation-res", type=int, default=128, help="view size of the ablation runs (0: native)")
     ap.add_argument("--parts", default="time,styles,fixture,ablation")
+    ap.add_argument("--variants", default=",".join(k for k, _, _ in VARIANTS),
+                    help="ablation variants to run (full is always run)")
     ap.add_argument("--device", default="cpu")
     ap.add_argument("--out", default=str(ROOT / "runs" / "demo-bench"))
     ap.add_argument("--fixtures", default=os.environ.get("ROOMPAINTER_FIXTURES", str(ROOT / "tests" / "data")))
@@ -71,7 +73,8 @@ def main() -> None:
     parts = a.parts.split(",")
     text = ["### The demo model (benchmarks/demo_model.py)", "",
             f"Machine: {describe()}. Command `python benchmarks/demo_model.py --steps {a.steps} --seeds {a.seeds} "
-            f"--ablation-res {a.ablation_res}`."]
+            f"--ablation-res {a.ablation_res}" + (f" --parts {a.parts} --variants {a.variants}"
+                                                  if a.variants != ",".join(k for k, _, _ in VARIANTS) else "") + "`."]
 
     if "time" in parts:
         rows = []
@@ -112,12 +115,15 @@ def main() -> None:
         text += [""] + tot_lines
 
     if "ablation" in parts:
+        chosen = {"full", *a.variants.split(",")}
+        variants = [v for v in VARIANTS if v[0] in chosen]
         seeds = [int(s) for s in a.seeds.split(",") if s.strip()]
         learned = LearnedScores("cpu")
-        per = {k: [] for k, _, _ in VARIANTS}
-        for key, label, sets in VARIANTS:
+        per = {k: [] for k, _, _ in variants}
+        for key, label, sets in variants:
             for seed in seeds:
-                run_dir = out / f"abl_{key}_s{seed}"
+                # 128 px runs keep their old folder names; other sizes get their own.
+                run_dir = out / (f"abl_{key}_s{seed}" + (f"_r{a.ablation_res}" if a.ablation_res != 128 else ""))
                 paint_variant("A Chinese style bedroom", "demo", a.ablation_res, a.steps, sets + [f"seed={seed}"], None,
                               run_dir, a.device, f"ablation {label} seed {seed}")
                 r = evaluate([str(run_dir)], "cpu", learned)["runs"][0]
@@ -132,22 +138,23 @@ def main() -> None:
         def ms(key, m):
             v = [x[m] for x in per[key]]
             return statistics.mean(v), (statistics.stdev(v) if len(v) > 1 else 0.0)
-        for key, label, _ in VARIANTS:
+        for key, label, _ in variants:
             cells = [f"{ms(key, m)[0]:.4f} ± {ms(key, m)[1]:.4f}" for m in ("rmse", "seam", "unpainted", "style")]
             text.append(f"| {label} | " + " | ".join(cells) + " |")
         notes = []
-        for key, label, _ in VARIANTS[1:]:
+        for key, label, _ in variants[1:]:
             for m, name in (("rmse", "consistency RMSE"), ("seam", "seam"), ("unpainted", "unpainted"),
                             ("style", "style accuracy")):
                 (a0, s0), (a1, s1) = ms("full", m), ms(key, m)
                 if abs(a1 - a0) > 2 * max(s0, s1, 1e-9):
                     notes.append(f"{label}: {name} {a1:.4f} vs full {a0:.4f}")
-        ratio = ms("no_mvis", "rmse")[0] / max(ms("full", "rmse")[0], 1e-9)
-        each = [x["rmse"] / max(y["rmse"], 1e-9) for x, y in zip(per["no_mvis"], per["full"])]
         text += ["", "Differences larger than twice the larger seed-to-seed standard deviation: "
-                 + ("; ".join(notes) if notes else "none") + ".",
-                 f"w/o MVIS / full consistency RMSE: {ratio:.2f} on the means; per seed "
-                 + ", ".join(f"{x:.2f}" for x in each) + " (target at least 1.5)."]
+                 + ("; ".join(notes) if notes else "none") + "."]
+        if "no_mvis" in per:
+            ratio = ms("no_mvis", "rmse")[0] / max(ms("full", "rmse")[0], 1e-9)
+            each = [x["rmse"] / max(y["rmse"], 1e-9) for x, y in zip(per["no_mvis"], per["full"])]
+            text.append(f"w/o MVIS / full consistency RMSE: {ratio:.2f} on the means; per seed "
+                        + ", ".join(f"{x:.2f}" for x in each) + " (target at least 1.5).")
     block = "\n".join(text)
     print(block)
     if not a.no_write:
