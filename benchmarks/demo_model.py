@@ -36,11 +36,12 @@ VARIANTS = [("full", "RoomPainter (full)", []), ("no_attn", "w/o attention", ["s
             ("no_mvis", "w/o MVIS", ["sampler.use_mvis=false"]), ("no_mvrs", "w/o MVRS", ["sampler.use_mvrs=false"])]
 
 
-def styles_table(out: Path, room: str, scene: str | None, steps: int, device: str, word: str) -> tuple[list, dict]:
+def styles_table(out: Path, room: str, scene: str | None, steps: int, device: str, word: str,
+                 model: str = "demo") -> tuple[list, dict]:
     lines, tot = [], {"parts": 0, "style": 0, "material": 0, "ratios": []}
     for style in STYLES:
         run_dir = out / f"{room}_{slug(style)}"
-        paint_variant(f"A {style} style {word}", "demo", 0, steps, [], scene, run_dir, device, f"{room}: {style}")
+        paint_variant(f"A {style} style {word}", model, 0, steps, [], scene, run_dir, device, f"{room}: {style}")
         rep = style_report(load_run(run_dir), style)
         n = len(rep["parts"])
         tot["parts"] += n
@@ -67,6 +68,7 @@ def main() -> None:
     ap.add_argument("--fixtures", default=os.environ.get("ROOMPAINTER_FIXTURES", str(ROOT / "tests" / "data")))
     ap.add_argument("--no-write", action="store_true")
     ap.add_argument("--section", default="demo", help="RESULTS.md section to write")
+    ap.add_argument("--model", default="demo", help="the model measured (a name or a folder; default the packaged demo)")
     a = ap.parse_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -74,12 +76,13 @@ def main() -> None:
     text = ["### The demo model (benchmarks/demo_model.py)", "",
             f"Machine: {describe()}. Command `python benchmarks/demo_model.py --steps {a.steps} --seeds {a.seeds} "
             f"--ablation-res {a.ablation_res}" + (f" --parts {a.parts} --variants {a.variants}"
-                                                  if a.variants != ",".join(k for k, _, _ in VARIANTS) else "") + "`."]
+                                                  if a.variants != ",".join(k for k, _, _ in VARIANTS) else "")
+            + (f" --model {a.model}" if a.model != "demo" else "") + "`."]
 
     if "time" in parts:
         rows = []
-        for model in ("demo", "tiny"):
-            run_dir = out / f"time_{model}"
+        for model in (a.model, "tiny"):
+            run_dir = out / f"time_{slug(model)}"
             t0 = time.perf_counter()
             m = paint_variant("A Chinese style bedroom", model, 0, 50, [], None, run_dir, a.device, f"time: {model}")
             rows.append((model, m["time_s"]["total"], m["nfe"], m["res"], time.perf_counter() - t0))
@@ -106,7 +109,8 @@ def main() -> None:
                 scene = str(out / "fixture_kitchen.glb")
                 if not Path(scene).exists():
                     save_glb(fixture_room(a.fixtures), scene)
-            lines, tot = styles_table(out, "sample" if which is None else "fixture", scene, a.steps, a.device, word)
+            lines, tot = styles_table(out, "sample" if which is None else "fixture", scene, a.steps, a.device, word,
+                                      a.model)
             text += lines
             tot_lines.append(f"{room}: style accuracy {tot['style'] / tot['parts']:.2f} over {tot['parts']} parts "
                              f"and {len(STYLES)} styles, material accuracy {tot['material'] / tot['parts']:.2f}, "
@@ -124,7 +128,7 @@ def main() -> None:
             for seed in seeds:
                 # 128 px runs keep their old folder names; other sizes get their own.
                 run_dir = out / (f"abl_{key}_s{seed}" + (f"_r{a.ablation_res}" if a.ablation_res != 128 else ""))
-                paint_variant("A Chinese style bedroom", "demo", a.ablation_res, a.steps, sets + [f"seed={seed}"], None,
+                paint_variant("A Chinese style bedroom", a.model, a.ablation_res, a.steps, sets + [f"seed={seed}"], None,
                               run_dir, a.device, f"ablation {label} seed {seed}")
                 r = evaluate([str(run_dir)], "cpu", learned)["runs"][0]
                 rep = style_report(load_run(run_dir), "Chinese")

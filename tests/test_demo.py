@@ -45,6 +45,13 @@ def test_training_views_cover_both_stages_with_the_pipelines_prompts():
     per = len(v) // len(STYLES)
     assert np.array_equal(v.control[:per], v.control[per:2 * per])
     assert np.abs(v.images[:per].astype(float) - v.images[per:2 * per]).mean() > 20
+    # Training batches draw their room share from the whole-room and room-frame views (6 + 12 per style).
+    from roompainter.training.train import _room_and_piece_views
+
+    room, piece = _room_and_piece_views(v.prompts)
+    assert len(room) == len(STYLES) * (6 + 12) and len(piece) == len(STYLES) * 9 * pieces
+    assert all(v.prompts[i].endswith(" view") for i in piece.tolist())
+    assert not any(v.prompts[i].endswith(" view") for i in room.tolist())
 
 
 def test_word_tokenizer_keeps_prompt_words_whole():
@@ -61,7 +68,8 @@ def test_word_tokenizer_keeps_prompt_words_whole():
 def test_the_training_command_is_seeded_resumable_and_loadable(tmp_path):
     from roompainter.diffusion.models import load_models
 
-    args = ["--rooms", "1", "--res", "64", "--steps", "2", "--batch", "2", "--ckpt-every", "1", "--seed", "4"]
+    args = ["--rooms", "1", "--res", "64", "--steps", "2", "--batch", "2", "--ckpt-every", "1", "--seed", "4",
+            "--decoder-steps", "2"]
 
     def train(out):
         r = subprocess.run([sys.executable, "-m", "roompainter.training", "--out", str(out), *args],
@@ -77,9 +85,14 @@ def test_the_training_command_is_seeded_resumable_and_loadable(tmp_path):
     rec = json.loads((tmp_path / "a" / "model" / "training.json").read_text())
     assert rec["steps_done"] == 2 and rec["final_loss"] > 0 and rec["seed"] == 4
     assert len((tmp_path / "a" / "loss.csv").read_text().splitlines()) == 2
+    assert len((tmp_path / "a" / "decoder_loss.csv").read_text().splitlines()) == 2
     train(tmp_path / "a")                                              # rerun: resumes, nothing left to do
     assert len((tmp_path / "a" / "loss.csv").read_text().splitlines()) == 2
+    assert len((tmp_path / "a" / "decoder_loss.csv").read_text().splitlines()) == 2
     assert digest(tmp_path / "a") == digest(tmp_path / "b")
+    vae_digest = lambda d: hashlib.sha256((d / "model" / "vae" / "diffusion_pytorch_model.safetensors")  # noqa: E731
+                                          .read_bytes()).hexdigest()
+    assert vae_digest(tmp_path / "a") == vae_digest(tmp_path / "b")
     m = load_models(str(tmp_path / "a" / "model"), device="cpu")
     assert m.real_weights is False and m.native_res == 64 and m.controlnet is not None
     assert m.prediction_type == "v_prediction" and rec["params"]["prediction"] == "v_prediction"
@@ -87,6 +100,41 @@ def test_the_training_command_is_seeded_resumable_and_loadable(tmp_path):
     r = subprocess.run([sys.executable, "-m", "roompainter.training", "--out", str(tmp_path / "a"), *args,
                         "--steps", "3", "--prediction", "epsilon"], capture_output=True, text=True, timeout=900)
     assert r.returncode != 0 and "trained for v_prediction" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_the_trained_decoder_adds_detail_and_keeps_the_block_colour_encoder(tmp_path):
+    """train_decoder on striped images (stripes 3 px wide, at every phase against the 8 px latent grid): the
+    decoder learns to put the stripes' detail back, which the constructed one blurs away, while the encoder
+    stays the exact block mean, and encode(decode(z)) stays near z."""
+    import time
+
+    import torch
+
+    from roompainter.diffusion import configs
+    from roompainter.diffusion.tiny_vae import build_tiny_vae
+    from roompainter.training.train import DEFAULTS, _detail, train_decoder
+
+    g = torch.Generator().manual_seed(0)
+    imgs = []
+    for _ in range(16):
+        base = torch.rand(3, generator=g) * 0.6 + 0.2
+        phase = int(torch.randint(6, (1,), generator=g))
+        stripe = ((torch.arange(64) + phase) % 6 < 3).float()
+        img = base[None, None] * (0.7 + 0.6 * stripe)[None, :, None].expand(64, 64, 1)   # (64, 64, 3)
+        imgs.append((img.clamp(0, 1) * 255).round().to(torch.uint8).numpy())
+    data = {"images": np.stack(imgs)}
+    ref = build_tiny_vae(configs.TINY_VAE).eval()
+    p = dict(DEFAULTS, decoder_steps=150, vae_crop=64, warmup=20, ckpt_every=1000)
+    vae = train_decoder(tmp_path, build_tiny_vae(configs.TINY_VAE), data, 0, p, time.time() + 600)
+    x = torch.from_numpy(data["images"]).permute(0, 3, 1, 2).float() / 127.5 - 1
+    with torch.no_grad():
+        z, z_ref = vae.encode(x).latent_dist.mean, ref.encode(x).latent_dist.mean
+        assert torch.equal(z, z_ref)                                         # the encoder is untouched
+        rec, rec_ref = vae.decode(z).sample, ref.decode(z).sample
+        detail = float(_detail(rec).mean() / _detail(x).mean())
+        detail_ref = float(_detail(rec_ref).mean() / _detail(x).mean())
+        assert detail > detail_ref + 0.15, (detail, detail_ref)
+        assert float((vae.encode(rec).latent_dist.mean - z).abs().mean()) < 0.05
 
 
 def test_packaged_demo_weights_load_through_from_pretrained():

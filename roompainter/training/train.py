@@ -1,21 +1,25 @@
 """Train the demo model on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
     python -m roompainter.training --out runs/demo-train --seed 0 [--rooms 24] [--vae-steps 0]
-                                   [--steps 2500] [--minutes 90]
+                                   [--decoder-steps 3000] [--steps 2500] [--room-share 0.5] [--minutes 90]
 
 Stages, each resumable from the output folder (a rerun continues where the last one stopped):
   1. data/room_XXX.npz: the training views of each random room (data.py);
-  2. the VAE: by default tiny's constructed x8 VAE (8 x 8 block colours, exact); with --vae-steps N > 0 an
-     AutoencoderKL of the same architecture trained for N steps (L1 + image-gradient L1 + a small KL). Then the
-     latents of every view and its mirror image (latents.npz), used as they come (the exported VAE has scaling
-     factor 1, so the sampler sees what the networks were trained on; their spread is recorded);
+  2. the VAE: by default tiny's constructed x8 encoder (8 x 8 block colours, exact) with a decoder trained on
+     top of it for --decoder-steps (`train_decoder`: L1, per-block detail and block-mean terms), so the latent
+     space is the constructed one and the decoder puts back the detail its blur lost; --decoder-steps 0 keeps
+     the constructed decoder. With --vae-steps N > 0 an AutoencoderKL of the same architecture is trained whole
+     for N steps instead (L1 + image-gradient L1 + a small KL). Then the latents of every view and its mirror
+     image (latents.npz), used as they come (the exported VAE has scaling factor 1, so the sampler sees what
+     the networks were trained on; their spread is recorded);
   3. UNet + ControlNet + both text encoders together on SDXL's noise schedule, 10% of the captions dropped to
      the zero embedding the sampler uses for an empty negative prompt, an EMA of the weights (the EMA is what
      is saved). The target is v = sqrt(abar) eps - sqrt(1 - abar) x0 by default (`--prediction epsilon` for
      SDXL's own target): an epsilon model this small never learned x0 at the noisiest steps, where the
-     room's colours are decided (its x0 error there was above that of predicting the data mean; RESULTS.md);
+     room's colours are decided (its x0 error there was above that of predicting the data mean; RESULTS.md).
+     --room-share of every batch comes from the whole-room and room-frame views (0: uniform over all views);
   4. model/: the components in diffusers' folder layout (safetensors) with roompainter.json, loadable by
-     `load_models(folder)`; loss.csv holds the loss log and train.json the run's record.
+     `load_models(folder)`; loss.csv (and decoder_loss.csv) hold the loss logs and training.json the record.
 
 Results depend only on the seed and the step counts (the data order, noise and dropout come from one
 seeded generator whose state is checkpointed), up to float rounding that differs with the CPU thread count;
@@ -40,7 +44,8 @@ from ..diffusion.ddpm import alphas_cumprod
 from ..files import atomic_npz, atomic_write
 from .materials import STYLES
 
-DEFAULTS = dict(rooms=24, res=256, vae_steps=0, vae_batch=8, vae_crop=128, vae_lr=1e-3, steps=2500, batch=16,
+DEFAULTS = dict(rooms=24, res=256, vae_steps=0, vae_batch=8, vae_crop=128, vae_lr=1e-3, decoder_steps=3000,
+                decoder_lr=5e-4, detail_weight=2.0, steps=2500, batch=16, room_share=0.0,
                 lr=5e-4, warmup=200, ema=0.999, cfg_drop=0.1, ckpt_every=200, prediction="v_prediction")
 PREDICTIONS = ("v_prediction", "epsilon")
 
@@ -92,47 +97,48 @@ def _grad_l1(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
     return (dx(a) - dx(b)).abs().mean() + (dy(a) - dy(b)).abs().mean()
 
 
-def train_vae(out: Path, data: dict, seed: int, p: dict, deadline: float):
-    from diffusers import AutoencoderKL
+def _crops(imgs: np.ndarray, n: int, c: int, gen: torch.Generator) -> torch.Tensor:
+    """(n, 3, c, c) random crops in [-1, 1] of random views of (V, H, W, 3) uint8 images."""
+    v, h, w, _ = imgs.shape
+    c = min(c, h, w)
+    idx = torch.randint(v, (n,), generator=gen)
+    oy = torch.randint(h - c + 1, (n,), generator=gen)
+    ox = torch.randint(w - c + 1, (n,), generator=gen)
+    return torch.stack([torch.from_numpy(imgs[int(i), int(a):int(a) + c, int(b):int(b) + c])
+                        for i, a, b in zip(idx, oy, ox)]).permute(0, 3, 1, 2).float() / 127.5 - 1
 
-    from ..diffusion import configs
 
-    if p["vae_steps"] <= 0:
-        # The constructed x8 VAE (tiny_vae.py): 8 x 8 block colours, exact. A VAE of this size trained here
-        # for 3000 steps (12 min) reconstructed the training views worse (see RESULTS.md), so it is the default.
-        from ..diffusion.tiny_vae import build_tiny_vae
-        return build_tiny_vae(configs.TINY_VAE).eval()
-    torch.manual_seed(seed)
-    vae = AutoencoderKL(**configs.DEMO_VAE)
-    opt = torch.optim.Adam(vae.parameters(), lr=p["vae_lr"])
-    gen = torch.Generator().manual_seed(seed + 1)
+def _detail(t: torch.Tensor, block: int = 8) -> torch.Tensor:
+    """(B, C, H, W) -> (B, C, H/block, W/block): the mean |image gradient| over each block (phase-free detail)."""
+    dx = F.pad((t[..., :, 1:] - t[..., :, :-1]).abs(), (0, 1, 0, 0))
+    dy = F.pad((t[..., 1:, :] - t[..., :-1, :]).abs(), (0, 0, 0, 1))
+    return F.avg_pool2d(dx + dy, block)
+
+
+def _fit(vae, params: list, name: str, steps: int, lr_at, loss_of, out: Path, data: dict, gen: torch.Generator,
+         p: dict, deadline: float):
+    """The loop both VAE stages share: `steps` Adam steps on `params` over random crops of the views, with
+    loss `loss_of(x)` and learning rate `lr_at(step)`, a loss log OUT/{name}_loss.csv and a resumable
+    checkpoint OUT/{name}_ckpt.pt (model, optimiser and crop generator)."""
+    opt = torch.optim.Adam(params, lr=lr_at(0))
     step = 0
-    ck = out / "vae_ckpt.pt"
+    ck = out / f"{name}_ckpt.pt"
     if ck.exists():
         s = torch.load(ck, weights_only=False)
         vae.load_state_dict(s["model"])
         opt.load_state_dict(s["opt"])
         gen.set_state(s["gen"])
         step = s["step"]
-    if step >= p["vae_steps"]:
+    if step >= steps:
         return vae.eval()
-    imgs = data["images"]
-    n, h, w, _ = imgs.shape
-    c = p["vae_crop"]
-    logf = open(out / "vae_loss.csv", "a")
-    pb = bar(p["vae_steps"], "vae", initial=step)
+    logf = open(out / f"{name}_loss.csv", "a")
+    pb = bar(steps, name, initial=step)
     vae.train()
-    while step < p["vae_steps"]:
-        idx = torch.randint(n, (p["vae_batch"],), generator=gen)
-        oy = torch.randint(h - c + 1, (p["vae_batch"],), generator=gen)
-        ox = torch.randint(w - c + 1, (p["vae_batch"],), generator=gen)
-        x = torch.stack([torch.from_numpy(imgs[int(i), int(a):int(a) + c, int(b):int(b) + c])
-                         for i, a, b in zip(idx, oy, ox)]).permute(0, 3, 1, 2).float() / 127.5 - 1
-        post = vae.encode(x).latent_dist
-        z = post.sample(generator=gen)
-        rec = vae.decode(z).sample
-        kl = post.kl().mean() / (c * c)
-        loss = (rec - x).abs().mean() + 0.5 * _grad_l1(rec, x) + 1e-4 * kl
+    while step < steps:
+        x = _crops(data["images"], p["vae_batch"], p["vae_crop"], gen)
+        for g in opt.param_groups:
+            g["lr"] = lr_at(step)
+        loss = loss_of(x)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
@@ -140,14 +146,76 @@ def train_vae(out: Path, data: dict, seed: int, p: dict, deadline: float):
         logf.write(f"{step},{loss.item():.5f}\n")
         pb.set_postfix(loss=f"{loss.item():.4f}", refresh=False)
         pb.update(1)
-        if step % p["ckpt_every"] == 0 or step == p["vae_steps"] or time.time() > deadline:
-            _torch_save({"model": vae.state_dict(), "opt": opt.state_dict(), "gen": gen.get_state(), "step": step}, ck)
+        if step % p["ckpt_every"] == 0 or step == steps or time.time() > deadline:
+            _torch_save({"model": vae.state_dict(), "opt": opt.state_dict(), "gen": gen.get_state(), "step": step},
+                        ck)
             logf.flush()
             if time.time() > deadline:
                 break
     pb.close()
     logf.close()
     return vae.eval()
+
+
+def train_decoder(out: Path, vae, data: dict, seed: int, p: dict, deadline: float):
+    """Train the decoder (and post_quant_conv) of the constructed VAE; its encoder stays the exact block mean.
+
+    The latents are 8 x 8 block colours, so where a pattern's phase inside a block is not in them, a decoder
+    trained on pixels alone learns their blur. The loss therefore adds the L1 distance between the per-block
+    mean |gradient| of the reconstruction and of the image (`_detail`, which does not depend on where inside a
+    block a line falls), weighted by `detail_weight`, and the L1 distance of the 8 x 8 block means (so that
+    encode(decode(z)) stays z, which MVIS's decode -> merge -> encode round trips rely on).
+    """
+    if p["decoder_steps"] <= 0:
+        return vae
+    vae.encoder.requires_grad_(False)
+    vae.quant_conv.requires_grad_(False)
+    n = p["decoder_steps"]
+
+    def lr_at(step):
+        # Warm-up: conv_out reads channels that all carry the constructed +SHIFT offset (tiny_vae.py), so
+        # full-size first steps throw the output far off.
+        return p["decoder_lr"] * min(1.0, (step + 1) / p["warmup"]) * 0.5 * (1 + math.cos(math.pi * step / n))
+
+    def loss_of(x):
+        with torch.no_grad():
+            z = vae.encode(x).latent_dist.mean
+        rec = vae.decode(z).sample
+        return ((rec - x).abs().mean() + p["detail_weight"] * (_detail(rec) - _detail(x)).abs().mean()
+                + (F.avg_pool2d(rec, 8) - F.avg_pool2d(x, 8)).abs().mean())
+
+    params = list(vae.decoder.parameters()) + list(vae.post_quant_conv.parameters())
+    return _fit(vae, params, "decoder", n, lr_at, loss_of, out, data, torch.Generator().manual_seed(seed + 5), p,
+                deadline)
+
+
+def train_vae(out: Path, data: dict, seed: int, p: dict, deadline: float):
+    from diffusers import AutoencoderKL
+
+    from ..diffusion import configs
+
+    if p["vae_steps"] <= 0:
+        # The constructed x8 VAE (tiny_vae.py): 8 x 8 block colours, exact, with a decoder trained on top of it
+        # (train_decoder). A whole VAE of this size trained here for 3000 steps (12 min) reconstructed the
+        # training views worse (see RESULTS.md).
+        from ..diffusion.tiny_vae import build_tiny_vae
+
+        # The constructed VAE leaves its mid-block attention's q, k, v at their random initialisation (its
+        # output projection is zero, so they do not matter to it), but the decoder trains from them: seeded.
+        torch.manual_seed(seed + 4)
+        return train_decoder(out, build_tiny_vae(configs.TINY_VAE), data, seed, p, deadline).eval()
+    torch.manual_seed(seed)
+    vae = AutoencoderKL(**configs.DEMO_VAE)
+    gen = torch.Generator().manual_seed(seed + 1)
+
+    def loss_of(x):
+        post = vae.encode(x).latent_dist
+        rec = vae.decode(post.sample(generator=gen)).sample
+        kl = post.kl().mean() / (x.shape[-1] * x.shape[-2])
+        return (rec - x).abs().mean() + 0.5 * _grad_l1(rec, x) + 1e-4 * kl
+
+    return _fit(vae, list(vae.parameters()), "vae", p["vae_steps"], lambda step: p["vae_lr"], loss_of, out, data,
+                gen, p, deadline)
 
 
 @torch.no_grad()
@@ -212,6 +280,12 @@ class _Nets(torch.nn.Module):
                          return_dict=False)[0]
 
 
+def _room_and_piece_views(prompts: list[str]) -> tuple[torch.Tensor, torch.Tensor]:
+    """Indices of the whole-room and room-frame views, and of the single-piece views ("..., front view")."""
+    piece = torch.tensor([q.endswith(" view") for q in prompts], dtype=torch.bool)
+    return torch.nonzero(~piece)[:, 0], torch.nonzero(piece)[:, 0]
+
+
 def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: dict, deadline: float):
     from ..diffusion.configs import SCHEDULER
 
@@ -238,6 +312,11 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
     ids_all = tok(data["prompts"], padding="max_length", max_length=77, truncation=True,
                   return_tensors="pt").input_ids
     n = len(data["prompts"])
+    # Whole-room and room-frame views are a tenth of the views (every piece has its own rig) but are what
+    # stage 1 paints and the hardest to get right (many depth edges): `room_share` of every batch is drawn from
+    # them, the rest from the piece views.
+    room_ix, piece_ix = _room_and_piece_views(data["prompts"])
+    n_room = int(round(p["batch"] * p["room_share"])) if len(room_ix) and len(piece_ix) else 0
     lat = torch.from_numpy(latents)
     ctrl = data["control"]
     res = int(ctrl.shape[-1])
@@ -246,7 +325,11 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
     nets.train()
     stopped = False
     while step < p["steps"]:
-        idx = torch.randint(n, (p["batch"],), generator=gen)
+        if n_room:
+            idx = torch.cat([room_ix[torch.randint(len(room_ix), (n_room,), generator=gen)],
+                             piece_ix[torch.randint(len(piece_ix), (p["batch"] - n_room,), generator=gen)]])
+        else:
+            idx = torch.randint(n, (p["batch"],), generator=gen)
         flip = torch.rand(p["batch"], generator=gen) < 0.5
         z0 = lat[idx + flip.long() * n]
         c = torch.from_numpy(ctrl[idx.numpy()]).float() / 255
@@ -319,15 +402,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--minutes", type=float, default=90.0, help="safety stop for the whole run")
     ap.add_argument("--threads", type=int, default=2, help="torch CPU threads (recorded; rounding depends on it)")
-    for k in ("rooms", "vae_steps", "steps", "batch", "res", "ckpt_every"):
+    for k in ("rooms", "vae_steps", "decoder_steps", "steps", "batch", "res", "ckpt_every"):
         ap.add_argument("--" + k.replace("_", "-"), type=int, default=DEFAULTS[k])
     ap.add_argument("--prediction", choices=PREDICTIONS, default=DEFAULTS["prediction"],
                     help="the UNet's target (default v_prediction; epsilon is SDXL's)")
+    ap.add_argument("--room-share", type=float, default=DEFAULTS["room_share"],
+                    help="share of each batch drawn from whole-room and room-frame views (0: uniform over views)")
     ap.add_argument("--model-dir", default=None, help="where the model goes (default OUT/model)")
     a = ap.parse_args(argv)
     torch.set_num_threads(a.threads)
-    p = dict(DEFAULTS, rooms=a.rooms, vae_steps=a.vae_steps, steps=a.steps, batch=a.batch, res=a.res,
-             ckpt_every=a.ckpt_every, prediction=a.prediction)
+    p = dict(DEFAULTS, rooms=a.rooms, vae_steps=a.vae_steps, decoder_steps=a.decoder_steps, steps=a.steps,
+             batch=a.batch, res=a.res, ckpt_every=a.ckpt_every, prediction=a.prediction, room_share=a.room_share)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
@@ -340,7 +425,8 @@ def main(argv: list[str] | None = None) -> int:
     tok, ema, step, stopped = train_diffusion(out, data, latents, a.seed, p, deadline)
     record = {"command": "python -m roompainter.training " + " ".join(argv if argv is not None else sys.argv[1:]),
               "seed": a.seed, "threads": a.threads, "params": p, "views": len(data["prompts"]),
-              "vae_final_loss": _final_loss(out / "vae_loss.csv"), "steps_done": step,
+              "vae_final_loss": _final_loss(out / "vae_loss.csv"),
+              "decoder_final_loss": _final_loss(out / "decoder_loss.csv"), "steps_done": step,
               "final_loss": _final_loss(out / "loss.csv"), "stopped_by_minutes": stopped,
               "minutes_this_session": (time.time() - t0) / 60, "torch": torch.__version__}
     folder = export(out, Path(a.model_dir) if a.model_dir else out / "model", tok, ema, vae, scale, record)
