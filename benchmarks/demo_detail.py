@@ -7,8 +7,8 @@ paint uses (stage 1's global rig, then every instance alone from its stage-2 rig
 pipeline's own code (`mvis.finish`, stage 2 over stage 1 as `repaint_scene` does), with no diffusion model:
   - "views": the rendered views as they are, so what is lost is the views' pixel density and the merge;
   - one row per model: the views through that model's VAE (encode, decode), what its latents can carry.
-Each row gives `style_report`'s gradient ratio per part (painted texture / training texture on the same
-atlas). A paint by a perfect denoiser on that VAE is bounded by its row; RESULTS.md section "demo_detail".
+Each row gives `style_report`'s gradient ratio per instance texture and per part (painted texture / training
+texture on the same atlas). A paint by a perfect denoiser on that VAE is bounded by its row; RESULTS.md section "demo_detail".
 """
 from __future__ import annotations
 
@@ -78,7 +78,8 @@ def main() -> None:
     sizes = [int(i.texture_size or 0) for i in scene.instances]
     valid = valid_texels(maps, sizes, "cpu")
     rows = [("views", None)] + [(m, vae_round_trip(load_models(m, "cpu"))) for m in a.models.split(",") if m]
-    lines = ["| source | style | min ratio | mean ratio | parts below 0.5 |", "|---|---|---|---|---|"]
+    lines = ["| source | style | min ratio, instances | min ratio, parts | mean ratio, parts | parts below 0.5 |",
+             "|---|---|---|---|---|---|"]
     for name, through in rows:
         for style in a.styles.split(","):
             truth = paint_scene(scene, maps, sizes, style, room_params(0))
@@ -88,7 +89,8 @@ def main() -> None:
             ratios = [p["gradient_ratio"] for p in rep["parts"] if p["gradient_ratio"] is not None]
             low = ", ".join(f"{p['part']} {p['gradient_ratio']:.2f}" for p in rep["parts"]
                             if p["gradient_ratio"] is not None and p["gradient_ratio"] < 0.5) or "none"
-            line = f"| {name} | {style} | {min(ratios):.2f} | {statistics.mean(ratios):.2f} | {low} |"
+            line = (f"| {name} | {style} | {rep['min_instance_gradient_ratio']:.2f} | {min(ratios):.2f} | "
+                    f"{statistics.mean(ratios):.2f} | {low} |")
             print(line, flush=True)
             lines.append(line)
     rast.release()
@@ -96,7 +98,7 @@ def main() -> None:
             f"Machine: {describe()}. Command `python benchmarks/demo_detail.py --models {a.models} --res {a.res}`. "
             "The sample bedroom's training textures rendered into a paint's views (stage 1 and stage 2 rigs) "
             "and merged back by the pipeline, raw (views) and through each model's VAE; gradient ratio = "
-            "merged texture / training texture per part.", ""] + lines
+            "merged texture / training texture per instance texture (the room frame's as a whole) and per part.", ""] + lines
     if not a.no_write:
         write_section(a.section, "\n".join(text))
 

@@ -33,12 +33,15 @@ from roompainter.training.style import style_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 VARIANTS = [("full", "RoomPainter (full)", []), ("no_attn", "w/o attention", ["sampler.attention=false"]),
-            ("no_mvis", "w/o MVIS", ["sampler.use_mvis=false"]), ("no_mvrs", "w/o MVRS", ["sampler.use_mvrs=false"])]
+            ("no_mvis", "w/o MVIS", ["sampler.use_mvis=false"]), ("no_mvrs", "w/o MVRS", ["sampler.use_mvrs=false"]),
+            # The phase boundaries as the paper writes them (fractions of T for 1024 px views), not moved to the
+            # view size (sampler.phase_reference_res, the default).
+            ("paper_phases", "full, the paper's t fractions unmoved", ["sampler.phase_reference_res=0"])]
 
 
 def styles_table(out: Path, room: str, scene: str | None, steps: int, device: str, word: str,
                  model: str = "demo") -> tuple[list, dict]:
-    lines, tot = [], {"parts": 0, "style": 0, "material": 0, "ratios": []}
+    lines, tot = [], {"parts": 0, "style": 0, "material": 0, "ratios": [], "instance_ratios": [], "low": []}
     for style in STYLES:
         run_dir = out / f"{room}_{slug(style)}"
         paint_variant(f"A {style} style {word}", model, 0, steps, [], scene, run_dir, device, f"{room}: {style}")
@@ -49,9 +52,13 @@ def styles_table(out: Path, room: str, scene: str | None, steps: int, device: st
         tot["material"] += sum(p["material"] == p["class"] for p in rep["parts"])
         ratios = [p["gradient_ratio"] for p in rep["parts"] if p["gradient_ratio"] is not None]
         tot["ratios"] += ratios
+        tot["instance_ratios"] += [p["gradient_ratio"] for p in rep["instances"] if p["gradient_ratio"] is not None]
+        tot["low"] += [f"{style} {p['part']} {p['gradient_ratio']:.2f}" for p in rep["parts"]
+                       if p["gradient_ratio"] is not None and p["gradient_ratio"] < 0.5]
         wrong = ", ".join(f"{p['part']} ({p['style']})" for p in rep["parts"] if p["style"] != style) or "none"
         lines.append(f"| {room} | {style} | {n} | {rep['style_accuracy']:.2f} | {rep['material_accuracy']:.2f} | "
-                     f"{min(ratios):.2f} | {statistics.mean(ratios):.2f} | {wrong} |")
+                     f"{rep['min_instance_gradient_ratio']:.2f} | {min(ratios):.2f} | {statistics.mean(ratios):.2f} | "
+                     f"{wrong} |")
     return lines, tot
 
 
@@ -98,9 +105,12 @@ def main() -> None:
                  "Parts: the room frame's floor, walls and ceiling and every piece; style = share of parts whose "
                  "mean colour is nearest to the prompt's style's palette of their class (chance 0.25); material = "
                  "share nearest to their own class's palette within the style; gradient = painted texture's mean "
-                 "gradient / the training texture's on the same atlas.", "",
-                 "| room | style | parts | style acc. | material acc. | min gradient ratio | mean gradient ratio | "
-                 "parts in another style |", "|---|---|---|---|---|---|---|---|"]
+                 "gradient / the training texture's on the same atlas, per instance texture (the room frame's "
+                 "texture as a whole, as the issue states the target) and per part (its floor, walls and ceiling "
+                 "apart: stricter).", "",
+                 "| room | style | parts | style acc. | material acc. | min gradient ratio, instances | "
+                 "min gradient ratio, parts | mean gradient ratio, parts | parts in another style |",
+                 "|---|---|---|---|---|---|---|---|---|"]
         for room, which, word in (("sample bedroom", None, "bedroom"), ("fixture kitchen", "fixture", "kitchen")):
             if (which is None and "styles" not in parts) or (which == "fixture" and "fixture" not in parts):
                 continue
@@ -114,8 +124,9 @@ def main() -> None:
             text += lines
             tot_lines.append(f"{room}: style accuracy {tot['style'] / tot['parts']:.2f} over {tot['parts']} parts "
                              f"and {len(STYLES)} styles, material accuracy {tot['material'] / tot['parts']:.2f}, "
-                             f"gradient ratio min {min(tot['ratios']):.2f} / mean "
-                             f"{statistics.mean(tot['ratios']):.2f}.")
+                             f"gradient ratio min {min(tot['instance_ratios']):.2f} over instances, "
+                             f"{min(tot['ratios']):.2f} over parts (mean {statistics.mean(tot['ratios']):.2f}); "
+                             f"parts under 0.5: {', '.join(tot['low']) or 'none'}.")
         text += [""] + tot_lines
 
     if "ablation" in parts:
@@ -159,6 +170,11 @@ def main() -> None:
             each = [x["rmse"] / max(y["rmse"], 1e-9) for x, y in zip(per["no_mvis"], per["full"])]
             text.append(f"w/o MVIS / full consistency RMSE: {ratio:.2f} on the means; per seed "
                         + ", ".join(f"{x:.2f}" for x in each) + " (target at least 1.5).")
+            if "paper_phases" in per:
+                ratio = ms("no_mvis", "rmse")[0] / max(ms("paper_phases", "rmse")[0], 1e-9)
+                each = [x["rmse"] / max(y["rmse"], 1e-9) for x, y in zip(per["no_mvis"], per["paper_phases"])]
+                text.append(f"w/o MVIS / full with the paper's t fractions unmoved: {ratio:.2f} on the means; per "
+                            "seed " + ", ".join(f"{x:.2f}" for x in each) + ".")
     block = "\n".join(text)
     print(block)
     if not a.no_write:

@@ -155,6 +155,11 @@ class SamplerConfig:
     controlnet_scale: float = 1.0
     mvis: PhaseConfig = field(default_factory=lambda: PhaseConfig(first_end=0.9))
     mvrs: PhaseConfig = field(default_factory=lambda: PhaseConfig(first_end=0.8))
+    # The view size (px) at which the phase boundaries above hold: the paper's, for SDXL at 1024 px. Views of
+    # another size use the boundaries moved to the same signal-to-noise ratio scaled by (this / size)^2
+    # (sampling/schedule.py `phases_at`): at 256 px the room's colours form later in t than at 1024 px. Not in
+    # the paper (which only ran 1024 px); 0 keeps the fractions as written at every size.
+    phase_reference_res: int = 1024
     sigma: float = 0.01               # an instance covering more than this share of a view's pixels is named
     negative_prompt: str = ""
     chunk: int = 8                    # views per UNet batch (x2 for guidance): bounds memory
@@ -310,6 +315,7 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("sampler.steps", _at_least(1), "at least 1"),
     ("sampler.train_timesteps", _at_least(2), "at least 2"),
     ("sampler.chunk", _at_least(1), "at least 1"),
+    ("sampler.phase_reference_res", _at_least(0), "at least 0 (0: the boundaries as written at every size)"),
     ("sampler.sigma", lambda v: 0.0 <= v < 1.0, "in [0, 1)"),
     ("render.res", lambda v: v >= 0 and v % 8 == 0, "0 (the model's size) or a positive multiple of 8"),
     ("render.previews", _at_least(1), "at least 1 (novel_view_unpainted is measured on them)"),

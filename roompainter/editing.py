@@ -31,7 +31,7 @@ from .config import Config, EditConfig
 from .errors import RoomPainterError
 from .files import atomic_npz, atomic_write, read_json, slug
 from .pipeline import (RunFolder, RunOptions, _generator, check_instance_names, fingerprint, instance_file,
-                       sampling_context)
+                       phase_boundaries, sampling_context)
 
 EDITS = "edits"
 
@@ -259,7 +259,7 @@ def edit(run_dir: str | Path, opts: EditOptions, models=None) -> dict:
                     "device": str(dev), "seed": cfg.seed, "res": res, "steps": s.steps, "instances": all_rows,
                     "consistency_rmse_stage2": float(sum(rmses) / max(len(rmses), 1)), "nfe": denoiser.nfe,
                     "edited": list(opts.instances), "edit_source": str(src.resolve()), "edits": history,
-                    "stage1_nfe_source": done1.get("nfe")})
+                    "stage1_nfe_source": done1.get("nfe"), "phase_boundaries": phase_boundaries(cfg, res, schedule)})
     metrics["coverage_final"] = coverage(scene, maps, final_painted)
     metrics.update(export_all(run.root, scene, final, final_painted, cfg, rast, note))
     metrics["peak_mem_bytes"] = peak_memory(dev)

@@ -190,3 +190,12 @@ def test_demo_paints_follow_the_prompts_style(style_runs):
     floor = {s: np.array(next(p["mean_rgb"] for p in rep["parts"] if p["part"].endswith(":floor")))
              for s, rep in reports.items()}
     assert np.linalg.norm(floor["Japanese"] - floor["industrial"]) > 0.1
+    # Detail per instance texture: a piece's row is its part's; the room frame's one texture is measured over its
+    # floor, walls and ceiling together, so its ratio lies among theirs.
+    for rep in reports.values():
+        inst = {r["instance"]: r["gradient_ratio"] for r in rep["instances"]}
+        part = {r["part"]: r["gradient_ratio"] for r in rep["parts"]}
+        assert len(inst) == 8 and rep["min_instance_gradient_ratio"] == min(inst.values())
+        assert all(inst[k] == v for k, v in part.items() if ":" not in k)
+        frame = [v for k, v in part.items() if k.startswith("room_frame:")]
+        assert 0.9 * min(frame) <= inst["room_frame"] <= 1.1 * max(frame)

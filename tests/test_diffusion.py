@@ -192,6 +192,38 @@ def test_guidance_and_phase_plan():
     assert not any(st.integrate for st in plan(s.timesteps, c.sampler, c.texture, "mvis", use_integration=False))
 
 
+def test_phase_boundaries_move_with_the_view_size():
+    import math
+
+    from roompainter.config import Config
+    from roompainter.sampling.schedule import phases_at, plan
+    c = Config()
+    s = DDPMSchedule.make(20)
+    ac = s.alphas_cumprod
+    snr = lambda f: float(ac[round(f * 1000)] / (1 - ac[round(f * 1000)]))   # noqa: E731
+    # At the paper's 1024 px (and with the shift off) the boundaries are the paper's fractions.
+    assert phases_at(c.sampler.mvis, 1024, 1024, ac) == c.sampler.mvis
+    assert phases_at(c.sampler.mvis, 256, 0, ac) == c.sampler.mvis
+    for ph in (c.sampler.mvis, c.sampler.mvrs):
+        for res in (512, 256):
+            moved = phases_at(ph, res, 1024, ac)
+            pairs = [(ph.first_end, moved.first_end), (ph.integrate_end, moved.integrate_end),
+                     (ph.alternate_end, moved.alternate_end)]
+            for old, new in pairs:
+                # Earlier in t (less noise), where the SNR is (1024 / res)^2 times the paper's boundary's.
+                assert new < old
+                assert math.isclose(snr(new), snr(old) * (1024 / res) ** 2, rel_tol=0.08)
+            assert 1.0 >= moved.first_end >= moved.integrate_end >= moved.alternate_end >= 0.0
+    # A 256 px plan integrates later in t than the fractions as written: the steps 551..151 every step, then 101 (of 101 and 51).
+    p = plan(s.timesteps, c.sampler, c.texture, "mvis", res=256, alphas_cumprod=ac)
+    assert [st.t for st in p if st.integrate] == [551, 501, 451, 401, 351, 301, 251, 201, 151, 101]
+    assert [st.t for st in plan(s.timesteps, c.sampler, c.texture, "mvis") if st.integrate] == [
+        851, 801, 751, 701, 651, 601, 551, 501, 451, 351]
+    c.sampler.phase_reference_res = 0
+    assert plan(s.timesteps, c.sampler, c.texture, "mvis", res=256, alphas_cumprod=ac) == plan(
+        s.timesteps, c.sampler, c.texture, "mvis")
+
+
 def test_prompts():
     from roompainter.cameras import Camera
     from roompainter.diffusion.prompts import direction_word, furniture_prompt, view_prompt

@@ -90,6 +90,7 @@ def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Con
 def mvis(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, valid: torch.Tensor,
          generator: torch.Generator, progress: bool = False, desc: str = "stage 1") -> StageResult:
     """Sample the rig's views with multi-view integrated sampling; returns the merged texture."""
-    steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvis", use_integration=cfg.sampler.use_mvis)
+    steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvis", use_integration=cfg.sampler.use_mvis,
+                 res=views.gb.shape[-1], alphas_cumprod=schedule.alphas_cumprod)
     x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc)
     return finish(views, denoiser.decode(x), valid, cfg)

@@ -61,7 +61,8 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
         known = schedule.add_noise(x_known, noise, schedule.prev(st.t))
         return p_lat * known + (1 - p_lat) * x
 
-    steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvrs", use_integration=cfg.sampler.use_mvis)
+    steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvrs", use_integration=cfg.sampler.use_mvis,
+                 res=views.gb.shape[-1], alphas_cumprod=schedule.alphas_cumprod)
     x_init = None
     if init is not None and strength < 1.0:
         steps = [st for st in steps if st.t <= strength * cfg.sampler.train_timesteps] or steps[-1:]

@@ -2,7 +2,10 @@
 merge exponent, all from the config (the paper's supplement A.3, A.4 and A.6)."""
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
+
+import torch
 
 from ..config import PhaseConfig, SamplerConfig, TextureConfig
 from ..texture.merge import merge_exponent
@@ -33,13 +36,56 @@ def phase_of(t: int, T: int, phases: PhaseConfig, index_in_alternate: int) -> st
     return PLAIN
 
 
-def plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use_integration: bool = True) -> list[Step]:
+def phases_at(phases: PhaseConfig, res: int, reference_res: int, alphas_cumprod: torch.Tensor) -> PhaseConfig:
+    """The phase boundaries for views of `res` px, given boundaries that hold at `reference_res` px.
+
+    The paper states its boundaries as fractions of T for SDXL at 1024 px. At the same t, a smaller view keeps
+    less of its structure: over a region of k pixels the noise averages down by sqrt(k), and a region of the
+    room covers (res / reference_res)^2 as many pixels at `res` (the resolution argument of simple diffusion,
+    Hoogeboom et al. 2023). So each boundary moves to the timestep whose signal-to-noise ratio
+    abar / (1 - abar) is (reference_res / res)^2 times that at the paper's boundary, where the room's layout
+    and colours are as far formed as they are at the paper's boundary in a 1024 px view. res == reference_res,
+    or reference_res 0, keeps the boundaries as they are.
+
+    alphas_cumprod: (T,) of the noise schedule. Returns a new PhaseConfig (fractions of T).
+    """
+    if reference_res <= 0 or res <= 0 or res == reference_res:
+        return phases
+    ac = alphas_cumprod.double()
+    T = ac.numel()
+    log_snr = torch.log(ac / (1 - ac))                      # (T,), falling with t
+    gain = 2.0 * torch.log(torch.tensor(reference_res / res, dtype=torch.float64))
+
+    def move(f: float) -> float:
+        t = min(max(f * T, 0.0), T - 1.0)
+        lo = int(t)
+        hi = min(lo + 1, T - 1)
+        target = torch.lerp(log_snr[lo], log_snr[hi], t - lo) + gain
+        # The first timestep whose log-SNR falls below the target, interpolated between it and the one before.
+        k = int((log_snr >= target).sum())
+        if k <= 0:
+            return 0.0
+        if k >= T:
+            return 1.0
+        a, b = float(log_snr[k - 1]), float(log_snr[k])
+        return (k - 1 + (a - float(target)) / (a - b)) / T
+
+    return dataclasses.replace(phases, first_end=move(phases.first_end), integrate_end=move(phases.integrate_end),
+                               alternate_end=move(phases.alternate_end))
+
+
+def plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use_integration: bool = True,
+         res: int = 0, alphas_cumprod: torch.Tensor | None = None) -> list[Step]:
     """The per-step plan of a stage ("mvis" or "mvrs") over the given descending timesteps.
 
     In MVIS the first phase is plain sampling; in MVRS it is RePaint without texture projection, and RePaint
-    continues (with projection) through the integration phase, as in the paper's Algorithm 2.
+    continues (with projection) through the integration phase, as in the paper's Algorithm 2. With the view
+    size `res` (px) and the schedule's alphas_cumprod (T,), the boundaries move to that size
+    (`phases_at`, `cfg.phase_reference_res`); without them they are the config's fractions as they stand.
     """
     phases = cfg.mvis if stage == "mvis" else cfg.mvrs
+    if res and alphas_cumprod is not None:
+        phases = phases_at(phases, res, cfg.phase_reference_res, alphas_cumprod)
     T = cfg.train_timesteps
     n = len(timesteps)
     out, alt = [], 0

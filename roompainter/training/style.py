@@ -9,6 +9,9 @@ floor, walls and ceiling by texel normal. For each part, over its painted texels
   - material: the mean colour is nearest to its own class's palette, among all classes of the style;
   - detail: the mean gradient magnitude of the painted texture over that of the procedural training texture
     of the same material on the same atlas (so at the same texel density).
+Detail is also given per instance texture (`instances`), as the issue's acceptance states it: a piece is one
+part, and the room frame's one texture is measured over all its painted texels (floor, walls and ceiling
+together), against the training texture of the whole frame. The per-part figure is the stricter one.
 A palette is the mean colour of a material as the training textures have it (base colour times pattern),
 measured by shading many points, not its nominal base colour.
 """
@@ -84,7 +87,8 @@ def parts(scene, maps) -> list[tuple[int, str, str, torch.Tensor]]:
 
 def style_report(run, style: str, rast=None) -> dict:
     """Per-part rows and the shares over parts: style_accuracy, material_accuracy, and detail (the smallest
-    gradient ratio). `run`: a roompainter.evaluate.Run (the final textures of a finished run)."""
+    gradient ratio), with per-instance detail rows (`instances`, `min_instance_gradient_ratio`).
+    `run`: a roompainter.evaluate.Run (the final textures of a finished run)."""
     from ..render import make_rasterizer
     from .data import paint_instance
 
@@ -94,33 +98,56 @@ def style_report(run, style: str, rast=None) -> dict:
     pal = palettes()
     offs = run.textures.offsets
     params = room_params(0)
+    refs: dict[int, tuple[torch.Tensor, torch.Tensor]] = {}
+
+    def texture_and_reference(k: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Instance k's painted texture, its training texture (T, T, 3) and its texel size (metres)."""
+        if k not in refs:
+            s, m = run.textures.sizes[k], maps[k]
+            texel_m = 1.0 / max(run.cfg.atlas.texels_per_metre, 1e-6)
+            # The atlas may be smaller than the density target (size caps): measure the texel size from the map.
+            step = (m.position[1:, :] - m.position[:-1, :]).norm(dim=-1)
+            okp = m.valid[1:, :] & m.valid[:-1, :]
+            if okp.any():
+                texel_m = float(step[okp].median())
+            refs[k] = (paint_instance(scene, k, m, style, params).view(s, s, 3), torch.tensor(texel_m))
+        return (run.textures.view(k).float(), *refs[k])
+
+    def painted_of(k: int) -> torch.Tensor:
+        s = run.textures.sizes[k]
+        return run.painted[offs[k]:offs[k + 1]].view(s, s) & maps[k].valid
+
     rows = []
     for k, label, cls, sel in parts(scene, maps):
-        s = run.textures.sizes[k]
-        tex = run.textures.view(k).float()
-        painted = run.painted[offs[k]:offs[k + 1]].view(s, s) & sel
+        painted = painted_of(k) & sel
         if painted.sum() < 16:
             continue
+        tex, ref, texel_m = texture_and_reference(k)
         mean = tex[painted].mean(0)
         d_style = {st: float((mean - torch.tensor(pal[st][cls])).norm()) for st in STYLES}
         d_class = {c: float((mean - torch.tensor(pal[style][c])).norm()) for c in CLASSES}
-        m = maps[k]
-        ref = paint_instance(scene, k, m, style, params).view(s, s, 3)
-        texel_m = 1.0 / max(run.cfg.atlas.texels_per_metre, 1e-6)
-        # The atlas may be smaller than the density target (size caps): measure the texel size from the map.
-        step = (m.position[1:, :] - m.position[:-1, :]).norm(dim=-1)
-        okp = m.valid[1:, :] & m.valid[:-1, :]
-        if okp.any():
-            texel_m = float(step[okp].median())
-        g_paint = _mean_gradient(tex, painted, m.position, torch.tensor(texel_m))
-        g_ref = _mean_gradient(ref, painted, m.position, torch.tensor(texel_m))
+        g_paint = _mean_gradient(tex, painted, maps[k].position, texel_m)
+        g_ref = _mean_gradient(ref, painted, maps[k].position, texel_m)
         rows.append({"part": label, "category": scene.instances[k].category, "class": cls,
                      "mean_rgb": [round(float(v), 4) for v in mean], "style": min(d_style, key=d_style.get),
                      "material": min(d_class, key=d_class.get), "gradient": g_paint, "gradient_training": g_ref,
                      "gradient_ratio": g_paint / g_ref if g_ref > 0 else None})
+    inst_rows = []
+    for k in sorted({k for k, *_ in parts(scene, maps)}):
+        painted = painted_of(k)
+        if painted.sum() < 16:
+            continue
+        tex, ref, texel_m = texture_and_reference(k)
+        g_paint = _mean_gradient(tex, painted, maps[k].position, texel_m)
+        g_ref = _mean_gradient(ref, painted, maps[k].position, texel_m)
+        inst_rows.append({"instance": scene.instances[k].name, "category": scene.instances[k].category,
+                          "gradient": g_paint, "gradient_training": g_ref,
+                          "gradient_ratio": g_paint / g_ref if g_ref > 0 else None})
     n = max(len(rows), 1)
     ratios = [r["gradient_ratio"] for r in rows if r["gradient_ratio"] is not None]
-    return {"style": style, "parts": rows,
+    inst_ratios = [r["gradient_ratio"] for r in inst_rows if r["gradient_ratio"] is not None]
+    return {"style": style, "parts": rows, "instances": inst_rows,
             "style_accuracy": sum(r["style"] == style for r in rows) / n,
             "material_accuracy": sum(r["material"] == r["class"] for r in rows) / n,
-            "min_gradient_ratio": min(ratios) if ratios else None}
+            "min_gradient_ratio": min(ratios) if ratios else None,
+            "min_instance_gradient_ratio": min(inst_ratios) if inst_ratios else None}
