@@ -49,6 +49,10 @@ def test_stage1_contract_and_mvis_consistency(tmp_path):
     for k in ["model", "real_weights", "device", "seed", "time_s", "nfe", "consistency_rmse"]:
         assert k in a
     assert a["real_weights"] is False and a["model"] == "tiny" and a["nfe"] == 10 * 6 * 2
+    # 64 px views: the paper's 1024 px boundaries moved to the same SNR x 256, recorded per stage.
+    ph = a["phase_boundaries"]
+    assert set(ph) == {"mvis", "mvrs"} and 0 < ph["mvis"]["alternate_end"] < ph["mvis"]["integrate_end"]
+    assert ph["mvis"]["integrate_end"] < ph["mvis"]["first_end"] < 0.9 and ph["mvrs"]["first_end"] < 0.8
     assert a["consistency_rmse"] <= 0.5 * b["consistency_rmse"], (a["consistency_rmse"], b["consistency_rmse"])
     st1 = tmp_path / "mvis" / "stage1"
     assert len(list((st1 / "views").glob("*.png"))) == 6 and (tmp_path / "mvis" / "contact.png").exists()
