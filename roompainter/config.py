@@ -157,8 +157,8 @@ class SamplerConfig:
     mvrs: PhaseConfig = field(default_factory=lambda: PhaseConfig(first_end=0.8))
     # The view size (px) at which the phase boundaries above hold: the paper's, for SDXL at 1024 px. Views of
     # another size use the boundaries moved to the same signal-to-noise ratio scaled by (this / size)^2
-    # (sampling/schedule.py `phases_at`): at 256 px the room's colours form later in t than at 1024 px. Not in
-    # the paper (which only ran 1024 px); 0 keeps the fractions as written at every size.
+    # (sampling/schedule.py `phases_at`): a 256 px view's layout and colours form at smaller t than at 1024 px.
+    # Not in the paper (which only ran 1024 px); 0 keeps the fractions as written at every size.
     phase_reference_res: int = 1024
     sigma: float = 0.01               # an instance covering more than this share of a view's pixels is named
     negative_prompt: str = ""
