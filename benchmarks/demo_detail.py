@@ -8,7 +8,8 @@ pipeline's own code (`mvis.finish`, stage 2 over stage 1 as `repaint_scene` does
   - "views": the rendered views as they are, so what is lost is the views' pixel density and the merge;
   - one row per model: the views through that model's VAE (encode, decode), what its latents can carry.
 Each row gives `style_report`'s gradient ratio per instance texture and per part (painted texture / training
-texture on the same atlas). A paint by a perfect denoiser on that VAE is bounded by its row; RESULTS.md section "demo_detail".
+texture on the same atlas). A paint by a perfect denoiser on that VAE is bounded by its row; RESULTS.md
+section "demo_detail".
 """
 from __future__ import annotations
 
@@ -98,7 +99,8 @@ def main() -> None:
             f"Machine: {describe()}. Command `python benchmarks/demo_detail.py --models {a.models} --res {a.res}`. "
             "The sample bedroom's training textures rendered into a paint's views (stage 1 and stage 2 rigs) "
             "and merged back by the pipeline, raw (views) and through each model's VAE; gradient ratio = "
-            "merged texture / training texture per instance texture (the room frame's as a whole) and per part.", ""] + lines
+            "merged texture / training texture per instance texture (the room frame's as a whole) and per "
+            "part.", ""] + lines
     if not a.no_write:
         write_section(a.section, "\n".join(text))
 

@@ -31,7 +31,7 @@ from .config import Config, EditConfig
 from .errors import RoomPainterError
 from .files import atomic_npz, atomic_write, read_json, slug
 from .pipeline import (RunFolder, RunOptions, _generator, check_instance_names, fingerprint, instance_file,
-                       phase_boundaries, sampling_context)
+                       sampling_context)
 
 EDITS = "edits"
 
@@ -156,6 +156,7 @@ def edit(run_dir: str | Path, opts: EditOptions, models=None) -> dict:
     from .metrics import coverage, peak_memory, reset_peak_memory
     from .progress import Progress
     from .sampling.mvrs import instance_views, mvrs
+    from .sampling.schedule import boundaries_record
 
     t_start = time.perf_counter()
     src = Path(run_dir)
@@ -259,7 +260,8 @@ def edit(run_dir: str | Path, opts: EditOptions, models=None) -> dict:
                     "device": str(dev), "seed": cfg.seed, "res": res, "steps": s.steps, "instances": all_rows,
                     "consistency_rmse_stage2": float(sum(rmses) / max(len(rmses), 1)), "nfe": denoiser.nfe,
                     "edited": list(opts.instances), "edit_source": str(src.resolve()), "edits": history,
-                    "stage1_nfe_source": done1.get("nfe"), "phase_boundaries": phase_boundaries(cfg, res, schedule)})
+                    "stage1_nfe_source": done1.get("nfe"),
+                    "phase_boundaries": boundaries_record(s, res, schedule.alphas_cumprod)})
     metrics["coverage_final"] = coverage(scene, maps, final_painted)
     metrics.update(export_all(run.root, scene, final, final_painted, cfg, rast, note))
     metrics["peak_mem_bytes"] = peak_memory(dev)

@@ -36,6 +36,7 @@ from .errors import DamagedFileError, RoomPainterError, SceneError
 from .files import PARTIAL_SUFFIX, atomic_npz, atomic_write, read_json, read_npz, slug
 from .render import make_rasterizer
 from .render.texturing import TextureSet
+from .sampling.schedule import boundaries_record
 from .scene import load_scene
 from .scene.load import check_scene_path
 from .scene.model import Scene
@@ -277,18 +278,6 @@ class SamplingContext:
     denoiser: object
 
 
-def phase_boundaries(cfg: Config, res: int, schedule) -> dict:
-    """The phase boundaries (fractions of T) each stage ran with at view size `res`: the config's, moved to
-    that size unless it is sampler.phase_reference_res (sampling/schedule.py `phases_at`)."""
-    from .sampling.schedule import phases_at
-
-    out = {}
-    for stage in ("mvis", "mvrs"):
-        ph = phases_at(getattr(cfg.sampler, stage), res, cfg.sampler.phase_reference_res, schedule.alphas_cumprod)
-        out[stage] = {k: round(getattr(ph, k), 4) for k in ("first_end", "integrate_end", "alternate_end")}
-    return out
-
-
 def sampling_context(scene: Scene, cfg: Config, models, timing: bool = False) -> SamplingContext:
     """The sampling context of an unwrapped scene on the models' device."""
     from .diffusion.ddpm import DDPMSchedule
@@ -388,7 +377,7 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     metrics = {"fingerprint": run.fp, "model": models.name, "real_weights": models.real_weights,
                "device": str(dev), "seed": cfg.seed, "res": res, "steps": s.steps, "consistency_rmse": rmse1,
                "consistency_rmse_stage1": rmse1, "coverage_stage1": cov1,
-               "phase_boundaries": phase_boundaries(cfg, res, schedule)}
+               "phase_boundaries": boundaries_record(s, res, schedule.alphas_cumprod)}
     final_tex, final_painted = tex1, painted1
     if not opts.stage1_only and s.use_mvrs:
         from .sampling.mvrs import repaint_scene

@@ -214,7 +214,8 @@ def test_phase_boundaries_move_with_the_view_size():
                 assert new < old
                 assert math.isclose(snr(new), snr(old) * (1024 / res) ** 2, rel_tol=0.08)
             assert 1.0 >= moved.first_end >= moved.integrate_end >= moved.alternate_end >= 0.0
-    # A 256 px plan integrates later in t than the fractions as written: the steps 551..151 every step, then 101 (of 101 and 51).
+    # A 256 px plan integrates at smaller t than the fractions as written: every step from 551 to 151, then 101
+    # (of the alternating 101 and 51).
     p = plan(s.timesteps, c.sampler, c.texture, "mvis", res=256, alphas_cumprod=ac)
     assert [st.t for st in p if st.integrate] == [551, 501, 451, 401, 351, 301, 251, 201, 151, 101]
     assert [st.t for st in plan(s.timesteps, c.sampler, c.texture, "mvis") if st.integrate] == [

@@ -3,8 +3,10 @@ merge exponent, all from the config (the paper's supplement A.3, A.4 and A.6).""
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 
+import numpy as np
 import torch
 
 from ..config import PhaseConfig, SamplerConfig, TextureConfig
@@ -51,27 +53,28 @@ def phases_at(phases: PhaseConfig, res: int, reference_res: int, alphas_cumprod:
     """
     if reference_res <= 0 or res <= 0 or res == reference_res:
         return phases
-    ac = alphas_cumprod.double()
-    T = ac.numel()
-    log_snr = torch.log(ac / (1 - ac))                      # (T,), falling with t
-    gain = 2.0 * torch.log(torch.tensor(reference_res / res, dtype=torch.float64))
+    ac = alphas_cumprod.double().cpu().numpy()
+    t = np.arange(len(ac), dtype=np.float64)
+    log_snr = np.log(ac / (1 - ac))                         # (T,), falling with t
+    gain = 2.0 * math.log(reference_res / res)
 
     def move(f: float) -> float:
-        t = min(max(f * T, 0.0), T - 1.0)
-        lo = int(t)
-        hi = min(lo + 1, T - 1)
-        target = torch.lerp(log_snr[lo], log_snr[hi], t - lo) + gain
-        # The first timestep whose log-SNR falls below the target, interpolated between it and the one before.
-        k = int((log_snr >= target).sum())
-        if k <= 0:
-            return 0.0
-        if k >= T:
-            return 1.0
-        a, b = float(log_snr[k - 1]), float(log_snr[k])
-        return (k - 1 + (a - float(target)) / (a - b)) / T
+        target = np.interp(f * len(ac), t, log_snr) + gain
+        # np.interp wants rising x: read the falling log-SNR curve backwards.
+        return float(np.interp(target, log_snr[::-1], t[::-1])) / len(ac)
 
     return dataclasses.replace(phases, first_end=move(phases.first_end), integrate_end=move(phases.integrate_end),
                                alternate_end=move(phases.alternate_end))
+
+
+def boundaries_record(cfg: SamplerConfig, res: int, alphas_cumprod: torch.Tensor) -> dict:
+    """{"mvis": {...}, "mvrs": {...}}: the first_end, integrate_end and alternate_end (fractions of T) each stage
+    runs with at view size `res` px, as a run's metrics.json records them."""
+    out = {}
+    for stage in ("mvis", "mvrs"):
+        ph = phases_at(getattr(cfg, stage), res, cfg.phase_reference_res, alphas_cumprod)
+        out[stage] = {k: round(getattr(ph, k), 4) for k in ("first_end", "integrate_end", "alternate_end")}
+    return out
 
 
 def plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use_integration: bool = True,

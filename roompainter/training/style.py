@@ -118,7 +118,8 @@ def style_report(run, style: str, rast=None) -> dict:
         return run.painted[offs[k]:offs[k + 1]].view(s, s) & maps[k].valid
 
     rows = []
-    for k, label, cls, sel in parts(scene, maps):
+    all_parts = parts(scene, maps)
+    for k, label, cls, sel in all_parts:
         painted = painted_of(k) & sel
         if painted.sum() < 16:
             continue
@@ -133,7 +134,7 @@ def style_report(run, style: str, rast=None) -> dict:
                      "material": min(d_class, key=d_class.get), "gradient": g_paint, "gradient_training": g_ref,
                      "gradient_ratio": g_paint / g_ref if g_ref > 0 else None})
     inst_rows = []
-    for k in sorted({k for k, *_ in parts(scene, maps)}):
+    for k in sorted({k for k, *_ in all_parts}):
         painted = painted_of(k)
         if painted.sum() < 16:
             continue
