@@ -1,6 +1,6 @@
 """How much texture detail can a paint keep at all? The detail ceiling of the pipeline's views and VAE.
 
-    python benchmarks/demo_detail.py [--models demo,DIR...] [--styles Chinese,...] [--res 256] [--no-write]
+    python benchmarks/demo_detail.py [--models demo,DIR...] [--styles Chinese,...] [--res 256] [--set K=V] [--no-write]
 
 For the sample bedroom in each style, the procedural training textures are rendered into exactly the views a
 paint uses (stage 1's global rig, then every instance alone from its stage-2 rig) and merged back by the
@@ -69,10 +69,13 @@ def main() -> None:
     ap.add_argument("--res", type=int, default=256)
     ap.add_argument("--no-write", action="store_true")
     ap.add_argument("--section", default="demo_detail", help="RESULTS.md section to write")
+    ap.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY=VALUE",
+                    help="config override for every row (e.g. texture.detail_exponent=0 for the paper's merge)")
     a = ap.parse_args()
     from roompainter.diffusion.models import load_models
 
     cfg = Config()
+    cfg.override(a.sets)
     scene = unwrap_scene(load_scene(None, cfg.scene), cfg.atlas)
     rast = make_rasterizer(scene, cfg.render.backend, "cpu")
     maps = rast.texel_maps()
@@ -96,7 +99,8 @@ def main() -> None:
             lines.append(line)
     rast.release()
     text = ["### The detail ceiling (benchmarks/demo_detail.py)", "",
-            f"Machine: {describe()}. Command `python benchmarks/demo_detail.py --models {a.models} --res {a.res}`. "
+            f"Machine: {describe()}. Command `python benchmarks/demo_detail.py --models {a.models} --res {a.res}"
+            + "".join(f" --set {x}" for x in a.sets) + "`. "
             "The sample bedroom's training textures rendered into a paint's views (stage 1 and stage 2 rigs) "
             "and merged back by the pipeline, raw (views) and through each model's VAE; gradient ratio = "
             "merged texture / training texture per instance texture (the room frame's as a whole) and per "

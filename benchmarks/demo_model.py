@@ -36,12 +36,16 @@ VARIANTS = [("full", "RoomPainter (full)", []), ("no_attn", "w/o attention", ["s
             ("no_mvis", "w/o MVIS", ["sampler.use_mvis=false"]), ("no_mvrs", "w/o MVRS", ["sampler.use_mvrs=false"]),
             # The phase boundaries as the paper writes them (fractions of T for 1024 px views), not moved to the
             # view size (sampler.phase_reference_res, the default).
-            ("paper_phases", "full, the paper's t fractions unmoved", ["sampler.phase_reference_res=0"])]
+            ("paper_phases", "full, the paper's t fractions unmoved", ["sampler.phase_reference_res=0"]),
+            # The paper's dynamic merge (Eq. 5): one band, the similarity masks as the only weights; not the
+            # two-band merge (texture.detail_exponent) with weights feathered to the view borders.
+            ("paper_merge", "full, the paper's merge", ["texture.detail_exponent=0", "texture.border_feather_px=0"])]
 
 
 def styles_table(out: Path, room: str, scene: str | None, steps: int, device: str, word: str,
                  model: str = "demo") -> tuple[list, dict]:
-    lines, tot = [], {"parts": 0, "style": 0, "material": 0, "ratios": [], "instance_ratios": [], "low": []}
+    lines, tot = [], {"parts": 0, "style": 0, "material": 0, "ratios": [], "instance_ratios": [], "low": [],
+                      "low_instances": []}
     for style in STYLES:
         run_dir = out / f"{room}_{slug(style)}"
         paint_variant(f"A {style} style {word}", model, 0, steps, [], scene, run_dir, device, f"{room}: {style}")
@@ -55,6 +59,8 @@ def styles_table(out: Path, room: str, scene: str | None, steps: int, device: st
         tot["instance_ratios"] += [p["gradient_ratio"] for p in rep["instances"] if p["gradient_ratio"] is not None]
         tot["low"] += [f"{style} {p['part']} {p['gradient_ratio']:.2f}" for p in rep["parts"]
                        if p["gradient_ratio"] is not None and p["gradient_ratio"] < 0.5]
+        tot["low_instances"] += [f"{style} {p['instance']} {p['gradient_ratio']:.2f}" for p in rep["instances"]
+                                 if p["gradient_ratio"] is not None and p["gradient_ratio"] < 0.5]
         wrong = ", ".join(f"{p['part']} ({p['style']})" for p in rep["parts"] if p["style"] != style) or "none"
         lines.append(f"| {room} | {style} | {n} | {rep['style_accuracy']:.2f} | {rep['material_accuracy']:.2f} | "
                      f"{rep['min_instance_gradient_ratio']:.2f} | {min(ratios):.2f} | {statistics.mean(ratios):.2f} | "
@@ -126,6 +132,7 @@ def main() -> None:
                              f"and {len(STYLES)} styles, material accuracy {tot['material'] / tot['parts']:.2f}, "
                              f"gradient ratio min {min(tot['instance_ratios']):.2f} over instances, "
                              f"{min(tot['ratios']):.2f} over parts (mean {statistics.mean(tot['ratios']):.2f}); "
+                             f"instances under 0.5: {', '.join(tot['low_instances']) or 'none'}; "
                              f"parts under 0.5: {', '.join(tot['low']) or 'none'}.")
         text += [""] + tot_lines
 
@@ -144,22 +151,26 @@ def main() -> None:
                 r = evaluate([str(run_dir)], "cpu", learned)["runs"][0]
                 rep = style_report(load_run(run_dir), "Chinese")
                 per[key].append({"rmse": r["consistency_rmse"], "seam": r["seam_score"],
-                                 "unpainted": r["novel_view_unpainted"], "style": rep["style_accuracy"]})
+                                 "unpainted": r["novel_view_unpainted"], "style": rep["style_accuracy"],
+                                 "detail": rep["min_instance_gradient_ratio"]})
         text += ["", f"Ablation on the sample bedroom, \"A Chinese style bedroom\", {a.steps} steps, "
-                 f"{a.ablation_res or 'native'} px views, seeds {a.seeds}: mean ± standard deviation over the seeds.",
+                 f"{a.ablation_res or 'native'} px views, seeds {a.seeds}: mean ± standard deviation over the seeds; "
+                 "detail = the smallest gradient ratio over the instance textures (style_report).",
                  "",
-                 "| method | consistency RMSE ↓ | seam ↓ | unpainted ↓ | style acc. ↑ |", "|---|---|---|---|---|"]
+                 "| method | consistency RMSE ↓ | seam ↓ | unpainted ↓ | style acc. ↑ | detail ↑ |",
+                 "|---|---|---|---|---|---|"]
 
         def ms(key, m):
             v = [x[m] for x in per[key]]
             return statistics.mean(v), (statistics.stdev(v) if len(v) > 1 else 0.0)
         for key, label, _ in variants:
-            cells = [f"{ms(key, m)[0]:.4f} ± {ms(key, m)[1]:.4f}" for m in ("rmse", "seam", "unpainted", "style")]
+            cells = [f"{ms(key, m)[0]:.4f} ± {ms(key, m)[1]:.4f}"
+                     for m in ("rmse", "seam", "unpainted", "style", "detail")]
             text.append(f"| {label} | " + " | ".join(cells) + " |")
         notes = []
         for key, label, _ in variants[1:]:
             for m, name in (("rmse", "consistency RMSE"), ("seam", "seam"), ("unpainted", "unpainted"),
-                            ("style", "style accuracy")):
+                            ("style", "style accuracy"), ("detail", "detail")):
                 (a0, s0), (a1, s1) = ms("full", m), ms(key, m)
                 if abs(a1 - a0) > 2 * max(s0, s1, 1e-9):
                     notes.append(f"{label}: {name} {a1:.4f} vs full {a0:.4f}")

@@ -132,6 +132,17 @@ class TextureConfig:
     exp_start: float = 1.0            # dynamic-merge exponent at the first sampling step ...
     exp_end: float = 6.0              # ... rising linearly to this at the last
     gamma: float = 1e-6               # keeps the merge finite where no view sees a texel
+    # Two-band merge (not in the paper, which merges whole views with exp(t)): each view is split into a blur
+    # of detail_sigma_px pixels and the fine rest; the blur merges with exp(t) as above, the fine rest with
+    # max(exp(t), detail_exponent), i.e. from the best-facing view almost alone, so fine pattern the views
+    # draw out of step is not averaged away (texture/merge.py `band_merge`; measured against the paper's
+    # merge in benchmarks/RESULTS.md "demo_merge"). 0 = the paper's one-band merge.
+    detail_exponent: float = 32.0
+    detail_sigma_px: float = 1.5
+    # Merge weights fall linearly over this many pixels to each view's border (not in the paper, whose weights
+    # are the similarity masks alone): decoded images drift in colour at their borders (zero padding), which
+    # drew the frustum edges of the room rig onto floors and ceilings. 0 = the paper's weights.
+    border_feather_px: float = 8.0
     depth_tolerance: float = 0.01     # a texel is visible when |z_texel - z_buffer| <= this x z_buffer
     pad_radius: int = 8               # unpainted texels this close (texels) to painted ones are filled
     background: tuple[float, float, float] = (0.0, 0.0, 0.0)  # colour where no texture is painted
@@ -342,6 +353,9 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("texture.pad_radius", _at_least(0), "at least 0"),
     ("texture.gamma", lambda v: v > 0, "positive"),
     ("texture.depth_tolerance", lambda v: v > 0, "positive"),
+    ("texture.detail_exponent", _at_least(0), "at least 0"),
+    ("texture.detail_sigma_px", lambda v: v > 0, "positive"),
+    ("texture.border_feather_px", _at_least(0), "at least 0"),
     ("edit.strength", lambda v: 0.0 < v <= 1.0, "in (0, 1]"),
 ]
 

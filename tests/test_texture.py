@@ -12,7 +12,8 @@ from roompainter.cameras import Camera
 from roompainter.config import AtlasConfig, Config, TextureConfig
 from roompainter.render import TextureSet, make_rasterizer
 from roompainter.scene import Instance, Scene, sample_room
-from roompainter.texture import Projector, dynamic_merge, merge_exponent, pad_textures, pattern_textures, push_pull
+from roompainter.texture import (Projector, band_merge, dynamic_merge, merge_exponent, pad_textures, pattern_textures,
+                                 push_pull, split_bands)
 from roompainter.texture.roundtrip import roundtrip
 
 
@@ -66,6 +67,59 @@ def test_exponent_favours_the_view_facing_the_texel(tmp_path):
         assert torch.allclose(tex.data[painted], torch.tensor(0.4), atol=1e-5)
 
 
+def test_projector_merge_keeps_fine_pattern_the_views_draw_out_of_step(tmp_path):
+    # Two views of a floor agree on its colour but draw a fine checker on it in opposite phase (locked to the
+    # surface through the UV buffer). The paper's merge, weights nearly equal, averages the checker away; the
+    # default two-band merge keeps the better-facing view's. The mean colour is the same both ways.
+    s = _floor_scene(tmp_path)
+    rast = make_rasterizer(s, "gl")
+    cams = [Camera([0, 3, 0.01], [0, 0, 0], np.radians(60), 96, 96),
+            Camera([0.3, 2.6, 0.8], [0, 0, 0], np.radians(60), 96, 96)]
+    gb = rast.gbuffers(cams)
+    uv = gb.uv
+    checker = ((torch.floor(uv[..., 0] * 16) + torch.floor(uv[..., 1] * 16)) % 2) * 0.3 - 0.15
+    images = torch.full((2, 96, 96, 3), 0.5)
+    images[0] += checker[0, ..., None]
+    images[1] -= checker[1, ..., None]
+    maps = rast.texel_maps()
+    grads, means = {}, {}
+    for e in (0.0, TextureConfig().detail_exponent):
+        proj = Projector(gb, cams, maps, [64], TextureConfig(detail_exponent=e))
+        tex, painted = proj.merge(images, 6.0)
+        both = (torch.bincount(proj.texels.texel, minlength=64 * 64) == 2).view(64, 64)
+        t = tex.data.view(64, 64, 3)
+        pair = both[:, 1:] & both[:, :-1]
+        grads[e] = (t[:, 1:] - t[:, :-1]).abs().sum(-1)[pair].mean().item()
+        means[e] = t[both].mean().item()
+    assert TextureConfig().detail_exponent > 0                    # the default is the two-band merge
+    assert grads[TextureConfig().detail_exponent] > 1.3 * grads[0.0], grads
+    assert abs(means[0.0] - means[TextureConfig().detail_exponent]) < 0.02
+
+
+def test_merge_weights_fall_to_the_view_border_without_losing_paint(tmp_path):
+    # Decoded images drift in colour at their borders; the default weights fade there over border_feather_px,
+    # the paper's (border_feather_px=0) do not. Either way the same texels get paint.
+    s = _floor_scene(tmp_path)
+    rast = make_rasterizer(s, "gl")
+    cams = [Camera([0, 1.2, 0.01], [0, 0, 0], np.radians(60), 96, 96)]    # the floor fills the view
+    gb = rast.gbuffers(cams)
+    maps = rast.texel_maps()
+    out = {}
+    for f in (0.0, TextureConfig().border_feather_px):
+        proj = Projector(gb, cams, maps, [64], TextureConfig(border_feather_px=f))
+        pix = proj.texels.taps[:, 0]
+        x, y = pix % 96, pix // 96
+        edge = torch.minimum(torch.minimum(x, 95 - x), torch.minimum(y, 95 - y))
+        w = proj.texels.weight
+        _, painted = proj.merge(torch.full((1, 96, 96, 3), 0.5), 6.0)
+        out[f] = (w[edge <= 1].mean().item(), w[edge >= 20].mean().item(), painted)
+    assert TextureConfig().border_feather_px > 0
+    (b0, i0, p0), (b1, i1, p1) = out.values()
+    assert b0 > 0.8 * i0 and b1 < 0.3 * i1                # faded at the border only with the feather
+    assert abs(i1 - i0) < 1e-6                             # the interior keeps the paper's weights
+    assert torch.equal(p0, p1) and p1.sum() > 1000
+
+
 def test_dynamic_merge_formula():
     vals = torch.tensor([[1.0], [0.0], [0.5]])
     texel = torch.tensor([0, 0, 1])
@@ -76,6 +130,42 @@ def test_dynamic_merge_formula():
     assert painted.tolist() == [True, False, False]          # zero weight and unseen texels stay unpainted
     assert merge_exponent(0, 50) == 1.0 and merge_exponent(49, 50) == 6.0
     assert abs(merge_exponent(24, 50) - (1 + 5 * 24 / 49)) < 1e-9
+
+
+def test_split_bands_sums_back_and_keeps_edges_out():
+    # Two instances of flat colour side by side: a plain blur would put the step between them into both
+    # bands (a halo); blurring within a surface leaves the high band empty. A pattern on one of them goes to
+    # its high band.
+    surface = torch.zeros(1, 16, 16, dtype=torch.int32)
+    surface[:, :, 8:] = 1
+    surface[:, :2] = -1
+    img = torch.where(surface[..., None] == 1, torch.tensor([0.8, 0.2, 0.1]), torch.tensor([0.1, 0.3, 0.6]))
+    low, high = split_bands(img, surface, 1.5)
+    assert torch.allclose(low + high, img, atol=1e-6)
+    assert high.abs().max() < 1e-6
+    stripes = img.clone()
+    stripes[:, :, :8:2] += 0.2
+    low, high = split_bands(stripes, surface, 1.5)
+    assert high[:, 2:, :7].abs().mean() > 0.05 and high[:, 2:, 8:].abs().max() < 1e-6
+
+
+def test_band_merge_keeps_the_best_views_fine_pattern():
+    # Two views agree on a texel's colour but draw a fine pattern out of phase. The paper's merge averages the
+    # pattern away (equal-ish weights); the two-band merge takes it from the better-facing view and still
+    # blends the low band as the paper does.
+    n = 64
+    texel = torch.arange(n).repeat(2)
+    pattern = 0.1 * torch.tensor([1.0, -1.0]).repeat(n // 2)
+    low = torch.full((2 * n, 1), 0.5)
+    low[n:] = 0.6                                       # the second view sees it a little lighter
+    high = torch.cat([pattern, -pattern])[:, None]
+    w = torch.cat([torch.full((n,), 0.9), torch.full((n,), 0.85)])
+    one, _ = dynamic_merge(low + high, texel, w, 1.0, n)
+    two, painted = band_merge(torch.cat([low, high], 1), texel, w, 1.0, 64.0, n)
+    grad = lambda t: (t[1:] - t[:-1]).abs().mean().item()   # noqa: E731
+    assert grad(one) < 0.02 and grad(two) > 0.15
+    assert painted.all()
+    assert torch.allclose(two.mean(), one.mean(), atol=0.01)     # the colour is the paper's blend
 
 
 def test_push_pull_fills_holes_and_keeps_known():

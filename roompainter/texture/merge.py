@@ -1,5 +1,8 @@
-"""Dynamic merge (the paper's Eq. 5): per-view textures blended by their view weights raised to exp(t)."""
+"""Dynamic merge (the paper's Eq. 5): per-view textures blended by their view weights raised to exp(t); and the
+two-band merge beyond the paper (`split_bands`, `band_merge`), which takes fine pattern from the best view."""
 from __future__ import annotations
+
+import math
 
 import torch
 
@@ -35,3 +38,55 @@ def dynamic_merge(values: torch.Tensor, texel: torch.Tensor, weight: torch.Tenso
     num = torch.zeros((num_texels, values.shape[1]), device=dev).index_add_(0, texel, values * wn[:, None])
     den = torch.zeros(num_texels, device=dev).index_add_(0, texel, wn)
     return num / (den + gamma)[:, None], den > 0
+
+
+def split_bands(images: torch.Tensor, surface: torch.Tensor, sigma_px: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """Split view images into a low band (a Gaussian blur) and a high band (the rest: low + high = images).
+
+    The blur only averages pixels that show the same surface as the centre pixel (same `surface` id), so a
+    silhouette or the edge between two instances stays in neither band as a halo: the high band of a pixel
+    on the bed holds the bed's fine pattern, not the step to the floor behind it.
+
+    Args:
+        images: (N, H, W, C), values in [0, 1].
+        surface: (N, H, W) int surface id per pixel (the instance-id buffer; < 0 is background).
+        sigma_px: the blur's standard deviation, pixels (rows and columns alike).
+    Returns:
+        low, high: (N, H, W, C) each.
+    """
+    r = max(1, int(math.ceil(2 * sigma_px)))
+    n, h, w, c = images.shape
+    pad_img = torch.nn.functional.pad(images.permute(0, 3, 1, 2), (r, r, r, r)).permute(0, 2, 3, 1)
+    pad_id = torch.nn.functional.pad(surface, (r, r, r, r), value=-2)
+    num = torch.zeros_like(images)
+    den = torch.zeros((n, h, w), device=images.device)
+    for dy in range(-r, r + 1):
+        for dx in range(-r, r + 1):
+            g = math.exp(-(dx * dx + dy * dy) / (2 * sigma_px * sigma_px))
+            same = (pad_id[:, r + dy:r + dy + h, r + dx:r + dx + w] == surface).float() * g
+            num += pad_img[:, r + dy:r + dy + h, r + dx:r + dx + w] * same[..., None]
+            den += same
+    low = num / den.clamp_min(1e-12)[..., None]
+    return low, images - low
+
+
+def band_merge(values: torch.Tensor, texel: torch.Tensor, weight: torch.Tensor, exponent: float,
+               detail_exponent: float, num_texels: int, gamma: float = 1e-6) -> tuple[torch.Tensor, torch.Tensor]:
+    """Two-band dynamic merge: the low band as the paper's `dynamic_merge` with `exponent`, the high band with
+    the sharper `max(exponent, detail_exponent)`, then summed and clipped to [0, 1].
+
+    Why: fine pattern that each view draws on its own (a small model's decoder adds it below its latents'
+    8 x 8 blocks) does not line up between views, so averaging views cancels it and the merged texture comes
+    out flatter than every view. With a sharp exponent the best-facing view alone gives a texel its fine
+    pattern, while colour and shading, which MVIS has made to agree, are still blended as the paper does.
+
+    Args:
+        values: (M, 2C) back-projected values per (view, texel) pair: the low band's C channels, then the high's.
+        texel, weight, num_texels, gamma: as `dynamic_merge`.
+    Returns:
+        data: (num_texels, C); painted: (num_texels,) bool.
+    """
+    c = values.shape[1] // 2
+    low, painted = dynamic_merge(values[:, :c], texel, weight, exponent, num_texels, gamma)
+    high, _ = dynamic_merge(values[:, c:], texel, weight, max(exponent, detail_exponent), num_texels, gamma)
+    return (low + high).clamp(0, 1) * painted[:, None], painted

@@ -25,7 +25,7 @@ from ..cameras import Camera
 from ..config import TextureConfig
 from ..render.buffers import GBuffers, TexelMap
 from ..render.texturing import TextureSet, bilinear_taps, gather_bilinear, texel_offsets
-from .merge import dynamic_merge
+from .merge import band_merge, dynamic_merge, split_bands
 
 
 @dataclass
@@ -163,6 +163,13 @@ class Projector:
             wts = wts / tot
             taps = taps + k * h * w
             weight = gather_bilinear(sim.reshape(-1, 1), taps, wts).squeeze(1).clamp(0, 1) * coverage
+            if self.cfg.border_feather_px > 0:
+                # A decoder's convolutions see zero padding past the image border, so its last few pixels
+                # drift in colour; merged at full weight they draw the views' frustum edges onto the floor
+                # as thin lines. The weight falls linearly to the border (never to 0: a texel only a
+                # border pixel sees keeps its paint).
+                edge = torch.minimum(torch.minimum(xs, w - xs), torch.minimum(ys, h - ys))
+                weight = weight * (edge.clamp_min(0.5) / self.cfg.border_feather_px).clamp(max=1.0)
             parts.append((tex_idx[sel], torch.full((len(sel),), k, device=dev, dtype=torch.int64), taps, wts,
                           weight))
         self.texels = ViewTexels(*(torch.cat([p[i] for p in parts]) for i in range(5)))
@@ -184,7 +191,8 @@ class Projector:
         return gather_bilinear(images.reshape(-1, c).float(), self.texels.taps, self.texels.tap_weights)
 
     def merge(self, images: torch.Tensor, exponent: float) -> tuple[TextureSet, torch.Tensor]:
-        """R^-1 of every view, then the dynamic merge (see `merge.dynamic_merge`).
+        """R^-1 of every view, then the dynamic merge (see `merge.dynamic_merge`); with
+        `cfg.detail_exponent` > 0, the two-band merge (`merge.split_bands`, `merge.band_merge`).
 
         Args:
             images: (N, H, W, C) view images, values in [0, 1].
@@ -193,8 +201,13 @@ class Projector:
             textures (unpainted texels 0) and painted: (sum T^2,) bool.
         """
         tx = self.texels
-        data, painted = dynamic_merge(self.back_project(images), tx.texel, tx.weight, exponent,
-                                      self.num_texels, self.cfg.gamma)
+        if self.cfg.detail_exponent > 0:
+            low, high = split_bands(images, self.gb.instance, self.cfg.detail_sigma_px)
+            data, painted = band_merge(self.back_project(torch.cat([low, high], -1)), tx.texel, tx.weight,
+                                       exponent, self.cfg.detail_exponent, self.num_texels, self.cfg.gamma)
+        else:
+            data, painted = dynamic_merge(self.back_project(images), tx.texel, tx.weight, exponent,
+                                          self.num_texels, self.cfg.gamma)
         return TextureSet(list(self.sizes), data), painted
 
     def render(self, textures: TextureSet, background=None) -> torch.Tensor:
