@@ -39,7 +39,8 @@ VARIANTS = [("full", "RoomPainter (full)", []), ("no_attn", "w/o attention", ["s
             ("paper_phases", "full, the paper's t fractions unmoved", ["sampler.phase_reference_res=0"]),
             # The paper's dynamic merge (Eq. 5): one band, the similarity masks as the only weights; not the
             # two-band merge (texture.detail_exponent) with weights feathered to the view borders.
-            ("paper_merge", "full, the paper's merge", ["texture.detail_exponent=0", "texture.border_feather_px=0"])]
+            ("paper_merge", "full, the paper's merge", ["texture.detail_exponent=0", "texture.border_feather_px=0"]),
+            ("one_band", "full, one-band merge (border feather kept)", ["texture.detail_exponent=0"])]
 
 
 def styles_table(out: Path, room: str, scene: str | None, steps: int, device: str, word: str,
