@@ -13,7 +13,7 @@ from roompainter.config import AtlasConfig, Config, TextureConfig
 from roompainter.render import TextureSet, make_rasterizer
 from roompainter.scene import Instance, Scene, sample_room
 from roompainter.texture import (Projector, band_merge, dynamic_merge, merge_exponent, pad_textures, pattern_textures,
-                                 push_pull, split_bands)
+                                 push_pull, split_bands, surface_interior)
 from roompainter.texture.roundtrip import roundtrip
 
 
@@ -133,20 +133,23 @@ def test_dynamic_merge_formula():
 
 
 def test_split_bands_sums_back_and_keeps_edges_out():
-    # Two instances of flat colour side by side: a plain blur would put the step between them into both
-    # bands (a halo); blurring within a surface leaves the high band empty. A pattern on one of them goes to
-    # its high band.
-    surface = torch.zeros(1, 16, 16, dtype=torch.int32)
-    surface[:, :, 8:] = 1
+    # Two instances of flat colour side by side and a background strip: a plain blur would put the steps between
+    # them into both bands (a halo); here the high band stays empty. A pattern on one of them goes to its high
+    # band away from its edges, and stays out of it within 2 sigma of them.
+    surface = torch.zeros(1, 32, 32, dtype=torch.int32)
+    surface[:, :, 16:] = 1
     surface[:, :2] = -1
     img = torch.where(surface[..., None] == 1, torch.tensor([0.8, 0.2, 0.1]), torch.tensor([0.1, 0.3, 0.6]))
-    low, high = split_bands(img, surface, 1.5)
+    interior = surface_interior(surface, 1.5)
+    low, high = split_bands(img, interior, 1.5)
     assert torch.allclose(low + high, img, atol=1e-6)
-    assert high.abs().max() < 1e-6
+    assert high.abs().max() < 1e-5
     stripes = img.clone()
-    stripes[:, :, :8:2] += 0.2
-    low, high = split_bands(stripes, surface, 1.5)
-    assert high[:, 2:, :7].abs().mean() > 0.05 and high[:, 2:, 8:].abs().max() < 1e-6
+    stripes[:, :, :16:2] += 0.2
+    low, high = split_bands(stripes, interior, 1.5)
+    assert torch.allclose(low + high, stripes, atol=1e-6)
+    assert high[:, 6:28, 4:12].abs().mean() > 0.05                      # inside instance 0: its pattern
+    assert high[:, :, 13:].abs().max() < 1e-5 and high[:, :5].abs().max() < 1e-5   # near the edges: nothing
 
 
 def test_band_merge_keeps_the_best_views_fine_pattern():

@@ -1,10 +1,11 @@
 """Dynamic merge (the paper's Eq. 5): per-view textures blended by their view weights raised to exp(t); and the
-two-band merge beyond the paper (`split_bands`, `band_merge`), which takes fine pattern from the best view."""
+two-band merge beyond the paper (`surface_interior`, `split_bands`, `band_merge`), which takes fine pattern from the best view."""
 from __future__ import annotations
 
 import math
 
 import torch
+import torch.nn.functional as F
 
 
 def merge_exponent(step: int, steps: int, start: float = 1.0, end: float = 6.0) -> float:
@@ -40,33 +41,56 @@ def dynamic_merge(values: torch.Tensor, texel: torch.Tensor, weight: torch.Tenso
     return num / (den + gamma)[:, None], den > 0
 
 
-def split_bands(images: torch.Tensor, surface: torch.Tensor, sigma_px: float) -> tuple[torch.Tensor, torch.Tensor]:
+def _radius(sigma_px: float) -> int:
+    return max(1, int(math.ceil(2 * sigma_px)))
+
+
+def surface_interior(surface: torch.Tensor, sigma_px: float) -> torch.Tensor:
+    """(N, H, W) int surface ids (the instance-id buffer; < 0 is background) -> (N, H, W) bool: pixels whose
+    whole blur window of `split_bands` (2 sigma each way) shows their own surface and lies inside the image.
+    It depends on the G-buffer only, so a rig computes it once."""
+    r = _radius(sigma_px)
+    k = 2 * r + 1
+    sid = F.pad(surface[:, None].float(), (r, r, r, r), value=-2.0)     # the image border counts as an edge
+    hi = F.max_pool2d(F.max_pool2d(sid, (1, k), stride=1), (k, 1), stride=1)
+    lo = -F.max_pool2d(F.max_pool2d(-sid, (1, k), stride=1), (k, 1), stride=1)
+    return (hi == lo)[:, 0]
+
+
+def split_bands(images: torch.Tensor, interior: torch.Tensor, sigma_px: float) -> tuple[torch.Tensor, torch.Tensor]:
     """Split view images into a low band (a Gaussian blur) and a high band (the rest: low + high = images).
 
-    The blur only averages pixels that show the same surface as the centre pixel (same `surface` id), so a
-    silhouette or the edge between two instances stays in neither band as a halo: the high band of a pixel
-    on the bed holds the bed's fine pattern, not the step to the floor behind it.
+    Off the `interior` (`surface_interior`), i.e. within 2 sigma of a change of surface (an instance's
+    silhouette, the edge between two instances, the image border), the low band is the image itself and the
+    high band is empty: a blur there would mix in the other surface, and the step would come back in the high
+    band as a halo. So the fine band only ever holds a surface's own pattern, and those edge pixels merge as
+    the paper merges them.
 
     Args:
         images: (N, H, W, C), values in [0, 1].
-        surface: (N, H, W) int surface id per pixel (the instance-id buffer; < 0 is background).
+        interior: (N, H, W) bool, from `surface_interior` with the same sigma_px.
         sigma_px: the blur's standard deviation, pixels (rows and columns alike).
     Returns:
         low, high: (N, H, W, C) each.
     """
-    r = max(1, int(math.ceil(2 * sigma_px)))
-    n, h, w, c = images.shape
-    pad_img = torch.nn.functional.pad(images.permute(0, 3, 1, 2), (r, r, r, r)).permute(0, 2, 3, 1)
-    pad_id = torch.nn.functional.pad(surface, (r, r, r, r), value=-2)
-    num = torch.zeros_like(images)
-    den = torch.zeros((n, h, w), device=images.device)
-    for dy in range(-r, r + 1):
-        for dx in range(-r, r + 1):
-            g = math.exp(-(dx * dx + dy * dy) / (2 * sigma_px * sigma_px))
-            same = (pad_id[:, r + dy:r + dy + h, r + dx:r + dx + w] == surface).float() * g
-            num += pad_img[:, r + dy:r + dy + h, r + dx:r + dx + w] * same[..., None]
-            den += same
-    low = num / den.clamp_min(1e-12)[..., None]
+    r = _radius(sigma_px)
+    g = [math.exp(-d * d / (2 * sigma_px * sigma_px)) for d in range(-r, r + 1)]
+    total = sum(g)
+    g = [v / total for v in g]
+
+    def blur_along(t: torch.Tensor, dim: int) -> torch.Tensor:
+        """(N, C, H, W) blurred along dim 3 (along rows) or 2 (along columns), by shifted adds: far faster on a
+        CPU than a one-channel convolution. The zero padding reaches only pixels within r of the border, and
+        those are not interior."""
+        tp = F.pad(t, (r, r, 0, 0) if dim == 3 else (0, 0, r, r))
+        out = torch.zeros_like(t)
+        size = t.shape[dim]
+        for i, wgt in enumerate(g):
+            out.add_(tp.narrow(dim, i, size), alpha=wgt)
+        return out
+
+    blur = blur_along(blur_along(images.permute(0, 3, 1, 2).contiguous(), 3), 2).permute(0, 2, 3, 1)
+    low = torch.where(interior[..., None], blur, images)
     return low, images - low
 
 

@@ -25,7 +25,7 @@ from ..cameras import Camera
 from ..config import TextureConfig
 from ..render.buffers import GBuffers, TexelMap
 from ..render.texturing import TextureSet, bilinear_taps, gather_bilinear, texel_offsets
-from .merge import band_merge, dynamic_merge, split_bands
+from .merge import band_merge, dynamic_merge, split_bands, surface_interior
 
 
 @dataclass
@@ -88,6 +88,7 @@ class Projector:
         n, h, w = gb.shape
         self.shape = (n, h, w)
         self.paint_instances = None if paint_instances is None else set(paint_instances)
+        self._interior: torch.Tensor | None = None     # (N, H, W) bool, for the two-band merge
         maps = [m for m in texel_maps if paint_instances is None or m.instance in paint_instances]
 
         # All candidate texels of the paintable atlases.
@@ -192,7 +193,8 @@ class Projector:
 
     def merge(self, images: torch.Tensor, exponent: float) -> tuple[TextureSet, torch.Tensor]:
         """R^-1 of every view, then the dynamic merge (see `merge.dynamic_merge`); with
-        `cfg.detail_exponent` > 0, the two-band merge (`merge.split_bands`, `merge.band_merge`).
+        `cfg.detail_exponent` > 0, the two-band merge (`merge.split_bands`, `merge.band_merge`; the rig's
+        `merge.surface_interior` is computed on the first call and kept).
 
         Args:
             images: (N, H, W, C) view images, values in [0, 1].
@@ -202,7 +204,9 @@ class Projector:
         """
         tx = self.texels
         if self.cfg.detail_exponent > 0:
-            low, high = split_bands(images, self.gb.instance, self.cfg.detail_sigma_px)
+            if self._interior is None:
+                self._interior = surface_interior(self.gb.instance, self.cfg.detail_sigma_px)
+            low, high = split_bands(images, self._interior, self.cfg.detail_sigma_px)
             data, painted = band_merge(self.back_project(torch.cat([low, high], -1)), tx.texel, tx.weight,
                                        exponent, self.cfg.detail_exponent, self.num_texels, self.cfg.gamma)
         else:
