@@ -40,16 +40,21 @@ VARIANTS = [("full", "RoomPainter (full)", []), ("no_attn", "w/o attention", ["s
             # The paper's dynamic merge (Eq. 5): one band, the similarity masks as the only weights; not the
             # two-band merge (texture.detail_exponent) with weights feathered to the view borders.
             ("paper_merge", "full, the paper's merge", ["texture.detail_exponent=0", "texture.border_feather_px=0"]),
-            ("one_band", "full, one-band merge (border feather kept)", ["texture.detail_exponent=0"])]
+            ("one_band", "full, one-band merge (border feather kept)", ["texture.detail_exponent=0"]),
+            # The paper's guidance, 10 -> 7 (for SDXL), in place of the demo model's recommended 5 -> 3.5.
+            ("paper_guidance", "full, the paper's guidance 10 -> 7",
+             ["sampler.guidance_start=10", "sampler.guidance_end=7"])]
 
 
 def styles_table(out: Path, room: str, scene: str | None, steps: int, device: str, word: str,
-                 model: str = "demo") -> tuple[list, dict]:
+                 model: str = "demo", sets: list[str] | None = None) -> tuple[list, dict]:
+    """Paint (or resume) `room` in every style (config overrides `sets`); its table rows and totals."""
     lines, tot = [], {"parts": 0, "style": 0, "material": 0, "ratios": [], "instance_ratios": [], "low": [],
                       "low_instances": []}
     for style in STYLES:
         run_dir = out / f"{room}_{slug(style)}"
-        paint_variant(f"A {style} style {word}", model, 0, steps, [], scene, run_dir, device, f"{room}: {style}")
+        paint_variant(f"A {style} style {word}", model, 0, steps, list(sets or []), scene, run_dir, device,
+                      f"{room}: {style}")
         rep = style_report(load_run(run_dir), style)
         n = len(rep["parts"])
         tot["parts"] += n

@@ -1,6 +1,7 @@
 """One sampling step in texture space: back-project 6 views, dynamic merge, render back into the 6 views.
 
     python benchmarks/texture_bench.py [--json] [--device cuda] [--res 1024] [--texels 4194304]
+                                       [--set texture.detail_exponent=0]
 
 The sample room's atlases are sized (by texel density) to total about --texels texels (2048^2 by default).
 The projector is built once (geometry is fixed while sampling); the step is what every MVIS step pays.
@@ -22,7 +23,7 @@ from _machine import describe  # noqa: E402
 
 from roompainter.atlas import texture_size_for, unwrap_scene  # noqa: E402
 from roompainter.cameras import global_rig  # noqa: E402
-from roompainter.config import AtlasConfig, TextureConfig  # noqa: E402
+from roompainter.config import AtlasConfig, Config  # noqa: E402
 from roompainter.render import make_rasterizer  # noqa: E402
 from roompainter.scene import sample_room  # noqa: E402
 from roompainter.texture import Projector, merge_exponent, pattern_textures  # noqa: E402
@@ -50,7 +51,10 @@ def main() -> None:
     ap.add_argument("--res", type=int, default=1024)
     ap.add_argument("--texels", type=int, default=2048 * 2048)
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--set", dest="sets", action="append", default=[], metavar="texture.KEY=VALUE",
+                    help="texture config override (texture.detail_exponent=0: the paper's one-band merge)")
     a = ap.parse_args()
+    tcfg = Config().override(a.sets).texture
     dev = torch.device(a.device)
     base = sample_room()
     scene = unwrap_scene(base, atlas_for_total(base, a.texels))
@@ -60,7 +64,7 @@ def main() -> None:
     maps = rast.texel_maps()
     sizes = [i.texture_size for i in scene]
     t0 = time.perf_counter()
-    proj = Projector(gb, rig.cameras, maps, sizes, TextureConfig())
+    proj = Projector(gb, rig.cameras, maps, sizes, tcfg)
     sync(dev)
     build = time.perf_counter() - t0
     tex, _ = pattern_textures(maps, sizes, dev)
@@ -82,7 +86,7 @@ def main() -> None:
             parts["step"].append(t2 - t0)
     row = {"views": len(rig), "res": a.res, "texels": sum(s * s for s in sizes), "visible_pairs": len(proj.texels.texel),
            "build_s": round(build, 3), **{k + "_ms": round(1000 * statistics.median(v), 2) for k, v in parts.items()},
-           "device": str(dev), "machine": describe()}
+           "device": str(dev), "machine": describe(), "sets": a.sets}
     if a.json:
         print(json.dumps(row))
     else:

@@ -24,6 +24,7 @@ Keys: `scene` (required; "sample" or empty = the built-in sample room), `room`, 
 """
 from __future__ import annotations
 
+import copy
 import csv
 import glob
 import hashlib
@@ -249,8 +250,11 @@ def job_config(base: Config, job: Job, out: Path | None = None, device: str = "a
     if job.edit:
         from .editing import plan_edit
         return plan_edit(Path(job.edit), _edit_options(job, out or Path("."), device))[0]
-    cfg = Config.from_dict(base.to_dict()).override(job.overrides).set_run(job.prompt, job.seed, job.model)
+    # A deep copy keeps which keys the batch's config file gave (Config.given), which the model's defaults respect.
+    cfg = copy.deepcopy(base).override(job.overrides).set_run(job.prompt, job.seed, job.model)
     cfg.instance_prompts.update(job.instance_prompts)
+    from .pipeline import model_defaults
+    model_defaults(cfg, device)
     return cfg
 
 
@@ -316,16 +320,16 @@ def _models_for(cfg: Config, device: str):
     return m, True
 
 
-def run_job(job: Job, out: str | Path, base: dict, device: str = "auto", reraise: tuple = ()) -> dict:
+def run_job(job: Job, out: str | Path, base: Config, device: str = "auto", reraise: tuple = ()) -> dict:
     """Run one job (resuming its folder). Never raises (but the `reraise` types): returns {"status": "done" |
-    "failed", ...}."""
+    "failed", ...}. `base` travels to a worker whole (pickled), so it keeps which keys its file gave."""
     from .pipeline import paint
 
     out = Path(out)
     t0 = time.perf_counter()
     res = {"id": job.id, "pid": os.getpid(), "models_loaded": False}
     try:
-        cfg = job_config(Config.from_dict(base), job, out, device)
+        cfg = job_config(base, job, out, device)
         models, loaded = _models_for(cfg, device)
         res["models_loaded"] = loaded
         if job.edit:
@@ -357,11 +361,11 @@ class JobTimeout(BaseException):
     the way (a loader's fallback, a worker's error report) can swallow it."""
 
 
-def job_timeout(job: Job, base: dict, opts: BatchOptions) -> float | None:
+def job_timeout(job: Job, base: Config, opts: BatchOptions) -> float | None:
     """The time limit of `job` in seconds, or None for none (see BatchOptions.job_timeout)."""
     if opts.job_timeout is not None:
         return opts.job_timeout or None
-    model = job.model or base.get("model", {}).get("name", "auto")
+    model = job.model or base.model.name
     return TINY_JOB_TIMEOUT_S if model in ("tiny", "demo") else None
 
 
@@ -370,7 +374,7 @@ def _timed_out(job: Job, limit: float, t: float) -> dict:
             "error": f"timed out after {limit:g} s (--job-timeout); stopped"}
 
 
-def _run_with_alarm(job: Job, out: Path, base: dict, device: str, limit: float | None) -> dict:
+def _run_with_alarm(job: Job, out: Path, base: Config, device: str, limit: float | None) -> dict:
     """run_job in this process, stopped by SIGALRM after `limit` seconds (the main thread only; a single
     native call that never returns is stopped when it does)."""
     import signal
@@ -398,7 +402,7 @@ class _Runner:
     """Submits jobs and yields their results as they finish: Ray tasks, or one after another here."""
 
     def __init__(self, out: Path, base: Config, opts: BatchOptions):
-        self.out, self.base, self.opts = out, base.to_dict(), opts
+        self.out, self.base, self.opts = out, base, opts
         self.ray = None
         self.pending: dict = {}
         self.started: dict = {}           # Ray ref -> when it was submitted (its time limit counts from there)

@@ -161,7 +161,11 @@ class PhaseConfig:
 class SamplerConfig:
     steps: int = 50
     train_timesteps: int = 1000
-    guidance_start: float = 10.0      # classifier-free guidance, linear over the steps
+    # Classifier-free guidance, linear over the steps (the paper's 10 -> 7, for SDXL). A model folder may
+    # recommend its own pair (roompainter.json "sampler"; the demo model's, measured in benchmarks/RESULTS.md
+    # "demo_guidance"): it replaces these where they are left at the paper's values and not given in a config
+    # file or --set (Config.apply_model_defaults).
+    guidance_start: float = 10.0
     guidance_end: float = 7.0
     controlnet_scale: float = 1.0
     mvis: PhaseConfig = field(default_factory=lambda: PhaseConfig(first_end=0.9))
@@ -233,6 +237,36 @@ class Config:
     model: ModelConfig = field(default_factory=ModelConfig)
     edit: EditConfig = field(default_factory=EditConfig)
 
+    def __post_init__(self) -> None:
+        # Dotted keys given in a config file or an override: a model's recommended defaults never replace them.
+        self._given: set[str] = set()
+
+    def given(self, key: str) -> bool:
+        """Whether `key` ("sampler.guidance_start") was set by a config file or an override."""
+        return key in self._given
+
+    def apply_model_defaults(self, values: dict[str, Any]) -> dict[str, Any]:
+        """Take the sampler values a model recommends ({"guidance_start": 4.0, "guidance_end": 3.0}, keys of
+        `sampler`) as a whole: all of them where this config leaves every one at its default and no file or
+        override gave any (so a user's guidance_end never meets a model's guidance_start), else none. Returns
+        what was set, {dotted key: value}. An unknown or ill-typed key raises ConfigError, naming it."""
+        defaults = SamplerConfig()
+        types = _field_types(SamplerConfig)
+        todo: dict[str, Any] = {}
+        for k, v in values.items():
+            key = f"sampler.{k}"
+            name = _field_name(self.sampler, k, key)
+            if dataclasses.is_dataclass(getattr(defaults, name)):
+                raise ConfigError(f"config key '{key}' is a section, not a value")
+            todo[name] = _typed(v, types[name], key)
+        # A value already at the recommendation counts as untouched, so applying twice reports the same.
+        if any(self.given(f"sampler.{n}") or getattr(self.sampler, n) not in (getattr(defaults, n), v)
+               for n, v in todo.items()):
+            return {}
+        for name, value in todo.items():
+            setattr(self.sampler, name, value)
+        return {f"sampler.{n}": v for n, v in todo.items()}
+
     # -- serialisation -------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
         return _to_dict(self)
@@ -245,7 +279,7 @@ class Config:
         if not isinstance(data, dict):
             raise ConfigError(f"a config must be a table/object of keys (got a {type(data).__name__})")
         cfg = cls()
-        _update(cfg, data, "")
+        _update(cfg, data, "", cfg._given)
         return cfg
 
     @classmethod
@@ -303,12 +337,15 @@ class Config:
             key, value = a.split("=", 1)
             *parents, leaf = key.strip().split(".")
             node: Any = self
+            path = []
             for p in parents:
                 p = _field_name(node, p, key)
+                path.append(p)
                 node = getattr(node, p)
             leaf = _field_name(node, leaf, key)
             ftype = _field_types(type(node))[leaf]
             setattr(node, leaf, _coerce(value, ftype, key))
+            self._given.add(".".join([*path, leaf]))
         return self
 
 
@@ -404,7 +441,8 @@ def _to_dict(obj: Any) -> Any:
     return obj
 
 
-def _update(node: Any, data: dict[str, Any], prefix: str) -> None:
+def _update(node: Any, data: dict[str, Any], prefix: str, given: set[str]) -> None:
+    """Set `data`'s keys on `node` (a section at dotted `prefix`), recording each leaf's dotted key in `given`."""
     types = _field_types(type(node))
     for k, v in data.items():
         name = _field_name(node, k, prefix + k)
@@ -412,9 +450,10 @@ def _update(node: Any, data: dict[str, Any], prefix: str) -> None:
         if dataclasses.is_dataclass(cur):
             if not isinstance(v, dict):
                 raise ConfigError(f"config key '{prefix}{k}' is a section; give it a table/object")
-            _update(cur, v, f"{prefix}{name}.")
+            _update(cur, v, f"{prefix}{name}.", given)
         else:
             setattr(node, name, _typed(v, types[name], prefix + k))
+            given.add(prefix + name)
 
 
 def _typed(v: Any, ftype: Any, key: str) -> Any:

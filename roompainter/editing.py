@@ -261,7 +261,10 @@ def edit(run_dir: str | Path, opts: EditOptions, models=None) -> dict:
                     "consistency_rmse_stage2": float(sum(rmses) / max(len(rmses), 1)), "nfe": denoiser.nfe,
                     "edited": list(opts.instances), "edit_source": str(src.resolve()), "edits": history,
                     "stage1_nfe_source": done1.get("nfe"),
-                    "phase_boundaries": boundaries_record(s, res, schedule.alphas_cumprod)})
+                    "phase_boundaries": boundaries_record(s, res, schedule.alphas_cumprod),
+                    # The edited run's config, so its guidance, and where that pair came from.
+                    "guidance": {"start": s.guidance_start, "end": s.guidance_end,
+                                 "from": src_metrics.get("guidance", {}).get("from", "config")}})
     metrics["coverage_final"] = coverage(scene, maps, final_painted)
     metrics.update(export_all(run.root, scene, final, final_painted, cfg, rast, note))
     metrics["peak_mem_bytes"] = peak_memory(dev)

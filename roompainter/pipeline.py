@@ -32,7 +32,7 @@ from .atlas import unwrap_scene
 from .cameras import global_rig
 from .config import Config
 from .devices import resolve_device
-from .errors import DamagedFileError, RoomPainterError, SceneError
+from .errors import ConfigError, DamagedFileError, ModelError, RoomPainterError, SceneError
 from .files import PARTIAL_SUFFIX, atomic_npz, atomic_write, read_json, read_npz, slug
 from .render import make_rasterizer
 from .render.texturing import TextureSet
@@ -299,6 +299,19 @@ def sampling_context(scene: Scene, cfg: Config, models, timing: bool = False) ->
     return SamplingContext(res, rast, maps, sizes, valid, schedule, denoiser)
 
 
+def model_defaults(cfg: Config, device, models=None) -> tuple[dict, dict]:
+    """Apply the sampler settings the model recommends (its roompainter.json "sampler", e.g. the demo model's
+    guidance) to `cfg` where the user left them (Config.apply_model_defaults). Done before a run's fingerprint,
+    since they are part of what makes the run. Returns (the recommendation, what was set)."""
+    from .diffusion.models import sampler_defaults
+
+    recommended = sampler_defaults(cfg.model.name, device) if models is None else models.extra.get("sampler", {})
+    try:
+        return recommended, cfg.apply_model_defaults(recommended)
+    except ConfigError as e:
+        raise ModelError(f"model {cfg.model.name}: its roompainter.json 'sampler' is not usable ({e})") from None
+
+
 def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     """Run (or resume) a painting into opts.out. Returns metrics.json's content.
 
@@ -320,6 +333,7 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
         check_scene_path(opts.scene)
     device = resolve_device(opts.device) if models is None else models.device
     check_memory(cfg, device)
+    recommended, from_model = model_defaults(cfg, device, models)
     run = RunFolder(opts.out, cfg, opts)
     scene = load_scene(opts.scene, cfg.scene, room=opts.room, future_dir=opts.future_dir)
     for w in scene.warnings:
@@ -328,8 +342,15 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     run.open()
     run.log(f"scene {scene.source}: {len(scene)} instances, {scene.triangles} triangles")
     reset_peak_memory()
+    if from_model:
+        run.log("the model's recommended sampler settings: "
+                + ", ".join(f"{k}={v}" for k, v in from_model.items()) + " (--set them to choose others)")
     if models is None:
         models = load_models(cfg.model.name, device, cfg.model.dtype, cfg.model.fp16_fix_vae)
+        if models.extra.get("sampler", {}) and not from_model and models.extra["sampler"] != recommended:
+            log.warning("model %s recommends %s, but --model %s was planned as another model: this run keeps the "
+                        "config's sampler settings (--model %s uses them)", models.name, models.extra["sampler"],
+                        cfg.model.name, models.name)
     dev = models.device
     if banner(models):
         print(banner(models), file=sys.stderr)
@@ -375,7 +396,10 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
     cov1 = coverage(scene, maps, painted1)
 
     metrics = {"fingerprint": run.fp, "model": models.name, "real_weights": models.real_weights,
-               "device": str(dev), "seed": cfg.seed, "res": res, "steps": s.steps, "consistency_rmse": rmse1,
+               "device": str(dev), "seed": cfg.seed, "res": res, "steps": s.steps,
+               "guidance": {"start": s.guidance_start, "end": s.guidance_end,
+                            "from": "model" if "sampler.guidance_start" in from_model else "config"},
+               "consistency_rmse": rmse1,
                "consistency_rmse_stage1": rmse1, "coverage_stage1": cov1,
                "phase_boundaries": boundaries_record(s, res, schedule.alphas_cumprod)}
     final_tex, final_painted = tex1, painted1

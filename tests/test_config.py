@@ -69,3 +69,34 @@ def test_validate_names_the_bad_key(bad, says):
     with pytest.raises(ConfigError, match=re.escape(says)) as e:
         Config().override([bad]).validate()
     assert "\n" not in str(e.value)
+
+
+def test_a_models_recommended_sampler_settings_fill_only_what_the_user_left(tmp_path):
+    """The demo model's guidance (its roompainter.json "sampler") replaces the paper's defaults as a pair, and
+    never a value that a file, an override or code gave."""
+    import copy
+
+    rec = {"guidance_start": 5.0, "guidance_end": 3.5}
+    c = Config()
+    assert c.apply_model_defaults(rec) == {"sampler.guidance_start": 5.0, "sampler.guidance_end": 3.5}
+    assert (c.sampler.guidance_start, c.sampler.guidance_end) == (5.0, 3.5)
+    assert c.apply_model_defaults(rec) == {"sampler.guidance_start": 5.0, "sampler.guidance_end": 3.5}  # again
+    # An override of either one keeps the config's pair whole (no 5 -> 8 mixture).
+    d = Config().override(["sampler.guidance_end=8"])
+    assert d.given("sampler.guidance_end") and not d.given("sampler.guidance_start")
+    assert d.apply_model_defaults(rec) == {} and (d.sampler.guidance_start, d.sampler.guidance_end) == (10.0, 8.0)
+    assert copy.deepcopy(d).given("sampler.guidance_end")          # a batch copies its base config this way
+    # A file that names the paper's value counts as given; so does a value set in code.
+    p = tmp_path / "c.toml"
+    p.write_text("[sampler]\nguidance_start = 10.0\n")
+    e = Config.load(p)
+    assert e.given("sampler.guidance_start") and e.apply_model_defaults(rec) == {}
+    f = Config()
+    f.sampler.guidance_start = 8.0
+    assert f.apply_model_defaults(rec) == {} and f.sampler.guidance_end == 7.0
+    # Keys given through a section alias are recorded under their field names.
+    assert Config().override(["rigs.global.views=8"]).given("rigs.global_.views")
+    with pytest.raises(ConfigError, match="sampler.bogus"):
+        Config().apply_model_defaults({"bogus": 1})
+    with pytest.raises(ConfigError, match="guidance_start"):
+        Config().apply_model_defaults({"guidance_start": "high"})

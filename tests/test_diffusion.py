@@ -255,3 +255,25 @@ def test_depth_control_convention():
     c = depth_control(gb)
     assert c.shape == (1, 3, 2, 2)
     assert c[0, 0, 0, 0] == 0 and c[0, 0, 0, 1] == 1 and c[0, 0, 1, 1] == 0 and 0 < c[0, 0, 1, 0] < 1
+
+
+def test_a_folder_says_its_recommended_sampler_settings(tiny, tmp_path):
+    """roompainter.json "sampler" is read without loading the model (before a run's fingerprint) and kept on the
+    loaded Models; registry names and folders without one recommend nothing."""
+    import json
+
+    from roompainter.diffusion.models import load_models, sampler_defaults, save_models
+    from roompainter.errors import ModelError
+    from roompainter.training.train import RECOMMENDED_SAMPLER
+
+    folder = save_models(tiny, tmp_path / "tiny-pipe")
+    assert sampler_defaults(str(folder), "cpu") == {}
+    meta = json.loads((folder / "roompainter.json").read_text())
+    (folder / "roompainter.json").write_text(json.dumps({**meta, "sampler": {"guidance_start": 4.0}}))
+    assert sampler_defaults(str(folder), "cpu") == {"guidance_start": 4.0}
+    assert load_models(str(folder), device="cpu").extra["sampler"] == {"guidance_start": 4.0}
+    assert sampler_defaults("demo", "cpu") == sampler_defaults("auto", "cpu") == RECOMMENDED_SAMPLER
+    assert sampler_defaults("tiny", "cpu") == sampler_defaults("sdxl", "cpu") == {}
+    (folder / "roompainter.json").write_text(json.dumps({**meta, "sampler": [4.0]}))
+    with pytest.raises(ModelError, match="'sampler' must be an object"):
+        sampler_defaults(str(folder), "cpu")

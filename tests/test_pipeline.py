@@ -308,3 +308,36 @@ def test_progress_lines_without_a_terminal(tmp_path):
     stage2 = [ln for ln in lines if ln.startswith("roompainter: stage 2: ")]
     assert len(stage2) == 8 and "1/8 room_frame repainted in" in stage2[0]
     assert all("elapsed" in ln and "ETA" in ln for ln in stage2) and stage2[-1].endswith("ETA -")
+
+
+def test_the_models_recommended_guidance_is_used_unless_the_user_sets_it(tmp_path):
+    """A model folder that recommends its guidance (as the demo model's does) paints with it; --set wins; the
+    run's config.json, log and metrics say which was used, and the fingerprint follows it."""
+    from roompainter.diffusion.models import build_tiny, save_models
+
+    folder = save_models(build_tiny(), tmp_path / "tiny-pipe")
+    meta = json.loads((folder / "roompainter.json").read_text())
+    (folder / "roompainter.json").write_text(json.dumps({**meta, "sampler": {"guidance_start": 4.0,
+                                                                             "guidance_end": 2.0}}))
+
+    def guidance(out):
+        s = json.loads((out / "config.json").read_text())["sampler"]
+        return s["guidance_start"], s["guidance_end"], metrics(out)["guidance"]["from"]
+
+    paint(tmp_path / "model", "--stage1-only", "--model", str(folder))
+    assert guidance(tmp_path / "model") == (4.0, 2.0, "model")
+    assert "recommended sampler settings: sampler.guidance_start=4.0" in (tmp_path / "model" / "log.txt").read_text()
+    paint(tmp_path / "user", "--stage1-only", "--model", str(folder), "--set", "sampler.guidance_end=6")
+    assert guidance(tmp_path / "user") == (10.0, 6.0, "config")
+    a = np.load(tmp_path / "model" / "stage1" / "painted.npz")["texels"]
+    b = np.load(tmp_path / "user" / "stage1" / "painted.npz")["texels"]
+    assert not np.allclose(a, b)                                  # the guidance reached the sampler
+    # Rerunning the same command finds its own run (same fingerprint), not "different settings".
+    r = paint(tmp_path / "model", "--stage1-only", "--model", str(folder))
+    assert "different settings" not in r.stderr
+    assert "stage 1 already done" in (tmp_path / "model" / "log.txt").read_text()
+    # A folder recommending what no config has is refused in one line, before anything is written.
+    (folder / "roompainter.json").write_text(json.dumps({**meta, "sampler": {"guidance": 4.0}}))
+    r = paint(tmp_path / "bad", "--stage1-only", "--model", str(folder), check=False)
+    assert r.returncode != 0 and "Traceback" not in r.stderr and not (tmp_path / "bad").exists()
+    assert "'sampler' is not usable" in r.stderr and "sampler.guidance" in r.stderr

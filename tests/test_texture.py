@@ -169,6 +169,15 @@ def test_band_merge_keeps_the_best_views_fine_pattern():
     assert grad(one) < 0.02 and grad(two) > 0.15
     assert painted.all()
     assert torch.allclose(two.mean(), one.mean(), atol=0.01)     # the colour is the paper's blend
+    # The fused pass is, by definition, the two bands' `dynamic_merge`s summed (random pairs, unseen texels).
+    g = torch.Generator().manual_seed(0)
+    texel = torch.randint(0, 40, (300,), generator=g)
+    w = torch.rand(300, generator=g) * (torch.rand(300, generator=g) > 0.2)
+    vals = torch.rand(300, 6, generator=g) * 0.5
+    lo, p1 = dynamic_merge(vals[:, :3], texel, w, 2.5, 50)
+    hi, _ = dynamic_merge(vals[:, 3:], texel, w, 32.0, 50)
+    fused, p2 = band_merge(vals, texel, w, 2.5, 32.0, 50)
+    assert torch.equal(p1, p2) and torch.allclose(fused, (lo + hi).clamp(0, 1) * p1[:, None], atol=1e-6)
 
 
 def test_push_pull_fills_holes_and_keeps_known():

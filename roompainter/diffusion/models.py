@@ -317,7 +317,7 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
     real = not (Path(name).is_dir() and (Path(name) / "roompainter.json").exists()
                 and not json.loads((Path(name) / "roompainter.json").read_text()).get("real_weights", True))
     m = Models(name, family, unet, controlnet, vae, toks, encs, real_weights=real, native_res=res,
-               extra={k: v for k, v in extra.items() if k in ("source", "trained_on", "styles")},
+               extra={k: v for k, v in extra.items() if k in ("source", "trained_on", "styles", "sampler")},
                prediction_type=_prediction_type(base))
     return to_device(m, device, dtype)
 
@@ -393,6 +393,27 @@ def banner(m: Models) -> str:
                 "industrial and Scandinavian materials), not SDXL: it paints those simple materials. " + real)
     return (f"NOTE: the '{m.name}' model has random weights: this texture shows the pipeline at work, not a real "
             f"painting. " + real)
+
+
+def sampler_defaults(name: str, device: str | torch.device = "auto") -> dict:
+    """The sampler settings a model recommends for itself ({"guidance_start": 4.0, "guidance_end": 3.0}), from
+    its folder's roompainter.json ("sampler"), read without loading the model; {} for none (SDXL, SD 1.5, tiny
+    and sdxl-random use the config's, i.e. the paper's). `auto` counts as `sdxl` on CUDA and `demo` elsewhere,
+    as load_models picks it (when SDXL then fails to load on CUDA, the demo model runs with the config's)."""
+    dev = device if isinstance(device, torch.device) else resolve_device(device)
+    if name == "auto":
+        name = "sdxl" if dev.type == "cuda" else "demo"
+    folder = DEMO_FOLDER if name == "demo" else None if name in REGISTRY or name in NATIVE_RES else Path(name)
+    meta = folder / "roompainter.json" if folder is not None else None
+    if meta is None or not meta.is_file():
+        return {}
+    try:
+        values = json.loads(meta.read_text()).get("sampler", {})
+    except (OSError, ValueError, AttributeError):
+        raise ModelError(f"{meta}: unreadable (not a JSON object)") from None
+    if not isinstance(values, dict):
+        raise ModelError(f"{meta}: 'sampler' must be an object of sampler settings")
+    return values
 
 
 def load_models(name: str = "auto", device: str | torch.device = "auto", dtype: str = "auto",

@@ -1,5 +1,6 @@
 """Dynamic merge (the paper's Eq. 5): per-view textures blended by their view weights raised to exp(t); and the
-two-band merge beyond the paper (`surface_interior`, `split_bands`, `band_merge`), which takes fine pattern from the best view."""
+two-band merge beyond the paper (`surface_interior`, `split_bands` or `band_images`, `band_merge`), which takes
+fine pattern from the best view."""
 from __future__ import annotations
 
 import math
@@ -71,8 +72,16 @@ def split_bands(images: torch.Tensor, interior: torch.Tensor, sigma_px: float) -
         interior: (N, H, W) bool, from `surface_interior` with the same sigma_px.
         sigma_px: the blur's standard deviation, pixels (rows and columns alike).
     Returns:
-        low, high: (N, H, W, C) each.
+        low, high: (N, H, W, C) each (views of one `band_images` buffer).
     """
+    both = band_images(images, interior, sigma_px)
+    c = images.shape[-1]
+    return both[..., :c], both[..., c:]
+
+
+def band_images(images: torch.Tensor, interior: torch.Tensor, sigma_px: float) -> torch.Tensor:
+    """`split_bands` as one (N, H, W, 2C) tensor, low band then high band, the layout `band_merge` takes after
+    back-projection (so no copy joins them)."""
     r = _radius(sigma_px)
     g = [math.exp(-d * d / (2 * sigma_px * sigma_px)) for d in range(-r, r + 1)]
     total = sum(g)
@@ -89,9 +98,12 @@ def split_bands(images: torch.Tensor, interior: torch.Tensor, sigma_px: float) -
             out.add_(tp.narrow(dim, i, size), alpha=wgt)
         return out
 
+    n, h, w, c = images.shape
     blur = blur_along(blur_along(images.permute(0, 3, 1, 2).contiguous(), 3), 2).permute(0, 2, 3, 1)
-    low = torch.where(interior[..., None], blur, images)
-    return low, images - low
+    both = torch.empty((n, h, w, 2 * c), device=images.device, dtype=images.dtype)
+    both[..., :c] = torch.where(interior[..., None], blur, images)
+    torch.sub(images, both[..., :c], out=both[..., c:])
+    return both
 
 
 def band_merge(values: torch.Tensor, texel: torch.Tensor, weight: torch.Tensor, exponent: float,
@@ -110,7 +122,19 @@ def band_merge(values: torch.Tensor, texel: torch.Tensor, weight: torch.Tensor, 
     Returns:
         data: (num_texels, C); painted: (num_texels,) bool.
     """
+    # The two bands' `dynamic_merge`s, sharing the per-texel maximum and the weight ratios.
     c = values.shape[1] // 2
-    low, painted = dynamic_merge(values[:, :c], texel, weight, exponent, num_texels, gamma)
-    high, _ = dynamic_merge(values[:, c:], texel, weight, max(exponent, detail_exponent), num_texels, gamma)
-    return (low + high).clamp(0, 1) * painted[:, None], painted
+    wmax = torch.zeros(num_texels, device=values.device).scatter_reduce_(0, texel, weight, "amax")
+    ratio = weight / wmax[texel].clamp_min(1e-12)
+    seen = weight > 0
+
+    def merged(band: int, e: float) -> tuple[torch.Tensor, torch.Tensor]:
+        wn = ratio.pow(e) * seen
+        den = torch.zeros(num_texels, device=values.device).index_add_(0, texel, wn)
+        num = torch.zeros((num_texels, c), device=values.device).index_add_(
+            0, texel, values[:, band * c:(band + 1) * c] * wn[:, None])
+        return num / (den + gamma)[:, None], den > 0
+
+    low, painted = merged(0, exponent)
+    high, _ = merged(1, max(exponent, detail_exponent))
+    return (low + high).clamp_(0, 1) * painted[:, None], painted
