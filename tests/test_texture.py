@@ -141,12 +141,12 @@ def test_split_bands_sums_back_and_keeps_edges_out():
     surface[:, :2] = -1
     img = torch.where(surface[..., None] == 1, torch.tensor([0.8, 0.2, 0.1]), torch.tensor([0.1, 0.3, 0.6]))
     interior = surface_interior(surface, 1.5)
-    low, high = split_bands(img, interior, 1.5)
+    low, high = split_bands(img, interior, 1.5).split(3, -1)
     assert torch.allclose(low + high, img, atol=1e-6)
     assert high.abs().max() < 1e-5
     stripes = img.clone()
     stripes[:, :, :16:2] += 0.2
-    low, high = split_bands(stripes, interior, 1.5)
+    low, high = split_bands(stripes, interior, 1.5).split(3, -1)
     assert torch.allclose(low + high, stripes, atol=1e-6)
     assert high[:, 6:28, 4:12].abs().mean() > 0.05                      # inside instance 0: its pattern
     assert high[:, :, 13:].abs().max() < 1e-5 and high[:, :5].abs().max() < 1e-5   # near the edges: nothing

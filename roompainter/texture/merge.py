@@ -1,6 +1,6 @@
 """Dynamic merge (the paper's Eq. 5): per-view textures blended by their view weights raised to exp(t); and the
-two-band merge beyond the paper (`surface_interior`, `split_bands` or `band_images`, `band_merge`), which takes
-fine pattern from the best view."""
+two-band merge beyond the paper (`surface_interior`, `split_bands`, `band_merge`), which takes fine pattern from
+the best view."""
 from __future__ import annotations
 
 import math
@@ -58,8 +58,9 @@ def surface_interior(surface: torch.Tensor, sigma_px: float) -> torch.Tensor:
     return (hi == lo)[:, 0]
 
 
-def split_bands(images: torch.Tensor, interior: torch.Tensor, sigma_px: float) -> tuple[torch.Tensor, torch.Tensor]:
-    """Split view images into a low band (a Gaussian blur) and a high band (the rest: low + high = images).
+def split_bands(images: torch.Tensor, interior: torch.Tensor, sigma_px: float) -> torch.Tensor:
+    """Split view images into a low band (a Gaussian blur) and a high band (the rest: low + high = images),
+    returned side by side as channels, the layout `band_merge` takes after back-projection.
 
     Off the `interior` (`surface_interior`), i.e. within 2 sigma of a change of surface (an instance's
     silhouette, the edge between two instances, the image border), the low band is the image itself and the
@@ -72,16 +73,8 @@ def split_bands(images: torch.Tensor, interior: torch.Tensor, sigma_px: float) -
         interior: (N, H, W) bool, from `surface_interior` with the same sigma_px.
         sigma_px: the blur's standard deviation, pixels (rows and columns alike).
     Returns:
-        low, high: (N, H, W, C) each (views of one `band_images` buffer).
+        (N, H, W, 2C): the low band's C channels, then the high band's.
     """
-    both = band_images(images, interior, sigma_px)
-    c = images.shape[-1]
-    return both[..., :c], both[..., c:]
-
-
-def band_images(images: torch.Tensor, interior: torch.Tensor, sigma_px: float) -> torch.Tensor:
-    """`split_bands` as one (N, H, W, 2C) tensor, low band then high band, the layout `band_merge` takes after
-    back-projection (so no copy joins them)."""
     r = _radius(sigma_px)
     g = [math.exp(-d * d / (2 * sigma_px * sigma_px)) for d in range(-r, r + 1)]
     total = sum(g)

@@ -25,7 +25,7 @@ from ..cameras import Camera
 from ..config import TextureConfig
 from ..render.buffers import GBuffers, TexelMap
 from ..render.texturing import TextureSet, bilinear_taps, gather_bilinear, texel_offsets
-from .merge import band_images, band_merge, dynamic_merge, surface_interior
+from .merge import band_merge, dynamic_merge, split_bands, surface_interior
 
 
 @dataclass
@@ -193,7 +193,7 @@ class Projector:
 
     def merge(self, images: torch.Tensor, exponent: float) -> tuple[TextureSet, torch.Tensor]:
         """R^-1 of every view, then the dynamic merge (see `merge.dynamic_merge`); with
-        `cfg.detail_exponent` > 0, the two-band merge (`merge.band_images`, `merge.band_merge`; the rig's
+        `cfg.detail_exponent` > 0, the two-band merge (`merge.split_bands`, `merge.band_merge`; the rig's
         `merge.surface_interior` is computed on the first call and kept).
 
         Args:
@@ -206,7 +206,7 @@ class Projector:
         if self.cfg.detail_exponent > 0:
             if self._interior is None:
                 self._interior = surface_interior(self.gb.instance, self.cfg.detail_sigma_px)
-            bands = band_images(images, self._interior, self.cfg.detail_sigma_px)
+            bands = split_bands(images, self._interior, self.cfg.detail_sigma_px)
             data, painted = band_merge(self.back_project(bands), tx.texel, tx.weight,
                                        exponent, self.cfg.detail_exponent, self.num_texels, self.cfg.gamma)
         else:
