@@ -1,0 +1,79 @@
+"""The pipeline's behaviour pinned: the sample room painted with `tiny` at a fixed seed and small settings, and
+one edit of it, give the textures and metrics.json values recorded in tests/data/behaviour.json (timings,
+fingerprints, memory and absolute paths aside).
+
+A refactor keeps behaviour, so this test must pass unchanged across one. A change that is meant to change
+results (a new default, a fixed bug) regenerates the record, and says why in its commit:
+
+    python tests/test_behaviour.py --write
+
+Every setting that a default change could move (merge, feather, phase boundaries) is pinned for `tiny`, so
+that record holds the algorithms, not the defaults. The `demo` paint runs on what the demo model is given by
+default (its profile), so it holds that the profile keeps the settings the demo model was measured with.
+"""
+import hashlib
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+from test_edit import edit
+from test_pipeline import metrics, paint
+
+RECORD = Path(__file__).resolve().parent / "data" / "behaviour.json"
+PINNED = ["--seed", "7", "--steps", "6", "--set", "texture.detail_exponent=32", "--set",
+          "texture.border_feather_px=8", "--set", "sampler.phase_reference_res=1024", "--set", "sampler.mvis.first_end=0.9",
+          "--set", "rigs.global_.views=3", "--set", "rigs.room.views=3", "--set", "rigs.furniture.views=3"]
+VIEWS = ["--set", "rigs.global_.views=3", "--set", "rigs.room.views=3", "--set", "rigs.furniture.views=3"]
+DEMO = ["--model", "demo", "--seed", "7", "--steps", "6", *VIEWS]
+EDIT = ["--instance", "double_bed", "--seed", "9", "--strength", "0.6"]
+# Values that differ between two identical runs (or two folders), or that name the config's structure.
+UNSTABLE = {"fingerprint", "time_s", "peak_mem_bytes", "profile_s", "time_breakdown", "edit_source", "source",
+            "stage1_nfe_source"}
+
+
+def _stable(v):
+    if isinstance(v, dict):
+        return {k: _stable(x) for k, x in v.items() if k not in UNSTABLE}
+    if isinstance(v, list):
+        return [_stable(x) for x in v]
+    return v
+
+
+def capture(run: Path) -> dict:
+    """What a run's behaviour is: each final texture's pixels (sha256) and its metrics.json values."""
+    tex = {p.name: hashlib.sha256(np.asarray(Image.open(p)).tobytes()).hexdigest()
+           for p in sorted((run / "textures").glob("*.png"))}
+    st1 = {p.name: hashlib.sha256(np.asarray(Image.open(p)).tobytes()).hexdigest()
+           for p in sorted((run / "stage1" / "textures").glob("*.png"))}
+    return {"textures": tex, "stage1_textures": st1, "metrics": _stable(metrics(run))}
+
+
+def run_both(root: Path) -> dict:
+    src = root / "paint"
+    paint(src, *PINNED)
+    edit(src, *EDIT, "--out", str(root / "edit"))
+    paint(root / "demo", *DEMO)
+    return {"paint": capture(src), "edit": capture(root / "edit"), "demo": capture(root / "demo")}
+
+
+def test_paint_and_edit_match_the_recorded_behaviour(tmp_path):
+    want = json.loads(RECORD.read_text())
+    got = run_both(tmp_path)
+    for what in ("paint", "edit", "demo"):
+        assert got[what]["textures"] == want[what]["textures"], what
+        assert got[what]["stage1_textures"] == want[what]["stage1_textures"], what
+        # Only keys the record has: new metrics may be added freely, none may change value.
+        for k, v in want[what]["metrics"].items():
+            assert got[what]["metrics"].get(k) == v, (what, k)
+
+
+if __name__ == "__main__" and "--write" in sys.argv:
+    import tempfile
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    with tempfile.TemporaryDirectory() as d:
+        RECORD.write_text(json.dumps(run_both(Path(d)), indent=1, sort_keys=True) + "\n")
+    print(f"wrote {RECORD}")
