@@ -53,8 +53,8 @@ SUMMARY_METRICS = ("model", "device", "novel_view_unpainted", "coverage_stage1",
 
 
 @dataclass
-class Job:
-    """One row of a batch: a scene, a prompt and their settings. Paths are absolute."""
+class PaintJob:
+    """One paint row of a batch: a scene, a prompt and their settings. Paths are absolute."""
 
     id: str
     scene: str | None                 # None = the built-in sample room
@@ -65,10 +65,25 @@ class Job:
     future_dir: str | None = None
     overrides: list[str] = field(default_factory=list)
     source: str = ""                  # where the row came from, for error messages
-    instance_prompts: dict[str, str] = field(default_factory=dict)   # paint jobs: instance name -> own text
-    edit: str | None = None           # edit jobs: the finished run folder to edit (absolute)
-    instances: list[str] = field(default_factory=list)   # edit jobs: the instances to repaint
-    strength: float = 1.0             # edit jobs
+    instance_prompts: dict[str, str] = field(default_factory=dict)   # instance name -> own text
+
+
+@dataclass
+class EditJob:
+    """One edit row of a batch: a finished run folder and the instances to repaint in it."""
+
+    id: str
+    edit: str                         # the finished run folder to edit (absolute)
+    instances: list[str] = field(default_factory=list)
+    prompt: str | None = None
+    seed: int | None = None
+    strength: float = 1.0
+    overrides: list[str] = field(default_factory=list)
+    source: str = ""
+    model: str | None = None          # edits always use the model of the run they edit
+
+
+Job = PaintJob | EditJob
 
 
 @dataclass
@@ -166,13 +181,13 @@ def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
             strength = float(opt("strength") if opt("strength") is not None else 1.0)
         except (TypeError, ValueError):
             raise RoomPainterError(f"{where}: strength '{opt('strength')}' is not a number") from None
-        return Job(id=str(opt("id") or f"{index:03d}_edit_{slug(src.name)}"), scene=None, prompt=opt("prompt"),
-                   seed=seed, overrides=overrides, source=where, edit=str(src), instances=[str(n) for n in names],
-                   strength=strength)
+        return EditJob(id=str(opt("id") or f"{index:03d}_edit_{slug(src.name)}"), edit=str(src),
+                       instances=[str(n) for n in names], prompt=opt("prompt"), seed=seed, strength=strength,
+                       overrides=overrides, source=where)
     scene = _scene_path(row.get("scene"), base)
     name = Path(scene).stem if scene else "sample"
     fd = opt("future_dir")
-    return Job(id=str(opt("id") or f"{index:03d}_{slug(name)}"), scene=scene, prompt=opt("prompt"),
+    return PaintJob(id=str(opt("id") or f"{index:03d}_{slug(name)}"), scene=scene, prompt=opt("prompt"),
                room=opt("room"), seed=seed, model=opt("model"),
                future_dir=str((base / fd).resolve()) if fd else None, overrides=overrides, source=where,
                instance_prompts=prompts)
@@ -222,8 +237,8 @@ def shorthand_jobs(scenes: str, template: str, styles: list[str], overrides: lis
     for f in files:
         for s in styles:
             jid = slug(Path(f).stem) + (f"-{slug(s)}" if s else "")
-            jobs.append(Job(id=jid, scene=str(Path(f).resolve()), prompt=template.replace("{style}", s),
-                            overrides=list(overrides or []), source=f"{f} ({s or 'no style'})"))
+            jobs.append(PaintJob(id=jid, scene=str(Path(f).resolve()), prompt=template.replace("{style}", s),
+                                 overrides=list(overrides or []), source=f"{f} ({s or 'no style'})"))
     _check_ids(jobs)
     return jobs
 
@@ -238,39 +253,28 @@ def _check_ids(jobs: list[Job]) -> None:
         seen[j.id] = j.source
 
 
-def _edit_options(job: Job, out: Path, device: str):
-    from .editing import EditOptions
-    return EditOptions(instances=list(job.instances), prompt=job.prompt, seed=job.seed, strength=job.strength,
-                       out=str(out / job.id), quiet=True, device=device)
+def job_plan(base: Config, job: Job, out: Path, device: str = "auto", models=None):
+    """The job's plan (plan.plan): a paint job's config is the batch's with the row's keys; an edit job's is
+    the edited run's, with the edit."""
+    from .plan import EditOptions, RunOptions, plan
 
-
-def job_config(base: Config, job: Job, out: Path | None = None, device: str = "auto") -> Config:
-    """A paint job's config (the batch's, with the row's keys), or an edit job's (the edited run's, with
-    the edit)."""
-    if job.edit:
-        from .editing import plan_edit
-        return plan_edit(Path(job.edit), _edit_options(job, out or Path("."), device))[0]
-    # A deep copy keeps which keys the batch's config file gave (Config.given), which the model's defaults respect.
-    cfg = copy.deepcopy(base).override(job.overrides).set_run(job.prompt, job.seed, job.model)
+    if isinstance(job, EditJob):
+        return plan(None, EditOptions(source=job.edit, instances=list(job.instances), prompt=job.prompt,
+                                      seed=job.seed, strength=job.strength, out=str(out / job.id), quiet=True,
+                                      device=device), models)
+    # A deep copy keeps which keys the batch's config file gave (Config.given), which the model's profile respects.
+    cfg = copy.deepcopy(base).override(job.overrides, source="manifest")
+    cfg.override([f"{k}={v}" for k, v in (("prompt", job.prompt), ("seed", job.seed), ("model.name", job.model))
+                  if v is not None], source="manifest")
     cfg.instance_prompts.update(job.instance_prompts)
-    from .pipeline import model_defaults
-    model_defaults(cfg, device)
-    return cfg
-
-
-def _options(job: Job, out: Path, device: str):
-    from .pipeline import RunOptions
-    if job.edit:
-        from .editing import plan_edit
-        return plan_edit(Path(job.edit), _edit_options(job, out, device))[1]
-    return RunOptions(scene=job.scene, room=job.room, future_dir=job.future_dir, out=str(out / job.id), quiet=True,
-                      device=device)
+    return plan(cfg, RunOptions(scene=job.scene, room=job.room, future_dir=job.future_dir, out=str(out / job.id),
+                                quiet=True, device=device), models)
 
 
 def _input_key(job: Job, cfg: Config) -> str:
     """What a failure on bad input depends on: the job, its config and the scene file's state."""
     st = None
-    if job.scene:
+    if isinstance(job, PaintJob) and job.scene:
         try:
             s = os.stat(job.scene)
             st = (s.st_size, s.st_mtime_ns)
@@ -284,25 +288,27 @@ def _failure_path(out: Path, job: Job) -> Path:
     return out / ".batch" / f"{job.id}.failed.json"
 
 
-def job_state(job: Job, out: Path, base: Config, device: str = "auto") -> tuple[str, dict | None]:
-    """('done', metrics) | ('failed', failure record: bad input, unchanged since) | ('pending', None)."""
-    from .pipeline import RunFolder
+def job_state(job: Job, out: Path, base: Config, device: str = "auto"):
+    """('done', metrics, plan) | ('failed', failure record: bad input, unchanged since, plan or None) |
+    ('pending', None, plan or None)."""
+    from .runs import is_finished, read_metrics
+
     try:
-        cfg = job_config(base, job, out, device)
+        p = job_plan(base, job, out, device)
     except RoomPainterError:
-        cfg = None
-    if cfg is not None:
-        try:
-            if RunFolder(out / job.id, cfg, _options(job, out, device)).complete:
-                return "done", json.loads((out / job.id / "metrics.json").read_text())
-        except RoomPainterError:      # the scene is missing or unreadable: not done
-            pass
+        p = None
+    if p is not None and is_finished(p.out, fingerprint=p.fingerprint):
+        return "done", read_metrics(p.out), p
     f = _failure_path(out, job)
     if f.exists():
-        rec = json.loads(f.read_text())
-        if rec.get("kind") == "input" and (cfg is None or rec.get("key") == _input_key(job, cfg)):
-            return "failed", rec
-    return "pending", None
+        try:
+            rec = json.loads(f.read_text())
+        except (OSError, UnicodeDecodeError, ValueError):
+            rec = None
+        if isinstance(rec, dict) and rec.get("kind") == "input" and \
+                (p is None or rec.get("key") == _input_key(job, p.cfg)):
+            return "failed", rec, p
+    return "pending", None, p
 
 
 # -- running one job (in a worker) -------------------------------------------------------------------------
@@ -320,24 +326,23 @@ def _models_for(cfg: Config, device: str):
     return m, True
 
 
-def run_job(job: Job, out: str | Path, base: Config, device: str = "auto", reraise: tuple = ()) -> dict:
+def run_job(job: Job, out: str | Path, base: Config, device: str = "auto", reraise: tuple = (), planned=None) -> dict:
     """Run one job (resuming its folder). Never raises (but the `reraise` types): returns {"status": "done" |
-    "failed", ...}. `base` travels to a worker whole (pickled), so it keeps which keys its file gave."""
-    from .pipeline import paint
+    "failed", ...}. `base` travels to a worker whole (pickled), so it keeps which keys its file gave.
+    `planned`: the job's plan made by the batch, used where it was made for this worker's device."""
+    from .devices import resolve_device
+    from .pipeline import run
 
     out = Path(out)
     t0 = time.perf_counter()
     res = {"id": job.id, "pid": os.getpid(), "models_loaded": False}
     try:
-        cfg = job_config(base, job, out, device)
-        models, loaded = _models_for(cfg, device)
+        p = planned
+        if p is None or p.device != resolve_device(device):
+            p = job_plan(base, job, out, device)
+        models, loaded = _models_for(p.cfg, device)
         res["models_loaded"] = loaded
-        if job.edit:
-            from .editing import edit
-            metrics = edit(job.edit, _edit_options(job, out, device), models=models)
-        else:
-            metrics = paint(cfg, _options(job, out, device), models=models)
-        res.update(status="done", metrics=metrics)
+        res.update(status="done", metrics=run(p, models))
     except (SceneError, ConfigError) as e:    # bad input: rerunning cannot help until it changes
         res.update(status="failed", kind="input", error=str(e))
     except RoomPainterError as e:
@@ -374,14 +379,14 @@ def _timed_out(job: Job, limit: float, t: float) -> dict:
             "error": f"timed out after {limit:g} s (--job-timeout); stopped"}
 
 
-def _run_with_alarm(job: Job, out: Path, base: Config, device: str, limit: float | None) -> dict:
+def _run_with_alarm(job: Job, out: Path, base: Config, device: str, limit: float | None, planned=None) -> dict:
     """run_job in this process, stopped by SIGALRM after `limit` seconds (the main thread only; a single
     native call that never returns is stopped when it does)."""
     import signal
     import threading
 
     if not limit or threading.current_thread() is not threading.main_thread() or not hasattr(signal, "SIGALRM"):
-        return run_job(job, out, base, device)
+        return run_job(job, out, base, device, planned=planned)
 
     def alarm(signum, frame):
         raise JobTimeout()
@@ -390,7 +395,7 @@ def _run_with_alarm(job: Job, out: Path, base: Config, device: str, limit: float
     signal.setitimer(signal.ITIMER_REAL, limit)
     t0 = time.perf_counter()
     try:
-        return run_job(job, out, base, device, reraise=(JobTimeout,))
+        return run_job(job, out, base, device, reraise=(JobTimeout,), planned=planned)
     except JobTimeout:
         return _timed_out(job, limit, time.perf_counter() - t0)
     finally:
@@ -407,6 +412,7 @@ class _Runner:
         self.pending: dict = {}
         self.started: dict = {}           # Ray ref -> when it was submitted (its time limit counts from there)
         self.queue: list[Job] = []
+        self.plans: dict = {}             # job id -> its plan, made once by the batch
         if opts.use_ray:
             try:
                 import ray
@@ -432,7 +438,7 @@ class _Runner:
         if self.ray is None:
             self.queue.append(job)
         else:
-            ref = self.task.remote(job, str(self.out), self.base, self.opts.device)
+            ref = self.task.remote(job, str(self.out), self.base, self.opts.device, planned=self.plans.get(job.id))
             self.pending[ref] = job
             self.started[ref] = time.perf_counter()
 
@@ -446,7 +452,7 @@ class _Runner:
             if self.ray is None:
                 job = self.queue.pop(0)
                 yield job, _run_with_alarm(job, self.out, self.base, self.opts.device,
-                                           job_timeout(job, self.base, self.opts))
+                                           job_timeout(job, self.base, self.opts), self.plans.get(job.id))
                 continue
             ready, _ = self.ray.wait(list(self.pending), num_returns=1, timeout=1.0)
             now = time.perf_counter()
@@ -482,9 +488,10 @@ def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions
     out = Path(out).resolve()
     out.mkdir(parents=True, exist_ok=True)
     rows: dict[str, dict] = {}
+    plans: dict = {}
     todo = []
     for job in jobs:
-        state, info = job_state(job, out, base, opts.device)
+        state, info, plans[job.id] = job_state(job, out, base, opts.device)
         if state == "done":
             rows[job.id] = _row(job, "done", info, ran=False)
         elif state == "failed" and not opts.retry_failed:
@@ -500,6 +507,7 @@ def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions
         return [rows[j.id] for j in jobs]
 
     runner = _Runner(out, base, opts)
+    runner.plans = plans
     attempts = {j.id: 0 for j in todo}
     failed = finished = 0
     t0 = time.perf_counter()
@@ -529,10 +537,8 @@ def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions
                 failed += 1
                 rec = {"error": res.get("error", ""), "kind": res.get("kind", "error"),
                        "attempts": attempts[job.id], "traceback": res.get("traceback", "")}
-                try:
-                    rec["key"] = _input_key(job, job_config(base, job))
-                except RoomPainterError:
-                    pass
+                if plans.get(job.id) is not None:
+                    rec["key"] = _input_key(job, plans[job.id].cfg)
                 atomic_write(_failure_path(out, job), json.dumps(rec, indent=2))
                 rows[job.id] = _row(job, "failed", None, ran=True, error=rec["error"], attempts=attempts[job.id],
                                     time_s=res.get("time_s"), res=res)
@@ -563,7 +569,9 @@ def _row(job: Job, status: str, metrics: dict | None, ran: bool, error: str = ""
          time_s: float | None = None, res: dict | None = None) -> dict:
     m = metrics or {}
     t = m.get("time_s", {}).get("total") if isinstance(m.get("time_s"), dict) else None
-    row = {"job": job.id, "scene": job.scene or (f"edit of {job.edit}" if job.edit else "sample"), "room": job.room or "", "prompt": job.prompt or "",
+    edit = isinstance(job, EditJob)
+    row = {"job": job.id, "scene": f"edit of {job.edit}" if edit else job.scene or "sample",
+           "room": "" if edit else job.room or "", "prompt": job.prompt or "",
            "seed": job.seed if job.seed is not None else m.get("seed", ""), "status": status,
            "ran": "yes" if ran else "no", "attempts": attempts,
            "time_s": round(float(time_s if time_s is not None else (t or 0.0)), 2), "error": error}

@@ -115,11 +115,6 @@ class Rig:
         n = len(self.cameras)
         return all(sorted(r) == list(range(n)) for r in self.related)
 
-    def with_views(self, cameras: list["Camera"]) -> "Rig":
-        """This rig plus `cameras`, every view related to every other (as in the stage-2 rigs)."""
-        cams = list(self.cameras) + list(cameras)
-        return Rig(self.name, cams, _all_related(len(cams)), instance=self.instance)
-
 
 def _ring_related(n: int, k: int) -> list[list[int]]:
     out = []
@@ -165,11 +160,11 @@ class _Occluder:
     front of that box.
     """
 
-    def __init__(self, scene: Scene, exclude: str | None = None, furniture: bool = True):
+    def __init__(self, scene: Scene, furniture: bool = True):
         rf = scene.room_frame
         self.tris = None if rf is None else rf.vertices[rf.faces].astype(np.float64)
         # furniture=False: walls only (the room frame's decoupled rig, where no furniture is drawn).
-        self.boxes = [i.bbox.astype(np.float64) for i in scene.furniture if i.name != exclude] if furniture else []
+        self.boxes = [i.bbox.astype(np.float64) for i in scene.furniture] if furniture else []
 
     def free_distance(self, origin: np.ndarray, d: np.ndarray, dist: float, margin: float) -> float:
         """How far (<= dist) a camera may stand from `origin` along unit `d`."""
@@ -248,43 +243,42 @@ def global_rig(scene: Scene, cfg: RigsConfig | None = None, res: int = 512) -> R
     return Rig("global", cams, _ring_related(g.views, g.neighbours))
 
 
-def room_rig(scene: Scene, cfg: RigsConfig | None = None, res: int = 512, decoupled: bool = True) -> Rig:
+def room_rig(scene: Scene, cfg: RigsConfig | None = None, res: int = 512) -> Rig:
     """Stage 2 for the room frame: the global placement with N = 12 and FOV 80 degrees; all views related.
 
-    `decoupled` (the paper's stage 2, the room frame rendered alone): cameras keep out of the walls only;
-    otherwise (stage2.context = "scene") they keep out of the furniture's boxes too, as stage 1's do.
+    The room frame is rendered alone (the paper's decoupled stage 2), so the cameras keep out of the walls
+    only, not out of the furniture's boxes as stage 1's do.
     """
     cfg = cfg or RigsConfig()
     r: RoomRigConfig = cfg.room
-    cams = _circle_rig(scene, r.views, r.radius_fraction, r.fov_deg, r.height_fraction, cfg, res,
-                       furniture=not decoupled)
+    cams = _circle_rig(scene, r.views, r.radius_fraction, r.fov_deg, r.height_fraction, cfg, res, furniture=False)
     rf = scene.room_frame
     return Rig("room", cams, _all_related(r.views), instance=rf.name if rf is not None else None)
 
 
-def furniture_rig(scene: Scene, inst: Instance, cfg: RigsConfig | None = None, res: int = 512,
-                  decoupled: bool = True) -> Rig:
+def piece_front(scene: Scene, inst: Instance) -> np.ndarray:
+    """The unit horizontal direction (3,) a furniture piece faces: its `front` (3D-FRONT pieces carry one),
+    else towards the room centre (a wardrobe or a desk stands with its back to a wall). The furniture rig's
+    first camera stands on this side, and the stage-2 prompts' view words are measured from it."""
+    if inst.front is not None:
+        return inst.front
+    to_room = (scene.room_bounds.mean(0) - inst.center) * np.array([1.0, 0.0, 1.0])
+    n = np.linalg.norm(to_room)
+    return to_room / n if n > 1e-6 else np.array([0.0, 0.0, 1.0])
+
+
+def furniture_rig(scene: Scene, inst: Instance, cfg: RigsConfig | None = None, res: int = 512) -> Rig:
     """Stage 2 for one furniture piece: N = 9 cameras around it at 0.95 x its bounding-box diagonal.
 
-    The ring views sit at `ring_elevation_deg` starting in front of the piece (its `front`, else facing the
-    room centre); the last `top_views` look down on it.
-
-    `decoupled` (the paper's stage 2: the piece is rendered alone): every camera stands at exactly that
-    distance from the piece's centre, looking at it with `fov_deg`; nothing can block it.
-    Otherwise (stage2.context = "scene", rendered inside the furnished room) a camera that would leave the
-    room (or go below the floor) or stand in another piece is moved back along its line of sight or re-aimed,
-    and its field of view widens so that the piece's bounding sphere still fits (up to `max_fov_deg`).
-    Nothing is skipped.
+    The ring views sit at `ring_elevation_deg` starting in front of the piece (`piece_front`); the last
+    `top_views` look down on it. The piece is rendered alone (the paper's decoupled stage 2), so every camera
+    stands at exactly that distance from the piece's centre, looking at it with `fov_deg`; nothing can block it.
     """
     cfg = cfg or RigsConfig()
     fc: FurnitureRigConfig = cfg.furniture
     center = inst.center
-    radius_obj = inst.diagonal / 2
     dist = max(fc.distance_factor * inst.diagonal, 1e-3)
-    front = inst.front
-    if front is None:
-        to_room = (scene.room_bounds.mean(0) - center) * np.array([1.0, 0.0, 1.0])
-        front = to_room / np.linalg.norm(to_room) if np.linalg.norm(to_room) > 1e-6 else np.array([0, 0, 1.0])
+    front = piece_front(scene, inst)
     base_az = np.arctan2(front[0], front[2])
     n_top = min(fc.top_views, fc.views)
     n_ring = fc.views - n_top
@@ -300,89 +294,6 @@ def furniture_rig(scene: Scene, inst: Instance, cfg: RigsConfig | None = None, r
     def unit(a, e):
         return np.array([np.cos(e) * np.sin(a), np.sin(e), np.cos(e) * np.cos(a)])
 
-    if decoupled:
-        cams = [Camera(center + dist * unit(a, e), center.astype(np.float64), float(np.radians(fc.fov_deg)), res,
-                       res, near=cfg.near, far=cfg.far) for a, e in dirs]
-        return Rig("furniture", cams, _all_related(fc.views), instance=inst.name)
-
-    bounds = scene.room_bounds if scene.room_frame is not None else None
-    occ = _Occluder(scene, exclude=inst.name)
-    lo, hi = inst.bbox.astype(np.float64)
-
-    def free(d):
-        t = dist if bounds is None else _inside_distance(center, d, dist, bounds, cfg.wall_margin)
-        return occ.free_distance(center, d, t, cfg.wall_margin)
-
-    def exit_distance(d):
-        """How far along d the camera must be to stand outside the piece itself."""
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = np.where(np.abs(d) > 1e-12, np.maximum((lo - center) / d, (hi - center) / d), np.inf)
-        return float(np.min(t)) + cfg.wall_margin
-
-    cams = []
-    for a, e in dirs:
-        # A view whose line of sight is blocked (a wall or another piece close behind) is re-aimed: higher up
-        # first, then a little to either side; the clearest candidate wins. Nothing is dropped.
-        steps = [(0, 0), (0, 0.35), (-0.35, 0), (0.35, 0), (0, 0.7), (-0.35, 0.35), (0.35, 0.35), (0, 1.0)]
-        best = None
-        for da, de in steps:
-            ca, ce = a + da, min(e + de, np.radians(85))
-            d = unit(ca, ce)
-            t = free(d)
-            ok = t >= max(exit_distance(d), 0.6 * dist)
-            score = (ok, t)
-            if best is None or score > best[0]:
-                best = (score, d, t)
-            if ok:
-                break
-        _, d, t = best
-        eye = center + t * d
-        actual = float(t)
-        fov = np.radians(fc.fov_deg)
-        if actual < dist - 1e-6:
-            # Closer than planned: widen the view so the bounding sphere stays in frame.
-            need = 2 * np.arcsin(min(radius_obj / max(actual, 1e-6), 0.999)) * 1.1
-            fov = min(max(fov, need), np.radians(fc.max_fov_deg))
-        cams.append(Camera(eye, center.astype(np.float64), float(fov), res, res, near=cfg.near, far=cfg.far))
+    cams = [Camera(center + dist * unit(a, e), center.astype(np.float64), float(np.radians(fc.fov_deg)), res,
+                   res, near=cfg.near, far=cfg.far) for a, e in dirs]
     return Rig("furniture", cams, _all_related(fc.views), instance=inst.name)
-
-
-def _tangents(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Two unit vectors orthogonal to unit n, the first horizontal where n is not vertical."""
-    h = np.cross(np.array([0.0, 1.0, 0.0]), n)
-    if np.linalg.norm(h) < 1e-3:
-        h = np.array([1.0, 0.0, 0.0])
-    h /= np.linalg.norm(h)
-    v = np.cross(n, h)
-    return h, v / np.linalg.norm(v)
-
-
-def hole_cameras(scene: Scene, inst: Instance, targets: list[tuple[np.ndarray, np.ndarray]], cfg: RigsConfig,
-                 fov_y: float, res: int, decoupled: bool = False) -> list[Camera]:
-    """Cameras looking at surface points of `inst` (targets: (point (3,), unit normal (3,)), metres): along
-    each normal and tilted four ways from it by 40 and 70 degrees (70 sees under and between furniture).
-
-    Each stands up to `cfg.fill.distance_m` from its target, kept inside the room and out of furniture as the
-    rigs' cameras are; one that cannot stand `cfg.fill.min_distance_m` away is left out (a candidate only).
-    `decoupled` (the instance drawn alone): cameras keep inside the room but not out of the furniture, which
-    is not drawn, and stand at least `cfg.fill.min_height_m` above the floor. (Inside the room, because a camera below the floor or behind a wall would paint surface
-    that no one in the room can see.)
-    """
-    fc = cfg.fill
-    occ = _Occluder(scene, exclude=None if inst.is_room_frame else inst.name, furniture=not decoupled)
-    bounds = scene.room_bounds if scene.room_frame is not None else None
-    cams = []
-    for c, n in targets:
-        h, v = _tangents(n)
-        start = c + 0.01 * n   # off the surface, so the casts do not hit the target's own triangle
-        dirs = [n] + [n + np.tan(np.radians(a)) * s * t for a in (40.0, 70.0) for t in (h, v) for s in (1, -1)]
-        for d in dirs:
-            d = d / np.linalg.norm(d)
-            t = fc.distance_m
-            if bounds is not None:
-                t = _inside_distance(start, d, t, bounds, cfg.wall_margin)
-            t = occ.free_distance(start, d, t, cfg.wall_margin)
-            low = decoupled and bounds is not None and start[1] + t * d[1] < bounds[0, 1] + fc.min_height_m
-            if t >= fc.min_distance_m and not low:
-                cams.append(Camera(start + t * d, c, fov_y, res, res, near=cfg.near, far=cfg.far))
-    return cams

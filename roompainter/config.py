@@ -80,30 +80,6 @@ class FurnitureRigConfig:
     ring_elevation_deg: float = 25.0  # all views but the top ones sit on a ring at this elevation
     top_views: int = 1                # views looking down on the piece
     top_elevation_deg: float = 70.0
-    # stage2.context = "scene" only: a camera moved closer (to stay inside the room) widens up to this
-    max_fov_deg: float = 100.0
-
-
-@dataclass
-class FillViewsConfig:
-    """Stage 2 extra views (not in the paper): the paper's rigs leave some surface that no view sees (floor
-    behind furniture, the reveals of doors and windows); up to `max_views` cameras aimed at those holes join
-    an instance's rig, chosen greedily by how much unseen surface each one sees."""
-
-    max_views: int = 4                # per instance; 0 = the paper's rigs exactly
-    # The stage-2 contexts (stage2.context) whose rigs get fill views. Decoupled ("instance"), the paper's rigs
-    # alone reach the unpainted-pixel target on the sample room and fill views change nothing measurable on
-    # the real rooms (benchmarks/RESULTS.md), so by default only "scene" (0.1's rigs) gets them.
-    contexts: list[str] = field(default_factory=lambda: ["scene"])
-    min_gain_m2: float = 0.1          # stop when the best view sees less than this much unseen surface, m^2
-    targets: int = 12                 # hole clusters a candidate can aim at
-    cluster_m: float = 0.5            # hole texels are grouped in cubes of this side, metres
-    distance_m: float = 1.5           # candidates stand up to this far from the hole they look at, metres
-    min_distance_m: float = 0.3       # ... and at least this far (closer views see too little)
-    # stage2.context = "instance": candidates stand at least this high above the floor. Lower ones look at the
-    # undersides of beds and tables, which no one standing in the room sees. ("scene" keeps 0.1's candidates.)
-    min_height_m: float = 0.5
-    select_res: int = 128             # resolution of the candidate views used for the choice, pixels
 
 
 @dataclass
@@ -111,7 +87,6 @@ class RigsConfig:
     global_: GlobalRigConfig = field(default_factory=GlobalRigConfig)
     room: RoomRigConfig = field(default_factory=RoomRigConfig)
     furniture: FurnitureRigConfig = field(default_factory=FurnitureRigConfig)
-    fill: FillViewsConfig = field(default_factory=FillViewsConfig)
     wall_margin: float = 0.05         # cameras stay this far inside the room's bounds, metres
     near: float = 0.02                # clip planes, metres
     far: float = 100.0
@@ -132,17 +107,16 @@ class TextureConfig:
     exp_start: float = 1.0            # dynamic-merge exponent at the first sampling step ...
     exp_end: float = 6.0              # ... rising linearly to this at the last
     gamma: float = 1e-6               # keeps the merge finite where no view sees a texel
-    # Two-band merge (not in the paper, which merges whole views with exp(t)): each view is split into a blur
-    # of detail_sigma_px pixels and the fine rest; the blur merges with exp(t) as above, the fine rest with
-    # max(exp(t), detail_exponent), i.e. from the best-facing view almost alone, so fine pattern the views
-    # draw out of step is not averaged away (texture/merge.py `band_merge`; measured against the paper's
-    # merge in benchmarks/RESULTS.md "demo_merge"). 0 = the paper's one-band merge.
-    detail_exponent: float = 32.0
+    # Two-band merge (beyond the paper, which merges whole views with exp(t)): each view is split into a blur
+    # of detail_sigma_px pixels and the fine rest; the blur merges with exp(t), the fine rest with
+    # max(exp(t), detail_exponent), i.e. from the best-facing view almost alone (texture/merge.py
+    # `band_merge`). Tuned on the demo model, so only its profile sets it; 0 = the paper's one-band merge.
+    detail_exponent: float = 0.0
     detail_sigma_px: float = 1.5
-    # Merge weights fall linearly over this many pixels to each view's border (not in the paper, whose weights
-    # are the similarity masks alone): decoded images drift in colour at their borders (zero padding), which
-    # drew the frustum edges of the room rig onto floors and ceilings. 0 = the paper's weights.
-    border_feather_px: float = 8.0
+    # Merge weights falling linearly over this many pixels to each view's border (beyond the paper, whose
+    # weights are the similarity masks alone): the demo model's decoded images drift in colour at their
+    # borders. Only the demo profile sets it; 0 = the paper's weights.
+    border_feather_px: float = 0.0
     depth_tolerance: float = 0.01     # a texel is visible when |z_texel - z_buffer| <= this x z_buffer
     pad_radius: int = 8               # unpainted texels this close (texels) to painted ones are filled
     background: tuple[float, float, float] = (0.0, 0.0, 0.0)  # colour where no texture is painted
@@ -161,20 +135,18 @@ class PhaseConfig:
 class SamplerConfig:
     steps: int = 50
     train_timesteps: int = 1000
-    # Classifier-free guidance, linear over the steps (the paper's 10 -> 7, for SDXL). A model folder may
-    # recommend its own pair (roompainter.json "sampler"; the demo model's, measured in benchmarks/RESULTS.md
-    # "demo_guidance"): it replaces these where they are left at the paper's values and not given in a config
-    # file or --set (Config.apply_model_defaults).
+    # Classifier-free guidance, linear over the steps (the paper's 10 -> 7, for SDXL). A model's profile may
+    # recommend its own pair (the demo model's 5 -> 3.5); see Config.apply_profile.
     guidance_start: float = 10.0
     guidance_end: float = 7.0
     controlnet_scale: float = 1.0
     mvis: PhaseConfig = field(default_factory=lambda: PhaseConfig(first_end=0.9))
     mvrs: PhaseConfig = field(default_factory=lambda: PhaseConfig(first_end=0.8))
-    # The view size (px) at which the phase boundaries above hold: the paper's, for SDXL at 1024 px. Views of
-    # another size use the boundaries moved to the same signal-to-noise ratio scaled by (this / size)^2
-    # (sampling/schedule.py `phases_at`): a 256 px view's layout and colours form at smaller t than at 1024 px.
-    # Not in the paper (which only ran 1024 px); 0 keeps the fractions as written at every size.
-    phase_reference_res: int = 1024
+    # The view size (px) at which the phase boundaries above hold. 0 (the paper): the fractions as written at
+    # every size. N > 0 (beyond the paper; the demo model's profile sets 1024): views of another size use the
+    # boundaries moved to the same signal-to-noise ratio scaled by (N / size)^2 (sampling/schedule.py
+    # `phases_at`), since a small view's layout forms at smaller t.
+    phase_reference_res: int = 0
     sigma: float = 0.01               # an instance covering more than this share of a view's pixels is named
     negative_prompt: str = ""
     chunk: int = 8                    # views per UNet batch (x2 for guidance): bounds memory
@@ -191,33 +163,10 @@ class SamplerConfig:
 
 
 @dataclass
-class Stage2Config:
-    """Stage 2 (MVRS): what an instance's rig sees.
-
-    "instance" (the paper's decoupling, section 3.3): each instance is rendered alone, so nothing occludes it,
-    the background is empty, and its cameras stand where the paper puts them. "scene" (RoomPainter 0.1): the
-    rig renders inside the furnished room, with the other pieces as occluders and context; its cameras are
-    kept inside the room and out of furniture, and hole-filling views are added.
-    """
-
-    context: str = "instance"
-
-
-@dataclass
 class ModelConfig:
     name: str = "auto"                # auto, demo, tiny, sdxl, sdxl-small, sd15, sdxl-random, or a local folder
     dtype: str = "auto"               # auto = bf16 on CUDA, fp32 on CPU
     fp16_fix_vae: bool = False
-
-
-@dataclass
-class EditConfig:
-    """Set by `roompainter edit` (empty for a paint run): the finished run this one edits and how."""
-
-    source: str = ""                  # the edited run folder (absolute)
-    instances: list[str] = field(default_factory=list)   # the repainted instances
-    strength: float = 1.0             # 1: regenerate; S < 1: start from the old texture noised to S x T
-    prompt: str = ""                  # --prompt of the edit ("" = the room's style and the category)
 
 
 @dataclass
@@ -233,39 +182,60 @@ class Config:
     render: RenderConfig = field(default_factory=RenderConfig)
     texture: TextureConfig = field(default_factory=TextureConfig)
     sampler: SamplerConfig = field(default_factory=SamplerConfig)
-    stage2: Stage2Config = field(default_factory=Stage2Config)
     model: ModelConfig = field(default_factory=ModelConfig)
-    edit: EditConfig = field(default_factory=EditConfig)
 
     def __post_init__(self) -> None:
-        # Dotted keys given in a config file or an override: a model's recommended defaults never replace them.
-        self._given: set[str] = set()
+        # Dotted key -> where it was given ("file", "--set", or the CLI flag that set it); a model profile's
+        # recommendations never replace them. The keys a profile set are kept apart, in _profile.
+        self._given: dict[str, str] = {}
+        self._profile: set[str] = set()
 
     def given(self, key: str) -> bool:
-        """Whether `key` ("sampler.guidance_start") was set by a config file or an override."""
+        """Whether `key` ("sampler.guidance_start") was set by a config file, an override or a CLI flag."""
         return key in self._given
 
-    def apply_model_defaults(self, values: dict[str, Any]) -> dict[str, Any]:
-        """Take the sampler values a model recommends ({"guidance_start": 4.0, "guidance_end": 3.0}, keys of
-        `sampler`) as a whole: all of them where this config leaves every one at its default and no file or
-        override gave any (so a user's guidance_end never meets a model's guidance_start), else none. Returns
-        what was set, {dotted key: value}. An unknown or ill-typed key raises ConfigError, naming it."""
-        defaults = SamplerConfig()
-        types = _field_types(SamplerConfig)
+    def source(self, key: str) -> str:
+        """Where the value of dotted `key` comes from: "file", "--set", a CLI flag ("--steps"), "profile" (the
+        model's recommendation) or "default"."""
+        return self._given.get(key) or ("profile" if key in self._profile else "default")
+
+    def apply_profile(self, values: dict[str, Any]) -> dict[str, Any]:
+        """Take the values a model's profile recommends ({"sampler.guidance_start": 5.0, ...}, dotted keys) where
+        the user gave nothing: a key (or a group of keys that only make sense together, PROFILE_GROUPS: the
+        guidance pair, the two-band merge) is set when no file, override or flag gave any of it and it is still
+        at its default, else the whole group keeps the config's values (so a user's guidance_end never meets a
+        model's guidance_start). Returns what was set, {dotted key: value}. An unknown or ill-typed key raises
+        ConfigError, naming it."""
+        defaults = Config()
         todo: dict[str, Any] = {}
-        for k, v in values.items():
-            key = f"sampler.{k}"
-            name = _field_name(self.sampler, k, key)
-            if dataclasses.is_dataclass(getattr(defaults, name)):
+        for key, v in values.items():
+            node, leaf = _leaf(self, key)
+            if dataclasses.is_dataclass(getattr(node, leaf)):
                 raise ConfigError(f"config key '{key}' is a section, not a value")
-            todo[name] = _typed(v, types[name], key)
-        # A value already at the recommendation counts as untouched, so applying twice reports the same.
-        if any(self.given(f"sampler.{n}") or getattr(self.sampler, n) not in (getattr(defaults, n), v)
-               for n, v in todo.items()):
-            return {}
-        for name, value in todo.items():
-            setattr(self.sampler, name, value)
-        return {f"sampler.{n}": v for n, v in todo.items()}
+            todo[_canonical(self, key)] = _typed(v, _field_types(type(node))[leaf], key)
+        groups: list[list[str]] = []
+        for key in todo:
+            group = next((g for g in PROFILE_GROUPS if key in g), (key,))
+            members = [k for k in group if k in todo]
+            if members not in groups:
+                groups.append(members)
+        applied: dict[str, Any] = {}
+        for members in groups:
+            # A value already at the recommendation counts as untouched, so applying twice reports the same.
+            if any(self.given(k) or _get(self, k) not in (_get(defaults, k), todo[k]) for k in members):
+                continue
+            for k in members:
+                node, leaf = _leaf(self, k)
+                setattr(node, leaf, todo[k])
+                self._profile.add(k)
+                applied[k] = todo[k]
+        return applied
+
+    def differs_from(self, other: "Config", skip: tuple[str, ...] = ()) -> dict[str, tuple[Any, Any]]:
+        """{dotted key: (this value, other's value)} for every leaf that differs, but the keys under `skip`."""
+        a, b = _flat(self.to_dict()), _flat(other.to_dict())
+        return {k: (a[k], b.get(k)) for k in a if a[k] != b.get(k) and not any(
+            k == s or k.startswith(s + ".") for s in skip)}
 
     # -- serialisation -------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
@@ -275,15 +245,17 @@ class Config:
         Path(path).write_text(json.dumps(self.to_dict(), indent=2) + "\n")
 
     @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> "Config":
+    def from_dict(cls, data: dict[str, Any], saved: bool = False) -> "Config":
+        """The config of `data` (any subset of keys). `saved`: the config.json of a run folder, where keys an
+        earlier version wrote and this one removed (REMOVED) are passed over, so older runs still load."""
         if not isinstance(data, dict):
             raise ConfigError(f"a config must be a table/object of keys (got a {type(data).__name__})")
         cfg = cls()
-        _update(cfg, data, "", cfg._given)
+        _update(cfg, data, "", cfg._given, saved)
         return cfg
 
     @classmethod
-    def load(cls, path: str | Path) -> "Config":
+    def load(cls, path: str | Path, saved: bool = False) -> "Config":
         path = Path(path)
         try:
             text = path.read_text()
@@ -293,7 +265,7 @@ class Config:
             data = tomllib.loads(text) if path.suffix == ".toml" else json.loads(text)
         except (ValueError, tomllib.TOMLDecodeError) as e:
             raise ConfigError(f"{path}: not valid {'TOML' if path.suffix == '.toml' else 'JSON'} ({e})") from None
-        return cls.from_dict(data)
+        return cls.from_dict(data, saved)
 
     def set_run(self, prompt: str | None = None, seed: int | None = None, model: str | None = None) -> "Config":
         """Set what a run paints with (None keeps the current value); returns self."""
@@ -329,8 +301,9 @@ class Config:
             raise ConfigError(f"config key 'atlas.max_size' must be at least atlas.min_size ({self.atlas.min_size})")
         return self
 
-    def override(self, assignments: list[str]) -> "Config":
-        """Apply ``section.key=value`` strings in place (``rigs.global_.views=8``); returns self."""
+    def override(self, assignments: list[str], source: str = "--set") -> "Config":
+        """Apply ``section.key=value`` strings in place (``rigs.global_.views=8``); returns self. `source` says
+        where they came from (a CLI flag that sets a key passes its own name)."""
         for a in assignments:
             if "=" not in a:
                 raise ConfigError(f"override '{a}' is not of the form section.key=value")
@@ -345,7 +318,7 @@ class Config:
             leaf = _field_name(node, leaf, key)
             ftype = _field_types(type(node))[leaf]
             setattr(node, leaf, _coerce(value, ftype, key))
-            self._given.add(".".join([*path, leaf]))
+            self._given[".".join([*path, leaf])] = source
         return self
 
 
@@ -369,7 +342,6 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("render.previews", _at_least(1), "at least 1 (novel_view_unpainted is measured on them)"),
     ("render.preview_res", _at_least(8), "at least 8"),
     ("render.backend", lambda v: v in ("gl", "torch"), "'gl' or 'torch'"),
-    ("stage2.context", lambda v: v in ("instance", "scene"), "'instance' or 'scene'"),
     ("sampler.repaint_threshold", lambda v: 0.0 < v <= 1.0, "in (0, 1]"),
     ("atlas.min_size", _at_least(8), "at least 8"),
     ("atlas.size_multiple", _at_least(1), "at least 1"),
@@ -379,13 +351,9 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("rigs.room.views", _at_least(1), "at least 1"),
     ("rigs.furniture.views", _at_least(1), "at least 1"),
     ("rigs.furniture.top_views", _at_least(0), "at least 0"),
-    ("rigs.fill.max_views", _at_least(0), "at least 0"),
-    ("rigs.fill.contexts", lambda v: set(v) <= {"instance", "scene"}, "a list of 'instance' and 'scene'"),
-    ("rigs.fill.select_res", _at_least(8), "at least 8"),
     ("rigs.global_.fov_deg", _fov, "between 0 and 180 degrees"),
     ("rigs.room.fov_deg", _fov, "between 0 and 180 degrees"),
     ("rigs.furniture.fov_deg", _fov, "between 0 and 180 degrees"),
-    ("rigs.furniture.max_fov_deg", _fov, "between 0 and 180 degrees"),
     ("rigs.near", lambda v: v > 0, "positive"),
     ("texture.pad_radius", _at_least(0), "at least 0"),
     ("texture.gamma", lambda v: v > 0, "positive"),
@@ -393,8 +361,23 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("texture.detail_exponent", _at_least(0), "at least 0"),
     ("texture.detail_sigma_px", lambda v: v > 0, "positive"),
     ("texture.border_feather_px", _at_least(0), "at least 0"),
-    ("edit.strength", lambda v: 0.0 < v <= 1.0, "in (0, 1]"),
 ]
+
+
+# Keys that earlier versions had, and why they went: a config file that still sets one is told so.
+REMOVED = {
+    "stage2": "stage 2 always renders each instance alone, as the paper decouples it (0.3 removed the "
+              "'scene' context, its fill views and camera moves)",
+    "rigs.fill": "the hole-filling views existed only for the removed stage2.context = 'scene'",
+    "rigs.furniture.max_fov_deg": "it applied only to the removed stage2.context = 'scene'",
+    "edit": "an edit's settings are its command's options (recorded in metrics.json 'edits')",
+}
+
+
+def _removed(full: str) -> str | None:
+    parts = full.split(".")
+    return next((REMOVED[".".join(parts[:i])] for i in range(1, len(parts) + 1) if ".".join(parts[:i]) in REMOVED),
+                None)
 
 
 def _field_name(node: Any, name: str, full: str) -> str:
@@ -402,7 +385,49 @@ def _field_name(node: Any, name: str, full: str) -> str:
     for cand in (name, name + "_", name.replace("-", "_")):
         if cand in names:
             return cand
+    why = _removed(full)
+    if why:
+        raise ConfigError(f"config key '{full}' was removed: {why}")
     raise ConfigError(f"unknown config key '{full}'")
+
+
+# Profile keys that apply together or not at all (Config.apply_profile).
+PROFILE_GROUPS = (("sampler.guidance_start", "sampler.guidance_end"),
+                  ("texture.detail_exponent", "texture.detail_sigma_px"))
+
+
+def _leaf(cfg: Any, key: str) -> tuple[Any, str]:
+    """(section object, field name) of dotted `key` ("rigs.global.views" finds rigs.global_.views)."""
+    *parents, leaf = key.split(".")
+    node = cfg
+    for p in parents:
+        node = getattr(node, _field_name(node, p, key))
+    return node, _field_name(node, leaf, key)
+
+
+def _canonical(cfg: Any, key: str) -> str:
+    """Dotted `key` as the config spells it (rigs.global -> rigs.global_)."""
+    *parents, leaf = key.split(".")
+    node, out = cfg, []
+    for p in parents:
+        out.append(_field_name(node, p, key))
+        node = getattr(node, out[-1])
+    return ".".join([*out, _field_name(node, leaf, key)])
+
+
+def _get(cfg: Any, key: str) -> Any:
+    node, leaf = _leaf(cfg, key)
+    return getattr(node, leaf)
+
+
+def _flat(d: dict, prefix: str = "") -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for k, v in d.items():
+        if isinstance(v, dict) and k != "instance_prompts":
+            out.update(_flat(v, f"{prefix}{k}."))
+        else:
+            out[prefix + k] = v
+    return out
 
 
 def _field_types(cls: type) -> dict[str, Any]:
@@ -441,19 +466,22 @@ def _to_dict(obj: Any) -> Any:
     return obj
 
 
-def _update(node: Any, data: dict[str, Any], prefix: str, given: set[str]) -> None:
-    """Set `data`'s keys on `node` (a section at dotted `prefix`), recording each leaf's dotted key in `given`."""
+def _update(node: Any, data: dict[str, Any], prefix: str, given: dict[str, str], saved: bool = False) -> None:
+    """Set `data`'s keys on `node` (a section at dotted `prefix`), recording each leaf's dotted key in `given`;
+    `saved`: pass over removed keys (see Config.from_dict)."""
     types = _field_types(type(node))
     for k, v in data.items():
+        if saved and _removed(prefix + k):
+            continue
         name = _field_name(node, k, prefix + k)
         cur = getattr(node, name)
         if dataclasses.is_dataclass(cur):
             if not isinstance(v, dict):
                 raise ConfigError(f"config key '{prefix}{k}' is a section; give it a table/object")
-            _update(cur, v, f"{prefix}{name}.", given)
+            _update(cur, v, f"{prefix}{name}.", given, saved)
         else:
             setattr(node, name, _typed(v, types[name], prefix + k))
-            given.add(prefix + name)
+            given[prefix + name] = "file"
 
 
 def _typed(v: Any, ftype: Any, key: str) -> Any:

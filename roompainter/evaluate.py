@@ -1,6 +1,6 @@
 """`roompainter eval`: metrics recomputed from saved run folders, and the comparison table.
 
-Model-free metrics come from the run's files alone (textures/, stage1/, instances/, config.json, run.json):
+Model-free metrics come from the run's files alone (runs.load_run: its textures, stage 1, instances, config):
 coverage, unpainted share of the novel views, stage-1 consistency RMSE and the seam score. The CLIP score
 (open_clip ViT-B-32 `laion2b_s34b_b79k`, as SceneTex uses, over the 10 novel views with the holistic prompt)
 and the LAION aesthetic score (its linear head on CLIP ViT-L/14) are computed only when their weights are on
@@ -9,69 +9,17 @@ this machine; otherwise the table says they are unavailable and why. They are ne
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import torch
 
-from .config import Config
-from .errors import DamagedFileError, RoomPainterError
-from .files import read_json, read_npz, read_png
+from .files import read_png
+from .runs import STAGE1_VIEWS, Run, load_run
 
 CLIP_MODEL, CLIP_PRETRAINED = "ViT-B-32", "laion2b_s34b_b79k"
 AESTHETIC_CLIP = ("ViT-L-14", "openai")
 AESTHETIC_FILE = "sa_0_4_vit_l_14_linear.pth"     # LAION-AI/aesthetic-predictor, linear head on ViT-L/14
-
-
-@dataclass
-class Run:
-    root: Path
-    cfg: Config
-    metrics: dict
-    scene: object            # unwrapped Scene
-    textures: object         # final TextureSet (from textures/*.png)
-    painted: torch.Tensor    # (sum T^2,) bool final painted texels
-    painted1: torch.Tensor   # stage 1's
-    textures1: object        # stage 1's TextureSet (seam-padded, float)
-
-
-def load_run(root: str | Path, device: str = "cpu") -> Run:
-    """Read a run folder back: its config, scene (unwrapped as in the run), final textures and painted masks."""
-    from .atlas import unwrap_scene
-    from .export import load_textures
-    from .pipeline import instance_file
-    from .render.texturing import TextureSet
-    from .scene import load_scene
-
-    root = Path(root)
-    for f in ("config.json", "run.json", "metrics.json"):
-        if not (root / f).exists():
-            raise RoomPainterError(f"{root}: not a finished RoomPainter run (no {f})")
-    cfg = Config.load(root / "config.json")
-    meta, metrics = read_json(root / "run.json"), read_json(root / "metrics.json")
-    for name, d in (("run.json", meta), ("metrics.json", metrics)):
-        if not isinstance(d, dict):
-            raise DamagedFileError(f"{root / name}: damaged (not a JSON object)")
-    scene = unwrap_scene(load_scene(meta.get("scene"), cfg.scene, room=meta.get("room"),
-                                    future_dir=meta.get("future_dir")), cfg.atlas)
-    tex = load_textures(root / "textures", scene)
-    z = read_npz(root / "stage1" / "painted.npz", ("painted", "texels"))
-    if len(z["painted"]) != tex.data.shape[0] or z["texels"].shape != tuple(tex.data.shape):
-        raise DamagedFileError(f"{root / 'stage1' / 'painted.npz'}: its texels do not match the run's atlases")
-    painted1 = torch.from_numpy(z["painted"])
-    tex1 = TextureSet(tex.sizes, torch.from_numpy(z["texels"]))
-    painted = painted1.clone()
-    offs = tex.offsets
-    for k, inst in enumerate(scene.instances):
-        p = instance_file(root, k, inst.name)
-        if p.exists():
-            part = read_npz(p, ("painted",))["painted"]
-            if len(part) != offs[k + 1] - offs[k]:
-                raise DamagedFileError(f"{p}: its texels do not match the run's atlas")
-            painted[offs[k]:offs[k + 1]] = torch.from_numpy(part)
-    dev = torch.device(device)
-    return Run(root, cfg, metrics, scene, tex.to(dev), painted.to(dev), painted1.to(dev), tex1.to(dev))
 
 
 def model_free_metrics(run: Run, rast=None) -> tuple[dict, torch.Tensor]:
@@ -95,7 +43,7 @@ def model_free_metrics(run: Run, rast=None) -> tuple[dict, torch.Tensor]:
     out.update(seam_score(img, gb, sizes))
 
     # Stage 1: each view's final image (stage1/views) against the stage-1 texture rendered into it.
-    views = sorted((run.root / "stage1" / "views").glob("view*.png"))
+    views = sorted((run.root / STAGE1_VIEWS).glob("view*.png"))
     if views:
         imgs = torch.from_numpy(np.stack([read_png(v).astype(np.float32) / 255 for v in views]))
         res = imgs.shape[1]

@@ -7,7 +7,6 @@ R resets, Esc or Q quits.
 """
 from __future__ import annotations
 
-import json
 import os
 from pathlib import Path
 
@@ -21,23 +20,16 @@ MODES = ["depth", "normal", "similarity", "instance", "uv", "mask", "texels", "t
 def _load(target: str | None):
     from .atlas import unwrap_scene
     from .config import Config
+    from .runs import is_run_folder, load_run
     from .scene import load_scene
 
-    textures = None
     if target and Path(target).is_dir():
-        run = Path(target)
-        if not (run / "config.json").exists():
-            raise RoomPainterError(f"{run}: not a run folder (no config.json)")
-        cfg = Config.load(run / "config.json")
-        meta = json.loads((run / "run.json").read_text()) if (run / "run.json").exists() else {}
-        scene = load_scene(meta.get("scene"), cfg.scene, room=meta.get("room"), future_dir=meta.get("future_dir"))
-        scene = unwrap_scene(scene, cfg.atlas)
-        from .export import load_textures
-        textures = load_textures(run / "textures", scene)
-    else:
-        cfg = Config()
-        scene = unwrap_scene(load_scene(target, cfg.scene), cfg.atlas)
-    return cfg, scene, textures
+        if not is_run_folder(target):
+            raise RoomPainterError(f"{target}: not a run folder")
+        run = load_run(target)
+        return run.cfg, run.scene, run.textures
+    cfg = Config()
+    return cfg, unwrap_scene(load_scene(target, cfg.scene), cfg.atlas), None
 
 
 def run_viewer(args) -> int:

@@ -95,15 +95,23 @@ def add_config_args(p: argparse.ArgumentParser) -> None:
                    help="override a config value, e.g. --set rigs.global_.views=8 (repeatable)")
 
 
+def apply_flags(cfg: Config, flags) -> Config:
+    """Set config keys from CLI flags, as overrides whose source is the flag: [(dotted key, value or None,
+    "--flag")], None leaving the key as it is."""
+    for key, value, flag in flags:
+        if value is not None:
+            text = ("true" if value else "false") if isinstance(value, bool) else str(value)
+            cfg.override([f"{key}={text}"], source=flag)
+    return cfg
+
+
 def build_config(args: argparse.Namespace) -> Config:
     cfg = Config.load(args.config) if getattr(args, "config", None) else Config()
     cfg.override(getattr(args, "overrides", []) or [])
-    if getattr(args, "up", None):
-        cfg.scene.up = args.up
-    if getattr(args, "scale", None) is not None:
-        cfg.scene.scale = args.scale
-    if getattr(args, "split_components", False):
-        cfg.scene.split_components = True
+    apply_flags(cfg, [("scene.up", getattr(args, "up", None), "--up"),
+                      ("scene.scale", getattr(args, "scale", None), "--scale"),
+                      ("scene.split_components", True if getattr(args, "split_components", False) else None,
+                       "--split-components")])
     return cfg.validate()
 
 

@@ -35,14 +35,13 @@ def _rig(scene, cfg, args):
     kind = args.rig or ("furniture" if args.instance else "global")
     if args.instance and kind != "furniture":
         raise RoomPainterError(f"--instance {args.instance} goes with --rig furniture, not --rig {kind}")
-    decoupled = cfg.stage2.context == "instance"
-    draw = None   # the stage-2 rigs draw their instance alone in the decoupled context, as stage 2 does
+    draw = None   # the stage-2 rigs draw their instance alone, as stage 2 does
     if kind == "global":
         rig = global_rig(scene, cfg.rigs, res)
     elif kind == "room":
-        rig = room_rig(scene, cfg.rigs, res, decoupled=decoupled)
+        rig = room_rig(scene, cfg.rigs, res)
         rf = scene.room_frame
-        if decoupled and rf is not None:
+        if rf is not None:
             draw = [scene.index(rf.name)]
     else:
         name = args.instance or (scene.furniture[0].name if scene.furniture else None)
@@ -53,9 +52,8 @@ def _rig(scene, cfg, args):
         except KeyError:
             raise RoomPainterError(f"{scene.source}: no instance '{name}' (instances: "
                                    f"{', '.join(scene.names)})") from None
-        rig = furniture_rig(scene, inst, cfg.rigs, res, decoupled=decoupled)
-        if decoupled:
-            draw = [scene.index(name)]
+        rig = furniture_rig(scene, inst, cfg.rigs, res)
+        draw = [scene.index(name)]
     if args.views:
         rig.cameras = rig.cameras[:args.views]
         rig.related = [[j for j in r if j < args.views] for r in rig.related[:args.views]]

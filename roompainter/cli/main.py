@@ -6,7 +6,8 @@ import argparse
 import json
 import sys
 
-from .common import (Parser, add_config_args, add_scene_args, build_config, cli_main, load_scene_from_args,
+from .common import (Parser, add_config_args, add_scene_args, apply_flags, build_config, cli_main,
+                     load_scene_from_args,
                      nonnegative_float, nonnegative_int, positive_float, positive_int, setup_logging)
 
 
@@ -39,29 +40,30 @@ def _scene_info(args: argparse.Namespace) -> int:
     return 0
 
 
-def _paint(args: argparse.Namespace) -> int:
-    from ..pipeline import RunOptions, paint
+# Paint flags that set a config key: (argparse dest, dotted key, flag); the flag is recorded as the key's source.
+PAINT_FLAGS = (("prompt", "prompt", "--prompt"), ("seed", "seed", "--seed"), ("model", "model.name", "--model"),
+               ("dtype", "model.dtype", "--dtype"), ("res", "render.res", "--res"),
+               ("steps", "sampler.steps", "--steps"), ("backend", "render.backend", "--backend"))
+PAINT_SWITCHES = (("no_attn", "sampler.attention", "--no-attn"), ("no_mvis", "sampler.use_mvis", "--no-mvis"),
+                  ("no_mvrs", "sampler.use_mvrs", "--no-mvrs"))
 
-    setup_logging(args.quiet)
-    cfg = build_config(args).set_run(args.prompt, args.seed, args.model)
-    if args.dtype is not None:
-        cfg.model.dtype = args.dtype
-    if args.res is not None:
-        cfg.render.res = args.res
-    if args.steps is not None:
-        cfg.sampler.steps = args.steps
-    if args.backend is not None:
-        cfg.render.backend = args.backend
-    if args.no_attn:
-        cfg.sampler.attention = False
-    if args.no_mvis:
-        cfg.sampler.use_mvis = False
-    if args.no_mvrs:
-        cfg.sampler.use_mvrs = False
+
+def _paint(args: argparse.Namespace) -> int:
+    from ..pipeline import run
+    from ..plan import RunOptions, plan
+
+    setup_logging(args.quiet or (args.dry_run and args.json))
+    cfg = build_config(args)
+    apply_flags(cfg, [(key, getattr(args, dest), flag) for dest, key, flag in PAINT_FLAGS]
+                + [(key, False, flag) for dest, key, flag in PAINT_SWITCHES if getattr(args, dest)])
     cfg.instance_prompts.update(args.instance_prompt or {})
     opts = RunOptions(scene=args.scene, room=args.room, future_dir=args.future_dir, out=args.out,
                       stage1_only=args.stage1_only, force=args.force, quiet=args.quiet, device=args.device)
-    m = paint(cfg, opts)
+    p = plan(cfg, opts)
+    if args.dry_run:
+        print(json.dumps(p.to_dict(), indent=2) if args.json else dry_run_text(p))
+        return 0
+    m = run(p)
     if not args.quiet:
         t = m["time_s"]["total"]
         extra = f", unpainted in novel views {m['novel_view_unpainted']:.4f}" if "novel_view_unpainted" in m else ""
@@ -70,15 +72,40 @@ def _paint(args: argparse.Namespace) -> int:
     return 0
 
 
+def dry_run_text(p) -> str:
+    """What `paint --dry-run` prints: the model and its profile, what differs from the paper, rigs, NFE and the
+    estimates."""
+    d = p.to_dict()
+    lines = [f"model: {d['model']}" + (f" (as given: {d['model_as_given']})" if d["model_as_given"] != d["model"]
+                                      else "") + f" on {d['device']}, views {d['res']} px",
+             f"profile: {d['profile']['source'] or 'none (the paper)'}"]
+    diff = d["differs_from_paper"]
+    lines.append("differs from the paper:" + ("" if diff else " nothing (the documented fixes aside)"))
+    w = max([len(k) for k in diff] or [0])
+    lines += [f"  {k:<{w}}  {v['value']!r} (paper {v['paper']!r}; from {v['source']})" for k, v in diff.items()]
+    lines.append("documented fixes (all models; README 'Where RoomPainter differs from the paper'):")
+    lines += [f"  {name}" + (f" [{switch}]" if switch else "") for name, switch in d["fixes"].items()]
+    lines.append("views: " + ", ".join(f"{k} {v}" for k, v in d["views"].items()))
+    e = d["estimate"]
+    mem = "unknown" if e["peak_memory_gib"] is None else f"about {e['peak_memory_gib']} GiB"
+    t = "unknown" if e["time_s"] is None else f"about {e['time_s'] / 60:.1f} min"
+    lines.append(f"NFE {d['nfe']}; peak memory {mem} ({e['dtype']}; {e['memory_here_gib']} GiB here); time {t} "
+                 f"({e['time_basis']})")
+    lines.append(f"run folder: {d['out']} (nothing written: --dry-run)")
+    return "\n".join(lines)
+
+
 def _edit(args: argparse.Namespace) -> int:
-    from ..editing import EditOptions, edit
+    from ..pipeline import run
+    from ..plan import EditOptions, plan
 
     setup_logging(args.quiet)
-    opts = EditOptions(instances=args.instance, prompt=args.prompt, seed=args.seed, strength=args.strength,
-                       out=args.out, quiet=args.quiet, device=args.device, force=args.force)
-    m = edit(args.run_dir, opts)
+    opts = EditOptions(source=args.run_dir, instances=args.instance, prompt=args.prompt, seed=args.seed,
+                       strength=args.strength, out=args.out, quiet=args.quiet, device=args.device, force=args.force)
+    p = plan(None, opts)
+    m = run(p)
     if not args.quiet:
-        print(f"edited {', '.join(m['edited'])} of {args.run_dir} into {opts.out} in {m['time_s']['total']:.1f} s "
+        print(f"edited {', '.join(m['edited'])} of {args.run_dir} into {p.out} in {m['time_s']['total']:.1f} s "
               f"with {m['model']}: coverage {m['coverage_final']:.3f}, unpainted in novel views "
               f"{m['novel_view_unpainted']:.4f}")
     return 0
@@ -202,7 +229,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--instance-prompt", type=_instance_prompt, action=_Pairs, default=None, metavar="NAME=TEXT",
                    help="stage-2 text of one instance in place of its category (repeatable), e.g. "
                         "double_bed=\"red leather double bed\"")
-    p.add_argument("--resume", action="store_true", help="resume the run in --out (also the default when it exists)")
+    p.add_argument("--dry-run", action="store_true",
+                   help="print the plan (model, profile, what differs from the paper, views, NFE, estimates); "
+                        "loads no weights and writes nothing")
+    p.add_argument("--json", action="store_true", help="with --dry-run: print the plan as one JSON object")
     p.add_argument("--force", action="store_true", help="discard a run in --out made with other settings")
     p.add_argument("--quiet", action="store_true", help="no progress bars or summary")
     p.set_defaults(func=_paint)

@@ -295,13 +295,12 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
         cn_id = str(folder / "controlnet") if (folder / "controlnet").is_dir() else None
         family = "sdxl" if (folder / "text_encoder_2").is_dir() else "sd15"
         meta = folder / "roompainter.json"
-        res = json.loads(meta.read_text()).get("native_res", 1024) if meta.exists() else (
-            1024 if family == "sdxl" else 512)
+        res = read_meta(meta).get("native_res", 1024) if meta.exists() else (1024 if family == "sdxl" else 512)
     kw = {"torch_dtype": dtype}
     unet = _from_pretrained(UNet2DConditionModel, base, subfolder="unet", **kw)
     vae_id = FP16_FIX_VAE if (fp16_fix_vae and family == "sdxl") else base
     vae = _from_pretrained(AutoencoderKL, vae_id, **({} if vae_id != base else {"subfolder": "vae"}), **kw)
-    extra = json.loads((Path(name) / "roompainter.json").read_text()) if name not in REGISTRY and \
+    extra = read_meta(Path(name) / "roompainter.json") if name not in REGISTRY and \
         (Path(name) / "roompainter.json").exists() else {}
     if vae_id == base:
         mods = dict(vae.named_modules())
@@ -314,10 +313,9 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
     if family == "sdxl":
         toks.append(_from_pretrained(CLIPTokenizer, base, subfolder="tokenizer_2", use_safetensors=None))
         encs.append(_from_pretrained(CLIPTextModelWithProjection, base, subfolder="text_encoder_2", **kw))
-    real = not (Path(name).is_dir() and (Path(name) / "roompainter.json").exists()
-                and not json.loads((Path(name) / "roompainter.json").read_text()).get("real_weights", True))
+    real = extra.get("real_weights", True)
     m = Models(name, family, unet, controlnet, vae, toks, encs, real_weights=real, native_res=res,
-               extra={k: v for k, v in extra.items() if k in ("source", "trained_on", "styles", "sampler")},
+               extra={k: v for k, v in extra.items() if k in ("source", "trained_on", "styles", "sampler", "config")},
                prediction_type=_prediction_type(base))
     return to_device(m, device, dtype)
 
@@ -328,7 +326,10 @@ def _prediction_type(base: str) -> str:
     f = Path(base) / "scheduler" / "scheduler_config.json"
     if not f.is_file():
         return "epsilon"
-    kind = json.loads(f.read_text()).get("prediction_type", "epsilon")
+    try:
+        kind = json.loads(f.read_text()).get("prediction_type", "epsilon")
+    except (OSError, UnicodeDecodeError, ValueError, AttributeError):
+        raise ModelError(f"{f}: unreadable (not a JSON object)") from None
     if kind not in ("epsilon", "v_prediction"):
         raise ModelError(f"{f}: prediction_type '{kind}' is not supported (epsilon or v_prediction)")
     return kind
@@ -395,25 +396,107 @@ def banner(m: Models) -> str:
             f"painting. " + real)
 
 
-def sampler_defaults(name: str, device: str | torch.device = "auto") -> dict:
-    """The sampler settings a model recommends for itself ({"guidance_start": 4.0, "guidance_end": 3.0}), from
-    its folder's roompainter.json ("sampler"), read without loading the model; {} for none (SDXL, SD 1.5, tiny
-    and sdxl-random use the config's, i.e. the paper's). `auto` counts as `sdxl` on CUDA and `demo` elsewhere,
-    as load_models picks it (when SDXL then fails to load on CUDA, the demo model runs with the config's)."""
-    dev = device if isinstance(device, torch.device) else resolve_device(device)
-    if name == "auto":
-        name = "sdxl" if dev.type == "cuda" else "demo"
+@dataclass
+class ModelProfile:
+    """What a model is, read without loading it: its resolved name, native size, and the config values it
+    recommends for itself (its roompainter.json "config": dotted keys, applied by Config.apply_profile where
+    the user gave nothing). Models without a profile (SDXL, SD 1.5, tiny, sdxl-random, a folder whose
+    roompainter.json has none) run the paper's values.
+
+    Attributes:
+        name: as given ("auto", "demo", "sdxl", a folder).
+        resolved: what `auto` becomes here ("sdxl" on CUDA, else "demo"); else `name`.
+        native_res: the view size the model was trained at, pixels.
+        recommends: {dotted config key: value}; {} for none.
+        source: the roompainter.json the recommendation came from, or None.
+    """
+
+    name: str
+    resolved: str
+    native_res: int
+    recommends: dict = field(default_factory=dict)
+    source: str | None = None
+
+
+def _meta_file(name: str) -> Path | None:
+    """The roompainter.json of a model folder (the packaged demo model's for "demo"), None for registry
+    models and the weightless builds."""
     folder = DEMO_FOLDER if name == "demo" else None if name in REGISTRY or name in NATIVE_RES else Path(name)
-    meta = folder / "roompainter.json" if folder is not None else None
-    if meta is None or not meta.is_file():
-        return {}
+    return folder / "roompainter.json" if folder is not None else None
+
+
+def read_meta(meta: Path) -> dict:
+    """A model folder's roompainter.json, checked: a one-line ModelError naming the file and the key for
+    anything of the wrong shape or type."""
     try:
-        values = json.loads(meta.read_text()).get("sampler", {})
-    except (OSError, ValueError, AttributeError):
+        d = json.loads(meta.read_text())
+    except (OSError, UnicodeDecodeError, ValueError):
         raise ModelError(f"{meta}: unreadable (not a JSON object)") from None
-    if not isinstance(values, dict):
-        raise ModelError(f"{meta}: 'sampler' must be an object of sampler settings")
-    return values
+    if not isinstance(d, dict):
+        raise ModelError(f"{meta}: unreadable (not a JSON object)")
+    checks = {"native_res": lambda v: isinstance(v, int) and not isinstance(v, bool) and v > 0 and v % 8 == 0,
+              "vae_norm_eps": lambda v: isinstance(v, dict) and all(
+                  isinstance(x, (int, float)) and not isinstance(x, bool) and x > 0 for x in v.values()),
+              "real_weights": lambda v: isinstance(v, bool),
+              "sampler": lambda v: isinstance(v, dict), "config": lambda v: isinstance(v, dict)}
+    for key, ok in checks.items():
+        if key in d and not ok(d[key]):
+            raise ModelError(f"{meta}: '{key}' has the wrong type or value ({d[key]!r})")
+    return d
+
+
+def model_profile(name: str, device: str | torch.device = "auto") -> ModelProfile:
+    """The profile of model `name` on `device`, read without loading weights (see ModelProfile). `auto`
+    counts as `sdxl` on CUDA and `demo` elsewhere, as load_models picks it."""
+    dev = device if isinstance(device, torch.device) else resolve_device(device)
+    resolved = ("sdxl" if dev.type == "cuda" else "demo") if name == "auto" else name
+    if resolved in REGISTRY:
+        return ModelProfile(name, resolved, REGISTRY[resolved]["res"])
+    meta = _meta_file(resolved)
+    if meta is None:
+        return ModelProfile(name, resolved, NATIVE_RES[resolved])
+    folder = meta.parent
+    if not folder.is_dir():
+        raise ModelError(f"unknown model '{name}' (expected {NAMES})")
+    d = read_meta(meta) if meta.is_file() else {}
+    family = d.get("family") or ("sdxl" if (folder / "text_encoder_2").is_dir() else "sd15")
+    res = int(d.get("native_res", 1024 if family == "sdxl" else 512))
+    # "config": dotted keys; "sampler": sampler keys, as models made by RoomPainter 0.2 recommend guidance.
+    rec = {f"sampler.{k}": v for k, v in d.get("sampler", {}).items()}
+    rec.update(d.get("config", {}))
+    return ModelProfile(name, resolved, res, rec, str(meta) if rec else None)
+
+
+# Parameters of the registry models' networks (UNet, ControlNet, both text encoders, VAE), from their configs.
+PARAMETERS = {"sdxl": 2_567_463_684 + 1_251_468_162 + 123_060_480 + 694_659_840 + 83_653_863,
+              "sdxl-small": 2_567_463_684 + 200_000_000 + 123_060_480 + 694_659_840 + 83_653_863,
+              "sd15": 859_520_964 + 361_278_083 + 123_060_480 + 83_653_863}
+PARAMETERS["sdxl-random"] = PARAMETERS["sdxl"]
+
+
+def parameter_count(name: str) -> int | None:
+    """How many parameters model `name` has, without loading it: the registry's figures, or the shapes in a
+    folder's safetensors headers; None where unknown."""
+    if name in PARAMETERS:
+        return PARAMETERS[name]
+    if name == "tiny":
+        return None
+    folder = DEMO_FOLDER if name == "demo" else Path(name)
+    files = sorted(folder.glob("*/*.safetensors")) if folder.is_dir() else []
+    if not files:
+        return None
+    from safetensors import safe_open
+
+    n = 0
+    for f in files:
+        try:
+            with safe_open(str(f), "pt") as z:
+                for k in z.keys():
+                    shape = z.get_slice(k).get_shape()
+                    n += int(torch.tensor(shape).prod()) if shape else 1
+        except Exception:  # noqa: BLE001 - an unreadable file only makes the estimate unknown
+            return None
+    return n
 
 
 def load_models(name: str = "auto", device: str | torch.device = "auto", dtype: str = "auto",

@@ -1,9 +1,7 @@
 """MVRS, the paper's Algorithm 2: repaint one instance from its own rig, keeping what stage 1 painted.
 
-The paper decouples the room into its K instances and runs MVRS on each alone: by default
-(stage2.context = "instance") the rig's G-buffers, depth control, painted mask P^n and rendered stage-1 image
-I_MVIS^n hold instance k only, on an empty background. With stage2.context = "scene" the rig renders inside
-the furnished room and the other instances take part as context and occluders (only k receives paint).
+The paper decouples the room into its K instances and runs MVRS on each alone: the rig's G-buffers, depth
+control, painted mask P^n and rendered stage-1 image I_MVIS^n hold instance k only, on an empty background.
 
 The stage-1 texture is rendered into the instance's views (I_MVIS) with its painted coverage (P). Early steps
 are RePaint: the painted latents, noised to the step, replace the sampled ones under P. The middle steps add
@@ -11,21 +9,15 @@ the texture merge of MVIS (with RePaint), then come alternating and plain steps.
 """
 from __future__ import annotations
 
-import time
-
 import torch
 import torch.nn.functional as F
 
-from ..cameras import furniture_rig, room_rig
+from ..cameras import furniture_rig, piece_front, room_rig
 from ..config import Config
 from ..diffusion.ddpm import DDPMSchedule
 from ..diffusion.denoiser import Denoiser
 from ..diffusion.prompts import direction_word, furniture_prompt, room_frame_prompt
-from ..files import atomic_npz
-from ..imaging import save_png, views_sheet
-from ..progress import Progress
 from ..render.texturing import TextureSet
-from .fill_views import add_fill_views
 from .mvis import StageResult, finish, sample
 from .schedule import plan
 from .views import RigViews, prepare
@@ -76,103 +68,27 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
     return r
 
 
-def instance_rig(scene, k: int, cfg: Config, res: int, rast=None, texel_maps=None, sizes=None):
-    """The stage-2 rig of instance k: the room rig or its furniture rig (placed for `stage2.context`), plus
-    the hole-filling views (`sampling.fill_views`) when a rasterizer and the texel maps are given and the
-    context takes them."""
+def instance_rig(scene, k: int, cfg: Config, res: int):
+    """The stage-2 rig of instance k: the room rig for the room frame, else its furniture rig."""
     inst = scene.instances[k]
-    dec = decoupled(cfg)
-    rig = (room_rig(scene, cfg.rigs, res, decoupled=dec) if inst.is_room_frame
-           else furniture_rig(scene, inst, cfg.rigs, res, decoupled=dec))
-    if rast is not None and texel_maps is not None:
-        rig = add_fill_views(rig, scene, k, rast, texel_maps, sizes, cfg)
-    return rig
-
-
-def decoupled(cfg: Config) -> bool:
-    """Stage 2 renders each instance alone (the paper), not inside the furnished room."""
-    return cfg.stage2.context == "instance"
+    return room_rig(scene, cfg.rigs, res) if inst.is_room_frame else furniture_rig(scene, inst, cfg.rigs, res)
 
 
 def instance_views(scene, k: int, cfg: Config, res: int, rast, maps, sizes) -> RigViews:
-    """Instance k's stage-2 rig and its views: the instance alone (decoupled) or inside the whole scene, only
-    instance k receiving paint."""
-    rig = instance_rig(scene, k, cfg, res, rast, maps, sizes)
+    """Instance k's stage-2 rig and its views, the instance drawn alone and the only one receiving paint."""
+    rig = instance_rig(scene, k, cfg, res)
     prompts = instance_prompts(scene, k, rig, cfg.prompt, cfg.instance_prompts)
-    return prepare(rig, rast, maps, sizes, cfg.texture, prompts, paint_instances={k},
-                   draw={k} if decoupled(cfg) else None)
+    return prepare(rig, rast, maps, sizes, cfg.texture, prompts, paint_instances={k}, draw={k})
 
 
 def instance_prompts(scene, k: int, rig, holistic: str, texts: dict[str, str] | None = None) -> list[str]:
     """The stage-2 prompt of each view of instance k's rig; `texts` (cfg.instance_prompts) gives a piece
-    its own text in place of its category."""
+    its own text in place of its category. A view's word (front, side, ...) is measured from the same front
+    that placed the rig's cameras (`cameras.piece_front`), so the first camera always reads "front view"."""
     inst = scene.instances[k]
     text = (texts or {}).get(inst.name)
     if inst.is_room_frame:
         return [room_frame_prompt(holistic, text)] * len(rig)
-    return [furniture_prompt(holistic, inst.category, direction_word(c, inst.center, inst.front), text)
+    front = piece_front(scene, inst)
+    return [furniture_prompt(holistic, inst.category, direction_word(c, inst.center, front), text)
             for c in rig.cameras]
-
-
-def repaint_scene(run, scene, cfg: Config, rast, maps, sizes, valid, tex1: TextureSet, painted1: torch.Tensor,
-                  denoiser: Denoiser, schedule: DDPMSchedule, res: int, times: dict, quiet: bool, generator_for,
-                  title_note: str = ""):
-    """Stage 2 over every instance (resuming from the run folder). Returns (textures, painted, instance rows,
-    mean stage-2 consistency RMSE).
-
-    Each instance starts from the stage-1 texture (the paper takes the union of the per-instance results), so
-    the order of the instances, and which of them a previous run finished, does not change any result.
-    """
-    import numpy as np
-
-    from ..metrics import coverage
-
-    final = tex1.clone()
-    final_painted = painted1.clone()
-    offs = tex1.offsets
-    rows, rmses = [], []
-    t_stage = time.perf_counter()
-    done_before = 0.0
-    prog = Progress(len(scene), "stage 2", "inst", quiet)
-    for k, inst in enumerate(scene.instances):
-        sl = slice(offs[k], offs[k + 1])
-        path = run.instance_path(k, inst.name)
-        z = run.load_instance(k, inst.name)
-        if z is not None:
-            final.data[sl] = torch.from_numpy(z["texels"]).to(final.data.device)
-            final_painted[sl] = torch.from_numpy(z["painted"]).to(final.data.device)
-            t_inst, rmse, nfe = float(z["time_s"]), float(z["consistency_rmse"]), int(z["nfe"])
-            n_views = int(z["views"])
-            denoiser.nfe += nfe
-            done_before += t_inst
-            run.log(f"instance {inst.name}: already done, skipped")
-            what = f"{inst.name} done before (skipped)"
-        else:
-            t0 = time.perf_counter()
-            nfe0 = denoiser.nfe
-            views = instance_views(scene, k, cfg, res, rast, maps, sizes)
-            n_views, prompts = len(views.rig), views.prompts
-            prog.set_postfix(inst.name)
-            r = mvrs(denoiser, schedule, views, cfg, valid, (tex1, painted1), generator_for(2, k), prog.bar_on,
-                     desc=inst.name)
-            t_inst, rmse, nfe = time.perf_counter() - t0, r.consistency_rmse, denoiser.nfe - nfe0
-            final.data[sl] = r.textures.data[sl]
-            final_painted[sl] = r.painted[sl]
-            save_png(path.with_suffix(".png"), views_sheet(
-                views.control.cpu().numpy(), r.images.cpu().numpy(), r.rendered.cpu().numpy(),
-                f"stage 2 (MVRS), {inst.name}: {n_views} views, {prompts[0]}{title_note}", r.known.cpu().numpy()))
-            atomic_npz(path, texels=r.textures.data[sl].cpu().numpy(), painted=r.painted[sl].cpu().numpy(),
-                       time_s=t_inst, consistency_rmse=rmse, nfe=nfe, prompts=np.array(prompts), views=n_views,
-                       fingerprint=np.array(run.fp))
-            run.log(f"instance {inst.name}: repainted in {t_inst:.1f} s ({n_views} views)")
-            what = f"{inst.name} repainted in {t_inst:.1f} s ({n_views} views)"
-        times["instances"][inst.name] = t_inst
-        rmses.append(rmse)
-        rows.append({"name": inst.name, "category": inst.category, "kind": inst.kind,
-                     "coverage_stage1": coverage(scene, maps, painted1, {k}),
-                     "coverage": coverage(scene, maps, final_painted, {k}), "views": n_views, "time_s": t_inst,
-                     "consistency_rmse": rmse})
-        prog.update(what, skipped=z is not None)
-    prog.close()
-    times["stage2"] = time.perf_counter() - t_stage + done_before
-    return final, final_painted, rows, float(sum(rmses) / max(len(rmses), 1))

@@ -90,10 +90,10 @@ def room_views(seed: int, res: int = 256, styles=STYLES, atlas: AtlasConfig | No
         sizes = [int(i.texture_size or 0) for i in scene.instances]
         frame = next(k for k, i in enumerate(scene.instances) if i.is_room_frame)
         rigs_views = [("global", global_rig(scene, rigs, res), None)]
-        rigs_views.append(("frame", room_rig(scene, rigs, res, decoupled=True), frame))
+        rigs_views.append(("frame", room_rig(scene, rigs, res), frame))
         for k, inst in enumerate(scene.instances):
             if not inst.is_room_frame:
-                rigs_views.append(("piece", furniture_rig(scene, inst, rigs, res, decoupled=True), k))
+                rigs_views.append(("piece", furniture_rig(scene, inst, rigs, res), k))
         buffers = [(kind, rig, k, rast.gbuffers(rig.cameras, None if k is None else [k]))
                    for kind, rig, k in rigs_views]
         params = room_params(seed)

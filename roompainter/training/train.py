@@ -48,12 +48,16 @@ DEFAULTS = dict(rooms=24, res=256, vae_steps=0, vae_batch=8, vae_crop=128, vae_l
                 decoder_lr=5e-4, detail_weight=2.0, steps=2500, batch=16, room_share=0.0,
                 lr=5e-4, warmup=200, ema=0.999, cfg_drop=0.1, ckpt_every=200, prediction="v_prediction")
 PREDICTIONS = ("v_prediction", "epsilon")
-# The sampler settings the trained model recommends for itself, written to its roompainter.json ("sampler"); a
-# run takes them where the user left the paper's (Config.apply_model_defaults). The paper's guidance, 10 -> 7, is
-# tuned for SDXL: on this small model it over-sharpens the prediction towards flat block colours (the sample
-# room's industrial bed kept 0.43 of its training texture's gradient); 5 -> 3.5 keeps the style and follows the
-# pattern (benchmarks/RESULTS.md "demo_guidance").
-RECOMMENDED_SAMPLER = {"guidance_start": 5.0, "guidance_end": 3.5}
+# The trained model's profile: the config values it recommends for itself, written to its roompainter.json
+# ("config"); a run takes them where the user gave nothing (Config.apply_profile). All were tuned on this model
+# at 256 px and are measured against the paper's values in benchmarks/RESULTS.md ("demo"):
+# - guidance 5 -> 3.5: the paper's 10 -> 7 is tuned for SDXL; here it pushes the views towards flat block colours;
+# - the two-band merge (detail_exponent 32, sigma 1.5 px): keeps the fine pattern the views draw out of step;
+# - the border feather (8 px): the decoded images drift in colour at their borders;
+# - phase boundaries moved to the view size (reference 1024 px): a 256 px view's layout forms at smaller t.
+RECOMMENDED_CONFIG = {"sampler.guidance_start": 5.0, "sampler.guidance_end": 3.5, "texture.detail_exponent": 32.0,
+                      "texture.detail_sigma_px": 1.5, "texture.border_feather_px": 8.0,
+                      "sampler.phase_reference_res": 1024}
 
 
 def bar(total: int, desc: str, initial: int = 0):
@@ -396,7 +400,7 @@ def export(out: Path, folder: Path, tok, ema: _Nets, vae, scale: float, record: 
     save_models(m, folder)
     meta = json.loads((folder / "roompainter.json").read_text())
     meta.update({"trained_on": "procedural rooms (roompainter.training)", "styles": list(STYLES),
-                 "source": "demo", "sampler": dict(RECOMMENDED_SAMPLER)})
+                 "source": "demo", "config": dict(RECOMMENDED_CONFIG)})
     atomic_write(folder / "roompainter.json", json.dumps(meta, indent=2))
     atomic_write(folder / "training.json", json.dumps(record, indent=2))
     return folder

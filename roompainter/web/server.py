@@ -29,6 +29,9 @@ from urllib.parse import unquote, urlsplit
 
 import numpy as np
 
+from .. import runs
+from ..runs import is_finished, is_run_folder, read_progress, result_stamp
+
 STATIC = Path(__file__).resolve().parent / "static"
 MAGENTA = (255, 0, 255)
 _TEX = re.compile(r"^(\d{3})_(.+)\.png$")
@@ -37,19 +40,19 @@ mimetypes.add_type("model/gltf-binary", ".glb")
 
 
 def find_runs(paths: list[Path]) -> list[Path]:
-    """The run folders among `paths`: a run folder itself (it has run.json), or every run folder one level
-    below a folder that is not one (a batch output folder). Raises ValueError naming a path with none."""
+    """The run folders among `paths`: a run folder itself, or every run folder one level below a folder that
+    is not one (a batch output folder). Raises ValueError naming a path with none."""
     runs: list[Path] = []
     for p in paths:
         p = Path(p)
         if not p.is_dir():
             raise ValueError(f"{p}: no such folder")
-        if (p / "run.json").exists():
+        if is_run_folder(p):
             runs.append(p.resolve())
             continue
-        inner = sorted(d.resolve() for d in p.iterdir() if d.is_dir() and (d / "run.json").exists())
+        inner = sorted(d.resolve() for d in p.iterdir() if d.is_dir() and is_run_folder(d))
         if not inner:
-            raise ValueError(f"{p}: not a run folder (no run.json) and holds no run folders")
+            raise ValueError(f"{p}: not a run folder and holds no run folders")
         runs += inner
     return runs
 
@@ -91,54 +94,46 @@ def textures(root: Path, sub: str = "textures") -> list[tuple[int, str, str]]:
 
 
 def run_status(root: Path) -> dict:
-    """Where a run stands, from its folder: {"complete", "stage", "instances_done", "instances", "eta_s",
-    "message", "stamp"}. `stamp` changes whenever the run writes a result (the page reloads on it)."""
-    meta = _read_json(root / "run.json") or {}
-    metrics = _read_json(root / "metrics.json")
-    complete = isinstance(metrics, dict) and metrics.get("fingerprint") == meta.get("fingerprint") and \
-        (root / "textured.glb").exists()
-    log = (root / "log.txt").read_text(errors="replace").splitlines() if (root / "log.txt").exists() else []
-    total = None
-    for line in log:
-        m = re.search(r": (\d+) instances, \d+ triangles", line)
-        if m:
-            total = int(m.group(1))
-    done_files = sorted((root / "instances").glob("*.npz")) if (root / "instances").is_dir() else []
-    times = [float(m.group(1)) for line in log for m in [re.search(r"repainted in ([\d.]+) s", line)] if m]
-    stage1 = (root / "stage1" / "done.json").exists()
-    n = len(done_files)
+    """Where a run stands, from its folder (progress.json, which the pipeline writes, and the finished files):
+    {"complete", "stage", "instances_done", "instances", "eta_s", "message", "latest", "stamp"}. `stamp`
+    changes whenever the run writes a result (the page reloads on it)."""
+    complete = is_finished(root, "full")
+    prog = read_progress(root) or {}
+    live = prog.get("stage") in ("stage 1", "stage 2", "exports")
+    total = prog.get("instances") or None
+    if live:
+        n = int(prog.get("instances_done") or 0)
+    else:       # no progress, or it says done while the run's files say otherwise: count the finished instances
+        n = len(list((root / runs.INSTANCES).glob("*.npz"))) if (root / runs.INSTANCES).is_dir() else 0
     if complete:
         stage, msg = "done", "finished"
-    elif not stage1:
-        stage, msg = "stage 1", "stage 1 (MVIS): painting the whole room"
-    elif total is not None and n < total:
-        stage, msg = "stage 2", f"stage 2 (MVRS): {n}/{total} instances repainted"
+    elif live:
+        stage = prog["stage"]
     else:
-        stage, msg = "exports", "writing the exports and previews"
-    eta = None
-    if stage == "stage 2" and times and total:
-        eta = sum(times) / len(times) * (total - n)
-        msg += f", ETA {eta / 60:.1f} min" if eta >= 90 else f", ETA {eta:.0f} s"
-    stamp = max([p.stat().st_mtime for p in [root / "metrics.json", root / "textured.glb", *done_files]
-                 if p.exists()] or [0.0])
-    latest = next((ln.split(" ", 2)[-1] for ln in reversed(log) if "instance " in ln), "")
+        stage = "stage 2" if (root / runs.STAGE1_DONE).exists() else "stage 1"
+    eta = prog.get("eta_s") if live and stage == "stage 2" else None
+    if not complete:
+        msg = {"stage 1": "stage 1 (MVIS): painting the whole room",
+               "stage 2": f"stage 2 (MVRS): {n}/{total if total else '?'} instances repainted",
+               "exports": "writing the exports and previews"}[stage]
+        if eta is not None:
+            msg += f", ETA {eta / 60:.1f} min" if eta >= 90 else f", ETA {eta:.0f} s"
+    latest = str(prog.get("latest", "")) if live else ""
     return {"complete": bool(complete), "stage": stage, "instances_done": n, "instances": total, "eta_s": eta,
             "message": msg + (f" (latest: {latest})" if latest and not complete else ""), "latest": latest,
-            "stamp": stamp}
+            "stamp": result_stamp(root)}
 
 
 def run_info(root: Path) -> dict:
     """What the page shows of a run (see the module docstring)."""
-    from ..config import Config
     from ..errors import RoomPainterError
 
     try:
-        cfg = Config.load(root / "config.json")
+        cfg = runs.read_config(root)
         prompt, model_cfg = cfg.prompt, cfg.model.name
     except RoomPainterError:
         prompt, model_cfg = "", ""
-    metrics = _read_json(root / "metrics.json")
-    metrics = metrics if isinstance(metrics, dict) else {}
+    metrics = runs.read_metrics(root) or {}
     model = metrics.get("model", model_cfg)
     real = metrics.get("real_weights")
     if real is False:
@@ -147,7 +142,7 @@ def run_info(root: Path) -> dict:
     else:
         note = ""
     rows = {r.get("name"): r for r in metrics.get("instances", []) if isinstance(r, dict)}
-    st1 = {k: rel for k, _, rel in textures(root, "stage1/textures")}
+    st1 = {k: rel for k, _, rel in textures(root, runs.STAGE1_TEXTURES)}
     insts = []
     names = list(rows)
     for k, sl, rel in textures(root):
@@ -186,8 +181,8 @@ def mask_png(root: Path, k: int) -> bytes | None:
     try:
         if inst:
             painted = np.load(inst[0])["painted"]
-        elif (root / "stage1" / "painted.npz").exists():
-            all_p = np.load(root / "stage1" / "painted.npz")["painted"]
+        elif (root / runs.STAGE1_PAINTED).exists():
+            all_p = np.load(root / runs.STAGE1_PAINTED)["painted"]
             sizes = [np.asarray(Image.open(root / rel)).shape[0] for _, _, rel in textures(root)]
             off = int(sum(s * s for s in sizes[:k]))
             painted = all_p[off:off + side * side]
@@ -205,8 +200,8 @@ def index_html(runs: list[Path]) -> str:
     rows = []
     for i, r in enumerate(runs):
         st = run_status(r)
-        info = _read_json(r / "metrics.json") or {}
-        cfg = _read_json(r / "config.json") or {}
+        info = runs.read_metrics(r) or {}
+        cfg = _read_json(r / runs.CONFIG) or {}
         rows.append(f'<tr><td><a href="/run/{i}/">{html.escape(r.name)}</a></td>'
                     f'<td>{html.escape(str(cfg.get("prompt", "")))}</td>'
                     f'<td>{html.escape(str(info.get("model", "")))}</td>'

@@ -1,0 +1,364 @@
+"""A run's plan: everything that is decided before a model loads or a file is written.
+
+    p = plan(cfg, RunOptions(out="runs/sample"))                     # a paint
+    p = plan(None, EditOptions(source="runs/sample", instances=["double_bed"]))   # an edit
+    print(p.nfe, p.views, p.differs_from_paper())
+
+`plan` resolves the model and its profile (the config values the model recommends, applied where the user gave
+nothing), the config, the run's fingerprint and folder, the scene, the rigs (views per instance) and the NFE.
+The CLI, batch and edit call it once per run; `roompainter paint --dry-run` prints it; the pipeline runs it.
+Everything that can be refused is refused here, in one line.
+"""
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import logging
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import torch
+
+from .config import Config
+from .errors import ConfigError, ModelError, RoomPainterError, SceneError
+
+log = logging.getLogger("roompainter")
+
+
+@dataclass
+class RunOptions:
+    """A paint: the scene, where the run goes and how it runs (the method's settings are the config's)."""
+
+    scene: str | None = None
+    room: str | None = None
+    future_dir: str | None = None
+    out: str = "runs/paint"
+    stage1_only: bool = False
+    force: bool = False
+    quiet: bool = False
+    device: str = "auto"
+    profile: bool = False      # time the networks (synchronising the GPU) into metrics["profile_s"]
+
+
+@dataclass
+class EditOptions:
+    """An edit of a finished run (`roompainter edit`): which instances, with what text, seed and strength."""
+
+    source: str = ""                 # the finished run folder (never modified)
+    instances: list[str] = field(default_factory=list)   # names of the instances to repaint
+    prompt: str | None = None        # their own text (in place of the category); None: the category
+    seed: int | None = None          # default: the source run's seed + 1 (a new sample)
+    strength: float = 1.0            # (0, 1]
+    out: str | None = None           # default: RUN_DIR/edits/<n>/
+    quiet: bool = False
+    device: str = "auto"
+    force: bool = False
+
+
+# Config keys that say what a run is (its text, seed, model), not how the paper's method runs.
+NOT_METHOD = ("prompt", "seed", "instance_prompts", "model")
+
+
+@dataclass
+class Plan:
+    """A resolved run. `cfg` is the config that runs (the profile applied); `meta` is what run.json records."""
+
+    kind: str                        # "paint" or "edit"
+    cfg: Config
+    options: RunOptions | EditOptions
+    device: torch.device
+    model: str                       # as configured ("auto", "demo", a folder)
+    resolved_model: str              # what it loads here
+    profile_source: str | None       # the roompainter.json whose recommendations apply; None: none
+    applied: dict                    # {dotted key: value} that the profile set
+    out: Path
+    fingerprint: str
+    meta: dict                       # scene, room, future_dir (absolute paths)
+    scene: object                    # the loaded Scene (not yet unwrapped)
+    res: int                         # view size, pixels
+    views: dict                      # "stage 1" and each repainted instance -> its number of views
+    nfe: int                         # UNet evaluations of the run (views x steps x 2 guidance halves)
+    guidance_from: str = "config"    # "model" where the profile gave the guidance pair
+    source_metrics: dict | None = None   # an edit: the edited run's metrics.json
+    edited: list[int] = field(default_factory=list)   # an edit: the instances it repaints
+
+    @property
+    def stage1_only(self) -> bool:
+        return self.kind == "paint" and (self.options.stage1_only or not self.cfg.sampler.use_mvrs)
+
+    @property
+    def force(self) -> bool:
+        return self.options.force
+
+    @property
+    def quiet(self) -> bool:
+        return self.options.quiet
+
+    def differs_from_paper(self) -> dict:
+        """{dotted key: {value, paper, source}} for every method parameter that differs from the paper's
+        value (the config's default); the documented fixes (FIXES) are defaults and so never listed."""
+        out = {}
+        for k, (v, paper) in self.cfg.differs_from(Config(), skip=NOT_METHOD).items():
+            out[k] = {"value": v, "paper": paper, "source": self.cfg.source(k)}
+        return out
+
+    def to_dict(self) -> dict:
+        """What `roompainter paint --dry-run --json` prints."""
+        est = estimate(self.resolved_model, self.device, self.cfg, self.res, self.nfe, max(self.views.values()))
+        return {"kind": self.kind, "model": self.resolved_model, "model_as_given": self.model,
+                "profile": {"source": self.profile_source, "applied": self.applied},
+                "device": str(self.device), "out": str(self.out), "fingerprint": self.fingerprint,
+                "res": self.res, "config": self.cfg.to_dict(), "differs_from_paper": self.differs_from_paper(),
+                "fixes": FIXES, "views": self.views, "nfe": self.nfe, "estimate": est}
+
+
+# The departures from the paper that fix or settle it, for every model (README "Where RoomPainter differs from
+# the paper" gives the reasons): {name: the switch, or "" where there is none}.
+FIXES = {
+    "merge normalised by sum W^exp + gamma (the printed formula divides by sum W + gamma)": "",
+    "back-projection weighted by the valid bilinear taps": "",
+    "composite mask M = the painted coverage": "",
+    "RePaint keeps a latent only where its whole 8x8 block is painted": "sampler.repaint_threshold",
+    "global cameras kept out of the furniture's boxes": "",
+    "seam padding of every texture": "texture.pad_radius=0",
+}
+
+
+# -- fingerprint --------------------------------------------------------------------------------------------
+def _file_digest(path: str | None) -> str:
+    if path is None:
+        return "sample"
+    h = hashlib.sha256()
+    try:
+        with open(path, "rb") as f:
+            for chunk in iter(lambda: f.read(1 << 20), b""):
+                h.update(chunk)
+    except FileNotFoundError:
+        raise SceneError(f"{path}: no such file") from None
+    except OSError as e:
+        raise SceneError(f"{path}: cannot read scene ({e.strerror})") from None
+    return h.hexdigest()[:16]
+
+
+def fingerprint(cfg: Config, scene: str | None, room: str | None, future_dir: str | None,
+                edit: dict | None = None) -> str:
+    """What makes two runs the same: every parameter, the scene's bytes, the room, and for an edit what it
+    repaints and how."""
+    key = {"config": cfg.to_dict(), "scene": _file_digest(scene), "room": room, "future_dir": future_dir}
+    if edit is not None:
+        key["edit"] = edit
+    return hashlib.sha256(json.dumps(key, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def _absolute(p: str | None) -> str | None:
+    # Absolute paths, so that `roompainter eval` finds the scene from any working directory.
+    return str(Path(p).resolve()) if p else None
+
+
+# -- memory ---------------------------------------------------------------------------------------------------
+# Host/GPU bytes per pixel of one view that a sampling stage holds at once: G-buffers (40), depth control,
+# images and renders (about 60), the projector's taps (about 100) and the networks' activations at the
+# smallest widths (the rest); a lower bound, used only to refuse sizes that cannot fit.
+BYTES_PER_VIEW_PIXEL = 400
+
+
+def memory_here(device: torch.device) -> tuple[int, str]:
+    """(bytes, what) of the memory a run on `device` has: the GPU's, or this machine's."""
+    if device.type == "cuda":
+        return torch.cuda.mem_get_info(device)[1], "GPU memory"
+    return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"), "memory"
+
+
+def check_memory(cfg: Config, device: torch.device) -> None:
+    """RoomPainterError with the estimate when `render.res` cannot fit in this machine's memory (a view
+    resolution of 100000 would ask for terabytes)."""
+    res = cfg.render.res
+    if not res:
+        return
+    views = max(cfg.rigs.global_.views, cfg.rigs.room.views, cfg.rigs.furniture.views)
+    need = BYTES_PER_VIEW_PIXEL * res * res * views
+    have, what = memory_here(device)
+    if need > have:
+        raise RoomPainterError(f"--res {res} needs at least {need / 2**30:.0f} GiB for {views} views "
+                               f"({what} here: {have / 2**30:.0f} GiB); lower --res")
+
+
+# Measured or published seconds per UNet evaluation (one view, one guidance half, ControlNet and the texture
+# step included) at a view size, for the dry run's time estimate: (device type, model) -> (seconds, px, basis).
+SECONDS_PER_NFE = {
+    ("cpu", "demo"): (346.4 / 8100, 256, "the sample room on 2 CPU cores (benchmarks/RESULTS.md, demo)"),
+    ("cpu", "tiny"): (390.5 / 8100, 256, "the sample room on 2 CPU cores (benchmarks/RESULTS.md, demo)"),
+    # SDXL 1024 px, 30 steps with guidance in 3.3 s on one A100 (diffusers' published figure, SDPA), plus
+    # the depth ControlNet at about half a UNet: a lower bound for any CUDA card of that class.
+    ("cuda", "sdxl"): (3.3 / 60 * 1.5, 1024, "SDXL's published A100 speed plus the ControlNet"),
+}
+
+
+def estimate(model: str, device: torch.device, cfg: Config, res: int, nfe: int, views: int) -> dict:
+    """A rough estimate of a run's peak memory (weights in the run's dtype plus the views' buffers) and time
+    (NFE x seconds per NFE, scaled by the view area from the nearest figure in SECONDS_PER_NFE); None where
+    nothing was measured."""
+    from .diffusion.models import parameter_count, resolve_dtype
+
+    try:
+        dtype = resolve_dtype(cfg.model.dtype, device)
+        params = parameter_count(model)
+    except ModelError:
+        dtype, params = torch.float32, None
+    itemsize = torch.empty(0, dtype=dtype).element_size()
+    buffers = BYTES_PER_VIEW_PIXEL * res * res * views
+    mem = None if params is None else params * itemsize + buffers
+    key = (device.type, "sdxl" if model in ("sdxl", "sdxl-small", "sdxl-random") and device.type == "cuda" else model)
+    fig = SECONDS_PER_NFE.get(key)
+    t = None if fig is None else nfe * fig[0] * (res / fig[1]) ** 2
+    have, what = memory_here(device)
+    return {"parameters": params, "peak_memory_gib": None if mem is None else round(mem / 2**30, 2),
+            "memory_here_gib": round(have / 2**30, 1), "time_s": None if t is None else round(t, 1),
+            "time_basis": fig[2] if fig else f"nothing measured for {model} on {device.type}",
+            "dtype": str(dtype).replace("torch.", "")}
+
+
+def check_instance_names(scene, names, what: str) -> None:
+    """A one-line error for a name that is no instance of the scene, listing the instances."""
+    known = [i.name for i in scene.instances]
+    for n in names:
+        if n not in known:
+            raise RoomPainterError(f"{what} {n}: no such instance (instances: {', '.join(known)})")
+
+
+# -- rigs and NFE ---------------------------------------------------------------------------------------------
+def _instance_views(scene, cfg: Config, res: int, ks) -> dict[str, int]:
+    from .sampling.mvrs import instance_rig
+    return {scene.instances[k].name: len(instance_rig(scene, k, cfg, res)) for k in ks}
+
+
+def _steps_run(cfg: Config, strength: float = 1.0) -> int:
+    """How many sampling steps a stage runs (an edit of strength S < 1 starts at the first step at or below
+    S x T)."""
+    from .diffusion.ddpm import DDPMSchedule
+    ts = [int(t) for t in DDPMSchedule.make(cfg.sampler.steps, cfg.sampler.train_timesteps).timesteps]
+    if strength >= 1.0:
+        return len(ts)
+    return max(sum(t <= strength * cfg.sampler.train_timesteps for t in ts), 1)
+
+
+# -- the plan ---------------------------------------------------------------------------------------------
+def plan(cfg: Config | None, options: RunOptions | EditOptions, models=None) -> Plan:
+    """The plan of a paint (`cfg` and RunOptions) or of an edit (EditOptions; the config is the edited run's,
+    `cfg` is not used). `models`: already loaded models the run will use (a batch worker's), whose device
+    it takes. One-line RoomPainterErrors for everything that cannot run."""
+    if isinstance(options, EditOptions):
+        return _plan_edit(options, models)
+    return _plan_paint(copy.deepcopy(cfg), options, models)
+
+
+def _device(options, models) -> torch.device:
+    from .devices import resolve_device
+    return models.device if models is not None else resolve_device(options.device)
+
+
+def _profile(cfg: Config, device: torch.device):
+    """(the model's profile, what it set in cfg)."""
+    from .diffusion.models import model_profile
+
+    prof = model_profile(cfg.model.name, device)
+    try:
+        return prof, cfg.apply_profile(prof.recommends)
+    except ConfigError as e:
+        raise ModelError(f"model {cfg.model.name}: its profile ({prof.source}) is not usable ({e})") from None
+
+
+def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
+    from .cameras import global_rig
+    from .scene import load_scene
+    from .scene.load import check_scene_path
+
+    cfg.validate()
+    if o.scene is not None:
+        check_scene_path(o.scene)
+    device = _device(o, models)
+    check_memory(cfg, device)
+    prof, applied = _profile(cfg, device)
+    cfg.validate()
+    fp = fingerprint(cfg, o.scene, o.room, o.future_dir)
+    scene = load_scene(o.scene, cfg.scene, room=o.room, future_dir=o.future_dir)
+    for w in scene.warnings:
+        log.warning("%s", w)
+    check_instance_names(scene, cfg.instance_prompts, "--instance-prompt")
+    res = cfg.render.res or prof.native_res
+    if res % 8:
+        raise RoomPainterError(f"view resolution {res} is not a multiple of 8")
+    views = {"stage 1": len(global_rig(scene, cfg.rigs, res))}
+    stage1_only = o.stage1_only or not cfg.sampler.use_mvrs
+    if not stage1_only:
+        views.update(_instance_views(scene, cfg, res, range(len(scene.instances))))
+    nfe = 2 * _steps_run(cfg) * sum(views.values())
+    meta = {"scene": _absolute(o.scene), "room": o.room, "future_dir": _absolute(o.future_dir)}
+    return Plan("paint", cfg, o, device, cfg.model.name, prof.resolved, prof.source, applied, Path(o.out), fp, meta,
+                scene, res, views, nfe, "model" if "sampler.guidance_start" in applied else "config")
+
+
+def edit_fingerprint_key(src: Path, o: EditOptions) -> dict:
+    return {"source": str(src.resolve()), "instances": list(o.instances), "strength": float(o.strength),
+            "prompt": o.prompt or ""}
+
+
+def _plan_edit(o: EditOptions, models) -> Plan:
+    from .runs import EDITS, check_finished, read_config, read_meta
+    from .scene import load_scene
+    from .scene.load import check_scene_path
+
+    src = Path(o.source)
+    src_metrics = check_finished(src)
+    if not o.instances:
+        raise RoomPainterError("edit: name at least one --instance")
+    if not 0.0 < o.strength <= 1.0:
+        raise RoomPainterError(f"--strength must be in (0, 1] (got {o.strength})")
+    src_cfg = read_config(src)
+    meta = read_meta(src) or {}
+    # The source's config, whole (every key counts as given, so no profile applies again).
+    cfg = Config.from_dict(src_cfg.to_dict())
+    cfg.seed = o.seed if o.seed is not None else src_cfg.seed + 1
+    if cfg.model.name == "auto" and src_metrics.get("model"):
+        cfg.model.name = str(src_metrics["model"])     # the model that painted the rest of the room
+    if not cfg.render.res and src_metrics.get("res"):
+        cfg.render.res = int(src_metrics["res"])
+    if o.prompt:
+        for n in o.instances:
+            cfg.instance_prompts[n] = o.prompt
+    cfg.validate()
+    if meta.get("scene"):
+        check_scene_path(meta["scene"])
+    device = _device(o, models)
+    from .diffusion.models import model_profile
+    prof = model_profile(cfg.model.name, device)
+    fp = fingerprint(cfg, meta.get("scene"), meta.get("room"), meta.get("future_dir"), edit_fingerprint_key(src, o))
+    out = Path(o.out) if o.out else _default_edit_out(src / EDITS, fp)
+    if out.resolve() == src.resolve():
+        raise RoomPainterError(f"--out {out}: is the run being edited (an edit never modifies its source)")
+    scene = load_scene(meta.get("scene"), cfg.scene, room=meta.get("room"), future_dir=meta.get("future_dir"))
+    check_instance_names(scene, o.instances, "--instance")
+    edited = [k for k, i in enumerate(scene.instances) if i.name in set(o.instances)]
+    res = cfg.render.res or prof.native_res
+    views = _instance_views(scene, cfg, res, edited)
+    nfe = 2 * _steps_run(cfg, o.strength) * sum(views.values())
+    run_meta = {"scene": meta.get("scene"), "room": meta.get("room"), "future_dir": meta.get("future_dir")}
+    guidance_from = src_metrics.get("guidance", {}).get("from", "config") \
+        if isinstance(src_metrics.get("guidance"), dict) else "config"
+    return Plan("edit", cfg, o, device, cfg.model.name, prof.resolved, None, {}, out, fp, run_meta, scene, res,
+                views, nfe, guidance_from, src_metrics, edited)
+
+
+def _default_edit_out(root: Path, fp: str) -> Path:
+    """RUN_DIR/edits/<n>: the folder of this same edit when one exists (to resume or reuse), else the next n."""
+    from .runs import read_meta
+
+    taken = []
+    for d in sorted(root.iterdir()) if root.is_dir() else []:
+        if d.is_dir() and d.name.isdigit():
+            taken.append(int(d.name))
+            if (read_meta(d) or {}).get("fingerprint") == fp:
+                return d
+    return root / str(max(taken, default=0) + 1)

@@ -1,0 +1,340 @@
+"""The run folder: its layout, what in it is finished, its progress, and reading a run back.
+
+Every other module reaches a run's files through here; none spells their names.
+
+    config.json  run.json  metrics.json  log.txt  progress.json  contact.png
+    stage1/      textures/*.png, painted.npz, views/view_XX.png, contact.png, done.json
+    instances/   <k>_<name>.npz (one per repainted instance, with its contact sheet <k>_<name>.png)
+    textures/    *.png, the final texture of every instance
+    textured.glb  textured.obj  textured.mtl  previews/  (an edit's default home: edits/<n>/)
+
+`run.json` is written first and carries the run's fingerprint (what makes two runs the same); every finished
+piece (stage 1's done.json, each instance's npz) carries it too, and `metrics.json` is written last with it,
+so a run is finished exactly when its metrics.json carries its run.json's fingerprint.
+"""
+from __future__ import annotations
+
+import json
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from .config import Config
+from .errors import DamagedFileError, RoomPainterError
+from .files import PARTIAL_SUFFIX, atomic_npz, atomic_write, read_json, read_npz, slug
+
+CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT = ("config.json", "run.json", "metrics.json", "log.txt",
+                                                "progress.json", "contact.png")
+STAGE1 = "stage1"
+STAGE1_DONE, STAGE1_PAINTED, STAGE1_TEXTURES, STAGE1_VIEWS = ("stage1/done.json", "stage1/painted.npz",
+                                                              "stage1/textures", "stage1/views")
+INSTANCES, TEXTURES, PREVIEWS, EDITS = "instances", "textures", "previews", "edits"
+GLB = "textured.glb"
+
+# What a run writes into its folder, relative paths with glob patterns: --force removes these and nothing else.
+RUN_OUTPUTS = (CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT, GLB, "textured.obj", "textured.mtl", STAGE1_DONE,
+               STAGE1_PAINTED, "stage1/contact.png", "stage1/textures/*.png", "stage1/views/view*.png",
+               "instances/*.npz", "instances/*.png", "textures/*.png", "previews/preview*.png",
+               "previews/contact.png", "previews/cameras.json")
+RUN_FOLDERS = ("", STAGE1, STAGE1_TEXTURES, STAGE1_VIEWS, INSTANCES, TEXTURES, PREVIEWS)
+# The arrays of an instance's stage-2 file (instances/<k>_<name>.npz).
+INSTANCE_KEYS = ("texels", "painted", "time_s", "consistency_rmse", "nfe", "views", "fingerprint")
+
+
+def texture_name(k: int, name: str) -> str:
+    """The file stem of instance k's texture and stage-2 files: 003_double_bed."""
+    return f"{k:03d}_{slug(name)}"
+
+
+def instance_file(root: str | Path, k: int, name: str) -> Path:
+    """Where a run folder keeps instance k's stage-2 result (texels, painted, timings)."""
+    return Path(root) / INSTANCES / f"{texture_name(k, name)}.npz"
+
+
+def _json_or_none(path: Path):
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def read_meta(root: str | Path) -> dict | None:
+    """run.json as a dict, or None when missing or damaged."""
+    d = _json_or_none(Path(root) / RUN)
+    return d if isinstance(d, dict) else None
+
+
+def read_metrics(root: str | Path) -> dict | None:
+    """metrics.json as a dict, or None when missing, damaged or of the wrong shape."""
+    d = _json_or_none(Path(root) / METRICS)
+    return d if isinstance(d, dict) else None
+
+
+def read_config(root: str | Path) -> Config:
+    """The config a run was made with (keys a later version removed are passed over)."""
+    return Config.load(Path(root) / CONFIG, saved=True)
+
+
+def is_run_folder(path: str | Path) -> bool:
+    """A folder some run of this tool opened (it has a run.json)."""
+    return (Path(path) / RUN).is_file()
+
+
+def is_finished(root: str | Path, kind: str = "run", fingerprint: str | None = None) -> bool:
+    """Whether the run in `root` finished.
+
+    kind "run": its metrics.json carries its run.json's fingerprint (or `fingerprint`, when given: finished
+    with those settings). "full": also its exports and stage 1's texels are there (a run that can be edited
+    or viewed; a stage-1-only run is finished but not full).
+    """
+    root = Path(root)
+    meta, metrics = read_meta(root), read_metrics(root)
+    if meta is None or metrics is None:
+        return False
+    want = fingerprint or meta.get("fingerprint")
+    if want is None or metrics.get("fingerprint") != want or meta.get("fingerprint") != want:
+        return False
+    if kind == "full":
+        return all((root / f).exists() for f in (GLB, STAGE1_PAINTED, TEXTURES))
+    return True
+
+
+def check_finished(src: Path) -> dict:
+    """The metrics of `src` when it is a finished full run (one that can be edited); else a one-line
+    RoomPainterError that says what is missing."""
+    if not src.is_dir():
+        raise RoomPainterError(f"{src}: no such run folder")
+    for f in (CONFIG, RUN, METRICS, GLB, STAGE1_PAINTED, TEXTURES):
+        if not (src / f).exists():
+            what = "a stage-1-only run (nothing to edit)" if f == GLB and (src / METRICS).exists() \
+                else "not a finished RoomPainter run"
+            raise RoomPainterError(f"{src}: {what} (no {f})")
+    if not is_finished(src):
+        raise RoomPainterError(f"{src}: not a finished RoomPainter run ({METRICS} is not from its {RUN})")
+    return read_metrics(src)
+
+
+class RunFolder:
+    """One run's folder while the run writes it: settings check, atomic writes, what is already done.
+
+    Every finished piece carries the fingerprint of the settings it was made with, so a resumed run trusts
+    only pieces that are whole and made with its own settings, and recomputes the others, saying why in log.txt.
+
+    Args:
+        root: the folder.
+        fp: the run's fingerprint (plan.fingerprint).
+        meta: what run.json records besides the fingerprint (scene, room, future_dir: absolute paths).
+        cfg: saved as config.json.
+        force: discard a run with other settings found in `root`.
+    """
+
+    def __init__(self, root: str | Path, fp: str, meta: dict, cfg: Config, force: bool = False):
+        self.root = Path(root)
+        self.fp = fp
+        self.meta = meta
+        self.cfg = cfg
+        self.force = force
+        self._notes: list[str] = []     # said in log.txt once the folder is open
+        self._done = self._total = 0    # progress.json's instance counts
+
+    @property
+    def complete(self) -> bool:
+        """A finished run with these settings."""
+        return is_finished(self.root, fingerprint=self.fp)
+
+    def _has_work(self) -> bool:
+        return (self.root / STAGE1_DONE).exists() or any((self.root / INSTANCES).glob("*.npz"))
+
+    def _clear(self) -> None:
+        """Remove what a run writes (RUN_OUTPUTS), never anything else, then the run's folders left empty."""
+        for pattern in RUN_OUTPUTS:
+            for p in self.root.glob(pattern):
+                if p.is_file() or p.is_symlink():
+                    p.unlink()
+        for sub in sorted(RUN_FOLDERS, key=len, reverse=True):
+            d = self.root / sub
+            if sub and d.is_dir() and not any(d.iterdir()):
+                d.rmdir()
+
+    def _check_writable(self) -> None:
+        root = self.root
+        if root.exists() and not root.is_dir():
+            raise RoomPainterError(f"--out {root}: is a file, not a folder")
+        try:
+            root.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise RoomPainterError(f"--out {root}: cannot create the run folder ({e.strerror or e})") from None
+        try:
+            probe = root / f".write-test-{os.getpid()}{PARTIAL_SUFFIX}"
+            probe.write_bytes(b"")
+            probe.unlink()
+        except OSError as e:
+            raise RoomPainterError(f"--out {root}: cannot write into the folder ({e.strerror or e})") from None
+
+    def open(self) -> None:
+        """Take the folder for this run: refuse a folder of other files, or a run of other settings with
+        finished work (unless forced); write run.json and config.json."""
+        meta = self.root / RUN
+        if self.root.is_dir() and any(self.root.iterdir()) and not meta.exists():
+            raise RoomPainterError(f"{self.root}: folder exists, is not empty and holds no RoomPainter run "
+                                   f"(no {RUN}); --force only replaces run folders; use another --out")
+        if meta.exists():
+            old = read_meta(self.root)
+            old_fp = old.get("fingerprint") if old is not None else None
+            if old is None:
+                self._notes.append(f"{RUN} was unreadable: rewritten; finished pieces are checked one by one")
+            if old_fp is not None and old_fp != self.fp:
+                if self._has_work() and not self.force:
+                    raise RoomPainterError(
+                        f"{self.root}: holds a run made with different settings or scene; use another --out, or "
+                        f"--force to discard it")
+                self._clear()
+                self._notes.append("the folder held a run with other settings: "
+                                   + ("discarded (--force)" if self.force else "it had no finished work"))
+        self._check_writable()
+        for sub in RUN_FOLDERS:   # temporary files of a run killed mid-write
+            d = self.root / sub
+            for stale in d.glob(f".*{PARTIAL_SUFFIX}") if d.is_dir() else []:
+                stale.unlink()
+        atomic_write(meta, json.dumps({"fingerprint": self.fp, **self.meta, "created": time.time()}, indent=2))
+        self.cfg.save(self.root / CONFIG)
+        for note in self._notes:
+            self.log(note)
+
+    def path(self, rel: str) -> Path:
+        """A file or folder of the run, by its name in this module (runs.GLB, runs.PREVIEWS, ...)."""
+        return self.root / rel
+
+    def log(self, msg: str) -> None:
+        with open(self.root / LOG, "a") as f:
+            f.write(f"{time.strftime('%Y-%m-%d %H:%M:%S')} {msg}\n")
+
+    def progress(self, stage: str, done: int | None = None, total: int | None = None, elapsed: float = 0.0,
+                 eta: float | None = None, latest: str = "") -> None:
+        """Write progress.json: {stage, instances_done, instances, elapsed_s, eta_s, latest, updated}.
+        `stage`: "stage 1", "stage 2", "exports" or "done"; `done` and `total` (instances of stage 2) keep
+        their last values where not given."""
+        self._done = self._done if done is None else done
+        self._total = self._total if total is None else total
+        atomic_write(self.root / PROGRESS, json.dumps({
+            "stage": stage, "instances_done": self._done, "instances": self._total, "elapsed_s": round(elapsed, 2),
+            "eta_s": None if eta is None else round(eta, 2), "latest": latest, "updated": time.time()}))
+
+    # -- stage 1 -------------------------------------------------------------------------------------------
+    def load_stage1(self) -> dict | None:
+        """Stage 1's saved result ({done.json's keys, texels, painted}) when whole and made with these
+        settings; None (with the reason in log.txt) when it must be computed."""
+        done_path = self.root / STAGE1_DONE
+        if not done_path.exists():
+            return None
+        try:
+            done = read_json(done_path)
+            if not isinstance(done, dict) or done.get("fingerprint") != self.fp:
+                raise DamagedFileError(f"{done_path}: made with other settings or damaged")
+            arrays = read_npz(self.root / STAGE1_PAINTED, ("texels", "painted"))
+        except DamagedFileError as e:
+            self.log(f"stage 1: recomputed: {e}")
+            return None
+        return {**done, **arrays}
+
+    def save_stage1(self, texels: np.ndarray, painted: np.ndarray, **done) -> None:
+        """Stage 1's texels and painted mask, then done.json (`done`'s keys and the fingerprint), which marks it
+        finished."""
+        atomic_npz(self.root / STAGE1_PAINTED, texels=texels, painted=painted)
+        atomic_write(self.root / STAGE1_DONE, json.dumps({**done, "fingerprint": self.fp}))
+
+    # -- stage 2 -------------------------------------------------------------------------------------------
+    def instance_path(self, k: int, name: str) -> Path:
+        return instance_file(self.root, k, name)
+
+    def load_instance(self, k: int, name: str) -> dict | None:
+        """Instance k's saved stage-2 result when whole and made with these settings, else None (logged)."""
+        path = self.instance_path(k, name)
+        if not path.exists():
+            return None
+        try:
+            z = read_npz(path, INSTANCE_KEYS)
+            if str(z["fingerprint"]) != self.fp:
+                raise DamagedFileError(f"{path}: made with other settings")
+        except DamagedFileError as e:
+            self.log(f"instance {name}: recomputed: {e}")
+            return None
+        return z
+
+    def save_instance(self, k: int, name: str, **arrays) -> None:
+        atomic_npz(self.instance_path(k, name), **arrays, fingerprint=np.array(self.fp))
+
+    def write_metrics(self, metrics: dict) -> None:
+        """metrics.json, the run's last file: it marks the run finished."""
+        atomic_write(self.root / METRICS, json.dumps(metrics, indent=2))
+
+
+def read_progress(root: str | Path) -> dict | None:
+    """progress.json as a dict, or None."""
+    d = _json_or_none(Path(root) / PROGRESS)
+    return d if isinstance(d, dict) else None
+
+
+def result_stamp(root: str | Path) -> float:
+    """A number that changes whenever the run writes a result (a viewer reloads on it)."""
+    root = Path(root)
+    files = [root / METRICS, root / GLB, *sorted((root / INSTANCES).glob("*.npz"))]
+    return max([p.stat().st_mtime for p in files if p.exists()] or [0.0])
+
+
+# -- reading a run back ------------------------------------------------------------------------------------
+@dataclass
+class Run:
+    root: Path
+    cfg: Config
+    metrics: dict
+    meta: dict
+    scene: object            # unwrapped Scene
+    textures: object         # final TextureSet (from textures/*.png)
+    painted: torch.Tensor    # (sum T^2,) bool final painted texels
+    painted1: torch.Tensor   # stage 1's
+    textures1: object        # stage 1's TextureSet (seam-padded, float)
+
+
+def load_run(root: str | Path, device: str = "cpu", scene=None) -> Run:
+    """Read a finished run folder back: its config, scene (unwrapped as in the run), final textures and painted
+    masks. `scene`: the run's scene, already loaded (not unwrapped). One-line RoomPainterError for a folder
+    that is no finished run; DamagedFileError for a damaged one."""
+    from .atlas import unwrap_scene
+    from .export import load_textures
+    from .render.texturing import TextureSet
+    from .scene import load_scene
+
+    root = Path(root)
+    for f in (CONFIG, RUN, METRICS):
+        if not (root / f).exists():
+            raise RoomPainterError(f"{root}: not a finished RoomPainter run (no {f})")
+    cfg = read_config(root)
+    meta, metrics = read_json(root / RUN), read_json(root / METRICS)
+    for name, d in ((RUN, meta), (METRICS, metrics)):
+        if not isinstance(d, dict):
+            raise DamagedFileError(f"{root / name}: damaged (not a JSON object)")
+    if scene is None:
+        scene = load_scene(meta.get("scene"), cfg.scene, room=meta.get("room"), future_dir=meta.get("future_dir"))
+    scene = unwrap_scene(scene, cfg.atlas)
+    tex = load_textures(root / TEXTURES, scene)
+    z = read_npz(root / STAGE1_PAINTED, ("painted", "texels"))
+    if len(z["painted"]) != tex.data.shape[0] or z["texels"].shape != tuple(tex.data.shape):
+        raise DamagedFileError(f"{root / STAGE1_PAINTED}: its texels do not match the run's atlases")
+    painted1 = torch.from_numpy(z["painted"])
+    tex1 = TextureSet(tex.sizes, torch.from_numpy(z["texels"]))
+    painted = painted1.clone()
+    offs = tex.offsets
+    for k, inst in enumerate(scene.instances):
+        p = instance_file(root, k, inst.name)
+        if p.exists():
+            part = read_npz(p, ("painted",))["painted"]
+            if len(part) != offs[k + 1] - offs[k]:
+                raise DamagedFileError(f"{p}: its texels do not match the run's atlas")
+            painted[offs[k]:offs[k + 1]] = torch.from_numpy(part)
+    dev = torch.device(device)
+    return Run(root, cfg, metrics, meta, scene, tex.to(dev), painted.to(dev), painted1.to(dev), tex1.to(dev))
