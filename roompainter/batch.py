@@ -271,16 +271,20 @@ def job_plan(base: Config, job: Job, out: Path, device: str = "auto", models=Non
                                 quiet=True, device=device), models)
 
 
-def _input_key(job: Job, cfg: Config) -> str:
-    """What a failure on bad input depends on: the job, its config and the scene file's state."""
+def _input_key(job: Job, base: Config) -> str:
+    """What a failure on bad input depends on: the job's row, the batch's config and the state of the job's
+    input file (the scene, or the edited run's metrics.json), so that fixing any of them reruns the job."""
+    from .runs import METRICS
+
+    path = job.scene if isinstance(job, PaintJob) else str(Path(job.edit) / METRICS)
     st = None
-    if isinstance(job, PaintJob) and job.scene:
+    if path:
         try:
-            s = os.stat(job.scene)
+            s = os.stat(path)
             st = (s.st_size, s.st_mtime_ns)
         except OSError:
             st = "missing"
-    key = json.dumps({"job": asdict(job), "config": cfg.to_dict(), "scene": st}, sort_keys=True, default=str)
+    key = json.dumps({"job": asdict(job), "config": base.to_dict(), "input": st}, sort_keys=True, default=str)
     return hashlib.sha256(key.encode()).hexdigest()[:16]
 
 
@@ -305,8 +309,7 @@ def job_state(job: Job, out: Path, base: Config, device: str = "auto"):
             rec = json.loads(f.read_text())
         except (OSError, UnicodeDecodeError, ValueError):
             rec = None
-        if isinstance(rec, dict) and rec.get("kind") == "input" and \
-                (p is None or rec.get("key") == _input_key(job, p.cfg)):
+        if isinstance(rec, dict) and rec.get("kind") == "input" and rec.get("key") == _input_key(job, base):
             return "failed", rec, p
     return "pending", None, p
 
@@ -537,8 +540,7 @@ def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions
                 failed += 1
                 rec = {"error": res.get("error", ""), "kind": res.get("kind", "error"),
                        "attempts": attempts[job.id], "traceback": res.get("traceback", "")}
-                if plans.get(job.id) is not None:
-                    rec["key"] = _input_key(job, plans[job.id].cfg)
+                rec["key"] = _input_key(job, base)
                 atomic_write(_failure_path(out, job), json.dumps(rec, indent=2))
                 rows[job.id] = _row(job, "failed", None, ran=True, error=rec["error"], attempts=attempts[job.id],
                                     time_s=res.get("time_s"), res=res)

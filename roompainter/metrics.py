@@ -77,6 +77,32 @@ def seam_score(images: torch.Tensor, gb, sizes: list[int], border_texels: float 
             "seam_pairs": int(len(b))}
 
 
+def stage_seam(texture: torch.Tensor, stage1: torch.Tensor, final: torch.Tensor, valid: torch.Tensor) -> float | None:
+    """How well stage 2's new paint meets what stage 1 left, in one atlas.
+
+    Neighbouring texels (right and down) of the atlas where one lies in the region stage 1 painted and the
+    other in the region first painted in stage 2: their mean colour difference, divided by the mean difference
+    of neighbours inside either region. 1: the repaint continues stage 1's colours; above 1: a visible step
+    (a wardrobe's unseen sides painted redder than its front). None where the regions do not meet.
+
+    Args:
+        texture: (T, T, 3) the final texture, [0, 1]; stage1, final, valid: (T, T) bool painted after stage 1,
+            painted at the end, on a chart.
+    """
+    a = stage1 & valid
+    b = final & ~stage1 & valid
+    across, inside = [], []
+    for sa, sb in (((slice(None), slice(0, -1)), (slice(None), slice(1, None))),
+                   ((slice(0, -1), slice(None)), (slice(1, None), slice(None)))):
+        d = (texture[sa] - texture[sb]).abs().mean(-1)
+        across.append(d[(a[sa] & b[sb]) | (b[sa] & a[sb])])
+        inside.append(d[(a[sa] & a[sb]) | (b[sa] & b[sb])])
+    x, i = torch.cat(across), torch.cat(inside)
+    if len(x) == 0 or len(i) == 0:
+        return None
+    return float(x.mean()) / max(float(i.mean()), 1e-6)
+
+
 def reset_peak_memory() -> None:
     if torch.cuda.is_available():
         torch.cuda.reset_peak_memory_stats()

@@ -30,8 +30,9 @@ from .plan import Plan, RunOptions, plan
 from .render import make_rasterizer
 from .render.texturing import TextureSet
 from .runs import RunFolder
-from .sampling.schedule import boundaries_record
+from .sampling.schedule import boundaries_record, stage_phases
 from .scene.model import Scene
+from .timing import CLOCK, breakdown
 
 log = logging.getLogger("roompainter")
 
@@ -66,6 +67,7 @@ class SamplingContext:
     valid: torch.Tensor
     schedule: object
     denoiser: object
+    phases: dict                 # "mvis"/"mvrs" -> PhaseConfig at this view size (schedule.stage_phases)
 
 
 def sampling_context(scene: Scene, cfg: Config, models, timing: bool = False) -> SamplingContext:
@@ -87,7 +89,8 @@ def sampling_context(scene: Scene, cfg: Config, models, timing: bool = False) ->
     schedule = DDPMSchedule.make(s.steps, s.train_timesteps)
     denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention, timing=timing,
                         attention_in_controlnet=s.attention_in_controlnet, alpha_bars=schedule.alphas_cumprod)
-    return SamplingContext(res, rast, maps, sizes, valid, schedule, denoiser)
+    return SamplingContext(res, rast, maps, sizes, valid, schedule, denoiser,
+                           stage_phases(s, res, schedule.alphas_cumprod))
 
 
 # -- one run's life: open, models, context ---------------------------------------------------------------------
@@ -103,6 +106,8 @@ class Session:
     note: str                    # what a picture's title says of the model ("" for real weights)
     t_start: float
     times: dict = field(default_factory=dict)
+    breakdown: dict = field(default_factory=dict)     # stage -> timing.breakdown
+    integrated: dict = field(default_factory=dict)    # "mvis"/"mvrs" -> the timesteps that integrated
 
     @property
     def cfg(self) -> Config:
@@ -141,13 +146,15 @@ def stage1(s: Session, progress: bool, lines: bool) -> tuple[TextureSet, torch.T
     dev, denoiser = sc.denoiser.device, sc.denoiser
     done = run.load_stage1()
     if done is not None:
+        s.integrated["mvis"] = done.get("integrated_t")
         s.times["stage1"] = done["time_s"]
+        s.breakdown["stage1"] = done.get("time_breakdown", {})
         denoiser.nfe += done["nfe"]
         run.log("stage 1 already done: skipped")
         return (TextureSet(sc.sizes, torch.from_numpy(done["texels"]).to(dev)),
                 torch.from_numpy(done["painted"]).to(dev), done["consistency_rmse"])
     run.progress("stage 1", elapsed=time.perf_counter() - s.t_start, latest="painting the whole room")
-    t0 = time.perf_counter()
+    t0, clock0 = time.perf_counter(), CLOCK.snapshot()
     rig = global_rig(scene, cfg.rigs, sc.res)
     views = prepare(rig, sc.rast, sc.maps, sc.sizes, cfg.texture, prompts=[])
     # The view prompts name what each view's G-buffer shows.
@@ -156,8 +163,11 @@ def stage1(s: Session, progress: bool, lines: bool) -> tuple[TextureSet, torch.T
     nfe0 = denoiser.nfe
     if lines:
         log.info("stage 1 (MVIS): %d views, %d steps", len(rig), cfg.sampler.steps)
-    r1 = mvis(denoiser, sc.schedule, views, cfg, sc.valid, random_stream(dev, cfg.seed, 1), progress)
+    r1 = mvis(denoiser, sc.schedule, views, cfg, sc.valid, random_stream(dev, cfg.seed, 1), progress,
+              phases=sc.phases["mvis"])
     s.times["stage1"] = time.perf_counter() - t0
+    s.breakdown["stage1"] = breakdown(clock0, CLOCK.snapshot(), s.times["stage1"])
+    s.integrated["mvis"] = integrated_t(r1.steps)
     texture_pngs(run.path(runs.STAGE1_TEXTURES), scene, r1.textures)
     imgs = r1.images.cpu().numpy()
     for k, img in enumerate(imgs):
@@ -168,7 +178,8 @@ def stage1(s: Session, progress: bool, lines: bool) -> tuple[TextureSet, torch.T
     # A stage-1-only run is complete with these; the full run's previews/contact.png comes with the exports.
     save_png(run.path(runs.CONTACT), sheet)
     run.save_stage1(r1.textures.data.cpu().numpy(), r1.painted.cpu().numpy(), consistency_rmse=r1.consistency_rmse,
-                    time_s=s.times["stage1"], nfe=denoiser.nfe - nfe0, prompts=prompts)
+                    time_s=s.times["stage1"], nfe=denoiser.nfe - nfe0, prompts=prompts,
+                    time_breakdown=s.breakdown["stage1"], integrated_t=integrated_t(r1.steps))
     run.log(f"stage 1 done in {s.times['stage1']:.1f} s, consistency RMSE {r1.consistency_rmse:.4f}")
     if lines:
         log.info("stage 1 done in %.1f s (consistency RMSE %.4f); elapsed %.1f s", s.times["stage1"],
@@ -199,7 +210,7 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
     import numpy as np
 
     from .imaging import save_png, views_sheet
-    from .metrics import coverage
+    from .metrics import coverage, stage_seam
     from .progress import Progress
     from .sampling.mvrs import instance_views, mvrs
 
@@ -208,7 +219,7 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
     tex, painted = final[0].clone(), final[1].clone()
     offs = tex.offsets
     rows = []
-    t_stage = time.perf_counter()
+    t_stage, clock0 = time.perf_counter(), CLOCK.snapshot()
     done_before = 0.0
     prog = Progress(len(ks), desc, "inst", s.plan.quiet)
     for i, k in enumerate(ks):
@@ -231,7 +242,9 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
             n_views = len(views.rig)
             prog.set_postfix(inst.name)
             r = mvrs(denoiser, sc.schedule, views, cfg, sc.valid, base, random_stream(dev, cfg.seed, 2, k),
-                     prog.bar_on, desc=inst.name, init=base[0] if strength < 1.0 else None, strength=strength)
+                     prog.bar_on, desc=inst.name, init=base[0] if strength < 1.0 else None, strength=strength,
+                     phases=sc.phases["mvrs"])
+            s.integrated.setdefault("mvrs", integrated_t(r.steps))
             t_inst, rmse = time.perf_counter() - t0, r.consistency_rmse
             tex.data[sl] = r.textures.data[sl]
             painted[sl] = r.painted[sl]
@@ -246,13 +259,21 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
             what = f"{inst.name} repainted in {t_inst:.1f} s ({n_views} views)"
         run.progress("stage 2", i + 1, len(ks), time.perf_counter() - s.t_start,
                      _eta(t_stage, prog.worked + (z is None), len(ks) - i - 1), what)
+        side = tex.sizes[k]
+        seam = stage_seam(tex.view(k), painted1[sl].view(side, side), painted[sl].view(side, side),
+                          sc.valid[sl].view(side, side)) if side else None
         rows.append({"name": inst.name, "category": inst.category, "kind": inst.kind,
                      "coverage_stage1": coverage(scene, sc.maps, painted1, {k}),
                      "coverage": coverage(scene, sc.maps, painted, {k}), "views": n_views, "time_s": t_inst,
-                     "consistency_rmse": rmse})
+                     "consistency_rmse": rmse, "stage_seam": seam})
         prog.update(what, skipped=z is not None)
     prog.close()
+    s.breakdown["stage2"] = breakdown(clock0, CLOCK.snapshot(), time.perf_counter() - t_stage)
     return Stage2(tex, painted, rows, time.perf_counter() - t_stage + done_before)
+
+
+def integrated_t(steps) -> list[int]:
+    return [int(st.t) for st in steps or [] if st.integrate]
 
 
 def _eta(t0: float, worked: int, left: int) -> float | None:
@@ -266,7 +287,7 @@ def run_header(s: Session) -> dict:
     return {"fingerprint": p.fingerprint, "model": s.models.name, "real_weights": s.models.real_weights,
             "device": str(dn.device), "seed": s.cfg.seed, "res": s.sc.res, "steps": sampler.steps,
             "guidance": {"start": sampler.guidance_start, "end": sampler.guidance_end, "from": p.guidance_from},
-            "phase_boundaries": boundaries_record(sampler, s.sc.res, s.sc.schedule.alphas_cumprod)}
+            "phase_boundaries": boundaries_record(s.sc.phases)}
 
 
 def finish(s: Session, metrics: dict, tex: TextureSet, painted: torch.Tensor, ks=None, exports: bool = True,
@@ -277,6 +298,7 @@ def finish(s: Session, metrics: dict, tex: TextureSet, painted: torch.Tensor, ks
     from .metrics import coverage, peak_memory
 
     run, sc = s.run, s.sc
+    t0, clock0 = time.perf_counter(), CLOCK.snapshot()
     metrics["nfe"] = sc.denoiser.nfe
     metrics["coverage_final"] = coverage(s.scene, sc.maps, painted)
     texture_pngs(run.path(runs.TEXTURES), s.scene, tex, ks)
@@ -286,6 +308,12 @@ def finish(s: Session, metrics: dict, tex: TextureSet, painted: torch.Tensor, ks
         run.progress("exports", elapsed=time.perf_counter() - s.t_start, latest="writing the exports and previews")
         metrics.update(export_all(run.root, s.scene, tex, painted, s.cfg, sc.rast, s.note))
     metrics["peak_mem_bytes"] = peak_memory(sc.denoiser.device)
+    s.breakdown["finish"] = breakdown(clock0, CLOCK.snapshot(), time.perf_counter() - t0)
+    # Seconds per part and stage (this process's work: a resumed run's earlier instances are not in stage2).
+    metrics["time_breakdown"] = dict(s.breakdown)
+    # The timesteps at which the sampler integrated the views (stage 1, and the first instance this process
+    # repainted): they lie inside phase_boundaries, which the sampler was given.
+    metrics["integrated_t"] = dict(s.integrated)
     total = time.perf_counter() - s.t_start
     if getattr(s.plan.options, "profile", False):
         metrics["profile_s"] = dict(sc.denoiser.times)

@@ -12,8 +12,7 @@ from conftest import fixture
 
 SMALL = ["--model", "tiny", "--quiet", "--set", "render.res=64", "--set", "sampler.steps=4",
          "--set", "atlas.max_size=128", "--set", "atlas.texels_per_metre=32", "--set", "render.preview_res=64",
-         "--set", "rigs.room.views=4", "--set", "rigs.furniture.views=3", "--set", "rigs.furniture.top_views=1",
-         "--set", "rigs.fill.max_views=1"]
+         "--set", "rigs.room.views=4", "--set", "rigs.furniture.views=3", "--set", "rigs.furniture.top_views=1"]
 
 
 def batch(*args, check=None):

@@ -65,9 +65,22 @@ def test_paint_and_edit_match_the_recorded_behaviour(tmp_path):
     for what in ("paint", "edit", "demo"):
         assert got[what]["textures"] == want[what]["textures"], what
         assert got[what]["stage1_textures"] == want[what]["stage1_textures"], what
-        # Only keys the record has: new metrics may be added freely, none may change value.
-        for k, v in want[what]["metrics"].items():
-            assert got[what]["metrics"].get(k) == v, (what, k)
+        # Only keys the record has (at every depth): new metrics may be added freely, none may change value.
+        _holds(want[what]["metrics"], got[what]["metrics"], what)
+
+
+def _holds(want, got, where):
+    if isinstance(want, dict):
+        assert isinstance(got, dict), where
+        for k, v in want.items():
+            assert k in got, f"{where}.{k}"
+            _holds(v, got[k], f"{where}.{k}")
+    elif isinstance(want, list):
+        assert isinstance(got, list) and len(got) == len(want), where
+        for i, (a, b) in enumerate(zip(want, got)):
+            _holds(a, b, f"{where}[{i}]")
+    else:
+        assert got == want, (where, got, want)
 
 
 if __name__ == "__main__" and "--write" in sys.argv:

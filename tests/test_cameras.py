@@ -66,74 +66,55 @@ def test_decoupled_furniture_rig_is_the_papers():
         assert outside > 0
 
 
-def test_furniture_rig_in_scene_context_stays_inside_room():
-    s = sample_room()
-    cfg = RigsConfig()
-    for inst in s.furniture:
-        rig = furniture_rig(s, inst, cfg, decoupled=False)
-        assert len(rig) == 9 and rig.all_related and rig.instance == inst.name
-        b = s.room_bounds
-        for c in rig.cameras:
-            d = np.linalg.norm(c.eye - inst.center)
-            assert d <= 0.95 * inst.diagonal + 1e-6
-            assert (c.eye >= b[0]).all() and (c.eye <= b[1]).all()
-            assert np.allclose(c.target, inst.center)
-        elev = [c.azimuth_elevation(inst.center)[1] for c in rig.cameras]
-        assert max(elev) > np.radians(60) and min(elev) > 0   # sees the top and the sides
-
-
-def test_unobstructed_furniture_rig_uses_full_distance():
-    s = sample_room()
-    bed = s.instances[s.index("double_bed")]
-    rig = furniture_rig(s, bed, decoupled=False)
-    d = [np.linalg.norm(c.eye - bed.center) for c in rig.cameras]
-    assert np.isclose(max(d), 0.95 * bed.diagonal)
-
-
 def test_rigs_on_fixture_room():
     s = furnished_fixture_room()
     for inst in s.furniture:
-        rig = furniture_rig(s, inst, decoupled=False)
+        rig = furniture_rig(s, inst)
         assert len(rig) == 9
         assert all(np.isfinite(c.eye).all() for c in rig.cameras)
 
 
-def test_fill_views_see_what_the_room_rig_misses(sample_unwrapped):
-    """Stage 2's hole-filling views in the "scene" context: inside the room, aimed at room-frame surface that
-    no room-rig view sees past the furniture. (Decoupled, the room rig alone sees it: tests/test_stage2.py.)"""
+def test_view_words_come_from_the_front_that_placed_the_cameras(tmp_path):
+    """On a GLB scene without fronts (only 3D-FRONT pieces carry one), each piece's first camera faces the side
+    turned to the room centre, and its prompt reads "front view"; the words agree with the cameras' azimuths
+    about that front all round the rig. (Measured from world +Z, as before, a wardrobe's front camera read
+    "rear view".)"""
+    import math
+
+    from roompainter.cameras import piece_front
     from roompainter.config import Config
-    from roompainter.render import make_rasterizer
-    from roompainter.sampling.fill_views import add_fill_views
-    from roompainter.sampling.mvrs import instance_rig
-    from roompainter.texture import Projector
+    from roompainter.diffusion.prompts import direction_word
+    from roompainter.sampling.mvrs import instance_prompts, instance_rig
+    from roompainter.scene import load_scene
 
-    scene = sample_unwrapped
-    rast = make_rasterizer(scene, "gl", "cpu")
-    maps = rast.texel_maps()
-    sizes = [int(i.texture_size or 0) for i in scene.instances]
+    glb = tmp_path / "room.glb"
+    _export_glb(sample_room(), glb)
     cfg = Config()
-    cfg.stage2.context = "scene"
-    decoupled = False
-    k = next(i for i, inst in enumerate(scene.instances) if inst.is_room_frame)
-    rig = room_rig(scene, cfg.rigs, 128, decoupled=decoupled)
-    filled = add_fill_views(rig, scene, k, rast, maps, sizes, cfg)
-    assert len(rig) < len(filled) <= len(rig) + cfg.rigs.fill.max_views
-    assert filled.cameras[:len(rig)] == rig.cameras and filled.all_related
-    lo, hi = scene.room_bounds
-    for c in filled.cameras[len(rig):]:
-        assert ((c.eye > lo) & (c.eye < hi)).all()
+    s = load_scene(str(glb), cfg.scene)
+    assert s.furniture and all(i.front is None for i in s.furniture)
+    turned = 0
+    for inst in s.furniture:
+        k = s.index(inst.name)
+        rig = instance_rig(s, k, cfg, 64)
+        prompts = instance_prompts(s, k, rig, "A Chinese style bedroom")
+        assert prompts[0].endswith(", front view"), (inst.name, prompts[0])
+        front = piece_front(s, inst)
+        for c, text in zip(rig.cameras, prompts):
+            az, el = c.azimuth_elevation(inst.center, front)
+            assert text.endswith(f", {direction_word(c, inst.center, front)} view")
+            if math.degrees(el) < 60:
+                want = "front" if abs(math.degrees(az)) <= 22.5 else None
+                assert want is None or text.endswith("front view")
+        # The old words (from world +Z) differ for pieces that do not face +Z.
+        turned += direction_word(rig.cameras[0], inst.center, None) != "front"
+    assert turned > 0
 
-    def seen(cams):
-        p = Projector(rast.gbuffers(cams, [k] if decoupled else None), cams, maps, sizes, cfg.texture, {k})
-        return set(p.texels.texel[p.texels.weight > 0].tolist())
-    before, after = seen(rig.cameras), seen(filled.cameras)
-    assert before < after and len(after - before) > 0.01 * len(before)
-    # The pipeline's stage-2 rig is the same, and the paper's rig comes back with max_views = 0.
-    assert len(instance_rig(scene, k, cfg, 128, rast, maps, sizes)) == len(filled)
-    cfg.rigs.fill.max_views = 0
-    assert len(instance_rig(scene, k, cfg, 128, rast, maps, sizes)) == len(rig)
-    # Fill views go only to the contexts rigs.fill.contexts names (by default "scene", not the decoupled one).
-    cfg.rigs.fill.max_views = 4
-    cfg.rigs.fill.contexts = ["instance"]
-    assert len(instance_rig(scene, k, cfg, 128, rast, maps, sizes)) == len(rig)
-    assert Config().rigs.fill.contexts == ["scene"]
+
+def _export_glb(scene, path):
+    import trimesh
+
+    ts = trimesh.Scene()
+    for inst in scene.instances:
+        ts.add_geometry(trimesh.Trimesh(inst.vertices, inst.faces, process=False), node_name=inst.name,
+                        geom_name=inst.name)
+    ts.export(path)

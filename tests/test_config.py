@@ -71,32 +71,55 @@ def test_validate_names_the_bad_key(bad, says):
     assert "\n" not in str(e.value)
 
 
-def test_a_models_recommended_sampler_settings_fill_only_what_the_user_left(tmp_path):
-    """The demo model's guidance (its roompainter.json "sampler") replaces the paper's defaults as a pair, and
-    never a value that a file, an override or code gave."""
+def test_a_models_profile_fills_only_what_the_user_left(tmp_path):
+    """A model's profile (the demo model's guidance, merge, feather and phases) replaces the paper's defaults
+    where nothing was given: the guidance pair and the two-band merge as groups, other keys one by one, never a
+    value that a file, an override, a flag or code gave; each key says where its value came from."""
     import copy
 
-    rec = {"guidance_start": 5.0, "guidance_end": 3.5}
+    rec = {"sampler.guidance_start": 5.0, "sampler.guidance_end": 3.5, "texture.border_feather_px": 8.0,
+           "texture.detail_exponent": 32.0, "texture.detail_sigma_px": 1.5}
     c = Config()
-    assert c.apply_model_defaults(rec) == {"sampler.guidance_start": 5.0, "sampler.guidance_end": 3.5}
-    assert (c.sampler.guidance_start, c.sampler.guidance_end) == (5.0, 3.5)
-    assert c.apply_model_defaults(rec) == {"sampler.guidance_start": 5.0, "sampler.guidance_end": 3.5}  # again
-    # An override of either one keeps the config's pair whole (no 5 -> 8 mixture).
+    assert c.apply_profile(rec) == rec
+    assert (c.sampler.guidance_start, c.sampler.guidance_end, c.texture.border_feather_px) == (5.0, 3.5, 8.0)
+    assert c.source("sampler.guidance_end") == "profile" and not c.given("sampler.guidance_end")
+    assert c.apply_profile(rec) == rec                                                   # again
+    # An override of either guidance value keeps the config's pair whole (no 5 -> 8 mixture); the other keys apply.
     d = Config().override(["sampler.guidance_end=8"])
     assert d.given("sampler.guidance_end") and not d.given("sampler.guidance_start")
-    assert d.apply_model_defaults(rec) == {} and (d.sampler.guidance_start, d.sampler.guidance_end) == (10.0, 8.0)
+    got = d.apply_profile(rec)
+    assert "sampler.guidance_start" not in got and got["texture.border_feather_px"] == 8.0
+    assert (d.sampler.guidance_start, d.sampler.guidance_end) == (10.0, 8.0) and d.source("sampler.guidance_end") == "--set"
     assert copy.deepcopy(d).given("sampler.guidance_end")          # a batch copies its base config this way
-    # A file that names the paper's value counts as given; so does a value set in code.
+    # The two-band merge is a group too: a user's sigma keeps the paper's one-band merge.
+    g = Config().override(["texture.detail_sigma_px=3"])
+    assert "texture.detail_exponent" not in g.apply_profile(rec) and g.texture.detail_exponent == 0.0
+    # A file that names the paper's value counts as given; so does a value set in code; a flag says its name.
     p = tmp_path / "c.toml"
     p.write_text("[sampler]\nguidance_start = 10.0\n")
     e = Config.load(p)
-    assert e.given("sampler.guidance_start") and e.apply_model_defaults(rec) == {}
+    assert e.given("sampler.guidance_start") and "sampler.guidance_start" not in e.apply_profile(rec)
+    assert e.source("sampler.guidance_start") == "file"
     f = Config()
     f.sampler.guidance_start = 8.0
-    assert f.apply_model_defaults(rec) == {} and f.sampler.guidance_end == 7.0
+    assert "sampler.guidance_end" not in f.apply_profile(rec) and f.sampler.guidance_end == 7.0
+    assert Config().override(["sampler.steps=3"], source="--steps").source("sampler.steps") == "--steps"
     # Keys given through a section alias are recorded under their field names.
     assert Config().override(["rigs.global.views=8"]).given("rigs.global_.views")
     with pytest.raises(ConfigError, match="sampler.bogus"):
-        Config().apply_model_defaults({"bogus": 1})
+        Config().apply_profile({"sampler.bogus": 1})
     with pytest.raises(ConfigError, match="guidance_start"):
-        Config().apply_model_defaults({"guidance_start": "high"})
+        Config().apply_profile({"sampler.guidance_start": "high"})
+
+
+def test_removed_keys_are_named_in_one_line(tmp_path):
+    """stage2.context = "scene" and what existed only for it are gone: a config that sets them is told so; a
+    run folder's saved config.json from 0.2 still loads."""
+    for key in ("stage2.context=scene", "rigs.fill.max_views=2", "rigs.furniture.max_fov_deg=90"):
+        with pytest.raises(ConfigError, match="was removed") as e:
+            Config().override([key])
+        assert key.split("=")[0] in str(e.value) and "\n" not in str(e.value)
+    old = {**Config().to_dict(), "stage2": {"context": "instance"}, "edit": {"source": ""}}
+    with pytest.raises(ConfigError, match="'stage2' was removed"):
+        Config.from_dict(old)
+    assert Config.from_dict(old, saved=True).to_dict() == Config().to_dict()

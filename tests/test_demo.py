@@ -11,7 +11,7 @@ import pytest
 from roompainter.diffusion.models import DEMO_FOLDER
 from roompainter.training.materials import CLASSES, STYLES, category_class
 from roompainter.training.style import palettes
-from roompainter.training.train import RECOMMENDED_SAMPLER
+from roompainter.training.train import RECOMMENDED_CONFIG
 
 
 def test_palettes_are_apart_between_styles_and_classes():
@@ -97,7 +97,7 @@ def test_the_training_command_is_seeded_resumable_and_loadable(tmp_path):
     m = load_models(str(tmp_path / "a" / "model"), device="cpu")
     assert m.real_weights is False and m.native_res == 64 and m.controlnet is not None
     assert m.prediction_type == "v_prediction" and rec["params"]["prediction"] == "v_prediction"
-    assert m.extra["sampler"] == RECOMMENDED_SAMPLER              # the model's own guidance, written by the command
+    assert m.extra["config"] == RECOMMENDED_CONFIG                # the model's profile, written by the command
     # A checkpoint is never resumed with the other target.
     r = subprocess.run([sys.executable, "-m", "roompainter.training", "--out", str(tmp_path / "a"), *args,
                         "--steps", "3", "--prediction", "epsilon"], capture_output=True, text=True, timeout=900)
@@ -151,8 +151,8 @@ def test_packaged_demo_weights_load_through_from_pretrained():
     assert auto.name == "demo" and m.prediction_type == "v_prediction"
     meta = json.loads((DEMO_FOLDER / "training.json").read_text())
     assert meta["steps_done"] >= 1000 and meta["command"].startswith("python -m roompainter.training")
-    # The shipped roompainter.json says what the training command's export writes, the recommended guidance too.
-    assert m.extra["sampler"] == RECOMMENDED_SAMPLER and m.extra["source"] == "demo"
+    # The shipped roompainter.json says what the training command's export writes, the profile too.
+    assert m.extra["config"] == RECOMMENDED_CONFIG and m.extra["source"] == "demo"
 
 
 @pytest.fixture(scope="module")

@@ -100,6 +100,28 @@ def test_sdxl_random_has_the_real_parameter_count():
     assert abs(sum(p.numel() for p in m.controlnet.parameters()) - 1.25e9) / 1.25e9 < 0.02
 
 
+@pytest.mark.parametrize("family", ["sdxl", "sd15"])
+def test_full_size_processors_land_on_every_attn1_and_no_attn2(family):
+    """The full-size architectures (built on the meta device, no memory): the denoiser installs related-view
+    attention on all of the UNet's self-attention layers (SDXL: 70) and on none of its cross-attention layers,
+    and leaves the ControlNet's stock; the dry run's parameter figures are the built models'."""
+    from roompainter.diffusion.attention import RelatedViewAttnProcessor
+    from roompainter.diffusion.denoiser import Denoiser
+    from roompainter.diffusion.models import build_random, parameter_count
+
+    m = build_random(family, "meta", torch.bfloat16)
+    assert next(m.unet.parameters()).dtype == torch.bfloat16       # built in the target dtype, not cast
+    Denoiser(m)
+    procs = m.unet.attn_processors
+    ours = {k for k, p in procs.items() if isinstance(p, RelatedViewAttnProcessor)}
+    attn1 = {k for k in procs if k.endswith("attn1.processor")}
+    assert ours == attn1 and len(attn1) == (70 if family == "sdxl" else 16)
+    assert not any(k.endswith("attn2.processor") for k in ours)
+    assert not any(isinstance(p, RelatedViewAttnProcessor) for p in m.controlnet.attn_processors.values())
+    n = sum(p.numel() for mod in (m.unet, m.controlnet, m.vae, *m.text_encoders) for p in mod.parameters())
+    assert abs(n - parameter_count(f"{family}-random")) / n < 0.001
+
+
 def test_tiny_vae_round_trips(tiny):
     from roompainter.diffusion.denoiser import Denoiser
     d = Denoiser(tiny)
@@ -198,6 +220,7 @@ def test_phase_boundaries_move_with_the_view_size():
     from roompainter.config import Config
     from roompainter.sampling.schedule import phases_at, plan
     c = Config()
+    c.sampler.phase_reference_res = 1024            # the demo model's profile (the paper's default is 0)
     s = DDPMSchedule.make(20)
     ac = s.alphas_cumprod
     snr = lambda f: float(ac[round(f * 1000)] / (1 - ac[round(f * 1000)]))   # noqa: E731
@@ -257,23 +280,30 @@ def test_depth_control_convention():
     assert c[0, 0, 0, 0] == 0 and c[0, 0, 0, 1] == 1 and c[0, 0, 1, 1] == 0 and 0 < c[0, 0, 1, 0] < 1
 
 
-def test_a_folder_says_its_recommended_sampler_settings(tiny, tmp_path):
-    """roompainter.json "sampler" is read without loading the model (before a run's fingerprint) and kept on the
-    loaded Models; registry names and folders without one recommend nothing."""
+def test_a_folder_says_its_profile(tiny, tmp_path):
+    """roompainter.json "config" (dotted keys; 0.2's "sampler" too) is read without loading the model, before a
+    run's fingerprint; registry names and folders without one have no profile (they run the paper)."""
     import json
 
-    from roompainter.diffusion.models import load_models, sampler_defaults, save_models
+    from roompainter.diffusion.models import load_models, model_profile, save_models
     from roompainter.errors import ModelError
-    from roompainter.training.train import RECOMMENDED_SAMPLER
+    from roompainter.training.train import RECOMMENDED_CONFIG
 
     folder = save_models(tiny, tmp_path / "tiny-pipe")
-    assert sampler_defaults(str(folder), "cpu") == {}
+    assert model_profile(str(folder), "cpu").recommends == {} and model_profile(str(folder), "cpu").source is None
     meta = json.loads((folder / "roompainter.json").read_text())
-    (folder / "roompainter.json").write_text(json.dumps({**meta, "sampler": {"guidance_start": 4.0}}))
-    assert sampler_defaults(str(folder), "cpu") == {"guidance_start": 4.0}
-    assert load_models(str(folder), device="cpu").extra["sampler"] == {"guidance_start": 4.0}
-    assert sampler_defaults("demo", "cpu") == sampler_defaults("auto", "cpu") == RECOMMENDED_SAMPLER
-    assert sampler_defaults("tiny", "cpu") == sampler_defaults("sdxl", "cpu") == {}
-    (folder / "roompainter.json").write_text(json.dumps({**meta, "sampler": [4.0]}))
-    with pytest.raises(ModelError, match="'sampler' must be an object"):
-        sampler_defaults(str(folder), "cpu")
+    (folder / "roompainter.json").write_text(json.dumps({**meta, "sampler": {"guidance_start": 4.0},
+                                                         "config": {"texture.border_feather_px": 2.0}}))
+    prof = model_profile(str(folder), "cpu")
+    assert prof.recommends == {"sampler.guidance_start": 4.0, "texture.border_feather_px": 2.0}
+    assert prof.source == str(folder / "roompainter.json") and prof.native_res == tiny.native_res
+    assert load_models(str(folder), device="cpu").extra["config"] == {"texture.border_feather_px": 2.0}
+    assert model_profile("demo", "cpu").recommends == model_profile("auto", "cpu").recommends == RECOMMENDED_CONFIG
+    assert model_profile("auto", "cpu").resolved == "demo"
+    for name in ("tiny", "sdxl", "sdxl-small", "sd15", "sdxl-random"):
+        assert model_profile(name, "cpu").recommends == {}, name
+    for bad in ({"sampler": [4.0]}, {"native_res": "big"}, {"vae_norm_eps": {"x": "tiny"}}, {"config": 3}):
+        (folder / "roompainter.json").write_text(json.dumps({**meta, **bad}))
+        with pytest.raises(ModelError, match="wrong type") as e:
+            model_profile(str(folder), "cpu")
+        assert "\n" not in str(e.value)

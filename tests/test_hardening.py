@@ -16,8 +16,7 @@ import pytest
 from conftest import FIXTURES
 
 SMALL = ["--model", "tiny", "--res", "64", "--steps", "2", "--quiet", "--set", "atlas.max_size=128",
-         "--set", "atlas.texels_per_metre=32", "--set", "render.preview_res=64", "--set", "render.previews=2",
-         "--set", "rigs.fill.max_views=0"]
+         "--set", "atlas.texels_per_metre=32", "--set", "render.preview_res=64", "--set", "render.previews=2"]
 
 
 def _cli(*args, timeout=120, cwd=None):
@@ -196,8 +195,8 @@ CASES = [
      "sampler.steps"),
     ("set-no-equals", lambda t: ["paint", "--set", "sampler.steps", "--out", str(t / "run")], "sampler.steps"),
     ("set-unknown-key", lambda t: ["paint", "--set", "nope.key=1", "--out", str(t / "run")], "nope.key"),
-    ("set-bad-context", lambda t: ["paint", "--set", "stage2.context=room", "--out", str(t / "run")],
-     "stage2.context"),
+    ("set-removed-key", lambda t: ["paint", "--set", "stage2.context=scene", "--out", str(t / "run")],
+     "stage2.context' was removed"),
     ("set-fov-200", lambda t: ["paint", "--set", "rigs.furniture.fov_deg=200", "--out", str(t / "run")],
      "rigs.furniture.fov_deg"),
     ("steps-zero", lambda t: ["paint", "--steps", "0", "--out", str(t / "run")], "--steps"),
@@ -326,7 +325,7 @@ def test_names_cannot_inject_obj_or_mtl_directives(tmp_path):
 
 def test_force_removes_only_what_a_run_writes(tmp_path):
     from roompainter.config import Config
-    from roompainter.pipeline import RunFolder, RunOptions
+    from roompainter.runs import RunFolder
 
     root = tmp_path / "run"
     (root / "stage1").mkdir(parents=True)
@@ -340,8 +339,8 @@ def test_force_removes_only_what_a_run_writes(tmp_path):
         p.write_text("keep")
     cfg = Config()
     with pytest.raises(Exception, match="different settings"):
-        RunFolder(root, cfg, RunOptions(out=str(root))).open()
-    RunFolder(root, cfg, RunOptions(out=str(root), force=True)).open()
+        RunFolder(root, "mine", {}, cfg).open()
+    RunFolder(root, "mine", {}, cfg, force=True).open()
     assert all(p.read_text() == "keep" for p in mine)
     assert not (root / "stage1" / "done.json").exists() and not (root / "textured.glb").exists()
     # A folder that holds no run is never taken over, --force or not.
@@ -349,7 +348,7 @@ def test_force_removes_only_what_a_run_writes(tmp_path):
     other.mkdir()
     (other / "thesis.tex").write_text("keep")
     with pytest.raises(Exception, match="no RoomPainter run"):
-        RunFolder(other, cfg, RunOptions(out=str(other), force=True)).open()
+        RunFolder(other, "mine", {}, cfg, force=True).open()
     assert (other / "thesis.tex").read_text() == "keep"
 
 

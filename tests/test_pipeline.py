@@ -83,7 +83,7 @@ def test_full_run_outputs(full_run):
     assert len(names) == 8 == len(set(names))                    # every instance repainted, once
     for row in m["instances"]:
         assert {"name", "category", "kind", "coverage", "views", "time_s"} <= set(row)
-        base = 12 if row["kind"] == "room_frame" else 9           # the paper's rigs (no fill views decoupled)
+        base = 12 if row["kind"] == "room_frame" else 9           # the paper's rigs
         assert row["views"] == base and row["coverage"] > 0
     # Decoupled, the room frame's 12 views see the floor under and behind the furniture that stage 1's six
     # views in the furnished room could not: its coverage rises by at least 0.2, to at least 0.95
@@ -300,7 +300,7 @@ def test_glb_has_normals_and_buffer_targets(full_run):
 
 def test_progress_lines_without_a_terminal(tmp_path):
     r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "paint", "--out", str(tmp_path / "p"),
-                        *[a for a in SMALL if a != "--quiet"], "--steps", "2", "--set", "rigs.fill.max_views=0"],
+                        *[a for a in SMALL if a != "--quiet"], "--steps", "2"],
                        capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stderr[-2000:]
     lines = r.stderr.splitlines()
@@ -326,7 +326,7 @@ def test_the_models_recommended_guidance_is_used_unless_the_user_sets_it(tmp_pat
 
     paint(tmp_path / "model", "--stage1-only", "--model", str(folder))
     assert guidance(tmp_path / "model") == (4.0, 2.0, "model")
-    assert "recommended sampler settings: sampler.guidance_start=4.0" in (tmp_path / "model" / "log.txt").read_text()
+    assert "the model's profile: sampler.guidance_start=4.0" in (tmp_path / "model" / "log.txt").read_text()
     paint(tmp_path / "user", "--stage1-only", "--model", str(folder), "--set", "sampler.guidance_end=6")
     assert guidance(tmp_path / "user") == (10.0, 6.0, "config")
     a = np.load(tmp_path / "model" / "stage1" / "painted.npz")["texels"]
@@ -340,4 +340,4 @@ def test_the_models_recommended_guidance_is_used_unless_the_user_sets_it(tmp_pat
     (folder / "roompainter.json").write_text(json.dumps({**meta, "sampler": {"guidance": 4.0}}))
     r = paint(tmp_path / "bad", "--stage1-only", "--model", str(folder), check=False)
     assert r.returncode != 0 and "Traceback" not in r.stderr and not (tmp_path / "bad").exists()
-    assert "'sampler' is not usable" in r.stderr and "sampler.guidance" in r.stderr
+    assert "profile" in r.stderr and "is not usable" in r.stderr and "sampler.guidance" in r.stderr

@@ -83,22 +83,24 @@ def test_only_files_inside_the_run_folder_are_served(tmp_path):
 
 
 def test_progress_of_a_run_still_painting(tmp_path):
+    """The status comes from progress.json, which the pipeline writes as it goes (stage, instance k of K,
+    ETA), not from the prose of log.txt."""
+    from roompainter.runs import RunFolder
+    from roompainter.config import Config
+
     run = fake_run(tmp_path / "run")
-    (run / "log.txt").write_text("2026-01-01 00:00:00 scene sample: 8 instances, 10216 triangles\n")
+    folder = RunFolder(run, "abc", {}, Config())
     assert run_status(run)["stage"] == "stage 1"
-    (run / "stage1").mkdir()
-    (run / "stage1" / "done.json").write_text("{}")
-    (run / "instances").mkdir()
-    for k, name in enumerate(["room_frame", "double_bed"]):
-        (run / "instances" / f"{k:03d}_{name}.npz").write_bytes(b"")
-    with open(run / "log.txt", "a") as f:
-        f.write("2026-01-01 00:01:00 instance room_frame: repainted in 30.0 s (12 views)\n"
-                "2026-01-01 00:01:30 instance double_bed: repainted in 30.0 s (9 views)\n")
+    folder.progress("stage 1", 0, 8, 12.0, latest="painting the whole room")
+    assert run_status(run)["stage"] == "stage 1"
+    folder.progress("stage 2", 2, 8, 60.0, 180.0, "double_bed repainted in 30.0 s (9 views)")
     st = run_status(run)
     assert st["stage"] == "stage 2" and st["instances_done"] == 2 and st["instances"] == 8
     assert st["eta_s"] == pytest.approx(180.0)
     assert "2/8" in st["message"] and "ETA 3.0 min" in st["message"] and "double_bed" in st["message"]
     assert not st["complete"]
+    folder.progress("exports", elapsed=300.0)
+    assert run_status(run)["stage"] == "exports"
 
 
 def test_serve_cli_warns_off_localhost_and_refuses_non_runs(tmp_path):

@@ -19,13 +19,11 @@ def setup(sample_unwrapped):
     return scene, rast, maps, sizes
 
 
-def _views(setup, k, context="instance", res=64, fill=0):
+def _views(setup, k, res=64):
     from roompainter.sampling.mvrs import instance_views
 
     scene, rast, maps, sizes = setup
     cfg = Config()
-    cfg.stage2.context = context
-    cfg.rigs.fill.max_views = fill
     return instance_views(scene, k, cfg, res, rast, maps, sizes), cfg
 
 
@@ -42,29 +40,25 @@ def test_decoupled_views_hold_their_instance_only(setup):
         assert (v.control[:, 0][bg] == 0).all() and (v.control[:, 0][gb.mask] > 0).any()
         # Every view shows the piece: nothing occludes it and the cameras look at its centre.
         assert (gb.mask.flatten(1).float().mean(1) > 0.02).all(), inst.name
-        # In the "scene" context the same rig sees other instances too (the old behaviour stays available).
-        if k == 0 or inst.name == "double_bed":
-            old, _ = _views(setup, k, "scene")
-            assert len(set(old.gb.instance.unique().tolist()) - {-1, k}) > 0
 
 
 def test_decoupled_room_rig_sees_the_floor_under_the_furniture(setup):
-    """With the furniture gone, the room frame's 12 views see more of it than the old rig with its four
-    hole-filling views did."""
-    scene = setup[0]
+    """With the furniture gone, the room frame's 12 views see the floor under the bed, which the furnished
+    room hides from every view of stage 1's rig."""
+    from roompainter.cameras import global_rig
+    from roompainter.sampling.views import prepare
+
+    scene, rast, maps, sizes = setup
     k = next(i for i, inst in enumerate(scene.instances) if inst.is_room_frame)
 
     def seen(v):
         tx = v.projector.texels
         return set(tx.texel[tx.weight > 0].tolist())
 
-    dec, _ = _views(setup, k, "instance", res=128)
-    old, _ = _views(setup, k, "scene", res=128, fill=4)
-    assert len(dec.rig) == 12 and len(old.rig) > 12
-    a, b = seen(dec), seen(old)
-    assert len(a) > 1.05 * len(b), (len(a), len(b))
-    # Floor texels under the bed: hidden from every old view, seen decoupled.
-    _, _, maps, sizes = setup
+    dec, cfg = _views(setup, k, res=128)
+    furnished = prepare(global_rig(scene, cfg.rigs, 128), rast, maps, sizes, cfg.texture, [], paint_instances={k})
+    assert len(dec.rig) == 12
+    a, b = seen(dec), seen(furnished)
     m = next(m for m in maps if m.instance == k)
     bed = scene.instances[scene.index("double_bed")]
     pos = m.position.reshape(-1, 3)
@@ -144,17 +138,3 @@ def test_repaint_keeps_what_stage1_painted(setup, tiny):
             errors[to_end, repaint] = float((r.textures.data[sl][sel] - base_tex.data[sl][sel]).abs().mean())
     assert errors[False, True] < 0.7 * errors[False, False], errors
     assert errors[True, True] < 0.4 * errors[True, False], errors
-
-
-def test_contexts_differ_only_where_they_should(setup):
-    """The "scene" context keeps the old camera placement (pulled in, widened), "instance" the paper's."""
-    scene = setup[0]
-    k = scene.index("wardrobe")
-    inst = scene.instances[k]
-    dec, _ = _views(setup, k, "instance")
-    old, _ = _views(setup, k, "scene")
-    d_dec = [np.linalg.norm(c.eye - inst.center) for c in dec.rig.cameras]
-    d_old = [np.linalg.norm(c.eye - inst.center) for c in old.rig.cameras]
-    assert np.allclose(d_dec, 0.95 * inst.diagonal)
-    assert min(d_old) < 0.9 * 0.95 * inst.diagonal          # the wall behind it pulled some in
-    assert max(c.fov_y for c in old.rig.cameras) > max(c.fov_y for c in dec.rig.cameras)

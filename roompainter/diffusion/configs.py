@@ -36,6 +36,24 @@ SDXL_TEXT_1 = dict(hidden_size=768, intermediate_size=3072, num_attention_heads=
 SDXL_TEXT_2 = dict(hidden_size=1280, intermediate_size=5120, num_attention_heads=20, num_hidden_layers=32,
                    hidden_act="gelu", vocab_size=49408, max_position_embeddings=77, projection_dim=1280)
 
+# The SD 1.5 architecture (stable-diffusion-v1-5 and control_v11f1p_sd15_depth), for `sd15-random`.
+SD15_UNET = dict(
+    sample_size=64, in_channels=4, out_channels=4, flip_sin_to_cos=True, freq_shift=0,
+    down_block_types=("CrossAttnDownBlock2D", "CrossAttnDownBlock2D", "CrossAttnDownBlock2D", "DownBlock2D"),
+    up_block_types=("UpBlock2D", "CrossAttnUpBlock2D", "CrossAttnUpBlock2D", "CrossAttnUpBlock2D"),
+    block_out_channels=(320, 640, 1280, 1280), layers_per_block=2, downsample_padding=1, mid_block_scale_factor=1,
+    act_fn="silu", norm_num_groups=32, norm_eps=1e-5, cross_attention_dim=768, attention_head_dim=8,
+)
+SD15_CONTROLNET = dict(
+    in_channels=4, conditioning_channels=3, flip_sin_to_cos=True, freq_shift=0,
+    down_block_types=("CrossAttnDownBlock2D", "CrossAttnDownBlock2D", "CrossAttnDownBlock2D", "DownBlock2D"),
+    block_out_channels=(320, 640, 1280, 1280), layers_per_block=2, downsample_padding=1, mid_block_scale_factor=1,
+    act_fn="silu", norm_num_groups=32, norm_eps=1e-5, cross_attention_dim=768, attention_head_dim=8,
+    conditioning_embedding_out_channels=(16, 32, 96, 256),
+)
+SD15_VAE = dict(SDXL_VAE, sample_size=512, scaling_factor=0.18215, force_upcast=False)
+SD15_TEXT = dict(SDXL_TEXT_1)
+
 # Stable Diffusion's noise schedule (shared by SDXL and SD 1.5).
 SCHEDULER = dict(num_train_timesteps=1000, beta_start=0.00085, beta_end=0.012, beta_schedule="scaled_linear",
                  timestep_spacing="leading", steps_offset=1, clip_sample=False, prediction_type="epsilon")

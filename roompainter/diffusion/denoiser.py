@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import torch
 
+from ..timing import CLOCK
 from .attention import RelatedViewAttnProcessor, install
 from .ddpm import alphas_cumprod, eps_from_v
 from .models import Models
@@ -79,7 +80,7 @@ class Denoiser:
     def _encode_one(self, text: str) -> tuple[torch.Tensor, torch.Tensor | None]:
         if text in self._cache:
             return self._cache[text]
-        with self._timed("text"):
+        with self._timed("text"), CLOCK.section("text", self.device):
             res = self._encode_text(text)
         self._cache[text] = res
         return res
@@ -172,18 +173,21 @@ class Denoiser:
             added = {"text_embeds": pooled, "time_ids": time_ids}
         down = mid = None
         if m.controlnet is not None and control is not None and self.controlnet_scale != 0:
-            down, mid = m.controlnet(x, tt, encoder_hidden_states=hidden, controlnet_cond=control.to(m.dtype),
-                                     conditioning_scale=self.controlnet_scale, added_cond_kwargs=added,
-                                     return_dict=False)
-        out = m.unet(x, tt, encoder_hidden_states=hidden, added_cond_kwargs=added,
-                     down_block_additional_residuals=down, mid_block_additional_residual=mid, return_dict=False)[0]
+            with CLOCK.section("controlnet", x.device):
+                down, mid = m.controlnet(x, tt, encoder_hidden_states=hidden, controlnet_cond=control.to(m.dtype),
+                                         conditioning_scale=self.controlnet_scale, added_cond_kwargs=added,
+                                         return_dict=False)
+        with CLOCK.section("unet", x.device):
+            out = m.unet(x, tt, encoder_hidden_states=hidden, added_cond_kwargs=added,
+                         down_block_additional_residuals=down, mid_block_additional_residual=mid,
+                         return_dict=False)[0]
         self.nfe += b
         return out
 
     # -- the VAE --------------------------------------------------------------------------------------------
     def _vae_chunks(self, x: torch.Tensor, fn) -> torch.Tensor:
         """fn over `chunk` views at a time (the VAE at full resolution is the memory peak), timed as vae."""
-        with torch.no_grad(), self._timed("vae"):
+        with torch.no_grad(), self._timed("vae"), CLOCK.section("vae", self.device):
             return torch.cat([fn(x[a:a + self.chunk]) for a in range(0, x.shape[0], self.chunk)])
 
     def decode(self, z: torch.Tensor) -> torch.Tensor:

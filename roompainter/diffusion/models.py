@@ -38,10 +38,10 @@ REGISTRY = {
              "controlnet": "lllyasviel/control_v11f1p_sd15_depth", "family": "sd15", "res": 512},
 }
 FP16_FIX_VAE = "madebyollin/sdxl-vae-fp16-fix"
-NATIVE_RES = {"tiny": 256, "demo": 256, "sdxl-random": 1024}
+NATIVE_RES = {"tiny": 256, "demo": 256, "sdxl-random": 1024, "sd15-random": 512}
 # The demo model's weights ship inside the package (trained by roompainter.training; see benchmarks/RESULTS.md).
 DEMO_FOLDER = Path(__file__).resolve().parents[1] / "weights" / "demo"
-NAMES = "auto, demo, tiny, sdxl, sdxl-small, sd15, sdxl-random, or a local diffusers folder"
+NAMES = "auto, demo, tiny, sdxl, sdxl-small, sd15, sdxl-random, sd15-random, or a local diffusers folder"
 
 
 @dataclass
@@ -204,29 +204,48 @@ def build_tiny(device="cpu", seed: int = 0) -> Models:
     return to_device(m, torch.device(device), torch.float32)
 
 
-def build_sdxl_random(device="cpu", dtype: torch.dtype = torch.float32) -> Models:
-    """The full-size SDXL UNet, depth ControlNet, VAE and both text encoders with random weights.
+def build_random(family: str = "sdxl", device="cpu", dtype: torch.dtype = torch.float32) -> Models:
+    """The full-size SDXL (`family` "sdxl": UNet, depth ControlNet, VAE and both text encoders) or SD 1.5
+    ("sd15") architecture with random weights.
 
-    Built directly on `device` ("meta" builds the structure without allocating memory). Token ids come from
-    the offline byte-level tokenizer, which is enough for timing.
+    Built directly on `device` in `dtype` (no float32 copy first: the SDXL components hold about 4.7 B
+    parameters, 19 GB in float32); "meta" builds the structure without allocating memory. Token ids come from
+    the offline byte-level tokenizer, which is enough for timing. The VAE is built in float32 where fp16 would
+    overflow (as to_device keeps it).
     """
     from diffusers import AutoencoderKL, ControlNetModel, UNet2DConditionModel
     from transformers import CLIPTextConfig, CLIPTextModel, CLIPTextModelWithProjection
 
     dev = torch.device(device)
     tok = offline_tokenizer()
-    with dev:
-        unet = UNet2DConditionModel(**configs.SDXL_UNET)
-        controlnet = ControlNetModel(**configs.SDXL_CONTROLNET)
-        vae = AutoencoderKL(**configs.SDXL_VAE)
-        te1 = CLIPTextModel(CLIPTextConfig(bos_token_id=512, eos_token_id=513, pad_token_id=513, **configs.SDXL_TEXT_1))
-        te2 = CLIPTextModelWithProjection(CLIPTextConfig(bos_token_id=512, eos_token_id=513, pad_token_id=513,
-                                                         **configs.SDXL_TEXT_2))
-    m = Models("sdxl-random", "sdxl", unet, controlnet, vae, [tok, tok], [te1, te2], real_weights=False,
-               native_res=NATIVE_RES["sdxl-random"])
+    sdxl = family == "sdxl"
+    vae_cfg = configs.SDXL_VAE if sdxl else configs.SD15_VAE
+    vae_dtype = torch.float32 if (dtype == torch.float16 and vae_cfg.get("force_upcast")) else dtype
+    ids = dict(bos_token_id=512, eos_token_id=513, pad_token_id=513)
+    old = torch.get_default_dtype()
+    try:
+        with dev:
+            torch.set_default_dtype(dtype)
+            unet = UNet2DConditionModel(**(configs.SDXL_UNET if sdxl else configs.SD15_UNET))
+            controlnet = ControlNetModel(**(configs.SDXL_CONTROLNET if sdxl else configs.SD15_CONTROLNET))
+            encs = [CLIPTextModel(CLIPTextConfig(**ids, **(configs.SDXL_TEXT_1 if sdxl else configs.SD15_TEXT)))]
+            if sdxl:
+                encs.append(CLIPTextModelWithProjection(CLIPTextConfig(**ids, **configs.SDXL_TEXT_2)))
+            torch.set_default_dtype(vae_dtype)
+            vae = AutoencoderKL(**vae_cfg)
+    finally:
+        torch.set_default_dtype(old)
+    name = "sdxl-random" if sdxl else "sd15-random"
+    m = Models(name, family, unet, controlnet, vae, [tok] * len(encs), encs, real_weights=False,
+               native_res=NATIVE_RES[name])
     if dev.type == "meta":
         return m
     return to_device(m, dev, dtype)
+
+
+def build_sdxl_random(device="cpu", dtype: torch.dtype = torch.float32) -> Models:
+    """The full-size SDXL architecture with random weights (see build_random)."""
+    return build_random("sdxl", device, dtype)
 
 
 def to_device(m: Models, device: torch.device, dtype: torch.dtype) -> Models:
@@ -472,6 +491,7 @@ PARAMETERS = {"sdxl": 2_567_463_684 + 1_251_468_162 + 123_060_480 + 694_659_840 
               "sdxl-small": 2_567_463_684 + 200_000_000 + 123_060_480 + 694_659_840 + 83_653_863,
               "sd15": 859_520_964 + 361_278_083 + 123_060_480 + 83_653_863}
 PARAMETERS["sdxl-random"] = PARAMETERS["sdxl"]
+PARAMETERS["sd15-random"] = PARAMETERS["sd15"]
 
 
 def parameter_count(name: str) -> int | None:
@@ -518,6 +538,6 @@ def load_models(name: str = "auto", device: str | torch.device = "auto", dtype: 
         return load_demo(dev, dt)
     if name == "tiny":
         return build_tiny(dev)
-    if name == "sdxl-random":
-        return build_sdxl_random(dev, dt)
+    if name in ("sdxl-random", "sd15-random"):
+        return build_random(name.split("-")[0], dev, dt)
     return load_pretrained(name, dev, dt, fp16_fix_vae)

@@ -10,11 +10,12 @@ from dataclasses import dataclass
 import torch
 from tqdm import tqdm
 
-from ..config import Config
+from ..config import Config, PhaseConfig
 from ..diffusion.ddpm import DDPMSchedule
 from ..diffusion.denoiser import Denoiser
 from ..render.texturing import TextureSet
 from ..texture.padding import pad_textures
+from ..timing import CLOCK
 from .schedule import plan
 from .views import RigViews
 
@@ -27,6 +28,7 @@ class StageResult:
     rendered: torch.Tensor      # (N, H, W, 3) the merged, padded texture rendered back into each view
     consistency_rmse: float     # RMSE between final images and the texture rendered back, foreground pixels
     known: torch.Tensor | None = None   # (N, H, W) stage 2: the painted coverage P the views started from
+    steps: list | None = None            # the schedule.Step plan the stage ran
 
 
 def consistency_rmse(images: torch.Tensor, rendered: torch.Tensor, mask: torch.Tensor) -> float:
@@ -50,7 +52,8 @@ def finish(views: RigViews, images: torch.Tensor, valid: torch.Tensor, cfg: Conf
         keep = ~painted
         tex.data[keep] = btex.data[keep]
         painted = painted | bpainted
-    padded = pad_textures(tex, valid, painted, cfg.texture.pad_radius, instances)
+    with CLOCK.section("projection_merge", painted.device):
+        padded = pad_textures(tex, valid, painted, cfg.texture.pad_radius, instances)
     rendered = views.projector.render(padded)
     fg = views.mask
     return StageResult(padded, painted, images, rendered, consistency_rmse(images, rendered, fg))
@@ -88,9 +91,13 @@ def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Con
 
 
 def mvis(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, valid: torch.Tensor,
-         generator: torch.Generator, progress: bool = False, desc: str = "stage 1") -> StageResult:
-    """Sample the rig's views with multi-view integrated sampling; returns the merged texture."""
+         generator: torch.Generator, progress: bool = False, desc: str = "stage 1",
+         phases: PhaseConfig | None = None) -> StageResult:
+    """Sample the rig's views with multi-view integrated sampling; returns the merged texture. `phases`: the
+    stage's boundaries (schedule.stage_phases; default: resolved here for the views' size)."""
     steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvis", use_integration=cfg.sampler.use_mvis,
-                 res=views.gb.shape[-1], alphas_cumprod=schedule.alphas_cumprod)
+                 res=views.gb.shape[-1], alphas_cumprod=schedule.alphas_cumprod, phases=phases)
     x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc)
-    return finish(views, denoiser.decode(x), valid, cfg)
+    r = finish(views, denoiser.decode(x), valid, cfg)
+    r.steps = steps
+    return r

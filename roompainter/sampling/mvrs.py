@@ -13,7 +13,7 @@ import torch
 import torch.nn.functional as F
 
 from ..cameras import furniture_rig, piece_front, room_rig
-from ..config import Config
+from ..config import Config, PhaseConfig
 from ..diffusion.ddpm import DDPMSchedule
 from ..diffusion.denoiser import Denoiser
 from ..diffusion.prompts import direction_word, furniture_prompt, room_frame_prompt
@@ -33,12 +33,14 @@ def latent_mask(coverage: torch.Tensor, factor: int = 8, threshold: float = 1.0)
 
 def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, valid: torch.Tensor,
          base: tuple[TextureSet, torch.Tensor], generator: torch.Generator, progress: bool = False,
-         desc: str = "stage 2", init: TextureSet | None = None, strength: float = 1.0) -> StageResult:
+         desc: str = "stage 2", init: TextureSet | None = None, strength: float = 1.0,
+         phases: PhaseConfig | None = None) -> StageResult:
     """Repaint the instance the rig's projector paints, starting from `base` (stage-1 textures, painted).
 
     Editing (SDEdit): with `strength` S < 1, `init` (the instance's old texture) rendered into the views and
     noised to the first step at or below S x T starts the sampling, and the steps above it are skipped, so
-    the old layout stays and its look changes; S = 1 samples from pure noise.
+    the old layout stays and its look changes; S = 1 samples from pure noise. `phases`: the stage's boundaries
+    (schedule.stage_phases; default: resolved here for the views' size).
     """
     tex1, painted1 = base
     # The painted views and mask (P^n), from the stage-1 texture.
@@ -54,7 +56,7 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
         return p_lat * known + (1 - p_lat) * x
 
     steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvrs", use_integration=cfg.sampler.use_mvis,
-                 res=views.gb.shape[-1], alphas_cumprod=schedule.alphas_cumprod)
+                 res=views.gb.shape[-1], alphas_cumprod=schedule.alphas_cumprod, phases=phases)
     x_init = None
     if init is not None and strength < 1.0:
         steps = [st for st in steps if st.t <= strength * cfg.sampler.train_timesteps] or steps[-1:]
@@ -64,7 +66,7 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
     x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc, after_step=repaint,
                x_init=x_init)
     r = finish(views, denoiser.decode(x), valid, cfg, base=base, instances=views.projector.paint_instances)
-    r.known = cov
+    r.known, r.steps = cov, steps
     return r
 
 

@@ -67,28 +67,34 @@ def phases_at(phases: PhaseConfig, res: int, reference_res: int, alphas_cumprod:
                                alternate_end=move(phases.alternate_end))
 
 
-def boundaries_record(cfg: SamplerConfig, res: int, alphas_cumprod: torch.Tensor) -> dict:
-    """{"mvis": {...}, "mvrs": {...}}: the first_end, integrate_end and alternate_end (fractions of T) each stage
-    runs with at view size `res` px, as a run's metrics.json records them."""
-    out = {}
-    for stage in ("mvis", "mvrs"):
-        ph = phases_at(getattr(cfg, stage), res, cfg.phase_reference_res, alphas_cumprod)
-        out[stage] = {k: round(getattr(ph, k), 4) for k in ("first_end", "integrate_end", "alternate_end")}
-    return out
+def stage_phases(cfg: SamplerConfig, res: int, alphas_cumprod: torch.Tensor) -> dict[str, PhaseConfig]:
+    """{"mvis": PhaseConfig, "mvrs": PhaseConfig}: the boundaries each stage runs with at view size `res` px
+    (`phases_at`). Made once per run (the sampling context); the sampler and metrics.json both read it."""
+    return {stage: phases_at(getattr(cfg, stage), res, cfg.phase_reference_res, alphas_cumprod)
+            for stage in ("mvis", "mvrs")}
+
+
+def boundaries_record(phases: dict[str, PhaseConfig]) -> dict:
+    """{"mvis": {...}, "mvrs": {...}}: stage_phases' first_end, integrate_end and alternate_end (fractions of T),
+    as a run's metrics.json records them."""
+    return {stage: {k: round(getattr(ph, k), 4) for k in ("first_end", "integrate_end", "alternate_end")}
+            for stage, ph in phases.items()}
 
 
 def plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use_integration: bool = True,
-         res: int = 0, alphas_cumprod: torch.Tensor | None = None) -> list[Step]:
+         res: int = 0, alphas_cumprod: torch.Tensor | None = None, phases: PhaseConfig | None = None) -> list[Step]:
     """The per-step plan of a stage ("mvis" or "mvrs") over the given descending timesteps.
 
     In MVIS the first phase is plain sampling; in MVRS it is RePaint without texture projection, and RePaint
     continues (with projection) through the integration phase, as in the paper's Algorithm 2. With the view
     size `res` (px) and the schedule's alphas_cumprod (T,), the boundaries move to that size
     (`phases_at`, `cfg.phase_reference_res`); without them they are the config's fractions as they stand.
+    `phases`: the boundaries to use, already resolved (stage_phases).
     """
-    phases = cfg.mvis if stage == "mvis" else cfg.mvrs
-    if res and alphas_cumprod is not None:
-        phases = phases_at(phases, res, cfg.phase_reference_res, alphas_cumprod)
+    if phases is None:
+        phases = cfg.mvis if stage == "mvis" else cfg.mvrs
+        if res and alphas_cumprod is not None:
+            phases = phases_at(phases, res, cfg.phase_reference_res, alphas_cumprod)
     T = cfg.train_timesteps
     n = len(timesteps)
     out, alt = [], 0

@@ -12,6 +12,7 @@ from ..config import TextureConfig
 from ..render.buffers import GBuffers, TexelMap
 from ..render.texturing import TextureSet
 from ..texture.projector import Projector
+from ..timing import CLOCK
 
 
 def depth_control(gb: GBuffers) -> torch.Tensor:
@@ -57,6 +58,7 @@ def prepare(rig: Rig, rast, texel_maps: list[TexelMap], sizes: list[int], cfg: T
             prompts: list[str], paint_instances: set[int] | None = None, draw: set[int] | None = None) -> RigViews:
     """The rig's views: G-buffers of the instances in `draw` (default the whole scene), the projector that
     paints `paint_instances` (default all), the depth control images and the prompts."""
-    gb = rast.gbuffers(rig.cameras, None if draw is None else sorted(draw))
-    proj = Projector(gb, rig.cameras, texel_maps, sizes, cfg, paint_instances)
+    with CLOCK.section("rasterize"):
+        gb = rast.gbuffers(rig.cameras, None if draw is None else sorted(draw))
+        proj = Projector(gb, rig.cameras, texel_maps, sizes, cfg, paint_instances)
     return RigViews(rig, gb, proj, depth_control(gb), prompts)

@@ -25,6 +25,7 @@ from ..cameras import Camera
 from ..config import TextureConfig
 from ..render.buffers import GBuffers, TexelMap
 from ..render.texturing import TextureSet, bilinear_taps, gather_bilinear, texel_offsets
+from ..timing import CLOCK
 from .merge import band_merge, dynamic_merge, split_bands, surface_interior
 
 
@@ -202,6 +203,10 @@ class Projector:
         Returns:
             textures (unpainted texels 0) and painted: (sum T^2,) bool.
         """
+        with CLOCK.section("projection_merge", self.device):
+            return self._merge(images, exponent)
+
+    def _merge(self, images: torch.Tensor, exponent: float) -> tuple[TextureSet, torch.Tensor]:
         tx = self.texels
         if self.cfg.detail_exponent > 0:
             if self._interior is None:
@@ -219,11 +224,12 @@ class Projector:
         n, h, w = self.shape
         c = textures.channels
         bg = self.cfg.background if background is None else background
-        out = torch.empty((n * h * w, c), device=self.device)
-        out[:] = torch.as_tensor(bg, dtype=out.dtype, device=self.device)[:c]
-        if len(self.fg_pixels):
-            out[self.fg_pixels] = gather_bilinear(textures.data, self.pixel_taps, self.pixel_weights)
-        return out.view(n, h, w, c)
+        with CLOCK.section("render", self.device):
+            out = torch.empty((n * h * w, c), device=self.device)
+            out[:] = torch.as_tensor(bg, dtype=out.dtype, device=self.device)[:c]
+            if len(self.fg_pixels):
+                out[self.fg_pixels] = gather_bilinear(textures.data, self.pixel_taps, self.pixel_weights)
+            return out.view(n, h, w, c)
 
 
 def valid_texels(texel_maps: list[TexelMap], sizes: list[int], device) -> torch.Tensor:
