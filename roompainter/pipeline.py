@@ -126,7 +126,8 @@ def open_session(p: Plan, models=None, scene: Scene | None = None) -> Session:
     run.open()
     reset_peak_memory()
     if models is None:
-        models = load_models(cfg.model.name, p.device, cfg.model.dtype, cfg.model.fp16_fix_vae)
+        # The model the plan resolved ("auto" is "demo" where SDXL cannot load, with the demo's profile).
+        models = load_models(p.resolved_model, p.device, cfg.model.dtype, cfg.model.fp16_fix_vae)
     if banner(models) and not (p.quiet and p.kind == "edit"):
         print(banner(models), file=sys.stderr)
     scene = unwrap_scene(p.scene, cfg.atlas) if scene is None else scene

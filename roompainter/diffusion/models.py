@@ -276,6 +276,17 @@ def _hub_reachable(timeout: float = 3.0) -> bool:
         return False
 
 
+def weights_reachable(name: str) -> bool:
+    """Whether registry model `name`'s weights can load here: both repositories in the local cache, or the hub
+    reachable (to download them)."""
+    from huggingface_hub import try_to_load_from_cache
+
+    entry = REGISTRY[name]
+    cached = all(isinstance(try_to_load_from_cache(repo, f), str)
+                 for repo, f in ((entry["base"], "model_index.json"), (entry["controlnet"], "config.json")))
+    return cached or _hub_reachable()
+
+
 def _missing_weights(model_id: str) -> ModelError:
     from huggingface_hub import constants
 
@@ -466,9 +477,10 @@ def read_meta(meta: Path) -> dict:
 
 def model_profile(name: str, device: str | torch.device = "auto") -> ModelProfile:
     """The profile of model `name` on `device`, read without loading weights (see ModelProfile). `auto`
-    counts as `sdxl` on CUDA and `demo` elsewhere, as load_models picks it."""
+    counts as `sdxl` on CUDA where its weights are in the cache or the hub answers, and as `demo` (with the
+    demo's profile) elsewhere, as load_models picks it."""
     dev = device if isinstance(device, torch.device) else resolve_device(device)
-    resolved = ("sdxl" if dev.type == "cuda" else "demo") if name == "auto" else name
+    resolved = ("sdxl" if dev.type == "cuda" and weights_reachable("sdxl") else "demo") if name == "auto" else name
     if resolved in REGISTRY:
         return ModelProfile(name, resolved, REGISTRY[resolved]["res"])
     meta = _meta_file(resolved)
