@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import describe, paint_variant, write_section  # noqa: E402
+from report import describe, paint_variant, write_section  # noqa: E402
 
 from roompainter.evaluate import LearnedScores, evaluate  # noqa: E402
 from roompainter.scene.compose import fixture_room, save_glb  # noqa: E402

@@ -4,7 +4,7 @@
 
 For the sample bedroom in each style, the procedural training textures are rendered into exactly the views a
 paint uses (stage 1's global rig, then every instance alone from its stage-2 rig) and merged back by the
-pipeline's own code (`mvis.finish`, stage 2 over stage 1 as `repaint_scene` does), with no diffusion model:
+pipeline's own code (`mvis.finish`, stage 2 over stage 1 as `pipeline.repaint_instances` does), with no diffusion model:
   - "views": the rendered views as they are, so what is lost is the views' pixel density and the merge;
   - one row per model: the views through that model's VAE (encode, decode), what its latents can carry.
 Each row gives `style_report`'s gradient ratio per instance texture and per part (painted texture / training
@@ -20,7 +20,7 @@ from pathlib import Path
 from types import SimpleNamespace
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import describe, write_section  # noqa: E402
+from report import describe, write_section  # noqa: E402
 
 from roompainter.atlas import unwrap_scene  # noqa: E402
 from roompainter.cameras import global_rig  # noqa: E402
@@ -76,6 +76,9 @@ def main() -> None:
 
     cfg = Config()
     cfg.override(a.sets)
+    # The merge the demo model paints with: its profile (the two-band, border-feathered merge), where not --set.
+    from roompainter.diffusion.models import model_profile
+    cfg.apply_profile(model_profile("demo", "cpu").recommends)
     scene = unwrap_scene(load_scene(None, cfg.scene), cfg.atlas)
     rast = make_rasterizer(scene, cfg.render.backend, "cpu")
     maps = rast.texel_maps()

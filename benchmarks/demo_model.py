@@ -23,7 +23,9 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import describe, paint_variant, write_section  # noqa: E402
+from report import describe, paint_variant, write_section  # noqa: E402
+
+from roompainter.timing import PARTS  # noqa: E402
 
 from roompainter.evaluate import LearnedScores, evaluate, load_run  # noqa: E402
 from roompainter.files import slug  # noqa: E402
@@ -74,6 +76,39 @@ def styles_table(out: Path, room: str, scene: str | None, steps: int, device: st
     return lines, tot
 
 
+def seams_part(a, out: Path) -> list[str]:
+    """Stage seam per instance and where the time went, on the sample room (the `time` part's run) and the
+    fixture kitchen, Chinese, 50 steps, the model's defaults (its profile)."""
+    kitchen = out / "fixture_kitchen.glb"
+    if not kitchen.exists():
+        save_glb(fixture_room(a.fixtures), str(kitchen))
+    runs = {"sample bedroom": paint_variant("A Chinese style bedroom", a.model, 0, 50, [], None,
+                                            out / f"time_{slug(a.model)}", a.device, "seams: sample"),
+            "fixture kitchen": paint_variant("A Chinese style kitchen", a.model, 0, 50, [], str(kitchen),
+                                             out / "seams_fixture", a.device, "seams: fixture")}
+    text = ["", "Stage seam per instance (`metrics.json` `stage_seam`: the mean colour step between the texels "
+            "stage 1 painted and those stage 2 painted first, where they meet, over the step inside either region; "
+            "1 = the repaint continues stage 1), Chinese, 50 steps:", "",
+            "| room | instance | views | coverage stage 1 -> final | stage seam |", "|---|---|---|---|---|"]
+    for room, m in runs.items():
+        for r in m["instances"]:
+            seam = "-" if r.get("stage_seam") is None else f"{r['stage_seam']:.2f}"
+            text.append(f"| {room} | {r['name']} | {r['views']} | {r['coverage_stage1']:.2f} -> {r['coverage']:.2f} "
+                        f"| {seam} |")
+    text += ["", "Where the time went (`metrics.json` `time_breakdown`, seconds; rasterize = G-buffers and the "
+             "projector's taps, once per rig; render = textures into views; projection_merge = back-projection, "
+             "merge and padding):", "", "| room | stage | " + " | ".join(PARTS) + " | other | total | outside "
+             "UNet + ControlNet |", "|---|---|" + "---|" * (len(PARTS) + 3)]
+    for room, m in runs.items():
+        for stage, b in m["time_breakdown"].items():
+            if not b:
+                continue
+            nets = b["unet"] + b["controlnet"]
+            text.append(f"| {room} | {stage} | " + " | ".join(f"{b[p]:.1f}" for p in PARTS) +
+                        f" | {b['other']:.1f} | {b['total']:.1f} | {100 * (1 - nets / max(b['total'], 1e-9)):.0f}% |")
+    return text
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=20)
@@ -87,7 +122,8 @@ def main() -> None:
     ap.add_argument("--fixtures", default=os.environ.get("ROOMPAINTER_FIXTURES", str(ROOT / "tests" / "data")))
     ap.add_argument("--no-write", action="store_true")
     ap.add_argument("--section", default="demo", help="RESULTS.md section to write")
-    ap.add_argument("--model", default="demo", help="the model measured (a name or a folder; default the packaged demo)")
+    ap.add_argument("--model", default="demo",
+                    help="the model measured (a name or a folder; default the packaged demo)")
     a = ap.parse_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -142,6 +178,9 @@ def main() -> None:
                              f"parts under 0.5: {', '.join(tot['low']) or 'none'}.")
         text += [""] + tot_lines
 
+    if "seams" in parts:
+        text += seams_part(a, out)
+
     if "ablation" in parts:
         chosen = {"full", *a.variants.split(",")}
         variants = [v for v in VARIANTS if v[0] in chosen]
@@ -152,7 +191,8 @@ def main() -> None:
             for seed in seeds:
                 # 128 px runs keep their old folder names; other sizes get their own.
                 run_dir = out / (f"abl_{key}_s{seed}" + (f"_r{a.ablation_res}" if a.ablation_res != 128 else ""))
-                paint_variant("A Chinese style bedroom", a.model, a.ablation_res, a.steps, sets + [f"seed={seed}"], None,
+                paint_variant("A Chinese style bedroom", a.model, a.ablation_res, a.steps, sets + [f"seed={seed}"],
+                              None,
                               run_dir, a.device, f"ablation {label} seed {seed}")
                 r = evaluate([str(run_dir)], "cpu", learned)["runs"][0]
                 rep = style_report(load_run(run_dir), "Chinese")

@@ -13,7 +13,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import describe  # noqa: E402
+from report import describe  # noqa: E402
 
 from roompainter.atlas import unwrap_scene  # noqa: E402
 from roompainter.config import AtlasConfig  # noqa: E402

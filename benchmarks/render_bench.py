@@ -21,7 +21,7 @@ from pathlib import Path
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import describe  # noqa: E402
+from report import describe  # noqa: E402
 
 from roompainter.atlas import unwrap_scene  # noqa: E402
 from roompainter.cameras import global_rig  # noqa: E402

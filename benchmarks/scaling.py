@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import describe, write_section  # noqa: E402
+from report import describe, write_section  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 PARTS = ["render", "projection", "merge", "R", "vae", "unet"]

@@ -19,7 +19,7 @@ from pathlib import Path
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import describe  # noqa: E402
+from report import describe  # noqa: E402
 
 from roompainter.atlas import texture_size_for, unwrap_scene  # noqa: E402
 from roompainter.cameras import global_rig  # noqa: E402
@@ -84,7 +84,8 @@ def main() -> None:
             parts["back_project+merge"].append(t1 - t0)
             parts["render"].append(t2 - t1)
             parts["step"].append(t2 - t0)
-    row = {"views": len(rig), "res": a.res, "texels": sum(s * s for s in sizes), "visible_pairs": len(proj.texels.texel),
+    row = {"views": len(rig), "res": a.res, "texels": sum(s * s for s in sizes),
+           "visible_pairs": len(proj.texels.texel),
            "build_s": round(build, 3), **{k + "_ms": round(1000 * statistics.median(v), 2) for k, v in parts.items()},
            "device": str(dev), "machine": describe(), "sets": a.sets}
     if a.json:

@@ -318,7 +318,7 @@ def job_state(job: Job, out: Path, base: Config, device: str = "auto"):
 _MODELS: dict[tuple, object] = {}
 
 
-def _models_for(cfg: Config, device: str):
+def worker_models(cfg: Config, device: str):
     """The worker's models for this config, loaded on first use and kept (a worker serves many jobs)."""
     from .diffusion.models import load_models
     key = (cfg.model.name, device, cfg.model.dtype, cfg.model.fp16_fix_vae)
@@ -343,7 +343,7 @@ def run_job(job: Job, out: str | Path, base: Config, device: str = "auto", rerai
         p = planned
         if p is None or p.device != resolve_device(device):
             p = job_plan(base, job, out, device)
-        models, loaded = _models_for(p.cfg, device)
+        models, loaded = worker_models(p.cfg, device)
         res["models_loaded"] = loaded
         res.update(status="done", metrics=run(p, models))
     except (SceneError, ConfigError) as e:    # bad input: rerunning cannot help until it changes

@@ -132,7 +132,8 @@ def run_viewer(args) -> int:
                 if mode == "textured" and textures is not None:
                     pic = render(textures, gb)[0].numpy()
                 else:
-                    pic = {"depth": lambda: depth_picture(g["depth"], m), "normal": lambda: normal_picture(g["normal"], m),
+                    pic = {"depth": lambda: depth_picture(g["depth"], m),
+                           "normal": lambda: normal_picture(g["normal"], m),
                            "similarity": lambda: g["similarity"],
                            "instance": lambda: instance_picture(g["instance"], len(scene)),
                            "uv": lambda: uv_picture(g["uv"], m), "mask": lambda: m.astype(np.float32),

@@ -24,7 +24,8 @@ from test_pipeline import metrics, paint
 
 RECORD = Path(__file__).resolve().parent / "data" / "behaviour.json"
 PINNED = ["--seed", "7", "--steps", "6", "--set", "texture.detail_exponent=32", "--set",
-          "texture.border_feather_px=8", "--set", "sampler.phase_reference_res=1024", "--set", "sampler.mvis.first_end=0.9",
+          "texture.border_feather_px=8", "--set", "sampler.phase_reference_res=1024",
+          "--set", "sampler.mvis.first_end=0.9",
           "--set", "rigs.global_.views=3", "--set", "rigs.room.views=3", "--set", "rigs.furniture.views=3"]
 VIEWS = ["--set", "rigs.global_.views=3", "--set", "rigs.room.views=3", "--set", "rigs.furniture.views=3"]
 DEMO = ["--model", "demo", "--seed", "7", "--steps", "6", *VIEWS]

@@ -89,7 +89,8 @@ def test_a_models_profile_fills_only_what_the_user_left(tmp_path):
     assert d.given("sampler.guidance_end") and not d.given("sampler.guidance_start")
     got = d.apply_profile(rec)
     assert "sampler.guidance_start" not in got and got["texture.border_feather_px"] == 8.0
-    assert (d.sampler.guidance_start, d.sampler.guidance_end) == (10.0, 8.0) and d.source("sampler.guidance_end") == "--set"
+    assert (d.sampler.guidance_start, d.sampler.guidance_end) == (10.0, 8.0)
+    assert d.source("sampler.guidance_end") == "--set"
     assert copy.deepcopy(d).given("sampler.guidance_end")          # a batch copies its base config this way
     # The two-band merge is a group too: a user's sigma keeps the paper's one-band merge.
     g = Config().override(["texture.detail_sigma_px=3"])

@@ -80,8 +80,9 @@ def test_the_training_command_is_seeded_resumable_and_loadable(tmp_path):
 
     train(tmp_path / "a")
     train(tmp_path / "b")
-    digest = lambda d: hashlib.sha256((d / "model" / "unet" / "diffusion_pytorch_model.safetensors")  # noqa: E731
-                                      .read_bytes()).hexdigest()
+    def digest(d, part="unet"):
+        return hashlib.sha256((d / "model" / part / "diffusion_pytorch_model.safetensors").read_bytes()).hexdigest()
+
     assert digest(tmp_path / "a") == digest(tmp_path / "b")           # same seed, same weights
     rec = json.loads((tmp_path / "a" / "model" / "training.json").read_text())
     assert rec["steps_done"] == 2 and rec["final_loss"] > 0 and rec["seed"] == 4
@@ -91,9 +92,7 @@ def test_the_training_command_is_seeded_resumable_and_loadable(tmp_path):
     assert len((tmp_path / "a" / "loss.csv").read_text().splitlines()) == 2
     assert len((tmp_path / "a" / "decoder_loss.csv").read_text().splitlines()) == 2
     assert digest(tmp_path / "a") == digest(tmp_path / "b")
-    vae_digest = lambda d: hashlib.sha256((d / "model" / "vae" / "diffusion_pytorch_model.safetensors")  # noqa: E731
-                                          .read_bytes()).hexdigest()
-    assert vae_digest(tmp_path / "a") == vae_digest(tmp_path / "b")
+    assert digest(tmp_path / "a", "vae") == digest(tmp_path / "b", "vae")
     m = load_models(str(tmp_path / "a" / "model"), device="cpu")
     assert m.real_weights is False and m.native_res == 64 and m.controlnet is not None
     assert m.prediction_type == "v_prediction" and rec["params"]["prediction"] == "v_prediction"

@@ -223,7 +223,8 @@ def test_phase_boundaries_move_with_the_view_size():
     c.sampler.phase_reference_res = 1024            # the demo model's profile (the paper's default is 0)
     s = DDPMSchedule.make(20)
     ac = s.alphas_cumprod
-    snr = lambda f: float(ac[round(f * 1000)] / (1 - ac[round(f * 1000)]))   # noqa: E731
+    def snr(f):
+        return float(ac[round(f * 1000)] / (1 - ac[round(f * 1000)]))
     # At the paper's 1024 px (and with the shift off) the boundaries are the paper's fractions.
     assert phases_at(c.sampler.mvis, 1024, 1024, ac) == c.sampler.mvis
     assert phases_at(c.sampler.mvis, 256, 0, ac) == c.sampler.mvis
@@ -265,7 +266,8 @@ def test_prompts():
     assert direction_word(Camera([1.4, 0.2, 1.4], c, 1.0), c, front) == "front side"
     assert direction_word(Camera([0, 0.2, -2], c, 1.0), c, front) == "rear"
     assert direction_word(Camera([0, 3, 0.5], c, 1.0), c, front) == "top-down"
-    assert furniture_prompt("A Chinese style bedroom", "single bed", "front") == "A Chinese-style single bed, front view"
+    want = "A Chinese-style single bed, front view"
+    assert furniture_prompt("A Chinese style bedroom", "single bed", "front") == want
 
 
 def test_depth_control_convention():
@@ -274,7 +276,8 @@ def test_depth_control_convention():
     d = torch.tensor([[[0.0, 1.0], [2.0, 4.0]]])
     m = d > 0
     z = torch.zeros(1, 2, 2)
-    gb = GBuffers(d, torch.zeros(1, 2, 2, 3), z, torch.where(m, 0, -1), torch.where(m, 0, -1), torch.zeros(1, 2, 2, 2), m)
+    ids = torch.where(m, 0, -1)
+    gb = GBuffers(d, torch.zeros(1, 2, 2, 3), z, ids, ids.clone(), torch.zeros(1, 2, 2, 2), m)
     c = depth_control(gb)
     assert c.shape == (1, 3, 2, 2)
     assert c[0, 0, 0, 0] == 0 and c[0, 0, 0, 1] == 1 and c[0, 0, 1, 1] == 0 and 0 < c[0, 0, 1, 0] < 1

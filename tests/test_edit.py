@@ -119,8 +119,8 @@ def test_edit_keeps_every_other_instance_bit_identical(source):
     rows = {row["name"]: row for row in m["instances"]}
     assert rows["wardrobe"]["edited"] is True and rows["desk"]["edited"] is False
     cfg = json.loads((new / "config.json").read_text())
-    assert cfg["edit"]["instances"] == ["wardrobe"] and cfg["edit"]["source"] == str(src.resolve())
-    assert cfg["seed"] == 6                                   # a new sample: the source's seed + 1
+    assert m["edits"][-1]["instances"] == ["wardrobe"] and m["edits"][-1]["source"] == str(src.resolve())
+    assert cfg["seed"] == 6 and m["edits"][-1]["seed"] == 6     # a new sample: the source's seed + 1
     assert tree_hashes(src) == hashes                         # the source run is never modified
     # eval reads an edited run and says what was edited.
     r = cli("eval", str(new), "--json")
@@ -179,7 +179,7 @@ def test_a_killed_edit_resumes(source, tmp_path):
     p.wait()
     assert not (out / "metrics.json").exists()
     edit(src, *args, "--out", str(out))
-    assert "wardrobe: already edited, skipped" in (out / "log.txt").read_text()
+    assert "wardrobe: already done, skipped" in (out / "log.txt").read_text()
     a, b = pixels(whole), pixels(out)
     assert all(np.array_equal(a[n], b[n]) for n in a)
 

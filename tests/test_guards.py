@@ -209,7 +209,8 @@ def test_dry_run_prints_the_plan_and_writes_nothing(tmp_path):
     d = json.loads(r.stdout)
     diff = d["differs_from_paper"]
     assert diff["sampler.guidance_start"] == {"value": 5.0, "paper": 10.0, "source": "profile"}
-    assert diff["texture.detail_exponent"]["source"] == "profile" and diff["sampler.phase_reference_res"]["value"] == 1024
+    assert diff["texture.detail_exponent"]["source"] == "profile"
+    assert diff["sampler.phase_reference_res"]["value"] == 1024
     assert diff["texture.border_feather_px"] == {"value": 2.0, "paper": 0.0, "source": "--set"}
     assert diff["sampler.steps"]["source"] == "--steps" and d["nfe"] == 8100 * 20 // 50
     assert not out.exists()

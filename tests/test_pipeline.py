@@ -49,10 +49,9 @@ def test_stage1_contract_and_mvis_consistency(tmp_path):
     for k in ["model", "real_weights", "device", "seed", "time_s", "nfe", "consistency_rmse"]:
         assert k in a
     assert a["real_weights"] is False and a["model"] == "tiny" and a["nfe"] == 10 * 6 * 2
-    # 64 px views: the paper's 1024 px boundaries moved to the same SNR x 256, recorded per stage.
-    ph = a["phase_boundaries"]
-    assert set(ph) == {"mvis", "mvrs"} and 0 < ph["mvis"]["alternate_end"] < ph["mvis"]["integrate_end"]
-    assert ph["mvis"]["integrate_end"] < ph["mvis"]["first_end"] < 0.9 and ph["mvrs"]["first_end"] < 0.8
+    # The tiny model has no profile: the paper's boundaries as written, at any view size, recorded per stage.
+    assert a["phase_boundaries"] == {"mvis": {"first_end": 0.9, "integrate_end": 0.5, "alternate_end": 0.3},
+                                     "mvrs": {"first_end": 0.8, "integrate_end": 0.5, "alternate_end": 0.3}}
     assert a["consistency_rmse"] <= 0.5 * b["consistency_rmse"], (a["consistency_rmse"], b["consistency_rmse"])
     st1 = tmp_path / "mvis" / "stage1"
     assert len(list((st1 / "views").glob("*.png"))) == 6 and (tmp_path / "mvis" / "contact.png").exists()
@@ -139,7 +138,7 @@ def test_other_settings_refused_unless_forced(full_run, tmp_path):
     out = tmp_path / "x"
     paint(out, "--stage1-only", "--seed", "1")
     r = paint(out, "--stage1-only", "--seed", "2", check=False)
-    lines = [l for l in r.stderr.splitlines() if l.startswith("error")]
+    lines = [ln for ln in r.stderr.splitlines() if ln.startswith("error")]
     assert r.returncode != 0 and len(lines) == 1 and "different settings" in lines[0] and "Traceback" not in r.stderr
     paint(out, "--stage1-only", "--seed", "2", "--force")
     assert metrics(out)["seed"] == 2
@@ -215,7 +214,7 @@ def test_eval_recomputes_saved_metrics_and_says_what_is_unavailable(full_run, tm
         assert run["seam_score"] > 0 and run["seam_pairs"] > 0
     assert only1["novel_view_unpainted"] > full["novel_view_unpainted"]
     try:
-        import open_clip  # noqa: F401
+        import open_clip  # noqa: F401 - imported only to see whether it is installed
     except ImportError:
         assert "clip_score" not in full and "not installed" in res["unavailable"]["clip_score"]
         table = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "eval", str(full_run)],

@@ -181,7 +181,7 @@ def test_render_buffers_bad_arguments(tmp_path):
 def test_missing_egl_is_one_line_and_suggests_torch(tmp_path):
     env = dict(os.environ, __EGL_VENDOR_LIBRARY_FILENAMES=str(tmp_path / "none.json"))
     r = _gl_cli("render-buffers", "--out", str(tmp_path / "b"), "--res", "32", env=env)
-    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
     assert r.returncode != 0 and len(lines) == 1 and "Traceback" not in r.stderr
     assert "EGL" in lines[0] and "--backend torch" in lines[0]
     r = _gl_cli("render-buffers", "--out", str(tmp_path / "b"), "--res", "32", "--backend", "torch", env=env)

@@ -143,7 +143,7 @@ def _cli(*args):
 
 
 def _one_line_error(r):
-    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
     assert r.returncode != 0, r.stderr
     assert "Traceback" not in r.stderr, r.stderr
     assert len(lines) == 1, r.stderr

@@ -1,6 +1,5 @@
 """Stage 2 as the paper does it: each instance decoupled from the room, its rig, RePaint and the attention
 placement. Each test fails when the paper's piece it names is taken out."""
-import numpy as np
 import pytest
 import torch
 

@@ -15,6 +15,7 @@ from roompainter.scene import Instance, Scene, sample_room
 from roompainter.texture import (Projector, band_merge, dynamic_merge, merge_exponent, pad_textures, pattern_textures,
                                  push_pull, split_bands, surface_interior)
 from roompainter.texture.roundtrip import roundtrip
+from roompainter.training.train import RECOMMENDED_CONFIG
 
 
 @pytest.mark.parametrize("which", ["sample", "fixture room"])
@@ -83,7 +84,8 @@ def test_projector_merge_keeps_fine_pattern_the_views_draw_out_of_step(tmp_path)
     images[1] -= checker[1, ..., None]
     maps = rast.texel_maps()
     grads, means = {}, {}
-    for e in (0.0, TextureConfig().detail_exponent):
+    two_band = RECOMMENDED_CONFIG["texture.detail_exponent"]      # the demo model's profile; the paper's is 0
+    for e in (0.0, two_band):
         proj = Projector(gb, cams, maps, [64], TextureConfig(detail_exponent=e))
         tex, painted = proj.merge(images, 6.0)
         both = (torch.bincount(proj.texels.texel, minlength=64 * 64) == 2).view(64, 64)
@@ -91,21 +93,21 @@ def test_projector_merge_keeps_fine_pattern_the_views_draw_out_of_step(tmp_path)
         pair = both[:, 1:] & both[:, :-1]
         grads[e] = (t[:, 1:] - t[:, :-1]).abs().sum(-1)[pair].mean().item()
         means[e] = t[both].mean().item()
-    assert TextureConfig().detail_exponent > 0                    # the default is the two-band merge
-    assert grads[TextureConfig().detail_exponent] > 1.3 * grads[0.0], grads
-    assert abs(means[0.0] - means[TextureConfig().detail_exponent]) < 0.02
+    assert TextureConfig().detail_exponent == 0.0                 # the default is the paper's one-band merge
+    assert grads[two_band] > 1.3 * grads[0.0], grads
+    assert abs(means[0.0] - means[two_band]) < 0.02
 
 
 def test_merge_weights_fall_to_the_view_border_without_losing_paint(tmp_path):
-    # Decoded images drift in colour at their borders; the default weights fade there over border_feather_px,
-    # the paper's (border_feather_px=0) do not. Either way the same texels get paint.
+    # Decoded images drift in colour at their borders; the demo profile's weights fade there over
+    # border_feather_px, the paper's (border_feather_px=0, the default) do not. Either way the same texels get paint.
     s = _floor_scene(tmp_path)
     rast = make_rasterizer(s, "gl")
     cams = [Camera([0, 1.2, 0.01], [0, 0, 0], np.radians(60), 96, 96)]    # the floor fills the view
     gb = rast.gbuffers(cams)
     maps = rast.texel_maps()
     out = {}
-    for f in (0.0, TextureConfig().border_feather_px):
+    for f in (0.0, RECOMMENDED_CONFIG["texture.border_feather_px"]):
         proj = Projector(gb, cams, maps, [64], TextureConfig(border_feather_px=f))
         pix = proj.texels.taps[:, 0]
         x, y = pix % 96, pix // 96
@@ -113,7 +115,7 @@ def test_merge_weights_fall_to_the_view_border_without_losing_paint(tmp_path):
         w = proj.texels.weight
         _, painted = proj.merge(torch.full((1, 96, 96, 3), 0.5), 6.0)
         out[f] = (w[edge <= 1].mean().item(), w[edge >= 20].mean().item(), painted)
-    assert TextureConfig().border_feather_px > 0
+    assert TextureConfig().border_feather_px == 0.0
     (b0, i0, p0), (b1, i1, p1) = out.values()
     assert b0 > 0.8 * i0 and b1 < 0.3 * i1                # faded at the border only with the feather
     assert abs(i1 - i0) < 1e-6                             # the interior keeps the paper's weights
@@ -165,7 +167,8 @@ def test_band_merge_keeps_the_best_views_fine_pattern():
     w = torch.cat([torch.full((n,), 0.9), torch.full((n,), 0.85)])
     one, _ = dynamic_merge(low + high, texel, w, 1.0, n)
     two, painted = band_merge(torch.cat([low, high], 1), texel, w, 1.0, 64.0, n)
-    grad = lambda t: (t[1:] - t[:-1]).abs().mean().item()   # noqa: E731
+    def grad(t):
+        return (t[1:] - t[:-1]).abs().mean().item()
     assert grad(one) < 0.02 and grad(two) > 0.15
     assert painted.all()
     assert torch.allclose(two.mean(), one.mean(), atol=0.01)     # the colour is the paper's blend
@@ -221,7 +224,9 @@ def test_padding_keeps_black_out_of_zoomed_renders(sample_unwrapped):
         # Brightness against the painted texels the sample reads: black pulled in shows as a drop.
         vmask = valid[idx].float()
         ref = (tex.data[idx].sum(-1) * vmask * w).sum(1) / (vmask * w).sum(1).clamp_min(1e-9)
-        ratio = lambda data: gather_bilinear(data, idx, w).sum(1) / ref.clamp_min(1e-9)
+
+        def ratio(data):
+            return gather_bilinear(data, idx, w).sum(1) / ref.clamp_min(1e-9)
         worst_raw = min(worst_raw, float(ratio(tex.data).min()))
         worst_pad = min(worst_pad, float(ratio(padded.data).min()))
         checked += len(pts)

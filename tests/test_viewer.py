@@ -17,7 +17,7 @@ def _cli(*args, env):
 def test_view_without_display_says_so():
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     r = _cli("view", env=env)
-    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
     assert r.returncode != 0 and len(lines) == 1 and "display" in lines[0] and "Traceback" not in r.stderr
 
 

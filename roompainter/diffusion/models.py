@@ -420,7 +420,8 @@ def banner(m: Models) -> str:
     real = ("For real textures use a CUDA GPU with --model sdxl (weights: `hf download "
             "stabilityai/stable-diffusion-xl-base-1.0` and `hf download diffusers/controlnet-depth-sdxl-1.0`).")
     if m.name == "demo" or m.extra.get("source") == "demo":
-        return ("NOTE: the 'demo' model is a small model trained by RoomPainter on procedural rooms (Chinese, Japanese, "
+        return ("NOTE: the 'demo' model is a small model trained by RoomPainter on procedural rooms (Chinese, "
+                "Japanese, "
                 "industrial and Scandinavian materials), not SDXL: it paints those simple materials. " + real)
     return (f"NOTE: the '{m.name}' model has random weights: this texture shows the pipeline at work, not a real "
             f"painting. " + real)

@@ -44,7 +44,7 @@ class PackedGeometry:
 
     @classmethod
     def from_scene(cls, scene: Scene) -> "PackedGeometry":
-        P, N, U, I, F, FI = [], [], [], [], [], []
+        P, N, U, ids, F, FI = [], [], [], [], [], []
         off = 0
         for k, inst in enumerate(scene.instances):
             uv = inst.uv if inst.uv is not None else np.zeros((len(inst.vertices), 2), np.float32)
@@ -56,13 +56,15 @@ class PackedGeometry:
                 n = np.repeat(inst.face_normals, 3, axis=0)
                 u = uv[f0].reshape(-1, 2)
                 f = np.arange(3 * len(f0), dtype=np.int32).reshape(-1, 3)
-            P.append(v); N.append(n); U.append(u)
-            I.append(np.full(len(v), k, np.int32))
+            P.append(v)
+            N.append(n)
+            U.append(u)
+            ids.append(np.full(len(v), k, np.int32))
             F.append(f + off)
             FI.append(np.full(len(f), k, np.int32))
             off += len(v)
         return cls(np.concatenate(P).astype(np.float32), np.concatenate(N).astype(np.float32),
-                   np.concatenate(U).astype(np.float32), np.concatenate(I), np.concatenate(F).astype(np.int32),
+                   np.concatenate(U).astype(np.float32), np.concatenate(ids), np.concatenate(F).astype(np.int32),
                    np.concatenate(FI))
 
     def with_face_per_last_vertex(self) -> tuple["PackedGeometry", np.ndarray]:

@@ -77,7 +77,7 @@ def _import_llvm_users_first() -> None:
             continue
         try:
             importlib.import_module(name)
-        except Exception as e:  # a broken optional package must not stop rendering
+        except Exception as e:  # noqa: BLE001 - a broken optional package must not stop rendering
             log.debug("could not import %s before EGL: %s", name, e)
 
 
@@ -102,7 +102,7 @@ def get_context(torch_device: str | None = None):
         kw["device_index"] = dev
     try:
         ctx = moderngl.create_context(**kw)
-    except Exception as e:  # glcontext raises plain Exceptions with the EGL error text
+    except Exception as e:  # noqa: BLE001 - glcontext raises plain Exceptions with the EGL error text
         msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise RenderError(f"EGL could not start ({msg}): {EGL_HELP}") from None
     _CONTEXTS[dev] = ctx

@@ -77,7 +77,7 @@ def _read_obj(path: Path) -> tuple[np.ndarray, np.ndarray]:
     try:
         m = trimesh.load(str(path), file_type="obj", force="mesh", process=False)
         v, f = np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int64).reshape(-1, 3)
-    except Exception as e:  # trimesh raises many types for malformed files
+    except Exception as e:  # noqa: BLE001 - trimesh raises many types for malformed files
         msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise SceneError(f"{path}: cannot read the furniture model ({msg[:160]})") from None
     if len(f) == 0:

@@ -126,7 +126,8 @@ def check_gltf_uris(path: Path) -> None:
             scheme = urlparse(uri).scheme
             rel = unquote(uri)
             target = (root / rel).resolve()
-            if (scheme and len(scheme) > 1) or Path(rel).is_absolute() or (target != root and root not in target.parents):
+            outside = target != root and root not in target.parents
+            if (scheme and len(scheme) > 1) or Path(rel).is_absolute() or outside:
                 raise SceneError(f"{path}: {kind}[{i}] refers to '{uri[:120]}', outside the scene's folder; "
                                  f"only files beside the scene (or embedded data) are read")
 
@@ -163,7 +164,7 @@ def _read_trimesh(path: Path, file_type: str, cfg: SceneConfig) -> list[Part]:
             logging.getLogger("trimesh").setLevel(logging.ERROR)
             kw = {"split_object": True, "group_material": False} if file_type == "obj" else {}
             loaded = trimesh.load(str(path), file_type=file_type, force="scene", process=False, **kw)
-    except Exception as e:  # trimesh raises many types for malformed files
+    except Exception as e:  # noqa: BLE001 - trimesh raises many types for malformed files
         msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise SceneError(f"{path}: cannot read {file_type.upper()} file ({msg[:200]})") from None
 

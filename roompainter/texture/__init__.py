@@ -4,5 +4,6 @@ from .padding import pad_textures, push_pull
 from .pattern import pattern_textures
 from .projector import Projector
 
-__all__ = ["Projector", "band_merge", "dynamic_merge", "merge_exponent", "pad_textures", "pattern_textures", "push_pull",
+__all__ = ["Projector", "band_merge", "dynamic_merge", "merge_exponent", "pad_textures", "pattern_textures",
+           "push_pull",
            "split_bands", "surface_interior"]

@@ -102,8 +102,11 @@ def build_data(out: Path, seed: int, rooms: int, res: int) -> dict:
 
 # -- 2. VAE ----------------------------------------------------------------------------------------------------
 def _grad_l1(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
-    dx = lambda t: t[..., :, 1:] - t[..., :, :-1]   # noqa: E731
-    dy = lambda t: t[..., 1:, :] - t[..., :-1, :]   # noqa: E731
+    def dx(t):
+        return t[..., :, 1:] - t[..., :, :-1]
+
+    def dy(t):
+        return t[..., 1:, :] - t[..., :-1, :]
     return (dx(a) - dx(b)).abs().mean() + (dy(a) - dy(b)).abs().mean()
 
 

@@ -29,7 +29,7 @@ from urllib.parse import unquote, urlsplit
 
 import numpy as np
 
-from .. import runs
+from .. import runs as run_files
 from ..runs import is_finished, is_run_folder, read_progress, result_stamp
 
 STATIC = Path(__file__).resolve().parent / "static"
@@ -104,13 +104,13 @@ def run_status(root: Path) -> dict:
     if live:
         n = int(prog.get("instances_done") or 0)
     else:       # no progress, or it says done while the run's files say otherwise: count the finished instances
-        n = len(list((root / runs.INSTANCES).glob("*.npz"))) if (root / runs.INSTANCES).is_dir() else 0
+        n = len(list((root / run_files.INSTANCES).glob("*.npz"))) if (root / run_files.INSTANCES).is_dir() else 0
     if complete:
         stage, msg = "done", "finished"
     elif live:
         stage = prog["stage"]
     else:
-        stage = "stage 2" if (root / runs.STAGE1_DONE).exists() else "stage 1"
+        stage = "stage 2" if (root / run_files.STAGE1_DONE).exists() else "stage 1"
     eta = prog.get("eta_s") if live and stage == "stage 2" else None
     if not complete:
         msg = {"stage 1": "stage 1 (MVIS): painting the whole room",
@@ -129,11 +129,11 @@ def run_info(root: Path) -> dict:
     from ..errors import RoomPainterError
 
     try:
-        cfg = runs.read_config(root)
+        cfg = run_files.read_config(root)
         prompt, model_cfg = cfg.prompt, cfg.model.name
     except RoomPainterError:
         prompt, model_cfg = "", ""
-    metrics = runs.read_metrics(root) or {}
+    metrics = run_files.read_metrics(root) or {}
     model = metrics.get("model", model_cfg)
     real = metrics.get("real_weights")
     if real is False:
@@ -142,7 +142,7 @@ def run_info(root: Path) -> dict:
     else:
         note = ""
     rows = {r.get("name"): r for r in metrics.get("instances", []) if isinstance(r, dict)}
-    st1 = {k: rel for k, _, rel in textures(root, runs.STAGE1_TEXTURES)}
+    st1 = {k: rel for k, _, rel in textures(root, run_files.STAGE1_TEXTURES)}
     insts = []
     names = list(rows)
     for k, sl, rel in textures(root):
@@ -181,8 +181,8 @@ def mask_png(root: Path, k: int) -> bytes | None:
     try:
         if inst:
             painted = np.load(inst[0])["painted"]
-        elif (root / runs.STAGE1_PAINTED).exists():
-            all_p = np.load(root / runs.STAGE1_PAINTED)["painted"]
+        elif (root / run_files.STAGE1_PAINTED).exists():
+            all_p = np.load(root / run_files.STAGE1_PAINTED)["painted"]
             sizes = [np.asarray(Image.open(root / rel)).shape[0] for _, _, rel in textures(root)]
             off = int(sum(s * s for s in sizes[:k]))
             painted = all_p[off:off + side * side]
@@ -200,14 +200,15 @@ def index_html(runs: list[Path]) -> str:
     rows = []
     for i, r in enumerate(runs):
         st = run_status(r)
-        info = runs.read_metrics(r) or {}
-        cfg = _read_json(r / runs.CONFIG) or {}
+        info = run_files.read_metrics(r) or {}
+        cfg = _read_json(r / run_files.CONFIG) or {}
         rows.append(f'<tr><td><a href="/run/{i}/">{html.escape(r.name)}</a></td>'
                     f'<td>{html.escape(str(cfg.get("prompt", "")))}</td>'
                     f'<td>{html.escape(str(info.get("model", "")))}</td>'
                     f'<td>{html.escape(st["message"])}</td></tr>')
     return ("<!doctype html><html><head><meta charset='utf-8'><title>RoomPainter runs</title>"
-            "<link rel='icon' href='data:,'><link rel='stylesheet' href='/static/viewer.css'></head><body class='index'>"
+            "<link rel='icon' href='data:,'><link rel='stylesheet' href='/static/viewer.css'></head>"
+            "<body class='index'>"
             f"<h1>RoomPainter: {len(runs)} runs</h1><table id='runs'><tr><th>run</th><th>prompt</th><th>model</th>"
             f"<th>status</th></tr>{''.join(rows)}</table></body></html>")
 

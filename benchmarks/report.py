@@ -1,4 +1,4 @@
-"""What machine a benchmark ran on, for RESULTS.md."""
+"""What every benchmark shares: the machine it ran on, writing its section of RESULTS.md, one benchmark paint."""
 from __future__ import annotations
 
 import os
@@ -43,7 +43,7 @@ def paint_variant(prompt: str, model: str, res: int, steps: int, sets: list[str]
     """Paint (or resume) one benchmark run: the paper's config with these overrides; returns its metrics."""
     import sys
 
-    from roompainter.batch import _models_for
+    from roompainter.batch import worker_models
     from roompainter.config import Config
     from roompainter.pipeline import RunOptions, paint
 
@@ -51,6 +51,6 @@ def paint_variant(prompt: str, model: str, res: int, steps: int, sets: list[str]
     cfg.render.res = res
     cfg.sampler.steps = steps
     cfg.override(sets)
-    models, _ = _models_for(cfg, device)
+    models, _ = worker_models(cfg, device)
     print(f"{label} -> {run_dir}", file=sys.stderr, flush=True)
     return paint(cfg, RunOptions(scene=scene, out=str(run_dir), quiet=True, device=device), models=models)
