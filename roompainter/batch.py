@@ -9,7 +9,7 @@ when the cluster has GPUs and for `cpus_per_job` CPUs otherwise; without Ray the
 this process. Either way a worker process loads each model once and keeps it for its later jobs.
 
 Nothing is lost: a job that fails is retried up to `retries` times and then reported with its error, without
-stopping the others. Rerunning skips finished jobs (their metrics.json carries the run's fingerprint) and
+stopping the others. Rerunning skips finished jobs (their metrics carry the run's fingerprint) and
 resumes unfinished ones from their run folders. A job that failed on bad input (a missing or broken scene, a
 bad config value) is not rerun while that input is unchanged; `retry_failed` reruns it anyway.
 
@@ -38,7 +38,7 @@ import traceback
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from .config import Config
+from .config import Config, flatten
 from .errors import ConfigError, RoomPainterError, SceneError
 from .files import atomic_write, slug
 
@@ -47,7 +47,7 @@ log = logging.getLogger("roompainter")
 SCENE_SUFFIXES = (".glb", ".gltf", ".obj", ".ply", ".json")
 _KEYS = ("id", "scene", "room", "prompt", "seed", "model", "future_dir", "overrides", "instance_prompts", "edit",
          "instances", "strength")
-# The metrics.json values the summary shows, in this order.
+# The metrics values the summary shows, in this order.
 SUMMARY_METRICS = ("model", "device", "novel_view_unpainted", "coverage_stage1", "coverage_final",
                    "consistency_rmse", "nfe", "peak_mem_bytes")
 
@@ -114,16 +114,6 @@ def _scalar(v) -> str:
     return ("true" if v else "false") if isinstance(v, bool) else str(v)
 
 
-def _flatten(d: dict, prefix: str = "") -> dict:
-    out = {}
-    for k, v in d.items():
-        if isinstance(v, dict):
-            out.update(_flatten(v, f"{prefix}{k}."))
-        else:
-            out[f"{prefix}{k}"] = v
-    return out
-
-
 def _pairs(v, where: str) -> dict[str, str]:
     """instance_prompts from a JSON object or a CSV cell "name=text;name=text"."""
     if v is None or (isinstance(v, str) and not v.strip()):
@@ -145,7 +135,7 @@ def _pairs(v, where: str) -> dict[str, str]:
 def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
     row = {k.strip(): v for k, v in row.items() if k is not None}
     prompts = _pairs(row.pop("instance_prompts", None), where)
-    row = _flatten(row)
+    row = flatten(row, keep=())
     unknown = [k for k in row if k not in _KEYS and "." not in k]
     if unknown:
         raise RoomPainterError(f"{where}: unknown column '{unknown[0]}' (expected {', '.join(_KEYS)} or a config "
@@ -273,7 +263,7 @@ def job_plan(base: Config, job: Job, out: Path, device: str = "auto", models=Non
 
 def _input_key(job: Job, base: Config) -> str:
     """What a failure on bad input depends on: the job's row, the batch's config and the state of the job's
-    input file (the scene, or the edited run's metrics.json), so that fixing any of them reruns the job."""
+    input file (the scene, or the edited run's metrics file), so that fixing any of them reruns the job."""
     from .runs import METRICS
 
     path = job.scene if isinstance(job, PaintJob) else str(Path(job.edit) / METRICS)

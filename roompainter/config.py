@@ -209,10 +209,10 @@ class Config:
         defaults = Config()
         todo: dict[str, Any] = {}
         for key, v in values.items():
-            node, leaf = _leaf(self, key)
+            node, leaf, name = _resolve(self, key)
             if dataclasses.is_dataclass(getattr(node, leaf)):
                 raise ConfigError(f"config key '{key}' is a section, not a value")
-            todo[_canonical(self, key)] = _typed(v, _field_types(type(node))[leaf], key)
+            todo[name] = _typed(v, _field_types(type(node))[leaf], key)
         groups: list[list[str]] = []
         for key in todo:
             group = next((g for g in PROFILE_GROUPS if key in g), (key,))
@@ -225,7 +225,7 @@ class Config:
             if any(self.given(k) or _get(self, k) not in (_get(defaults, k), todo[k]) for k in members):
                 continue
             for k in members:
-                node, leaf = _leaf(self, k)
+                node, leaf, _ = _resolve(self, k)
                 setattr(node, leaf, todo[k])
                 self._profile.add(k)
                 applied[k] = todo[k]
@@ -233,7 +233,7 @@ class Config:
 
     def differs_from(self, other: "Config", skip: tuple[str, ...] = ()) -> dict[str, tuple[Any, Any]]:
         """{dotted key: (this value, other's value)} for every leaf that differs, but the keys under `skip`."""
-        a, b = _flat(self.to_dict()), _flat(other.to_dict())
+        a, b = flatten(self.to_dict()), flatten(other.to_dict())
         return {k: (a[k], b.get(k)) for k in a if a[k] != b.get(k) and not any(
             k == s or k.startswith(s + ".") for s in skip)}
 
@@ -308,17 +308,9 @@ class Config:
             if "=" not in a:
                 raise ConfigError(f"override '{a}' is not of the form section.key=value")
             key, value = a.split("=", 1)
-            *parents, leaf = key.strip().split(".")
-            node: Any = self
-            path = []
-            for p in parents:
-                p = _field_name(node, p, key)
-                path.append(p)
-                node = getattr(node, p)
-            leaf = _field_name(node, leaf, key)
-            ftype = _field_types(type(node))[leaf]
-            setattr(node, leaf, _coerce(value, ftype, key))
-            self._given[".".join([*path, leaf])] = source
+            node, leaf, name = _resolve(self, key.strip())
+            setattr(node, leaf, _coerce(value, _field_types(type(node))[leaf], key))
+            self._given[name] = source
         return self
 
 
@@ -370,7 +362,7 @@ REMOVED = {
               "'scene' context, its fill views and camera moves)",
     "rigs.fill": "the hole-filling views existed only for the removed stage2.context = 'scene'",
     "rigs.furniture.max_fov_deg": "it applied only to the removed stage2.context = 'scene'",
-    "edit": "an edit's settings are its command's options (recorded in metrics.json 'edits')",
+    "edit": "an edit's settings are its command's options (recorded in the run's metrics, 'edits')",
 }
 
 
@@ -396,35 +388,29 @@ PROFILE_GROUPS = (("sampler.guidance_start", "sampler.guidance_end"),
                   ("texture.detail_exponent", "texture.detail_sigma_px"))
 
 
-def _leaf(cfg: Any, key: str) -> tuple[Any, str]:
-    """(section object, field name) of dotted `key` ("rigs.global.views" finds rigs.global_.views)."""
+def _resolve(cfg: Any, key: str) -> tuple[Any, str, str]:
+    """(section object, field name, dotted key as the config spells it) of dotted `key` ("rigs.global.views"
+    finds rigs.global_.views); ConfigError naming `key` for a key the tree has not."""
     *parents, leaf = key.split(".")
-    node = cfg
+    node, path = cfg, []
     for p in parents:
-        node = getattr(node, _field_name(node, p, key))
-    return node, _field_name(node, leaf, key)
-
-
-def _canonical(cfg: Any, key: str) -> str:
-    """Dotted `key` as the config spells it (rigs.global -> rigs.global_)."""
-    *parents, leaf = key.split(".")
-    node, out = cfg, []
-    for p in parents:
-        out.append(_field_name(node, p, key))
-        node = getattr(node, out[-1])
-    return ".".join([*out, _field_name(node, leaf, key)])
+        path.append(_field_name(node, p, key))
+        node = getattr(node, path[-1])
+    leaf = _field_name(node, leaf, key)
+    return node, leaf, ".".join([*path, leaf])
 
 
 def _get(cfg: Any, key: str) -> Any:
-    node, leaf = _leaf(cfg, key)
+    node, leaf, _ = _resolve(cfg, key)
     return getattr(node, leaf)
 
 
-def _flat(d: dict, prefix: str = "") -> dict[str, Any]:
+def flatten(d: dict, prefix: str = "", keep: tuple[str, ...] = ("instance_prompts",)) -> dict[str, Any]:
+    """Nested tables as {dotted key: value}; the tables named in `keep` stay whole (they are values)."""
     out: dict[str, Any] = {}
     for k, v in d.items():
-        if isinstance(v, dict) and k != "instance_prompts":
-            out.update(_flat(v, f"{prefix}{k}."))
+        if isinstance(v, dict) and k not in keep:
+            out.update(flatten(v, f"{prefix}{k}.", keep))
         else:
             out[prefix + k] = v
     return out

@@ -37,7 +37,7 @@ def _copy(src: Path, dst: Path) -> None:
 
 
 def _copy_stage1(src: Path, run: RunFolder) -> dict:
-    """Stage 1 of the source, copied (done.json with this run's fingerprint)."""
+    """Stage 1 of the source, copied (its done marker with this run's fingerprint)."""
     st_src, st = src / runs.STAGE1, run.path(runs.STAGE1)
     done_name = Path(runs.STAGE1_DONE).name
     for p in sorted(st_src.rglob("*")):

@@ -5,7 +5,7 @@
 
 Stage 1 (MVIS) paints the whole room from the global rig; stage 2 (MVRS, `repaint_instances`) repaints
 instances from their own rigs, starting from a base texture; the finish writes the textures, exports, previews
-and metrics.json. A paint runs all three; an edit (editing.py) copies stage 1 and the untouched instances of
+and the metrics. A paint runs all three; an edit (editing.py) copies stage 1 and the untouched instances of
 its source and runs the same stage 2 and finish on the instances it repaints.
 
 Every finished stage and instance is written atomically into the run folder (runs.py), with its own random
@@ -70,7 +70,7 @@ class SamplingContext:
     phases: dict                 # "mvis"/"mvrs" -> PhaseConfig at this view size (schedule.stage_phases)
 
 
-def sampling_context(scene: Scene, cfg: Config, models, timing: bool = False) -> SamplingContext:
+def sampling_context(scene: Scene, cfg: Config, models) -> SamplingContext:
     """The sampling context of an unwrapped scene on the models' device."""
     from .diffusion.ddpm import DDPMSchedule
     from .diffusion.denoiser import Denoiser
@@ -87,7 +87,7 @@ def sampling_context(scene: Scene, cfg: Config, models, timing: bool = False) ->
     valid = valid_texels(maps, sizes, dev)
     s = cfg.sampler
     schedule = DDPMSchedule.make(s.steps, s.train_timesteps)
-    denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention, timing=timing,
+    denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention,
                         attention_in_controlnet=s.attention_in_controlnet, alpha_bars=schedule.alphas_cumprod)
     return SamplingContext(res, rast, maps, sizes, valid, schedule, denoiser,
                            stage_phases(s, res, schedule.alphas_cumprod))
@@ -131,7 +131,7 @@ def open_session(p: Plan, models=None, scene: Scene | None = None) -> Session:
     if banner(models) and not (p.quiet and p.kind == "edit"):
         print(banner(models), file=sys.stderr)
     scene = unwrap_scene(p.scene, cfg.atlas) if scene is None else scene
-    sc = sampling_context(scene, cfg, models, timing=getattr(p.options, "profile", False))
+    sc = sampling_context(scene, cfg, models)
     return Session(p, run, models, scene, sc, weights_note(models), t_start)
 
 
@@ -283,7 +283,7 @@ def _eta(t0: float, worked: int, left: int) -> float | None:
 
 # -- the finish --------------------------------------------------------------------------------------------
 def run_header(s: Session) -> dict:
-    """The metrics.json keys every finished run starts with: what ran, with which model and settings."""
+    """The metrics keys every finished run starts with: what ran, with which model and settings."""
     p, sampler, dn = s.plan, s.cfg.sampler, s.sc.denoiser
     return {"fingerprint": p.fingerprint, "model": s.models.name, "real_weights": s.models.real_weights,
             "device": str(dn.device), "seed": s.cfg.seed, "res": s.sc.res, "steps": sampler.steps,
@@ -294,7 +294,7 @@ def run_header(s: Session) -> dict:
 def finish(s: Session, metrics: dict, tex: TextureSet, painted: torch.Tensor, ks=None, exports: bool = True,
            lines: bool = False) -> dict:
     """Write the final textures of `ks` (default all), the exports and previews (unless `exports` is off),
-    and metrics.json (`metrics` plus NFE, coverage, memory and times), which marks the run finished."""
+    and the metrics file (`metrics` plus NFE, coverage, memory and times), which marks the run finished."""
     from .export import export_all
     from .metrics import coverage, peak_memory
 
@@ -316,8 +316,6 @@ def finish(s: Session, metrics: dict, tex: TextureSet, painted: torch.Tensor, ks
     # repainted): they lie inside phase_boundaries, which the sampler was given.
     metrics["integrated_t"] = dict(s.integrated)
     total = time.perf_counter() - s.t_start
-    if getattr(s.plan.options, "profile", False):
-        metrics["profile_s"] = dict(sc.denoiser.times)
     metrics["time_s"] = {"total": total, "stage1": s.times.get("stage1", 0.0), "stage2": s.times.get("stage2", 0.0),
                          "instances": s.times.get("instances", {})}
     run.write_metrics(metrics)
@@ -327,7 +325,7 @@ def finish(s: Session, metrics: dict, tex: TextureSet, painted: torch.Tensor, ks
 
 # -- a paint -----------------------------------------------------------------------------------------------
 def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
-    """Plan and run (or resume) a painting into opts.out. Returns metrics.json's content.
+    """Plan and run (or resume) a painting into opts.out. Returns the run's metrics.
 
     `models`: already loaded models to use (a batch worker loads them once for all its jobs); by default they
     are loaded from cfg.model.

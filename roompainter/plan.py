@@ -39,7 +39,6 @@ class RunOptions:
     force: bool = False
     quiet: bool = False
     device: str = "auto"
-    profile: bool = False      # time the networks (synchronising the GPU) into metrics["profile_s"]
 
 
 @dataclass
@@ -63,7 +62,8 @@ NOT_METHOD = ("prompt", "seed", "instance_prompts", "model")
 
 @dataclass
 class Plan:
-    """A resolved run. `cfg` is the config that runs (the profile applied); `meta` is what run.json records."""
+    """A resolved run. `cfg` is the config that runs (the profile applied); `meta` is what the run folder records
+    about its input."""
 
     kind: str                        # "paint" or "edit"
     cfg: Config
@@ -81,7 +81,7 @@ class Plan:
     views: dict                      # "stage 1" and each repainted instance -> its number of views
     nfe: int                         # UNet evaluations of the run (views x steps x 2 guidance halves)
     guidance_from: str = "config"    # "model" where the profile gave the guidance pair
-    source_metrics: dict | None = None   # an edit: the edited run's metrics.json
+    source_metrics: dict | None = None   # an edit: the edited run's metrics
     edited: list[int] = field(default_factory=list)   # an edit: the instances it repaints
 
     @property

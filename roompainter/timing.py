@@ -1,5 +1,5 @@
 """Where a run's time goes: one clock that the networks, the rasterizer and the texture step add their wall
-time to, read per stage into metrics.json's `time_breakdown`.
+time to, read per stage into a run's metrics (`time_breakdown`).
 
 It sits below every layer (the diffusion side, rendering and texture space all report to it). On a GPU each
 timed section synchronises the device before and after, so the seconds are the work's own, not the launch's.
@@ -12,7 +12,7 @@ from collections import defaultdict
 
 import torch
 
-# The parts metrics.json names, in order; what the clock does not see is "other".
+# The parts a run's metrics name, in order; what the clock does not see is "other".
 PARTS = ("unet", "controlnet", "vae", "text", "rasterize", "render", "projection_merge")
 
 

@@ -84,6 +84,17 @@ def _holds(want, got, where):
         assert got == want, (where, got, want)
 
 
+def test_only_the_run_folder_module_spells_its_files():
+    """One owner of the run folder's layout: no other module of the package names its bookkeeping files."""
+    root = Path(__file__).resolve().parents[1] / "roompainter"
+    for p in sorted(root.rglob("*.py")):
+        if p.name == "runs.py" and p.parent == root:
+            continue
+        text = p.read_text()
+        for name in ("metrics.json", "run.json", "done.json"):
+            assert name not in text, f"{p.relative_to(root)} spells {name}"
+
+
 if __name__ == "__main__" and "--write" in sys.argv:
     import tempfile
 

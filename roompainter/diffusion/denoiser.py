@@ -8,8 +8,6 @@ attend to each other either way.
 """
 from __future__ import annotations
 
-import contextlib
-import time
 from dataclasses import dataclass
 
 import torch
@@ -37,16 +35,11 @@ class Denoiser:
     """Counts its UNet evaluations in `nfe` (one per view and guidance half)."""
 
     def __init__(self, models: Models, controlnet_scale: float = 1.0, chunk: int = 8, attention: bool = True,
-                 timing: bool = False, attention_in_controlnet: bool = False,
-                 alpha_bars: torch.Tensor | None = None):
+                 attention_in_controlnet: bool = False, alpha_bars: torch.Tensor | None = None):
         """alpha_bars: (T,) the training schedule's cumulative alphas, needed to turn a v-prediction model's
         output into epsilon (default: Stable Diffusion's schedule)."""
         self.m = models
         self.alpha_bars = alphas_cumprod() if alpha_bars is None else alpha_bars
-        # With timing on, the networks' wall time is summed in `times` (seconds; the GPU is synchronised
-        # around each call, which costs a little, so it is off unless a benchmark asks).
-        self.timing = timing
-        self.times = {"unet_controlnet": 0.0, "vae": 0.0, "text": 0.0}
         self.controlnet_scale = controlnet_scale
         self.chunk = max(1, chunk)
         self.attn = RelatedViewAttnProcessor()
@@ -57,20 +50,6 @@ class Denoiser:
         self.nfe = 0
         self._cache: dict[str, tuple] = {}
 
-    @contextlib.contextmanager
-    def _timed(self, what: str):
-        if not self.timing:
-            yield
-            return
-        sync = torch.cuda.synchronize if self.device.type == "cuda" else (lambda: None)
-        sync()
-        t0 = time.perf_counter()
-        try:
-            yield
-        finally:
-            sync()
-            self.times[what] += time.perf_counter() - t0
-
     @property
     def device(self) -> torch.device:
         return self.m.device
@@ -80,7 +59,7 @@ class Denoiser:
     def _encode_one(self, text: str) -> tuple[torch.Tensor, torch.Tensor | None]:
         if text in self._cache:
             return self._cache[text]
-        with self._timed("text"), CLOCK.section("text", self.device):
+        with CLOCK.section("text", self.device):
             res = self._encode_text(text)
         self._cache[text] = res
         return res
@@ -158,10 +137,6 @@ class Denoiser:
         return out
 
     def _forward(self, x, t, hidden, pooled, control):
-        with self._timed("unet_controlnet"):
-            return self._networks(x, t, hidden, pooled, control)
-
-    def _networks(self, x, t, hidden, pooled, control):
         m = self.m
         b, _, h, w = x.shape
         x = x.to(m.dtype)
@@ -187,7 +162,7 @@ class Denoiser:
     # -- the VAE --------------------------------------------------------------------------------------------
     def _vae_chunks(self, x: torch.Tensor, fn) -> torch.Tensor:
         """fn over `chunk` views at a time (the VAE at full resolution is the memory peak), timed as vae."""
-        with torch.no_grad(), self._timed("vae"), CLOCK.section("vae", self.device):
+        with torch.no_grad(), CLOCK.section("vae", self.device):
             return torch.cat([fn(x[a:a + self.chunk]) for a in range(0, x.shape[0], self.chunk)])
 
     def decode(self, z: torch.Tensor) -> torch.Tensor:

@@ -111,22 +111,9 @@ def offline_tokenizer(folder: str | Path | None = None):
     """A byte-level CLIPTokenizer built without any download: the 256 byte symbols, the same with "</w>",
     and the two special tokens (514 entries), with no merges. Written to `folder` (a temp folder by default)
     and loaded back with from_pretrained, which is what makes transformers build it properly."""
-    from transformers import CLIPTokenizer
-
     folder = Path(folder or tempfile.mkdtemp(prefix="rp-tok-"))
     folder.mkdir(parents=True, exist_ok=True)
-    chars = list(_bytes_to_unicode().values())
-    vocab = {c: i for i, c in enumerate(chars)}
-    vocab.update({c + "</w>": i + 256 for i, c in enumerate(chars)})
-    vocab["<|startoftext|>"] = 512
-    vocab["<|endoftext|>"] = 513
-    (folder / "vocab.json").write_text(json.dumps(vocab))
-    (folder / "merges.txt").write_text("#version: 0.2\n")
-    (folder / "tokenizer_config.json").write_text(json.dumps({"model_max_length": 77, "bos_token": "<|startoftext|>",
-                                                              "eos_token": "<|endoftext|>",
-                                                              "pad_token": "<|endoftext|>",
-                                                              "unk_token": "<|endoftext|>"}))
-    return CLIPTokenizer.from_pretrained(str(folder), model_max_length=77, local_files_only=True)
+    return _write_tokenizer(folder, [])
 
 
 def _write_tokenizer(folder: Path, words: list[str]):

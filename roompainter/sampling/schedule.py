@@ -69,14 +69,14 @@ def phases_at(phases: PhaseConfig, res: int, reference_res: int, alphas_cumprod:
 
 def stage_phases(cfg: SamplerConfig, res: int, alphas_cumprod: torch.Tensor) -> dict[str, PhaseConfig]:
     """{"mvis": PhaseConfig, "mvrs": PhaseConfig}: the boundaries each stage runs with at view size `res` px
-    (`phases_at`). Made once per run (the sampling context); the sampler and metrics.json both read it."""
+    (`phases_at`). Made once per run (the sampling context); the sampler and the run's metrics both read it."""
     return {stage: phases_at(getattr(cfg, stage), res, cfg.phase_reference_res, alphas_cumprod)
             for stage in ("mvis", "mvrs")}
 
 
 def boundaries_record(phases: dict[str, PhaseConfig]) -> dict:
     """{"mvis": {...}, "mvrs": {...}}: stage_phases' first_end, integrate_end and alternate_end (fractions of T),
-    as a run's metrics.json records them."""
+    as a run's metrics record them."""
     return {stage: {k: round(getattr(ph, k), 4) for k in ("first_end", "integrate_end", "alternate_end")}
             for stage, ph in phases.items()}
 

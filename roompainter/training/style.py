@@ -45,12 +45,6 @@ def palettes(points: int = 40_000, seed: int = 0) -> dict[str, dict[str, tuple[f
     return out
 
 
-def match_style(text: str) -> str | None:
-    """The training style named in a prompt or style word ("a japanese style room" -> "Japanese")."""
-    low = text.lower()
-    return next((s for s in STYLES if s.lower() in low), None)
-
-
 def _mean_gradient(tex: torch.Tensor, ok: torch.Tensor, pos: torch.Tensor, texel_m: torch.Tensor) -> float:
     """Mean |colour difference| between neighbouring texels that are both `ok` and lie next to each other on
     the surface (within 2 texel sizes in 3D, so chart borders do not count), per texel step."""
