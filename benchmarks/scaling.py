@@ -109,7 +109,7 @@ def point(kind: str, value: float, device: str, model: str) -> dict:
     import torch
 
     from roompainter.atlas import unwrap_scene
-    from roompainter.batch import _models_for
+    from roompainter.batch import worker_models
     from roompainter.cameras import global_rig
     from roompainter.config import AtlasConfig, Config
     from roompainter.diffusion.denoiser import Denoiser
@@ -158,7 +158,7 @@ def point(kind: str, value: float, device: str, model: str) -> dict:
         tex["t"], _ = proj.merge(imgs, 6.0)
     ms["merge"] = _timed(merge, sync)
     ms["R"] = _timed(lambda: proj.render(tex["t"]), sync)
-    models, _ = _models_for(cfg, device)
+    models, _ = worker_models(cfg, device)
     den = Denoiser(models, chunk=len(cams))
     with torch.no_grad():
         lat = den.encode(imgs)

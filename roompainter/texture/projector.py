@@ -49,7 +49,7 @@ class ViewTexels:
     weight: torch.Tensor
 
 
-def _project(cam: Camera, pos: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+def project_points(cam: Camera, pos: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """World points (Q, 3) -> pixel coordinates x, y (pixel units, row 0 at the top) and view depth z (m)."""
     dev = pos.device
     view = torch.as_tensor(cam.view_matrix(), dtype=torch.float32, device=dev)
@@ -116,7 +116,7 @@ class Projector:
         tol = self.cfg.depth_tolerance
         parts = []
         for k, cam in enumerate(cameras):
-            x, y, z = _project(cam, pos)
+            x, y, z = project_points(cam, pos)
             eye = torch.as_tensor(cam.eye, dtype=torch.float32, device=dev)
             facing = (nrm * (eye - pos)).sum(1) > 0
             ok = (z > cam.near) & (x >= 0) & (x < w) & (y >= 0) & (y < h) & facing

@@ -18,7 +18,7 @@ from ..render.texturing import texel_offsets
 from ..scene.model import Scene
 from .padding import pad_textures
 from .pattern import pattern_textures
-from .projector import Projector, _project
+from .projector import Projector, project_points
 
 
 GRAZING = 0.25   # best-view weight (about the cosine) below which a texel counts as seen only at a grazing angle
@@ -48,7 +48,7 @@ def hidden_texels(texel_maps: list[TexelMap], sizes: list[int], gb: GBuffers, ca
         fid = m.face.to(dev).reshape(-1)
         any_seen = torch.zeros_like(v)
         for k, cam in enumerate(cameras):
-            x, y, z = _project(cam, pos)
+            x, y, z = project_points(cam, pos)
             eye = torch.as_tensor(cam.eye, dtype=torch.float32, device=dev)
             inside = (z > cam.near) & (x >= 0) & (x < w) & (y >= 0) & (y < h)
             xi, yi = x.long().clamp(0, w - 1), y.long().clamp(0, h - 1)
