@@ -45,6 +45,16 @@ def sample_unwrapped(tmp_path_factory):
     return unwrap_scene(sample_room(), AtlasConfig(cache_dir=str(tmp_path_factory.mktemp("atlas")), max_size=512))
 
 
+@pytest.fixture(scope="session")
+def sample_gl(sample_unwrapped):
+    """(scene, GL rasterizer, texel maps, texture sizes) of the unwrapped sample room."""
+    from roompainter.render import make_rasterizer
+
+    scene = sample_unwrapped
+    rast = make_rasterizer(scene, "gl", "cpu")
+    return scene, rast, rast.texel_maps(), [int(i.texture_size or 0) for i in scene.instances]
+
+
 def pytest_sessionfinish(session, exitstatus):
     """With ROOMPAINTER_FAIL_ON_SKIP=1 (CI sets it), a skipped test fails the run: CI installs every system
     program the suite needs, so a skip there means a test silently stopped checking anything."""

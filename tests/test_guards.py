@@ -20,14 +20,8 @@ def tiny():
 
 
 @pytest.fixture(scope="module")
-def setup(sample_unwrapped):
-    from roompainter.render import make_rasterizer
-
-    scene = sample_unwrapped
-    rast = make_rasterizer(scene, "gl", "cpu")
-    maps = rast.texel_maps()
-    sizes = [int(i.texture_size or 0) for i in scene.instances]
-    return scene, rast, maps, sizes
+def setup(sample_gl):
+    return sample_gl
 
 
 def _stage1_views(setup, res=64, views=3):

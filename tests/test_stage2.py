@@ -8,14 +8,8 @@ from roompainter.texture.projector import valid_texels
 
 
 @pytest.fixture(scope="module")
-def setup(sample_unwrapped):
-    from roompainter.render import make_rasterizer
-
-    scene = sample_unwrapped
-    rast = make_rasterizer(scene, "gl", "cpu")
-    maps = rast.texel_maps()
-    sizes = [int(i.texture_size or 0) for i in scene.instances]
-    return scene, rast, maps, sizes
+def setup(sample_gl):
+    return sample_gl
 
 
 def _views(setup, k, res=64):

@@ -137,7 +137,7 @@ def _write_tokenizer(folder: Path, words: list[str]):
                 merges.append(pair)
             vocab.setdefault(cur, len(vocab))
     (folder / "vocab.json").write_text(json.dumps(vocab))
-    (folder / "merges.txt").write_text("#version: 0.2\n" + "\n".join(merges) + "\n")
+    (folder / "merges.txt").write_text("#version: 0.2\n" + "".join(f"{m}\n" for m in merges))
     (folder / "tokenizer_config.json").write_text(json.dumps({"model_max_length": 77, "bos_token": "<|startoftext|>",
                                                               "eos_token": "<|endoftext|>",
                                                               "pad_token": "<|endoftext|>",
