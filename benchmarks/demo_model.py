@@ -77,18 +77,19 @@ def styles_table(out: Path, room: str, scene: str | None, steps: int, device: st
 
 
 def seams_part(a, out: Path) -> list[str]:
-    """Stage seam per instance and where the time went, on the sample room (the `time` part's run) and the
-    fixture kitchen, Chinese, 50 steps, the model's defaults (its profile)."""
+    """Stage seam per instance and where the time went, on the sample room (the `time` part's run: 50 steps) and
+    the fixture kitchen (--steps), Chinese, the model's defaults (its profile)."""
     kitchen = out / "fixture_kitchen.glb"
     if not kitchen.exists():
         save_glb(fixture_room(a.fixtures), str(kitchen))
     runs = {"sample bedroom": paint_variant("A Chinese style bedroom", a.model, 0, 50, [], None,
                                             out / f"time_{slug(a.model)}", a.device, "seams: sample"),
-            "fixture kitchen": paint_variant("A Chinese style kitchen", a.model, 0, 50, [], str(kitchen),
+            "fixture kitchen": paint_variant("A Chinese style kitchen", a.model, 0, a.steps, [], str(kitchen),
                                              out / "seams_fixture", a.device, "seams: fixture")}
     text = ["", "Stage seam per instance (`metrics.json` `stage_seam`: the mean colour step between the texels "
             "stage 1 painted and those stage 2 painted first, where they meet, over the step inside either region; "
-            "1 = the repaint continues stage 1), Chinese, 50 steps:", "",
+            "1 = the repaint continues stage 1), Chinese; the sample room at 50 steps, the kitchen at "
+            f"{a.steps}:", "",
             "| room | instance | views | coverage stage 1 -> final | stage seam |", "|---|---|---|---|---|"]
     for room, m in runs.items():
         for r in m["instances"]:

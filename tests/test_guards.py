@@ -164,6 +164,27 @@ def test_repaint_noises_the_known_latents_to_the_next_step(setup, tiny, monkeypa
     assert levels == [schedule.prev(st.t) for st in repaint_steps]
 
 
+def test_a_glb_scene_without_fronts_prompts_each_first_camera_front(tmp_path):
+    """End to end on a GLB scene whose pieces carry no front: the prompts a run saves in instances/*.npz read
+    "front view" for every piece's first camera."""
+    from test_cameras import _export_glb
+    from test_pipeline import paint
+
+    from roompainter.scene import sample_room
+
+    glb = tmp_path / "room.glb"
+    _export_glb(sample_room(), glb)
+    out = tmp_path / "run"
+    paint(out, str(glb), "--steps", "1", "--set", "rigs.global_.views=2", "--set", "rigs.room.views=2",
+          "--set", "rigs.furniture.views=3", "--set", "rigs.furniture.top_views=0")
+    saved = {p.stem: list(np.load(p)["prompts"]) for p in sorted((out / "instances").glob("*.npz"))}
+    pieces = {k: v for k, v in saved.items() if "room_frame" not in k}
+    assert len(pieces) == 7
+    for name, prompts in pieces.items():
+        assert str(prompts[0]).endswith(", front view"), (name, prompts)
+        assert not any(str(p).endswith(", front view") for p in prompts[1:]), (name, prompts)   # 120 deg apart
+
+
 def test_stage_seam_sees_a_step_between_the_regions():
     from roompainter.metrics import stage_seam
 
