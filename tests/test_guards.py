@@ -112,6 +112,33 @@ def test_cfg_halves_stay_apart_and_split_halves_equal_the_joint_batch(setup, tin
     assert joint.nfe == 3 * 2 * 3 and split.nfe == 3 * 2      # both halves evaluated each time
 
 
+def test_batches_shrink_to_the_memory(setup, tiny, monkeypatch):
+    """A batch that runs out of memory is halved and the step redone, with the same result and NFE; with one
+    guidance half of the related views at a time and still no memory, the error is one line."""
+    from roompainter.diffusion.denoiser import Denoiser
+    from roompainter.errors import ModelError
+
+    views, _ = _stage1_views(setup, views=3)
+    x = torch.randn((3, 4, 8, 8), generator=torch.Generator().manual_seed(2))
+    ref = Denoiser(tiny, chunk=8)
+    emb = ref.encode_prompts(["A Chinese style bedroom."] * 3)
+    want = ref.eps(x, 501, emb, views.control, 7.5, views.rig.related)
+    d = Denoiser(tiny, chunk=8)
+    real = d._forward
+
+    def small(x, *a):
+        if x.shape[0] > 3:                       # both halves of 3 views at once do not fit
+            raise torch.OutOfMemoryError("fake")
+        return real(x, *a)
+
+    monkeypatch.setattr(d, "_forward", small)
+    got = d.eps(x, 501, emb, views.control, 7.5, views.rig.related)
+    assert d.chunk < 3 and torch.allclose(got, want, atol=1e-4) and d.nfe == ref.nfe == 6
+    monkeypatch.setattr(d, "_forward", lambda *a: (_ for _ in ()).throw(torch.OutOfMemoryError("fake")))
+    with pytest.raises(ModelError, match="one guidance half of 3 views"):
+        d.eps(x, 501, emb, views.control, 7.5, views.rig.related)
+
+
 def test_the_moved_phase_boundaries_reach_the_sampler(tmp_path):
     """The timesteps at which a run integrated lie inside the boundaries metrics.json records, and those are
     the moved ones at a small view size with phase_reference_res set (the sampler and the record come from

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import torch
 
+from ..errors import ModelError
 from ..timing import CLOCK
 from .attention import RelatedViewAttnProcessor, install
 from .ddpm import alphas_cumprod, eps_from_v
@@ -107,7 +108,29 @@ class Denoiser:
         """
         n = x_t.shape[0]
         self.attn.set_layout(related if related is not None and n > 1 else None)
-        whole = related is not None and self.attn.enabled and n > 1
+        nfe0 = self.nfe
+        while True:
+            try:
+                out_u, out_c = self._batches(x_t, t, emb, control, related is not None and self.attn.enabled and n > 1)
+                break
+            except torch.OutOfMemoryError:
+                # The batches are sized to the memory: halve them and redo the step (what was counted is
+                # counted again); related views stay one batch, so one guidance half of all of them is the least.
+                self.nfe = nfe0
+                if self.chunk == 1:
+                    raise ModelError(f"out of {self.device.type.upper()} memory with one guidance half of {n} "
+                                     f"views at a time; lower --res or the rigs' views") from None
+                self.chunk = max(1, self.chunk // 2)
+                if self.device.type == "cuda":
+                    torch.cuda.empty_cache()
+        out = out_u + guidance * (out_c - out_u)
+        if self.m.prediction_type == "v_prediction":
+            out = eps_from_v(out, x_t.float(), float(self.alpha_bars[int(t)]))
+        return out
+
+    def _batches(self, x_t, t, emb: PromptEmbeds, control, whole: bool) -> tuple[torch.Tensor, torch.Tensor]:
+        """(unconditional, conditional) predictions, (N, 4, h, w) float32 each, in batches of `chunk` views."""
+        n = x_t.shape[0]
         # Batches: both halves of a set of views at once when they fit, else one half at a time.
         if whole:
             groups = [(list(range(n)), (0, 1))] if 2 * n <= 2 * self.chunk else \
@@ -131,10 +154,7 @@ class Denoiser:
             k = len(views)
             for j, half in enumerate(halves):
                 (out_u if half == 0 else out_c)[idx] = e[j * k:(j + 1) * k].float()
-        out = out_u + guidance * (out_c - out_u)
-        if self.m.prediction_type == "v_prediction":
-            out = eps_from_v(out, x_t.float(), float(self.alpha_bars[int(t)]))
-        return out
+        return out_u, out_c
 
     def _forward(self, x, t, hidden, pooled, control):
         m = self.m
