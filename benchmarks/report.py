@@ -47,7 +47,8 @@ def paint_variant(prompt: str, model: str, res: int, steps: int, sets: list[str]
     from roompainter.config import Config
     from roompainter.pipeline import RunOptions, paint
 
-    cfg = Config().set_run(prompt=prompt, model=model)
+    cfg = Config()
+    cfg.prompt, cfg.model.name = prompt, model
     cfg.render.res = res
     cfg.sampler.steps = steps
     cfg.override(sets)

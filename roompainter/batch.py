@@ -3,24 +3,21 @@
     jobs = read_manifest("rooms.jsonl")                  # or shorthand_jobs(scenes, template, styles)
     rows = run_batch(jobs, "runs/batch", Config(), BatchOptions(address="auto"))
 
-Each job runs the normal two-stage pipeline (`pipeline.paint`) into `<out>/<job id>/`, the same resumable run
-folder as `roompainter paint`. With Ray installed, every job is a Ray task that asks for `gpus_per_job` GPUs
-when the cluster has GPUs and for `cpus_per_job` CPUs otherwise; without Ray the jobs run one after another in
-this process. Either way a worker process loads each model once and keeps it for its later jobs.
+Each job is a normal run (`pipeline.run` of its plan) into `<out>/<job id>/`. With Ray, every job is a Ray task
+(`gpus_per_job` GPUs where the cluster has them, else `cpus_per_job` CPUs); without it the jobs run one after
+another here. A worker loads each model once. A failed job is retried `retries` times and reported without
+stopping the others; a rerun skips finished jobs and resumes the others, and does not rerun a job that failed
+on unchanged bad input unless `retry_failed`.
 
-Nothing is lost: a job that fails is retried up to `retries` times and then reported with its error, without
-stopping the others. Rerunning skips finished jobs (their metrics carry the run's fingerprint) and
-resumes unfinished ones from their run folders. A job that failed on bad input (a missing or broken scene, a
-bad config value) is not rerun while that input is unchanged; `retry_failed` reruns it anyway.
-
-Manifest (JSONL, one object per line, or CSV with a header row); paths are relative to the manifest's folder:
+Manifest: JSONL (one object per line) or CSV with a header; paths are relative to the manifest's folder.
 
     {"scene": "rooms/bedroom1.glb", "prompt": "A Chinese style bedroom", "seed": 3}
     {"scene": "house.json", "room": "Bedroom-1234", "prompt": "A Japanese style bedroom", "sampler.steps": 30}
+    {"edit": "runs/batch/000_bedroom1", "instances": "double_bed", "prompt": "red leather double bed"}
 
-Keys: `scene` (required; "sample" or empty = the built-in sample room), `room`, `prompt`, `seed`, `model`,
-`future_dir`, `id` (the run folder's name; default from the row number and the scene's name), `overrides`
-(`key=value` items separated by ";") and any config key written with dots (`sampler.steps`).
+Keys: `scene` ("sample" or empty: the built-in room) or `edit` (a finished run, with `instances` and
+`strength`), `room`, `prompt`, `seed`, `model`, `future_dir`, `id` (the run folder's name), `instance_prompts`,
+`overrides` ("key=value;key=value") and any dotted config key (`sampler.steps`).
 """
 from __future__ import annotations
 
@@ -39,7 +36,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from .config import Config, flatten
-from .errors import ConfigError, RoomPainterError, SceneError
+from .errors import InputError, RoomPainterError, SceneError
 from .files import atomic_write, slug
 
 log = logging.getLogger("roompainter")
@@ -78,9 +75,10 @@ class EditJob:
     prompt: str | None = None
     seed: int | None = None
     strength: float = 1.0
-    overrides: list[str] = field(default_factory=list)
+    overrides: list[str] = field(default_factory=list)    # config keys on top of the edited run's config
     source: str = ""
-    model: str | None = None          # edits always use the model of the run they edit
+    instance_prompts: dict[str, str] = field(default_factory=dict)
+    model: str | None = None          # edits always use the model of the run they edit: a row's is refused
 
 
 Job = PaintJob | EditJob
@@ -110,10 +108,6 @@ def _scene_path(value, base: Path) -> str | None:
     return str((p if p.is_absolute() else base / p).resolve())
 
 
-def _scalar(v) -> str:
-    return ("true" if v else "false") if isinstance(v, bool) else str(v)
-
-
 def _pairs(v, where: str) -> dict[str, str]:
     """instance_prompts from a JSON object or a CSV cell "name=text;name=text"."""
     if v is None or (isinstance(v, str) and not v.strip()):
@@ -133,6 +127,9 @@ def _pairs(v, where: str) -> dict[str, str]:
 
 
 def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
+    if row.get(None):         # csv.DictReader puts the fields past the header's under None
+        raise RoomPainterError(f"{where}: {len(row[None])} more field(s) than the header has columns "
+                               f"({row[None][0]!r}...); quote values that hold commas")
     row = {k.strip(): v for k, v in row.items() if k is not None}
     prompts = _pairs(row.pop("instance_prompts", None), where)
     row = flatten(row, keep=())
@@ -153,7 +150,8 @@ def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
     if ov is not None:
         items = ov if isinstance(ov, list) else str(ov).split(";")
         overrides += [str(i).strip() for i in items if str(i).strip()]
-    overrides += [f"{k}={_scalar(v)}" for k, v in row.items() if "." in k and opt(k) is not None]
+    overrides += [f"{k}={str(v).lower() if isinstance(v, bool) else v}" for k, v in row.items()
+                  if "." in k and opt(k) is not None]
     seed = opt("seed")
     if seed is not None:
         try:
@@ -171,9 +169,12 @@ def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
             strength = float(opt("strength") if opt("strength") is not None else 1.0)
         except (TypeError, ValueError):
             raise RoomPainterError(f"{where}: strength '{opt('strength')}' is not a number") from None
+        if opt("model") is not None:
+            raise RoomPainterError(f"{where}: an edit row takes no 'model' (an edit paints with the model of the "
+                                   f"run it edits)")
         return EditJob(id=str(opt("id") or f"{index:03d}_edit_{slug(src.name)}"), edit=str(src),
                        instances=[str(n) for n in names], prompt=opt("prompt"), seed=seed, strength=strength,
-                       overrides=overrides, source=where)
+                       overrides=overrides, source=where, instance_prompts=prompts)
     scene = _scene_path(row.get("scene"), base)
     name = Path(scene).stem if scene else "sample"
     fd = opt("future_dir")
@@ -187,9 +188,11 @@ def read_manifest(path: str | Path) -> list[Job]:
     """Jobs from a JSONL or CSV manifest (see the module docstring)."""
     path = Path(path)
     try:
-        text = path.read_text()
+        text = path.read_bytes().decode("utf-8-sig")      # -sig: Excel's CSVs start with a byte-order mark
     except OSError as e:
         raise RoomPainterError(f"{path}: cannot read manifest ({e.strerror})") from None
+    except UnicodeDecodeError as e:
+        raise RoomPainterError(f"{path}: not UTF-8 text (byte {e.start}); save the manifest as UTF-8") from None
     base = path.resolve().parent
     jobs = []
     if path.suffix.lower() == ".csv":
@@ -233,6 +236,51 @@ def shorthand_jobs(scenes: str, template: str, styles: list[str], overrides: lis
     return jobs
 
 
+def house_jobs(house: str, future_dir: str | None = None) -> list[PaintJob]:
+    """One job per room of a 3D-FRONT house that holds anything (`roompainter paint house.json --room all`);
+    the job ids are the rooms' ids as folder names."""
+    from .scene.front3d import room_ids
+
+    path = Path(house).resolve()
+    ids = room_ids(path)
+    if not ids:
+        raise SceneError(f"{house}: no room holds any meshes or furniture")
+    fd = str(Path(future_dir).resolve()) if future_dir else None
+    jobs = [PaintJob(id=slug(r) or f"room{i}", scene=str(path), room=r, future_dir=fd, source=f"{house}: room {r}")
+            for i, r in enumerate(ids)]
+    for i, j in enumerate(jobs):          # two ids that make the same folder name
+        if any(o.id == j.id for o in jobs[:i]):
+            j.id = f"{j.id}-{i}"
+    _check_ids(jobs)
+    return jobs
+
+
+def write_house_glb(path: Path, out: Path, jobs: list[PaintJob], rows: list[dict]) -> int:
+    """house.glb: every painted room's textured.glb under a node named for its room (the rooms share the
+    house's frame, so they stand where the house has them). Returns how many rooms it holds."""
+    import trimesh
+
+    from .runs import GLB
+
+    house = trimesh.Scene()
+    done = {r["job"] for r in rows if r["status"] == "done"}
+    n = 0
+    for job in jobs:
+        glb = out / job.id / GLB
+        if job.id not in done or not glb.is_file():
+            continue
+        room = trimesh.load(str(glb), file_type="glb", force="scene", process=False)
+        house.graph.update(frame_from=house.graph.base_frame, frame_to=job.room)
+        for node in room.graph.nodes_geometry:
+            transform, geom = room.graph[node]
+            house.add_geometry(room.geometry[geom], node_name=f"{job.room}/{node}", geom_name=f"{job.id}/{geom}",
+                               parent_node_name=job.room, transform=transform)
+        n += 1
+    if n:
+        atomic_write(path, house.export(file_type="glb"))
+    return n
+
+
 def _check_ids(jobs: list[Job]) -> None:
     seen = {}
     for j in jobs:
@@ -249,9 +297,14 @@ def job_plan(base: Config, job: Job, out: Path, device: str = "auto", models=Non
     from .plan import EditOptions, RunOptions, plan
 
     if isinstance(job, EditJob):
+        # The batch's own config keys (its file, --set) and the row's go on top of the edited run's config.
+        flat = flatten(base.to_dict())
+        given = [f"{k}={_text(v)}" for k, v in flat.items() if base.given(k)
+                 and k not in ("instance_prompts", "prompt", "seed", "model.name")]
         return plan(None, EditOptions(source=job.edit, instances=list(job.instances), prompt=job.prompt,
                                       seed=job.seed, strength=job.strength, out=str(out / job.id), quiet=True,
-                                      device=device), models)
+                                      device=device, overrides=given + list(job.overrides),
+                                      instance_prompts={**base.instance_prompts, **job.instance_prompts}), models)
     # A deep copy keeps which keys the batch's config file gave (Config.given), which the model's profile respects.
     cfg = copy.deepcopy(base).override(job.overrides, source="manifest")
     cfg.override([f"{k}={v}" for k, v in (("prompt", job.prompt), ("seed", job.seed), ("model.name", job.model))
@@ -259,6 +312,13 @@ def job_plan(base: Config, job: Job, out: Path, device: str = "auto", models=Non
     cfg.instance_prompts.update(job.instance_prompts)
     return plan(cfg, RunOptions(scene=job.scene, room=job.room, future_dir=job.future_dir, out=str(out / job.id),
                                 quiet=True, device=device), models)
+
+
+def _text(v) -> str:
+    """A config value as an override's text (what Config.override reads back to the same value)."""
+    if isinstance(v, bool):
+        return str(v).lower()
+    return json.dumps(list(v)) if isinstance(v, (list, tuple)) else str(v)
 
 
 def _input_key(job: Job, base: Config) -> str:
@@ -336,7 +396,7 @@ def run_job(job: Job, out: str | Path, base: Config, device: str = "auto", rerai
         models, loaded = worker_models(p.cfg, device)
         res["models_loaded"] = loaded
         res.update(status="done", metrics=run(p, models))
-    except (SceneError, ConfigError) as e:    # bad input: rerunning cannot help until it changes
+    except InputError as e:    # bad input (a scene, a value, a run to edit): rerunning cannot help until it changes
         res.update(status="failed", kind="input", error=str(e))
     except RoomPainterError as e:
         res.update(status="failed", kind="error", error=str(e))
@@ -515,14 +575,18 @@ def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions
             runner.submit(job)
         bar.set_postfix(running=runner.running, failed=failed)
         for job, res in runner.results():
-            if res["status"] != "done" and res.get("kind") != "timeout" and attempts[job.id] <= opts.retries:
+            if res["status"] != "done" and res.get("kind") not in ("timeout", "input") \
+                    and attempts[job.id] <= opts.retries:
                 log.warning("job %s failed (attempt %d of %d): %s; retrying", job.id, attempts[job.id],
                             opts.retries + 1, res.get("error", ""))
                 attempts[job.id] += 1
                 runner.submit(job)
                 continue
             if res["status"] == "done":
-                _failure_path(out, job).unlink(missing_ok=True)
+                try:
+                    _failure_path(out, job).unlink(missing_ok=True)
+                except OSError:       # not a file (damaged by hand): the fresh record below replaces it
+                    pass
                 rows[job.id] = _row(job, "done", res["metrics"], ran=True, time_s=res.get("time_s"),
                                     attempts=attempts[job.id], res=res)
                 log.info("job %s done in %.1f s", job.id, res.get("time_s", 0.0))

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import tomllib
 import typing
 from dataclasses import dataclass, field
@@ -44,7 +45,15 @@ class AtlasConfig:
     max_size: int = 2048
     size_multiple: int = 64           # texture sides are rounded up to a multiple of this
     padding: int = 4                  # gutter between charts, texels
-    keep_existing_uvs: bool = False   # keep the file's UVs when they are valid (inside [0, 1], no zero-area faces)
+    # "auto": a mesh's own UVs are kept where they form a usable atlas (atlas.check_uvs: one unit tile, little
+    # overlap and few degenerate faces, a texel density near the target), else xatlas unwraps it; "keep": kept
+    # wherever they are usable at all (inside one tile, no overlap test); "unwrap": always xatlas.
+    uvs: str = "auto"
+    max_overlap: float = 0.01         # "auto": at most this share of the UV area covered twice
+    max_degenerate: float = 0.01      # "auto": at most this share of the faces with zero UV area
+    max_density_ratio: float = 4.0    # "auto": texel density within this factor of texels_per_metre
+    max_unwrap_triangles: int = 2_000_000   # a mesh this large is refused rather than unwrapped (give it UVs)
+    workers: int = 0                  # unwrapping processes (0: one per core); 1 unwraps in this process
     cache: bool = True                # unwrap results cached on disk, keyed by mesh content
     cache_dir: str = ""               # "" = $ROOMPAINTER_CACHE or ~/.cache/roompainter
 
@@ -98,6 +107,7 @@ class RenderConfig:
     backend: str = "gl"               # "gl" (moderngl/EGL) or "torch" (the pure-torch reference rasterizer)
     previews: int = 10                # novel views rendered after painting (metrics and previews/)
     preview_res: int = 512
+    preview_min_share: float = 0.3    # each preview sees at least this share of the instances (export.py)
 
 
 @dataclass
@@ -252,6 +262,10 @@ class Config:
             raise ConfigError(f"a config must be a table/object of keys (got a {type(data).__name__})")
         cfg = cls()
         _update(cfg, data, "", cfg._given, saved)
+        atlas = data.get("atlas")
+        if saved and isinstance(atlas, dict) and "uvs" not in atlas:
+            # A run made before atlas.uvs: it kept UVs only where keep_existing_uvs said so.
+            cfg.atlas.uvs = "keep" if atlas.get("keep_existing_uvs") else "unwrap"
         return cfg
 
     @classmethod
@@ -267,19 +281,13 @@ class Config:
             raise ConfigError(f"{path}: not valid {'TOML' if path.suffix == '.toml' else 'JSON'} ({e})") from None
         return cls.from_dict(data, saved)
 
-    def set_run(self, prompt: str | None = None, seed: int | None = None, model: str | None = None) -> "Config":
-        """Set what a run paints with (None keeps the current value); returns self."""
-        if prompt is not None:
-            self.prompt = prompt
-        if seed is not None:
-            self.seed = seed
-        if model is not None:
-            self.model.name = model
-        return self
-
     def validate(self) -> "Config":
         """Raise ConfigError, naming the key, for a value no run can use (0 steps, a negative size, phase
         boundaries out of order); returns self."""
+        for key, v in flatten(self.to_dict()).items():      # NaN and infinity are no setting of anything
+            for x in v if isinstance(v, list) else [v]:
+                if isinstance(x, float) and not math.isfinite(x):
+                    raise ConfigError(f"config key '{key}' must be a finite number (got {v!r})")
         for key, ok, want in _CHECKS:
             node: Any = self
             for part in key.split("."):
@@ -322,9 +330,22 @@ def _fov(v: float) -> bool:
     return 0.0 < v < 180.0
 
 
+DTYPES = ("auto", "fp32", "float32", "bf16", "bfloat16", "fp16", "float16")
+# The largest texture or render target side the GL rasterizer is sure to have (GL_MAX_TEXTURE_SIZE of llvmpipe
+# and of NVIDIA's drivers).
+MAX_TEXTURE = 16384
+
 # (key, test, what the error says the value must be) for Config.validate.
 _CHECKS: list[tuple[str, Any, str]] = [
     ("scene.scale", lambda v: v > 0, "positive"),
+    ("scene.up", lambda v: v in ("auto", "y", "z"), "'auto', 'y' or 'z'"),
+    ("scene.frame_footprint_fraction", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),
+    ("model.dtype", lambda v: v in DTYPES, "one of " + ", ".join(DTYPES)),
+    ("sampler.guidance_start", _at_least(0), "at least 0"),
+    ("sampler.guidance_end", _at_least(0), "at least 0"),
+    ("sampler.controlnet_scale", _at_least(0), "at least 0"),
+    ("atlas.max_size", lambda v: v <= MAX_TEXTURE, f"at most {MAX_TEXTURE} (the GL texture limit)"),
+    ("render.preview_res", lambda v: v <= MAX_TEXTURE, f"at most {MAX_TEXTURE}"),
     ("sampler.steps", _at_least(1), "at least 1"),
     ("sampler.train_timesteps", _at_least(2), "at least 2"),
     ("sampler.chunk", _at_least(1), "at least 1"),
@@ -333,12 +354,19 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("render.res", lambda v: v >= 0 and v % 8 == 0, "0 (the model's size) or a positive multiple of 8"),
     ("render.previews", _at_least(1), "at least 1 (novel_view_unpainted is measured on them)"),
     ("render.preview_res", _at_least(8), "at least 8"),
+    ("render.preview_min_share", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),
     ("render.backend", lambda v: v in ("gl", "torch"), "'gl' or 'torch'"),
     ("sampler.repaint_threshold", lambda v: 0.0 < v <= 1.0, "in (0, 1]"),
     ("atlas.min_size", _at_least(8), "at least 8"),
     ("atlas.size_multiple", _at_least(1), "at least 1"),
     ("atlas.texels_per_metre", lambda v: v > 0, "positive"),
     ("atlas.padding", _at_least(0), "at least 0"),
+    ("atlas.uvs", lambda v: v in ("auto", "keep", "unwrap"), "'auto', 'keep' or 'unwrap'"),
+    ("atlas.max_overlap", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),
+    ("atlas.max_degenerate", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),
+    ("atlas.max_density_ratio", _at_least(1), "at least 1"),
+    ("atlas.max_unwrap_triangles", _at_least(1), "at least 1"),
+    ("atlas.workers", _at_least(0), "at least 0 (0: one per core)"),
     ("rigs.global_.views", _at_least(1), "at least 1"),
     ("rigs.room.views", _at_least(1), "at least 1"),
     ("rigs.furniture.views", _at_least(1), "at least 1"),
@@ -362,6 +390,8 @@ REMOVED = {
               "'scene' context, its fill views and camera moves)",
     "rigs.fill": "the hole-filling views existed only for the removed stage2.context = 'scene'",
     "rigs.furniture.max_fov_deg": "it applied only to the removed stage2.context = 'scene'",
+    "atlas.keep_existing_uvs": "atlas.uvs chooses the UVs now ('auto', the default, keeps usable ones; 'keep'; "
+                               "'unwrap')",
     "edit": "an edit's settings are its command's options (recorded in the run's metrics, 'edits')",
 }
 
@@ -475,34 +505,19 @@ def _typed(v: Any, ftype: Any, key: str) -> Any:
     a resolution and 3 is not a prompt (JSON and TOML carry types, so nothing is converted but int -> float
     and list -> tuple)."""
     origin = typing.get_origin(ftype)
-
-    def bad(want: str):
-        return ConfigError(f"config key '{key}' must be {want} (got {v!r})")
-
-    if ftype is bool:
-        if not isinstance(v, bool):
-            raise bad("true or false")
-        return v
-    if ftype is int:
-        if isinstance(v, bool) or not isinstance(v, int):
-            raise bad("a whole number")
-        return v
+    number = not isinstance(v, bool)
+    ok, want = {bool: (isinstance(v, bool), "true or false"), int: (number and isinstance(v, int), "a whole number"),
+                float: (number and isinstance(v, (int, float)), "a number"), str: (isinstance(v, str), "a string"),
+                dict: (isinstance(v, dict) and all(isinstance(a, str) and isinstance(b, str) for a, b in v.items()),
+                       "a table of names to strings"),
+                list: (isinstance(v, (list, tuple)), "a list"), tuple: (isinstance(v, (list, tuple)), "a list"),
+                }.get(origin or ftype, (True, ""))
+    if not ok:
+        raise ConfigError(f"config key '{key}' must be {want} (got {v!r})")
     if ftype is float:
-        if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise bad("a number")
         return float(v)
-    if ftype is str:
-        if not isinstance(v, str):
-            raise bad("a string")
-        return v
-    if origin is dict:
-        if not isinstance(v, dict) or not all(isinstance(a, str) and isinstance(b, str) for a, b in v.items()):
-            raise bad("a table of names to strings")
-        return dict(v)
     if origin in (list, tuple):
-        if not isinstance(v, (list, tuple)):
-            raise bad("a list")
         (inner, *_) = typing.get_args(ftype) or (str,)
         items = [_typed(x, inner, key) for x in v]
         return tuple(items) if origin is tuple else items
-    return v
+    return dict(v) if origin is dict else v

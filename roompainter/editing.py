@@ -60,20 +60,32 @@ def edit(run_dir: str | Path, opts: EditOptions, models=None) -> dict:
     `opts.out` is set to the folder the edit went to."""
     opts.source = str(run_dir)
     p = plan(None, opts, models)
+    metrics = run_edit(p, models)
     opts.out = str(p.out)                  # the caller learns where the edit went
-    return run_edit(p, models)
+    return metrics
 
 
 def run_edit(p: Plan, models=None) -> dict:
     """Run an edit's plan (see the module docstring); returns its metrics."""
-    from .pipeline import finish, open_session, repaint_instances, run_header
+    from .pipeline import open_session
+    from .plan import claim_edit_out
     from .runs import load_run
 
-    o: EditOptions = p.options
-    src = Path(o.source)
-    src_metrics = p.source_metrics
+    src = Path(p.options.source)
     src_run = load_run(src, "cpu", scene=p.scene)
+    claim_edit_out(p)
     s = open_session(p, models, scene=src_run.scene)
+    try:
+        return _edit(s, p, src, src_run)
+    finally:
+        s.run.close()
+
+
+def _edit(s, p: Plan, src: Path, src_run) -> dict:
+    from .pipeline import finish, repaint_instances, run_header
+
+    o: EditOptions = p.options
+    src_metrics = p.source_metrics
     run = s.run
     run.log(f"edit of {src.resolve()}: {', '.join(o.instances)} (strength {o.strength}, seed {p.cfg.seed})")
     done1 = _copy_stage1(src, run)

@@ -7,11 +7,16 @@ class RoomPainterError(Exception):
     exit_code = 2
 
 
-class ConfigError(RoomPainterError):
+class InputError(RoomPainterError):
+    """What the user gave is wrong (a file, a value, a run folder to edit): rerunning cannot help until it
+    changes, so a batch records it as bad input and does not retry it."""
+
+
+class ConfigError(InputError):
     pass
 
 
-class SceneError(RoomPainterError):
+class SceneError(InputError):
     pass
 
 

@@ -58,10 +58,16 @@ def _set_buffer_targets(tree: dict) -> None:
 
 
 def export_glb(path: Path, scene: Scene, tex: TextureSet) -> None:
-    """textured.glb: one node, mesh, material and embedded PNG texture per instance, with NORMAL. The node
-    keeps the instance's original name (glTF names are JSON strings, so any text is safe there)."""
+    """textured.glb: for a glTF input, the user's own file with the painted textures (export_gltf); for other
+    inputs, one node, mesh, material and embedded PNG texture per instance, with NORMAL, the node keeping the
+    instance's name (glTF names are JSON strings, so any text is safe there)."""
     import trimesh
     from PIL import Image
+
+    from .export_gltf import export_like_source
+
+    if export_like_source(path, scene, tex):
+        return
 
     out = trimesh.Scene()
     for k, (inst, img) in enumerate(zip(scene.instances, texture_images(scene, tex))):
@@ -78,8 +84,17 @@ def export_glb(path: Path, scene: Scene, tex: TextureSet) -> None:
     atomic_write(path, data)
 
 
+def to_source_frame(v: np.ndarray, scene: Scene) -> np.ndarray:
+    """(V, 3) RoomPainter's coordinates (Y up, metres) back in the input file's frame and units: Z up again
+    where it was read as Z up, and divided by scene.scale (a `--scale 0.01` file comes back in centimetres)."""
+    if scene.up == "z":
+        v = np.stack([v[:, 0], -v[:, 2], v[:, 1]], 1)
+    return v / scene.scale if scene.scale != 1.0 else v
+
+
 def export_obj(path: Path, scene: Scene, tex: TextureSet) -> None:
-    """textured.obj + textured.mtl; textures go to textures/ beside them (written by the pipeline)."""
+    """textured.obj + textured.mtl, in the input's own frame and units (to_source_frame); textures go to
+    textures/ beside them (written by the pipeline)."""
 
     obj, mtl = io.StringIO(), io.StringIO()
     obj.write(f"# RoomPainter export: {len(scene)} instances\nmtllib {path.with_suffix('.mtl').name}\n")
@@ -91,7 +106,7 @@ def export_obj(path: Path, scene: Scene, tex: TextureSet) -> None:
         mtl.write(f"newmtl {name}\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd textures/{name}.png\n\n")
         # The name goes on one line of its own: control characters and line breaks could start directives.
         obj.write(f"o {text_safe(inst.name)}\nusemtl {name}\n")
-        np.savetxt(obj, inst.vertices, fmt="v %.6f %.6f %.6f")
+        np.savetxt(obj, to_source_frame(inst.vertices, scene), fmt="v %.6f %.6f %.6f")
         np.savetxt(obj, inst.uv, fmt="vt %.6f %.6f")
         f = inst.faces.astype(np.int64) + off
         np.savetxt(obj, np.repeat(f, 2, axis=1), fmt="f %d/%d %d/%d %d/%d")
@@ -100,14 +115,32 @@ def export_obj(path: Path, scene: Scene, tex: TextureSet) -> None:
     atomic_write(path.with_suffix(".mtl"), mtl.getvalue())
 
 
-def preview_cameras(scene: Scene, cfg: Config, res: int, n: int = 10, seed: int = 1234) -> list[Camera]:
-    """Novel viewpoints inside the room (none of the rigs' placements): positions spread over the inner part
-    of the floor plan at eye height, each looking across the room with a slight downward tilt."""
+def export_front3d(path: Path, scene: Scene) -> bool:
+    """front3d.json beside the exports of a 3D-FRONT room: per painted part, its uid (and jid, placement
+    pos/rot/scale in the house frame, where it is a furniture model), the instance it became and that
+    instance's texture, so the house can be rebuilt with the painted models. False (nothing written) for
+    other inputs."""
+    models = [{**r, "instance": inst.name, "texture": f"textures/{k:03d}_{slug(inst.name)}.png"}
+              for k, inst in enumerate(scene.instances) for r in inst.records or []]
+    if not models:
+        return False
+    atomic_write(path, json.dumps({"house": scene.source, "room": scene.room, "models": models}, indent=1))
+    return True
+
+
+# Candidate viewpoints drawn per preview kept (preview_cameras), the size they are judged at, and the share of a
+# candidate's pixels an instance must cover to count as seen in it.
+PREVIEW_CANDIDATES = 6
+PREVIEW_JUDGE_RES = 64
+PREVIEW_SEEN_SHARE = 0.004
+
+
+def _candidates(scene: Scene, cfg: Config, res: int, n: int, seed: int) -> list[Camera]:
+    """Viewpoints inside the room (none of the rigs' placements): positions spread over the inner part of the
+    floor plan at eye height, each looking across the room with a slight downward tilt."""
     rng = np.random.default_rng(seed)
-    b = scene.room_bounds
-    lo, hi = b[0], b[1]
-    mid = (lo + hi) / 2
-    ext = hi - lo
+    lo, hi = scene.room_bounds
+    mid, ext = (lo + hi) / 2, hi - lo
     cams = []
     for i in range(n):
         p = mid + (rng.uniform(-0.3, 0.3, 3) * ext)
@@ -118,6 +151,39 @@ def preview_cameras(scene: Scene, cfg: Config, res: int, n: int = 10, seed: int 
     return cams
 
 
+def preview_cameras(scene: Scene, cfg: Config, res: int, n: int = 10, seed: int = 1234,
+                    rast=None) -> tuple[list[Camera], list[int]]:
+    """`n` novel viewpoints that show the room, and how many instances each sees.
+
+    PREVIEW_CANDIDATES x n candidates (`_candidates`) are rendered at PREVIEW_JUDGE_RES px (instance ids);
+    an instance counts as seen where it covers PREVIEW_SEEN_SHARE of a candidate's pixels. Chosen greedily:
+    first the candidates that add the most instances not yet seen (so that together they see every instance any
+    candidate sees), then the ones that see the most; each must see at least `render.preview_min_share` of the
+    instances where any candidate does. Ordered by instances seen, most first: preview 0 shows the most.
+    Without a rasterizer, the first n candidates.
+    """
+    cands = _candidates(scene, cfg, res, PREVIEW_CANDIDATES * n, seed)
+    if rast is None:
+        return cands[:n], [0] * min(n, len(cands))
+    small = [Camera(c.eye, c.target, c.fov_y, PREVIEW_JUDGE_RES, PREVIEW_JUDGE_RES, c.up, c.near, c.far)
+             for c in cands]
+    ids = rast.gbuffers(small).instance.cpu().numpy().reshape(len(small), -1)
+    k = len(scene)
+    counts = np.stack([np.bincount(np.clip(v, -1, k - 1) + 1, minlength=k + 1)[1:] for v in ids])
+    seen = counts >= PREVIEW_SEEN_SHARE * ids.shape[1]
+    need = int(np.ceil(cfg.render.preview_min_share * min(k, int(seen.sum(1).max(initial=0)))))
+    ok = [i for i in range(len(cands)) if seen[i].sum() >= need] or list(range(len(cands)))
+    chosen: list[int] = []
+    covered = np.zeros(k, bool)
+    while len(chosen) < min(n, len(ok)):
+        best = max((i for i in ok if i not in chosen),
+                   key=lambda i: (int((seen[i] & ~covered).sum()), int(seen[i].sum()), -i))
+        chosen.append(best)
+        covered |= seen[best]
+    chosen.sort(key=lambda i: (-int(seen[i].sum()), i))
+    return [cands[i] for i in chosen], [int(seen[i].sum()) for i in chosen]
+
+
 def camera_dict(c: Camera) -> dict:
     """A camera as JSON: eye, target and up (metres, world Y up), vertical FOV in degrees, size in pixels."""
     return {"eye": [float(x) for x in c.eye], "target": [float(x) for x in c.target], "up": [float(x) for x in c.up],
@@ -125,14 +191,15 @@ def camera_dict(c: Camera) -> dict:
             "near": float(c.near), "far": float(c.far)}
 
 
-def render_previews(scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: Config, rast):
-    """The novel views (`preview_cameras`) of a painting.
+def render_previews(scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: Config, rast, cams=None):
+    """The novel views (`preview_cameras`, unless `cams` are given) of a painting.
 
     Returns:
         gb: their G-buffers; images: (N, H, W, 3) renders, black background; unpainted: the share of their
         foreground pixels that show unpainted texels (painted coverage below one half): novel_view_unpainted.
     """
-    cams = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews)
+    if cams is None:
+        cams, _ = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews, rast=rast)
     gb = rast.gbuffers(cams)
     out = render(tex.with_coverage(painted), gb, background=(0.0, 0.0, 0.0, 0.0))
     mask = gb.mask.to(out.device)
@@ -142,23 +209,27 @@ def render_previews(scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: C
 
 def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: Config, rast,
                title_note: str = "") -> dict:
-    """Write textured.glb, textured.obj/.mtl and previews/; returns the preview metrics. `title_note` ends the
-    contact sheet's title (what model made it, where it has no real weights)."""
+    """Write textured.glb, textured.obj/.mtl (and front3d.json for a 3D-FRONT room) and previews/; returns the
+    preview metrics. `title_note` ends the contact sheet's title (what model made it, where it has no real
+    weights)."""
     export_glb(root / "textured.glb", scene, tex)
     export_obj(root / "textured.obj", scene, tex)
-    _, imgs, unpainted = render_previews(scene, tex, painted, cfg, rast)
+    export_front3d(root / "front3d.json", scene)
+    cams, seen = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews, rast=rast)
+    _, imgs, unpainted = render_previews(scene, tex, painted, cfg, rast, cams)
     arr = imgs.cpu().numpy()
-    # The preview cameras, for viewers that show the same views (roompainter serve).
-    cams = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews)
-    atomic_write(root / "previews" / "cameras.json", json.dumps([camera_dict(c) for c in cams], indent=1))
+    # The preview cameras, for viewers that show the same views (roompainter serve), with what each sees.
+    atomic_write(root / "previews" / "cameras.json",
+                 json.dumps([{**camera_dict(c), "instances_seen": n} for c, n in zip(cams, seen)], indent=1))
     for i, im in enumerate(arr):
         save_png(root / "previews" / f"preview{i:02d}.png", im)
     rows = [list(arr[i:i + 5]) for i in range(0, len(arr), 5)]
-    labels = [[f"novel view {i + j}" for j in range(len(r))] for i, r in zip(range(0, len(arr), 5), rows)]
+    labels = [[f"novel view {i + j} ({seen[i + j]} instances)" for j in range(len(r))]
+              for i, r in zip(range(0, len(arr), 5), rows)]
     save_png(root / "previews" / "contact.png",
              contact_sheet(rows, [""] * len(rows), [], title=f"{cfg.prompt}: {len(arr)} novel views{title_note}",
                            cell=256, cell_labels=labels))
-    return {"novel_view_unpainted": unpainted, "previews": len(arr)}
+    return {"novel_view_unpainted": unpainted, "previews": len(arr), "preview_instances_seen": seen}
 
 
 def load_textures(folder: Path, scene: Scene) -> TextureSet:

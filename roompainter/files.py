@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import DamagedFileError
+from .errors import DamagedFileError, InputError
 
 # What a run writes while a file is on its way: `atomic_*` name their temporary files `.<random><suffix>`.
 PARTIAL_SUFFIX = ".partial"
@@ -28,6 +28,38 @@ def text_safe(name: str) -> str:
     """A name as it may appear on one line of a text format (OBJ `o`, MTL `newmtl`): control characters and
     line breaks become spaces, so a name can never start a directive of its own."""
     return re.sub(r"[\x00-\x1f\x7f\u0085\u2028\u2029]+", " ", name).strip() or "instance"
+
+
+def inside(root: Path, rel: str) -> Path | None:
+    """The regular file `rel` ('/'-separated, relative) inside folder `root`, by its real path (symlinks
+    resolved), or None when it is missing, not a plain file, or would lie outside `root` ("..", an absolute
+    path, a backslash, a NUL, a link that leaves the folder)."""
+    if not rel or "\\" in rel or "\x00" in rel or rel.startswith("/"):
+        return None
+    if any(p in ("", ".", "..") for p in rel.split("/")):
+        return None
+    try:
+        base = Path(root).resolve()
+        real = (base / rel).resolve(strict=True)
+    except (OSError, RuntimeError, ValueError):
+        return None
+    return real if real.is_relative_to(base) and real.is_file() else None
+
+
+def writable_folder(path: str | Path, what: str = "--out") -> Path:
+    """`path` as a folder this process can write into (created if missing), or a one-line InputError: it is
+    a file, cannot be created, or cannot be written into."""
+    root = Path(path)
+    if root.exists() and not root.is_dir():
+        raise InputError(f"{what} {root}: is a file, not a folder")
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+        probe = root / f".write-test-{os.getpid()}{PARTIAL_SUFFIX}"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as e:
+        raise InputError(f"{what} {root}: cannot write into the folder ({e.strerror or e})") from None
+    return root
 
 
 def _temp(path: Path):

@@ -122,16 +122,21 @@ def open_session(p: Plan, models=None, scene: Scene | None = None) -> Session:
 
     t_start = time.perf_counter()
     cfg = p.cfg
-    run = RunFolder(p.out, p.fingerprint, p.meta, cfg, force=p.force)
-    run.open()
     reset_peak_memory()
     if models is None:
-        # The model the plan resolved ("auto" is "demo" where SDXL cannot load, with the demo's profile).
+        # The model the plan resolved ("auto" is "demo" where SDXL cannot load, with the demo's profile),
+        # loaded before the run folder is touched: a model that cannot load leaves nothing behind.
         models = load_models(p.resolved_model, p.device, cfg.model.dtype, cfg.model.fp16_fix_vae)
-    if banner(models) and not (p.quiet and p.kind == "edit"):
-        print(banner(models), file=sys.stderr)
-    scene = unwrap_scene(p.scene, cfg.atlas) if scene is None else scene
-    sc = sampling_context(scene, cfg, models)
+    run = RunFolder(p.out, p.fingerprint, p.meta, cfg, force=p.force)
+    run.open()
+    try:
+        if banner(models) and not (p.quiet and p.kind == "edit"):
+            print(banner(models), file=sys.stderr)
+        scene = unwrap_scene(p.scene, cfg.atlas) if scene is None else scene
+        sc = sampling_context(scene, cfg, models)
+    except BaseException:
+        run.close()
+        raise
     return Session(p, run, models, scene, sc, weights_note(models), t_start)
 
 
@@ -211,7 +216,7 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
     import numpy as np
 
     from .imaging import save_png, views_sheet
-    from .metrics import coverage, stage_seam
+    from .metrics import coverage
     from .progress import Progress
     from .sampling.mvrs import instance_views, mvrs
 
@@ -249,10 +254,13 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
             t_inst, rmse = time.perf_counter() - t0, r.consistency_rmse
             tex.data[sl] = r.textures.data[sl]
             painted[sl] = r.painted[sl]
+            seam = _seam(tex, painted, painted1, sc.valid, k, sl)
             path = run.instance_path(k, inst.name)
+            seam_text = f", stage seam {seam:.2f}" if seam is not None else ""
             save_png(path.with_suffix(".png"), views_sheet(
                 views.control.cpu().numpy(), r.images.cpu().numpy(), r.rendered.cpu().numpy(),
-                f"{label}, {inst.name}: {n_views} views, {views.prompts[0]}{s.note}", r.known.cpu().numpy()))
+                f"{label}, {inst.name}: {n_views} views{seam_text}, {views.prompts[0]}{s.note}",
+                r.known.cpu().numpy()))
             run.save_instance(k, inst.name, texels=r.textures.data[sl].cpu().numpy(),
                               painted=r.painted[sl].cpu().numpy(), time_s=t_inst, consistency_rmse=rmse,
                               nfe=denoiser.nfe - nfe0, prompts=np.array(views.prompts), views=n_views)
@@ -260,9 +268,7 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
             what = f"{inst.name} repainted in {t_inst:.1f} s ({n_views} views)"
         run.progress("stage 2", i + 1, len(ks), time.perf_counter() - s.t_start,
                      _eta(t_stage, prog.worked + (z is None), len(ks) - i - 1), what)
-        side = tex.sizes[k]
-        seam = stage_seam(tex.view(k), painted1[sl].view(side, side), painted[sl].view(side, side),
-                          sc.valid[sl].view(side, side)) if side else None
+        seam = _seam(tex, painted, painted1, sc.valid, k, sl) if z is not None else seam
         rows.append({"name": inst.name, "category": inst.category, "kind": inst.kind,
                      "coverage_stage1": coverage(scene, sc.maps, painted1, {k}),
                      "coverage": coverage(scene, sc.maps, painted, {k}), "views": n_views, "time_s": t_inst,
@@ -271,6 +277,16 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
     prog.close()
     s.breakdown["stage2"] = breakdown(clock0, CLOCK.snapshot(), time.perf_counter() - t_stage)
     return Stage2(tex, painted, rows, time.perf_counter() - t_stage + done_before)
+
+
+def _seam(tex: TextureSet, painted: torch.Tensor, painted1: torch.Tensor, valid: torch.Tensor, k: int,
+          sl: slice) -> float | None:
+    """Instance k's stage_seam (metrics.py): where the texels stage 2 painted first meet stage 1's."""
+    from .metrics import stage_seam
+
+    side = tex.sizes[k]
+    return stage_seam(tex.view(k), painted1[sl].view(side, side), painted[sl].view(side, side),
+                      valid[sl].view(side, side)) if side else None
 
 
 def integrated_t(steps) -> list[int]:
@@ -302,6 +318,8 @@ def finish(s: Session, metrics: dict, tex: TextureSet, painted: torch.Tensor, ks
     t0, clock0 = time.perf_counter(), CLOCK.snapshot()
     metrics["nfe"] = sc.denoiser.nfe
     metrics["coverage_final"] = coverage(s.scene, sc.maps, painted)
+    # Per instance, whether the atlas is the mesh's own UVs or xatlas's, and why (atlas.check_uvs).
+    metrics["uvs"] = {i.name: i.uvs for i in s.scene.instances if i.uvs is not None}
     texture_pngs(run.path(runs.TEXTURES), s.scene, tex, ks)
     if exports:
         if lines:
@@ -338,13 +356,21 @@ def run(p: Plan, models=None) -> dict:
     if p.kind == "edit":
         from .editing import run_edit
         return run_edit(p, models)
-    from .diffusion.models import banner
-    from .metrics import coverage
-
     o = p.options
     progress = not o.quiet and sys.stderr.isatty()
     lines = not o.quiet and not progress     # no terminal for the bars: one log line per stage/instance
     s = open_session(p, models)
+    try:
+        return _paint(s, p, progress, lines)
+    finally:
+        s.run.close()
+
+
+def _paint(s: Session, p: Plan, progress: bool, lines: bool) -> dict:
+    from .diffusion.models import banner
+    from .metrics import coverage
+
+    o = p.options
     run_folder = s.run
     run_folder.log(f"scene {p.scene.source}: {len(p.scene)} instances, {p.scene.triangles} triangles")
     if p.applied:

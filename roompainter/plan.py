@@ -22,7 +22,7 @@ from pathlib import Path
 import torch
 
 from .config import Config
-from .errors import ConfigError, ModelError, RoomPainterError, SceneError
+from .errors import ConfigError, InputError, ModelError, SceneError
 
 log = logging.getLogger("roompainter")
 
@@ -54,6 +54,8 @@ class EditOptions:
     quiet: bool = False
     device: str = "auto"
     force: bool = False
+    overrides: list[str] = field(default_factory=list)          # "key=value" on top of the source's config
+    instance_prompts: dict[str, str] = field(default_factory=dict)   # more instances' own texts
 
 
 # Config keys that say what a run is (its text, seed, model), not how the paper's method runs.
@@ -181,7 +183,7 @@ def check_memory(cfg: Config, device: torch.device) -> None:
     need = BYTES_PER_VIEW_PIXEL * res * res * views
     have, what = memory_here(device)
     if need > have:
-        raise RoomPainterError(f"--res {res} needs at least {need / 2**30:.0f} GiB for {views} views "
+        raise InputError(f"--res {res} needs at least {need / 2**30:.0f} GiB for {views} views "
                                f"({what} here: {have / 2**30:.0f} GiB); lower --res")
 
 
@@ -225,7 +227,7 @@ def check_instance_names(scene, names, what: str) -> None:
     known = [i.name for i in scene.instances]
     for n in names:
         if n not in known:
-            raise RoomPainterError(f"{what} {n}: no such instance (instances: {', '.join(known)})")
+            raise InputError(f"{what} {n}: no such instance (instances: {', '.join(known)})")
 
 
 # -- rigs and NFE ---------------------------------------------------------------------------------------------
@@ -281,7 +283,12 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     device = _device(o, models)
     check_memory(cfg, device)
     prof, applied = _profile(cfg, device)
-    cfg.validate()
+    try:
+        cfg.validate()
+    except ConfigError as e:
+        if not any(f"'{k}'" in str(e) for k in applied):
+            raise
+        raise ModelError(f"model {cfg.model.name}: its profile ({prof.source}) is not usable ({e})") from None
     fp = fingerprint(cfg, o.scene, o.room, o.future_dir)
     scene = load_scene(o.scene, cfg.scene, room=o.room, future_dir=o.future_dir)
     for w in scene.warnings:
@@ -289,7 +296,7 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     check_instance_names(scene, cfg.instance_prompts, "--instance-prompt")
     res = cfg.render.res or prof.native_res
     if res % 8:
-        raise RoomPainterError(f"view resolution {res} is not a multiple of 8")
+        raise InputError(f"view resolution {res} is not a multiple of 8")
     views = {"stage 1": len(global_rig(scene, cfg.rigs, res))}
     stage1_only = o.stage1_only or not cfg.sampler.use_mvrs
     if not stage1_only:
@@ -313,9 +320,9 @@ def _plan_edit(o: EditOptions, models) -> Plan:
     src = Path(o.source)
     src_metrics = check_finished(src)
     if not o.instances:
-        raise RoomPainterError("edit: name at least one --instance")
+        raise InputError("edit: name at least one --instance")
     if not 0.0 < o.strength <= 1.0:
-        raise RoomPainterError(f"--strength must be in (0, 1] (got {o.strength})")
+        raise InputError(f"--strength must be in (0, 1] (got {o.strength})")
     src_cfg = read_config(src)
     meta = read_meta(src) or {}
     # The source's config, whole (every key counts as given, so no profile applies again).
@@ -325,6 +332,12 @@ def _plan_edit(o: EditOptions, models) -> Plan:
         cfg.model.name = str(src_metrics["model"])     # the model that painted the rest of the room
     if not cfg.render.res and src_metrics.get("res"):
         cfg.render.res = int(src_metrics["res"])
+    for key in ("model", "model.name"):
+        if any(a.split("=", 1)[0].strip() == key for a in o.overrides):
+            raise InputError(f"edit of {src}: '{key}' cannot be set: an edit paints with the model of the run it "
+                             f"edits ({cfg.model.name})")
+    cfg.override(o.overrides, source="--set")
+    cfg.instance_prompts.update(o.instance_prompts)
     if o.prompt:
         for n in o.instances:
             cfg.instance_prompts[n] = o.prompt
@@ -336,10 +349,13 @@ def _plan_edit(o: EditOptions, models) -> Plan:
     prof = model_profile(cfg.model.name, device)
     fp = fingerprint(cfg, meta.get("scene"), meta.get("room"), meta.get("future_dir"), edit_fingerprint_key(src, o))
     out = Path(o.out) if o.out else _default_edit_out(src / EDITS, fp)
-    if out.resolve() == src.resolve():
-        raise RoomPainterError(f"--out {out}: is the run being edited (an edit never modifies its source)")
+    inside = out.resolve().is_relative_to(src.resolve())
+    if inside and out.resolve().parent != (src / EDITS).resolve():
+        raise InputError(f"--out {out}: lies inside the run being edited (an edit never modifies its source; "
+                               f"edits of it go to {src / EDITS}/<name>/ or outside it)")
     scene = load_scene(meta.get("scene"), cfg.scene, room=meta.get("room"), future_dir=meta.get("future_dir"))
     check_instance_names(scene, o.instances, "--instance")
+    check_instance_names(scene, o.instance_prompts, "instance_prompts:")
     edited = [k for k, i in enumerate(scene.instances) if i.name in set(o.instances)]
     res = cfg.render.res or prof.native_res
     views = _instance_views(scene, cfg, res, edited)
@@ -352,13 +368,33 @@ def _plan_edit(o: EditOptions, models) -> Plan:
 
 
 def _default_edit_out(root: Path, fp: str) -> Path:
-    """RUN_DIR/edits/<n>: the folder of this same edit when one exists (to resume or reuse), else the next n."""
+    """RUN_DIR/edits/<n>: the folder of this same edit when one exists (to resume or reuse), else the next n
+    (claimed when the edit runs: claim_edit_out)."""
     from .runs import read_meta
 
     taken = []
     for d in sorted(root.iterdir()) if root.is_dir() else []:
-        if d.is_dir() and d.name.isdigit():
+        if d.is_dir() and d.name.isdigit() and len(d.name) < 12:
             taken.append(int(d.name))
             if (read_meta(d) or {}).get("fingerprint") == fp:
                 return d
     return root / str(max(taken, default=0) + 1)
+
+
+def claim_edit_out(p: Plan) -> None:
+    """An edit going to a new RUN_DIR/edits/<n>: take the first n from the planned one whose folder this process
+    creates itself (mkdir is atomic), so that edits started together never share a folder. A folder of the same
+    edit (to resume) is kept."""
+    from .runs import read_meta
+
+    if p.options.out or (read_meta(p.out) or {}).get("fingerprint") == p.fingerprint:
+        return
+    p.out.parent.mkdir(parents=True, exist_ok=True)
+    n = int(p.out.name)
+    while True:
+        try:
+            (p.out.parent / str(n)).mkdir()
+            p.out = p.out.parent / str(n)
+            return
+        except FileExistsError:
+            n += 1

@@ -24,8 +24,8 @@ import numpy as np
 import torch
 
 from .config import Config
-from .errors import DamagedFileError, RoomPainterError
-from .files import PARTIAL_SUFFIX, atomic_npz, atomic_write, read_json, read_npz, slug
+from .errors import DamagedFileError, InputError, RoomPainterError
+from .files import PARTIAL_SUFFIX, atomic_npz, atomic_write, inside, read_json, read_npz, slug, writable_folder
 
 CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT = ("config.json", "run.json", "metrics.json", "log.txt",
                                                 "progress.json", "contact.png")
@@ -34,12 +34,15 @@ STAGE1_DONE, STAGE1_PAINTED, STAGE1_TEXTURES, STAGE1_VIEWS = ("stage1/done.json"
                                                               "stage1/textures", "stage1/views")
 INSTANCES, TEXTURES, PREVIEWS, EDITS = "instances", "textures", "previews", "edits"
 GLB = "textured.glb"
+CAMERAS = "previews/cameras.json"
+LOCK = ".lock"          # held (flock) by the one process that writes the run; the kernel lets go when it dies
+TOOL = "roompainter"    # run.json's "tool": this folder's run.json was written by RoomPainter
 
 # What a run writes into its folder, relative paths with glob patterns: --force removes these and nothing else.
-RUN_OUTPUTS = (CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT, GLB, "textured.obj", "textured.mtl", STAGE1_DONE,
-               STAGE1_PAINTED, "stage1/contact.png", "stage1/textures/*.png", "stage1/views/view*.png",
+RUN_OUTPUTS = (CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT, GLB, "textured.obj", "textured.mtl", "front3d.json",
+               STAGE1_DONE, STAGE1_PAINTED, "stage1/contact.png", "stage1/textures/*.png", "stage1/views/view*.png",
                "instances/*.npz", "instances/*.png", "textures/*.png", "previews/preview*.png",
-               "previews/contact.png", "previews/cameras.json")
+               "previews/contact.png", CAMERAS)
 RUN_FOLDERS = ("", STAGE1, STAGE1_TEXTURES, STAGE1_VIEWS, INSTANCES, TEXTURES, PREVIEWS)
 # The arrays of an instance's stage-2 file (instances/<k>_<name>.npz).
 INSTANCE_KEYS = ("texels", "painted", "time_s", "consistency_rmse", "nfe", "views", "fingerprint")
@@ -55,28 +58,47 @@ def instance_file(root: str | Path, k: int, name: str) -> Path:
     return Path(root) / INSTANCES / f"{texture_name(k, name)}.npz"
 
 
-def _json_or_none(path: Path):
+def _file(root: str | Path, rel: str, contained: bool = False) -> Path | None:
+    """root/rel; `contained` (what serve reads with): only where its real path lies inside the folder."""
+    return inside(Path(root), rel) if contained else Path(root) / rel
+
+
+def _json_dict(root: str | Path, rel: str, contained: bool = False) -> dict | None:
+    path = _file(root, rel, contained)
     try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError):
+        d = json.loads(path.read_text()) if path is not None else None
+    except (OSError, UnicodeDecodeError, ValueError):
         return None
-
-
-def read_meta(root: str | Path) -> dict | None:
-    """run.json as a dict, or None when missing or damaged."""
-    d = _json_or_none(Path(root) / RUN)
     return d if isinstance(d, dict) else None
 
 
-def read_metrics(root: str | Path) -> dict | None:
+def read_meta(root: str | Path, contained: bool = False) -> dict | None:
+    """run.json as a dict, or None when missing or damaged. `contained`: read only a file that really lies
+    inside the folder (symlinks out of it count as missing), as `roompainter serve` does for every file."""
+    return _json_dict(root, RUN, contained)
+
+
+def read_metrics(root: str | Path, contained: bool = False) -> dict | None:
     """metrics.json as a dict, or None when missing, damaged or of the wrong shape."""
-    d = _json_or_none(Path(root) / METRICS)
-    return d if isinstance(d, dict) else None
+    return _json_dict(root, METRICS, contained)
 
 
-def read_config(root: str | Path) -> Config:
+def read_config(root: str | Path, contained: bool = False) -> Config:
     """The config a run was made with (keys a later version removed are passed over)."""
-    return Config.load(Path(root) / CONFIG, saved=True)
+    path = _file(root, CONFIG, contained)
+    if path is None:
+        raise InputError(f"{root}: no readable {CONFIG}")
+    return Config.load(path, saved=True)
+
+
+def read_cameras(root: str | Path, contained: bool = False) -> list:
+    """previews/cameras.json (export.camera_dict per preview), or [] when missing or damaged."""
+    path = _file(root, CAMERAS, contained)
+    try:
+        d = json.loads(path.read_text()) if path is not None else []
+    except (OSError, UnicodeDecodeError, ValueError):
+        return []
+    return [c for c in d if isinstance(c, dict)] if isinstance(d, list) else []
 
 
 def is_run_folder(path: str | Path) -> bool:
@@ -84,22 +106,65 @@ def is_run_folder(path: str | Path) -> bool:
     return (Path(path) / RUN).is_file()
 
 
-def is_finished(root: str | Path, kind: str = "run", fingerprint: str | None = None) -> bool:
+def _ours(meta: dict | None) -> bool:
+    """Whether a run.json was written by RoomPainter ("tool"; before 0.4: its fingerprint and creation time)."""
+    if meta is None:
+        return False
+    return meta.get("tool") == TOOL or (isinstance(meta.get("fingerprint"), str)
+                                        and isinstance(meta.get("created"), (int, float)))
+
+
+class FolderLock:
+    """An exclusive lock on a folder for as long as one process writes it: flock on FOLDER/.lock, which holds
+    the owner's pid. A second process is refused in one line; a lock left by a killed process is free again
+    (the kernel releases a dead process's flocks), so the next run takes it over."""
+
+    def __init__(self, folder: Path, what: str = "run folder"):
+        self.folder, self.what, self.fd = Path(folder), what, None
+
+    def acquire(self) -> "FolderLock":
+        import fcntl
+
+        path = self.folder / LOCK
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            owner = os.pread(fd, 32, 0).decode(errors="replace").strip() or "?"
+            os.close(fd)
+            raise RoomPainterError(f"{self.folder}: this {self.what} is in use by another RoomPainter process "
+                                   f"(pid {owner}); wait for it to finish, or use another --out") from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, str(os.getpid()).encode(), 0)
+        self.fd = fd
+        return self
+
+    def release(self) -> None:
+        if self.fd is not None:
+            import fcntl
+            fcntl.flock(self.fd, fcntl.LOCK_UN)
+            os.close(self.fd)
+            self.fd = None
+
+
+def is_finished(root: str | Path, kind: str = "run", fingerprint: str | None = None,
+                contained: bool = False) -> bool:
     """Whether the run in `root` finished.
 
     kind "run": its metrics.json carries its run.json's fingerprint (or `fingerprint`, when given: finished
     with those settings). "full": also its exports and stage 1's texels are there (a run that can be edited
-    or viewed; a stage-1-only run is finished but not full).
+    or viewed; a stage-1-only run is finished but not full). `contained`: see read_meta.
     """
     root = Path(root)
-    meta, metrics = read_meta(root), read_metrics(root)
+    meta, metrics = read_meta(root, contained), read_metrics(root, contained)
     if meta is None or metrics is None:
         return False
     want = fingerprint or meta.get("fingerprint")
     if want is None or metrics.get("fingerprint") != want or meta.get("fingerprint") != want:
         return False
     if kind == "full":
-        return all((root / f).exists() for f in (GLB, STAGE1_PAINTED, TEXTURES))
+        return _file(root, GLB, contained) is not None and _file(root, STAGE1_PAINTED, contained) is not None \
+            and (root / TEXTURES).is_dir()
     return True
 
 
@@ -107,14 +172,14 @@ def check_finished(src: Path) -> dict:
     """The metrics of `src` when it is a finished full run (one that can be edited); else a one-line
     RoomPainterError that says what is missing."""
     if not src.is_dir():
-        raise RoomPainterError(f"{src}: no such run folder")
+        raise InputError(f"{src}: no such run folder")
     for f in (CONFIG, RUN, METRICS, GLB, STAGE1_PAINTED, TEXTURES):
         if not (src / f).exists():
             what = "a stage-1-only run (nothing to edit)" if f == GLB and (src / METRICS).exists() \
                 else "not a finished RoomPainter run"
-            raise RoomPainterError(f"{src}: {what} (no {f})")
+            raise InputError(f"{src}: {what} (no {f})")
     if not is_finished(src):
-        raise RoomPainterError(f"{src}: not a finished RoomPainter run ({METRICS} is not from its {RUN})")
+        raise InputError(f"{src}: not a finished RoomPainter run ({METRICS} is not from its {RUN})")
     return read_metrics(src)
 
 
@@ -140,6 +205,7 @@ class RunFolder:
         self.force = force
         self._notes: list[str] = []     # said in log.txt once the folder is open
         self._done = self._total = 0    # progress.json's instance counts
+        self._lock = FolderLock(self.root)
 
     @property
     def complete(self) -> bool:
@@ -160,31 +226,33 @@ class RunFolder:
             if sub and d.is_dir() and not any(d.iterdir()):
                 d.rmdir()
 
-    def _check_writable(self) -> None:
-        root = self.root
-        if root.exists() and not root.is_dir():
-            raise RoomPainterError(f"--out {root}: is a file, not a folder")
-        try:
-            root.mkdir(parents=True, exist_ok=True)
-        except OSError as e:
-            raise RoomPainterError(f"--out {root}: cannot create the run folder ({e.strerror or e})") from None
-        try:
-            probe = root / f".write-test-{os.getpid()}{PARTIAL_SUFFIX}"
-            probe.write_bytes(b"")
-            probe.unlink()
-        except OSError as e:
-            raise RoomPainterError(f"--out {root}: cannot write into the folder ({e.strerror or e})") from None
-
     def open(self) -> None:
-        """Take the folder for this run: refuse a folder of other files, or a run of other settings with
-        finished work (unless forced); write run.json and config.json."""
+        """Take the folder for this run: its lock (one writer at a time), then refuse a folder of other files,
+        one whose run.json another tool wrote, or a run of other settings with finished work (unless forced);
+        write run.json and config.json. The lock is held until `close`."""
         meta = self.root / RUN
-        if self.root.is_dir() and any(self.root.iterdir()) and not meta.exists():
+        if self.root.is_dir() and any(p.name != LOCK for p in self.root.iterdir()) and not meta.exists():
             raise RoomPainterError(f"{self.root}: folder exists, is not empty and holds no RoomPainter run "
                                    f"(no {RUN}); --force only replaces run folders; use another --out")
+        writable_folder(self.root)
+        self._lock.acquire()
+        try:
+            self._open(meta)
+        except BaseException:
+            self.close()
+            raise
+
+    def close(self) -> None:
+        """Let go of the folder's lock (the run is over, finished or not)."""
+        self._lock.release()
+
+    def _open(self, meta: Path) -> None:
         if meta.exists():
             old = read_meta(self.root)
             old_fp = old.get("fingerprint") if old is not None else None
+            if old is not None and not _ours(old):
+                raise RoomPainterError(f"{self.root}: its {RUN} was not written by RoomPainter; nothing in this "
+                                       f"folder is touched (not even with --force); use another --out")
             if old is None:
                 self._notes.append(f"{RUN} was unreadable: rewritten; finished pieces are checked one by one")
             if old_fp is not None and old_fp != self.fp:
@@ -195,12 +263,12 @@ class RunFolder:
                 self._clear()
                 self._notes.append("the folder held a run with other settings: "
                                    + ("discarded (--force)" if self.force else "it had no finished work"))
-        self._check_writable()
         for sub in RUN_FOLDERS:   # temporary files of a run killed mid-write
             d = self.root / sub
             for stale in d.glob(f".*{PARTIAL_SUFFIX}") if d.is_dir() else []:
                 stale.unlink()
-        atomic_write(meta, json.dumps({"fingerprint": self.fp, **self.meta, "created": time.time()}, indent=2))
+        atomic_write(meta, json.dumps({"tool": TOOL, "fingerprint": self.fp, **self.meta, "created": time.time()},
+                                      indent=2))
         self.cfg.save(self.root / CONFIG)
         for note in self._notes:
             self.log(note)
@@ -273,17 +341,22 @@ class RunFolder:
         atomic_write(self.root / METRICS, json.dumps(metrics, indent=2))
 
 
-def read_progress(root: str | Path) -> dict | None:
+def read_progress(root: str | Path, contained: bool = False) -> dict | None:
     """progress.json as a dict, or None."""
-    d = _json_or_none(Path(root) / PROGRESS)
-    return d if isinstance(d, dict) else None
+    return _json_dict(root, PROGRESS, contained)
 
 
-def result_stamp(root: str | Path) -> float:
+def finished_instances(root: str | Path, contained: bool = False) -> list[str]:
+    """The relative paths of the instances' stage-2 files in the run (instances/<k>_<name>.npz)."""
+    d = Path(root) / INSTANCES
+    names = sorted(f"{INSTANCES}/{p.name}" for p in d.glob("*.npz")) if d.is_dir() else []
+    return [n for n in names if _file(root, n, contained) is not None]
+
+
+def result_stamp(root: str | Path, contained: bool = False) -> float:
     """A number that changes whenever the run writes a result (a viewer reloads on it)."""
-    root = Path(root)
-    files = [root / METRICS, root / GLB, *sorted((root / INSTANCES).glob("*.npz"))]
-    return max([p.stat().st_mtime for p in files if p.exists()] or [0.0])
+    files = [_file(root, rel, contained) for rel in (METRICS, GLB, *finished_instances(root, contained))]
+    return max([p.stat().st_mtime for p in files if p is not None and p.exists()] or [0.0])
 
 
 # -- reading a run back ------------------------------------------------------------------------------------

@@ -101,7 +101,7 @@ def test_ray_batch_three_jobs_one_broken_then_rerun_does_nothing(tmp_path):
     rows = summary(out)
     assert rows["001_sample"]["status"] == "done" and rows["kitchen"]["status"] == "done"
     assert rows["broken"]["status"] == "failed" and "broken.glb: no such file" in rows["broken"]["error"]
-    assert rows["broken"]["attempts"] == "2"                       # tried once, retried once
+    assert rows["broken"]["attempts"] == "1"            # bad input: not retried (see test_retries_...)
     for j in ("001_sample", "kitchen"):
         m = json.loads((out / j / "metrics.json").read_text())
         assert m["model"] == "tiny" and float(rows[j]["coverage_final"]) == pytest.approx(m["coverage_final"], abs=1e-5)
@@ -122,3 +122,27 @@ def test_ray_batch_three_jobs_one_broken_then_rerun_does_nothing(tmp_path):
     assert "running" not in r2.stderr                               # nothing to run: no Ray started
     after = {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file() and p.parent != out}
     assert after == before                                          # no run folder was touched
+
+
+def test_retries_errors_but_not_bad_input(tmp_path, monkeypatch):
+    """A job that failed with an error is retried; one that failed on bad input is not (it cannot help)."""
+    import roompainter.batch as b
+    from roompainter.config import Config
+
+    calls = {}
+
+    def fake_run_job(job, out, base, device="auto", reraise=(), planned=None):
+        calls[job.id] = calls.get(job.id, 0) + 1
+        if job.id == "flaky" and calls[job.id] == 1:
+            return {"id": job.id, "status": "failed", "kind": "error", "error": "worker hiccup"}
+        if job.id == "bad":
+            return {"id": job.id, "status": "failed", "kind": "input", "error": "x.glb: no such file"}
+        return {"id": job.id, "status": "done", "metrics": {"model": "tiny"}}
+
+    monkeypatch.setattr(b, "run_job", fake_run_job)
+    jobs = [b.PaintJob(id="flaky", scene=None), b.PaintJob(id="bad", scene=None)]
+    rows = {r["job"]: r for r in b.run_batch(jobs, tmp_path / "o", Config(), b.BatchOptions(use_ray=False,
+                                                                                             retries=2, quiet=True))}
+    assert calls == {"flaky": 2, "bad": 1}
+    assert rows["flaky"]["status"] == "done" and rows["flaky"]["attempts"] == 2
+    assert rows["bad"]["status"] == "failed" and rows["bad"]["attempts"] == 1

@@ -100,7 +100,7 @@ def test_the_training_command_is_seeded_resumable_and_loadable(tmp_path):
     # A checkpoint is never resumed with the other target.
     r = subprocess.run([sys.executable, "-m", "roompainter.training", "--out", str(tmp_path / "a"), *args,
                         "--steps", "3", "--prediction", "epsilon"], capture_output=True, text=True, timeout=900)
-    assert r.returncode != 0 and "trained for v_prediction" in r.stderr and "Traceback" not in r.stderr
+    assert r.returncode != 0 and "--prediction v_prediction, not epsilon" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_the_trained_decoder_adds_detail_and_keeps_the_block_colour_encoder(tmp_path):

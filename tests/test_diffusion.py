@@ -92,8 +92,8 @@ def test_all_related_fold_equals_explicit_concatenation():
 
 
 def test_sdxl_random_has_the_real_parameter_count():
-    from roompainter.diffusion.models import build_sdxl_random
-    m = build_sdxl_random("meta")
+    from roompainter.diffusion.models import build_random
+    m = build_random("sdxl", "meta")
     n = sum(p.numel() for p in m.unet.parameters())
     assert abs(n - 2.567e9) / 2.567e9 < 0.01
     assert sum(k.endswith("attn1.processor") for k in m.unet.attn_processors) == 70

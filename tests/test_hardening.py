@@ -20,8 +20,9 @@ SMALL = ["--model", "tiny", "--res", "64", "--steps", "2", "--quiet", "--set", "
 
 
 def _cli(*args, timeout=120, cwd=None):
-    mod = "roompainter.cli.gl" if args and args[0] == "gl" else "roompainter.cli.main"
-    argv = list(args[1:]) if args and args[0] == "gl" else list(args)
+    mods = {"gl": "roompainter.cli.gl", "train": "roompainter.training"}
+    mod = mods.get(args[0], "roompainter.cli.main") if args else "roompainter.cli.main"
+    argv = list(args[1:]) if args and args[0] in mods else list(args)
     return subprocess.run([sys.executable, "-m", mod, *argv], capture_output=True, text=True, timeout=timeout,
                           cwd=cwd)
 
@@ -222,7 +223,50 @@ CASES = [
      "none.jsonl"),
     ("batch-negative-timeout", lambda t: ["batch", str(t / "m.jsonl"), "--out", str(t / "b"), "--job-timeout", "-1"],
      "--job-timeout"),
+    ("batch-not-utf8", lambda t: ["batch", _write(t / "m.csv", b"scene,prompt\nsample,caf\xe9 room\n"), "--out",
+                                  str(t / "b"), "--no-ray"], "not UTF-8"),
+    ("batch-csv-extra-fields", lambda t: ["batch", _write(t / "m.csv", "scene,prompt\nsample,A room, with a comma\n"),
+                                          "--out", str(t / "b"), "--no-ray"], "more field"),
+    ("batch-edit-row-model", lambda t: ["batch", _write(t / "m.jsonl", json.dumps(
+        {"edit": str(t / "run"), "instances": "double_bed", "model": "tiny"}) + "\n"), "--out", str(t / "b"),
+        "--no-ray"], "takes no 'model'"),
+    # every command validates the config the same way
+    ("scene-info-set-up", lambda t: ["scene-info", "--set", "scene.up=x"], "scene.up"),
+    ("scene-info-set-gamma-inf", lambda t: ["scene-info", "--set", "texture.gamma=inf"], "texture.gamma"),
+    ("scene-info-set-dtype", lambda t: ["scene-info", "--set", "model.dtype=int8"], "model.dtype"),
+    ("scene-info-set-max-size", lambda t: ["scene-info", "--set", "atlas.max_size=100000000"], "atlas.max_size"),
+    ("gl-set-up", lambda t: ["gl", "render-buffers", "--out", str(t / "b"), "--set", "scene.up=x"], "scene.up"),
+    ("set-guidance-nan", lambda t: ["paint", "--set", "sampler.guidance_start=nan", "--out", str(t / "run")],
+     "sampler.guidance_start"),
+    ("set-guidance-negative", lambda t: ["paint", "--set", "sampler.guidance_end=-2", "--out", str(t / "run")],
+     "sampler.guidance_end"),
+    ("set-uvs-bogus", lambda t: ["scene-info", "--set", "atlas.uvs=sometimes"], "atlas.uvs"),
+    ("set-keep-existing-uvs", lambda t: ["scene-info", "--set", "atlas.keep_existing_uvs=true"],
+     "atlas.keep_existing_uvs' was removed"),
+    ("gl-out-is-a-file", lambda t: ["gl", "render-buffers", "--out", _write(t / "f.txt", "x"), "--res", "32"],
+     "f.txt"),
+    ("gl-out-unwritable", lambda t: ["gl", "render-buffers", "--out", "/proc/rp-buffers", "--res", "32"],
+     "/proc/rp-buffers"),
+    # the training command
+    ("train-out-is-a-file", lambda t: ["train", "--out", _write(t / "f.txt", "x")], "f.txt"),
+    ("train-rooms-0", lambda t: ["train", "--out", str(t / "tr"), "--rooms", "0"], "--rooms"),
+    ("train-ckpt-every-0", lambda t: ["train", "--out", str(t / "tr"), "--ckpt-every", "0"], "--ckpt-every"),
+    ("train-threads-0", lambda t: ["train", "--out", str(t / "tr"), "--threads", "0"], "--threads"),
+    ("train-seed-abc", lambda t: ["train", "--out", str(t / "tr"), "--seed", "abc"], "--seed"),
+    ("train-minutes-nan", lambda t: ["train", "--out", str(t / "tr"), "--minutes", "nan"], "--minutes"),
+    ("train-minutes-negative", lambda t: ["train", "--out", str(t / "tr"), "--minutes", "-1"], "--minutes"),
+    ("train-rerun-other-seed", lambda t: ["train", "--out", _train_folder(t), "--seed", "5"], "--seed 0, not 5"),
+    ("train-rerun-other-res", lambda t: ["train", "--out", _train_folder(t), "--res", "128"], "--res 256, not 128"),
 ]
+
+
+def _train_folder(t: Path) -> str:
+    """A training folder begun with the default settings (its settings.json as the first run wrote it)."""
+    from roompainter.training.train import DEFAULTS, FIXED
+
+    d = t / "tr"
+    _write(d / "settings.json", json.dumps({"seed": 0, **{k: DEFAULTS[k] for k in FIXED if k != "seed"}}))
+    return str(d)
 
 
 def _damaged(kind):
@@ -329,7 +373,7 @@ def test_force_removes_only_what_a_run_writes(tmp_path):
 
     root = tmp_path / "run"
     (root / "stage1").mkdir(parents=True)
-    (root / "run.json").write_text(json.dumps({"fingerprint": "another"}))
+    (root / "run.json").write_text(json.dumps({"tool": "roompainter", "fingerprint": "another", "created": 1.0}))
     (root / "stage1" / "done.json").write_text("{}")
     (root / "textured.glb").write_text("old")
     mine = [root / "notes.txt", root / "stage1" / "my.partial", root / "data" / ".x.partial",
@@ -411,3 +455,178 @@ def test_batch_job_timeout_stops_a_job_and_goes_on(tmp_path):
     assert rows["slow"]["status"] == "failed" and "timed out after 3 s" in rows["slow"]["error"]
     assert rows["slow"]["attempts"] == "1"                        # a timeout is not retried
     assert rows["missing"]["status"] == "failed" and "no such file" in rows["missing"]["error"]
+
+
+# -- model folders: validated whole before anything is written ---------------------------------------------
+def _meta_edit(**kw):
+    def make(d: Path):
+        meta = json.loads((d / "roompainter.json").read_text())
+        (d / "roompainter.json").write_text(json.dumps({**meta, **kw}))
+    return make
+
+
+MODEL_CASES = [
+    ("scheduler-not-json", lambda d: (d / "scheduler" / "scheduler_config.json").write_text("{"), "scheduler_config"),
+    ("scheduler-a-list", lambda d: (d / "scheduler" / "scheduler_config.json").write_text("[1]"), "scheduler_config"),
+    ("native-res-a-string", _meta_edit(native_res="abc"), "native_res"),
+    ("vae-norm-eps-a-string", _meta_edit(vae_norm_eps="x"), "vae_norm_eps"),
+    ("profile-guidance-nan", _meta_edit(config={"sampler.guidance_start": float("nan"), "sampler.guidance_end": 3.0}),
+     "sampler.guidance_start"),
+    ("profile-guidance-negative", _meta_edit(config={"sampler.guidance_start": -2.0, "sampler.guidance_end": 3.0}),
+     "sampler.guidance_start"),
+    ("unet-weights-garbage", lambda d: (d / "unet" / "diffusion_pytorch_model.safetensors").write_bytes(b"garbage"),
+     "UNet2DConditionModel"),
+]
+
+
+@pytest.fixture(scope="module")
+def tiny_folder(tmp_path_factory):
+    from roompainter.diffusion.models import build_tiny, save_models
+    return save_models(build_tiny(), tmp_path_factory.mktemp("models") / "tiny")
+
+
+@pytest.mark.parametrize("case", MODEL_CASES, ids=[c[0] for c in MODEL_CASES])
+def test_a_broken_model_folder_is_one_line_and_writes_nothing(case, tiny_folder, tmp_path):
+    _, damage, names = case
+    folder = tmp_path / "model"
+    shutil.copytree(tiny_folder, folder)
+    damage(folder)
+    out = tmp_path / "run"
+    r = _cli("paint", "--model", str(folder), "--out", str(out), *SMALL[2:], timeout=300)
+    _check(r, names)
+    assert not out.exists()                      # no run.json, config.json or log.txt left behind
+    assert "Loading weights" not in r.stderr and "it/s]" not in r.stderr
+
+
+def test_eval_json_is_strict_json():
+    from roompainter.cli.main import _finite
+    assert json.dumps(_finite({"a": float("nan"), "b": [1.0, float("inf")], "c": "x"}), allow_nan=False) == \
+        '{"a": null, "b": [1.0, null], "c": "x"}'
+
+
+# -- run folders have one owner ------------------------------------------------------------------------------
+_HOLD = """
+import sys, time
+from pathlib import Path
+from roompainter.runs import FolderLock
+FolderLock(Path(sys.argv[1])).acquire()
+print("held", flush=True)
+time.sleep(600)
+"""
+
+
+def test_a_run_folder_has_one_writer_and_a_dead_ones_lock_is_taken_over(tmp_path):
+    from roompainter.errors import RoomPainterError
+    from roompainter.runs import FolderLock
+
+    folder = tmp_path / "run"
+    folder.mkdir()
+    holder = subprocess.Popen([sys.executable, "-c", _HOLD, str(folder)], stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        with pytest.raises(RoomPainterError, match=f"in use by another RoomPainter process \\(pid {holder.pid}\\)"):
+            FolderLock(folder).acquire()
+        r = _cli("paint", "--out", str(folder), *SMALL)      # a second run on the folder: one line, nothing done
+        _check(r, "in use by another RoomPainter process")
+    finally:
+        holder.kill()
+        holder.wait()
+    lock = FolderLock(folder).acquire()           # the killed process's lock is free again
+    assert (folder / ".lock").read_text() == str(os.getpid())
+    lock.release()
+
+
+def test_a_folder_whose_run_json_another_tool_wrote_is_never_touched(tmp_path, finished_run):
+    from roompainter.config import Config
+    from roompainter.errors import RoomPainterError
+    from roompainter.runs import RunFolder
+
+    mine = tmp_path / "mine"
+    files = {"run.json": json.dumps({"job": 7, "owner": "someone else"}), "textures/photo.png": "keep",
+             "notes.txt": "keep", "stage1/done.json": "{}"}
+    for rel, text in files.items():
+        _write(mine / rel, text)
+    for force in (False, True):
+        with pytest.raises(RoomPainterError, match="not written by RoomPainter"):
+            RunFolder(mine, "fp", {}, Config(), force=force).open()
+    r = _cli("edit", str(finished_run), "--instance", "double_bed", "--out", str(mine), "--force", "--quiet")
+    _check(r, "not written by RoomPainter")
+    assert {rel: (mine / rel).read_text() for rel in files} == files
+
+
+def test_an_edit_never_writes_inside_its_source(tmp_path, finished_run):
+    src = tmp_path / "src"
+    shutil.copytree(finished_run, src)
+    for out in (src / "stage1" / "sub", src / "textures", src / "edits" / "a" / "deeper"):
+        _check(_cli("edit", str(src), "--instance", "double_bed", "--out", str(out), "--quiet"), "inside the run")
+        assert not out.exists() or out == src / "textures"
+
+
+def test_four_concurrent_edits_of_one_run_each_get_a_whole_folder(tmp_path, finished_run):
+    from roompainter.runs import is_finished, read_config, read_metrics
+
+    src = tmp_path / "src"
+    shutil.copytree(finished_run, src)
+    prompts = ["red leather double bed", "blue velvet double bed", "oak double bed", "white iron double bed"]
+    procs = [subprocess.Popen([sys.executable, "-m", "roompainter.cli.main", "edit", str(src), "--instance",
+                               "double_bed", "--prompt", p, "--quiet", "--seed", str(i)],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for i, p in enumerate(prompts)]
+    results = [(p.wait(timeout=900), p.stderr.read()) for p in procs]
+    for rc, err in results:
+        assert "Traceback" not in err, err[-2000:]
+        assert rc == 0 or len([ln for ln in err.splitlines() if ln.strip()]) == 1, err
+    folders = sorted(d for d in (src / "edits").iterdir() if d.is_dir())
+    done = [d for d in folders if is_finished(d, "full")]
+    assert len(done) == sum(rc == 0 for rc, _ in results) >= 1
+    seen = set()
+    for d in done:
+        m, cfg = read_metrics(d), read_config(d)
+        assert m["fingerprint"] == json.loads((d / "run.json").read_text())["fingerprint"]
+        prompt = cfg.instance_prompts["double_bed"]
+        assert prompt in prompts and prompt not in seen and m["edits"][-1]["prompt"] == prompt
+        seen.add(prompt)
+    # The source stays as it was: a full run, with no nested run in its stage 1.
+    assert is_finished(src, "full") and not list((src / "stage1").rglob("run.json"))
+
+
+# -- batch manifests ----------------------------------------------------------------------------------------
+def test_manifest_with_excel_bom_reads(tmp_path):
+    from roompainter.batch import read_manifest
+    m = _write(tmp_path / "m.csv", "\ufeffscene,prompt,sampler.steps\nsample,A room,3\n".encode("utf-8"))
+    (job,) = read_manifest(m)
+    assert job.scene is None and job.prompt == "A room" and job.overrides == ["sampler.steps=3"]
+
+
+def test_a_damaged_failure_record_is_passed_over(tmp_path, monkeypatch):
+    import roompainter.batch as b
+    from roompainter.config import Config
+
+    out = tmp_path / "o"
+    _write(out / ".batch" / "a.failed.json", b"\x00\xffgarbage")
+    (out / ".batch" / "b.failed.json").mkdir(parents=True)
+    monkeypatch.setattr(b, "run_job", lambda job, *a, **k: {"id": job.id, "status": "done", "metrics": {}})
+    rows = b.run_batch([b.PaintJob(id="a", scene=None), b.PaintJob(id="b", scene=None)], out, Config(),
+                       b.BatchOptions(use_ray=False, quiet=True))
+    assert [r["status"] for r in rows] == ["done", "done"]
+
+
+def test_edit_rows_keep_their_config_keys_and_bad_ones_are_bad_input(tmp_path, finished_run):
+    from roompainter.batch import job_plan, read_manifest, run_job
+    from roompainter.config import Config
+
+    src = tmp_path / "src"
+    shutil.copytree(finished_run, src)
+    m = _write(tmp_path / "m.jsonl", "\n".join(json.dumps(r) for r in [
+        {"id": "e1", "edit": str(src), "instances": "double_bed", "sampler.steps": 3,
+         "instance_prompts": {"double_bed": "oak bed"}},
+        {"id": "e2", "edit": str(src), "instances": "double_bed", "strength": 2},
+        {"id": "e3", "edit": str(tmp_path / "missing"), "instances": "double_bed"}]) + "\n")
+    jobs = read_manifest(m)
+    base = Config().override(["texture.pad_radius=4"])                        # the batch's --set
+    p = job_plan(base, jobs[0], tmp_path / "b")
+    assert p.cfg.sampler.steps == 3 and p.cfg.texture.pad_radius == 4
+    assert p.cfg.instance_prompts["double_bed"] == "oak bed" and p.cfg.model.name == "tiny"
+    for job, says in ((jobs[1], "--strength"), (jobs[2], "missing")):
+        res = run_job(job, tmp_path / "b", base)
+        assert res["status"] == "failed" and res["kind"] == "input" and says in res["error"], res

@@ -156,9 +156,15 @@ def test_fixture_room_end_to_end(tmp_path):
     assert {"chair", "sink", "refrigerator", "room"} <= cats
     prompts = json.loads((out / "stage1" / "done.json").read_text())["prompts"]
     assert any("refrigerator" in p or "lower shelf" in p or "cube" in p for p in prompts)
-    fridge = next((out / "instances").glob("*refrigerator_1.npz"))
+    fridge = next((out / "instances").glob("*refrigerator.npz"))
     p2 = [str(p) for p in np.load(fridge)["prompts"]]
     assert all(p.startswith("A Japanese-style refrigerator, ") and p.endswith(" view") for p in p2)
+    # The chair's own UVs are a usable atlas and are kept; the fridge (one node, four materials) stacks its
+    # charts, so it is unwrapped.
+    uvs = m["uvs"]
+    assert uvs["frl_apartment_chair_05"]["used"] == "kept"
+    fridge_uvs = uvs["frl_apartment_refrigerator"]
+    assert fridge_uvs["used"] == "unwrapped" and "overlaps" in fridge_uvs["why"] and fridge_uvs["overlap"] > 0.01
 
 
 def test_glb_texel_lands_where_it_should(tmp_path):
@@ -232,7 +238,8 @@ def test_preview_sheet_labels_every_cell_and_says_no_real_weights(full_run):
 
     sheet = np.asarray(Image.open(full_run / "previews" / "contact.png").convert("RGB"))
     imgs = [np.asarray(Image.open(full_run / "previews" / f"preview{i:02d}.png").convert("RGB")) for i in range(10)]
-    labels = [[f"novel view {i + j}" for j in range(5)] for i in (0, 5)]
+    seen = metrics(full_run)["preview_instances_seen"]
+    labels = [[f"novel view {i + j} ({seen[i + j]} instances)" for j in range(5)] for i in (0, 5)]
     want = contact_sheet([imgs[:5], imgs[5:]], ["", ""], [], title=f"A Chinese style bedroom: 10 novel views{NOTE}",
                          cell=256, cell_labels=labels)
     assert np.array_equal(sheet, want)
@@ -272,7 +279,9 @@ def test_stage_sheets_show_depth_final_and_rendered_per_view(full_run):
         base = full_run / "instances" / f"{k:03d}_{slug(row['name'])}"
         sheet = np.asarray(Image.open(base.with_suffix(".png")).convert("RGB"))
         first = str(np.load(base.with_suffix(".npz"))["prompts"][0])
-        lines = len(_wrap(f"stage 2 (MVRS), {row['name']}: {row['views']} views, {first}{NOTE}", sheet.shape[1] - 12))
+        seam = f"stage seam {row['stage_seam']:.2f}"
+        title = f"stage 2 (MVRS), {row['name']}: {row['views']} views, {seam}, {first}{NOTE}"
+        lines = len(_wrap(title, sheet.shape[1] - 12))
         lw_k = len(f"view {row['views'] - 1}") * 7 + 12                  # the row labels' column
         assert sheet.shape[1] == lw_k + 4 * (cell + 4) + 4               # depth, P, final, rendered back
         assert sheet.shape[0] == 14 * lines + 8 + 18 + row["views"] * (cell + 4) + 4   # one row per view
@@ -340,3 +349,29 @@ def test_the_models_recommended_guidance_is_used_unless_the_user_sets_it(tmp_pat
     r = paint(tmp_path / "bad", "--stage1-only", "--model", str(folder), check=False)
     assert r.returncode != 0 and "Traceback" not in r.stderr and not (tmp_path / "bad").exists()
     assert "profile" in r.stderr and "is not usable" in r.stderr and "sampler.guidance" in r.stderr
+
+
+def test_preview_cameras_show_the_room(sample_gl):
+    """Novel views that see the room: preview 0 sees the most instances (at least three in the sample room),
+    each sees at least render.preview_min_share of them, and together they see every instance."""
+    from roompainter.config import Config
+    from roompainter.export import PREVIEW_JUDGE_RES, PREVIEW_SEEN_SHARE, preview_cameras
+
+    scene, rast, _, _ = sample_gl
+    cfg = Config()
+    cams, seen = preview_cameras(scene, cfg, 128, 10, rast=rast)
+    assert len(cams) == 10 and seen == sorted(seen, reverse=True) and seen[0] >= 3
+    assert min(seen) >= int(np.ceil(cfg.render.preview_min_share * len(scene)))
+    from roompainter.cameras import Camera
+    small = [Camera(c.eye, c.target, c.fov_y, PREVIEW_JUDGE_RES, PREVIEW_JUDGE_RES, c.up, c.near, c.far) for c in cams]
+    ids = rast.gbuffers(small).instance.numpy().reshape(len(cams), -1)
+    union = set()
+    for v, n in zip(ids, seen):
+        counts = np.bincount(v[v >= 0], minlength=len(scene))
+        shown = set(np.nonzero(counts >= PREVIEW_SEEN_SHARE * v.size)[0])
+        assert len(shown) == n
+        union |= shown
+    assert union == set(range(len(scene)))
+    # Rendered at the preview size, preview 0 still shows at least three instances.
+    big = rast.gbuffers([cams[0]]).instance.numpy()
+    assert len(set(np.unique(big)) - {-1}) >= 3

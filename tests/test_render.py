@@ -179,20 +179,66 @@ def test_render_buffers_bad_arguments(tmp_path):
 
 
 def test_missing_egl_is_one_line_and_suggests_torch(tmp_path):
-    env = dict(os.environ, __EGL_VENDOR_LIBRARY_FILENAMES=str(tmp_path / "none.json"))
+    env = dict(os.environ, __EGL_VENDOR_LIBRARY_FILENAMES=str(tmp_path / "none.json"), ROOMPAINTER_GL="egl")
     r = _gl_cli("render-buffers", "--out", str(tmp_path / "b"), "--res", "32", env=env)
     lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
     assert r.returncode != 0 and len(lines) == 1 and "Traceback" not in r.stderr
     assert "EGL" in lines[0] and "--backend torch" in lines[0]
     r = _gl_cli("render-buffers", "--out", str(tmp_path / "b"), "--res", "32", "--backend", "torch", env=env)
     assert r.returncode == 0, r.stderr
+    # auto: EGL cannot start, so OSMesa renders.
+    r = _gl_cli("info", "--json", env=dict(env, ROOMPAINTER_GL="auto"))
+    assert r.returncode == 0 and json.loads(r.stdout)["platform"] == "osmesa", r.stderr
+
+
+def test_missing_osmesa_is_one_line(tmp_path):
+    env = dict(os.environ, ROOMPAINTER_GL="osmesa", ROOMPAINTER_OSMESA_LIBRARY=str(tmp_path / "libOSMesa.so.8"))
+    r = _gl_cli("info", env=env)
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+    assert r.returncode != 0 and len(lines) == 1 and "Traceback" not in r.stderr
+    assert "libosmesa6" in lines[0] and "Mesa 25.1" in lines[0] and "--backend torch" in lines[0]
+    r = _gl_cli("info", env=dict(os.environ, ROOMPAINTER_GL="vulkan"))
+    assert r.returncode != 0 and "ROOMPAINTER_GL=vulkan" in r.stderr.splitlines()[-1]
 
 
 def test_info_json():
     r = _gl_cli("info", "--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
-    assert {"vendor", "renderer", "version", "max_texture_size"} <= set(d) and d["max_texture_size"] >= 2048
+    assert {"platform", "vendor", "renderer", "version", "max_texture_size"} <= set(d)
+    assert d["max_texture_size"] >= 2048
+    for platform in ("egl", "osmesa"):
+        r = _gl_cli("info", "--json", "--gl", platform)
+        assert r.returncode == 0 and json.loads(r.stdout)["platform"] == platform, r.stderr
+
+
+_OSMESA_BUFFERS = """
+import sys, numpy as np
+from roompainter.atlas import unwrap_scene
+from roompainter.cameras import global_rig
+from roompainter.config import AtlasConfig, RigsConfig
+from roompainter.render import make_rasterizer
+from roompainter.scene import sample_room
+s = unwrap_scene(sample_room(), AtlasConfig(cache_dir=sys.argv[2], max_size=256))
+r = make_rasterizer(s, "gl", "cpu")
+gb = r.gbuffers(global_rig(s, RigsConfig(), 128).cameras)
+from roompainter.render.context import get_context
+np.savez(sys.argv[1], face=gb.face.numpy(), depth=gb.depth.numpy(), platform=get_context("cpu").extra["platform"])
+"""
+
+
+def test_osmesa_renders_what_egl_renders(tmp_path):
+    """The same G-buffers from an OSMesa context as from EGL (both Mesa's llvmpipe)."""
+    out = {}
+    for platform in ("egl", "osmesa"):
+        r = subprocess.run([sys.executable, "-c", _OSMESA_BUFFERS, str(tmp_path / f"{platform}.npz"),
+                            str(tmp_path / "atlas")], env=dict(os.environ, ROOMPAINTER_GL=platform),
+                           capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0, r.stderr[-2000:]
+        out[platform] = np.load(tmp_path / f"{platform}.npz")
+        assert str(out[platform]["platform"]) == platform
+    assert (out["egl"]["face"] == out["osmesa"]["face"]).mean() > 0.999
+    assert np.allclose(out["egl"]["depth"], out["osmesa"]["depth"], atol=1e-5)
 
 
 def test_face_per_last_vertex_layout():

@@ -224,3 +224,116 @@ def test_the_page_follows_a_run_until_it_finishes(finished, browser, tmp_path):
         page.close()
     finally:
         s.close()
+
+
+def test_no_endpoint_reads_through_links_out_of_the_run(tmp_path):
+    """api/info, api/status and api/mask read every file of the run through the same containment check as
+    /files/: links that leave the run count as missing, and nothing of what they point at is served."""
+    run = fake_run(tmp_path / "run")
+    outside = tmp_path / "outside"
+    (outside / "previews").mkdir(parents=True)
+    (outside / "previews" / "cameras.json").write_text(json.dumps([{"eye": [0, 0, 0], "secret": "CAMSECRET"}]))
+    (outside / "metrics.json").write_text(json.dumps({"model": "METRICSSECRET", "fingerprint": "abc"}))
+    (outside / "progress.json").write_text(json.dumps({"stage": "stage 2", "latest": "PROGRESSSECRET"}))
+    Image.new("RGB", (8, 8), (1, 2, 3)).save(outside / "tex.png")
+    (run / "previews").symlink_to(outside / "previews", target_is_directory=True)
+    (run / "metrics.json").symlink_to(outside / "metrics.json")
+    (run / "progress.json").symlink_to(outside / "progress.json")
+    (run / "textures" / "001_chair.png").symlink_to(outside / "tex.png")
+    s = Served([run])
+    try:
+        for path in ("/run/0/api/info", "/run/0/api/status", "/"):
+            code, body = s.get(path)
+            assert code in (200, 302) and b"SECRET" not in body, (path, body[:300])
+        info = json.loads(s.get("/run/0/api/info")[1])
+        assert info["cameras"] == [] and info["model"] != "METRICSSECRET"
+        assert [i["texture"] for i in info["instances"]] == ["textures/000_room_frame.png"]
+        assert s.get("/run/0/api/mask/1.png")[0] == 404
+    finally:
+        s.close()
+
+
+def test_hostile_requests_and_damaged_runs_get_answers_not_tracebacks(tmp_path):
+    good = fake_run(tmp_path / "batch" / "a")
+    bad = fake_run(tmp_path / "batch" / "b")
+    (bad / "metrics.json").write_text(json.dumps({"fingerprint": "abc", "instances": "not a list", "model": [1],
+                                                  "edited": 3, "time_s": 5}))
+    (bad / "progress.json").write_text(json.dumps({"stage": "stage 2", "instances_done": "x", "eta_s": "soon"}))
+    (bad / "previews").mkdir()
+    (bad / "previews" / "cameras.json").write_text(json.dumps({"not": "a list"}))
+    s = Served([tmp_path / "batch"])
+    try:
+        code, body = s.get("/")
+        assert code == 200 and body.count(b"<tr>") == 3                     # header + both runs
+        assert s.get("/run/" + "9" * 5000 + "/api/info")[0] == 404
+        assert s.get("/run/0/api/mask/" + "9" * 5000 + ".png")[0] == 404
+        assert s.get("/run/0/api/mask/0.png")[0] == 404                      # "png" bytes: not an image
+        code, body = s.get("/run/1/api/info")
+        assert code == 200 and json.loads(body)["instances"][0]["name"] == "room_frame"
+        assert s.get("/run/1/api/status")[0] == 200
+        # The README's query strings survive the redirects.
+        single = Served([good])
+        try:
+            c = http.client.HTTPConnection("127.0.0.1", single.port, timeout=30)
+            c.request("GET", "/?view=3&ui=0")
+            r = c.getresponse()
+            assert r.status == 302 and r.getheader("Location") == "/run/0/?view=3&ui=0"
+            c.close()
+            c = http.client.HTTPConnection("127.0.0.1", single.port, timeout=30)
+            c.request("GET", "/run/0?view=2")
+            r = c.getresponse()
+            assert r.status == 302 and r.getheader("Location") == "/run/0/?view=2"
+        finally:
+            single.close()
+    finally:
+        s.close()
+
+
+def test_idle_connections_time_out(tmp_path, monkeypatch):
+    """An idle connection is closed after SOCKET_TIMEOUT_S, so many idle clients cannot hold every thread."""
+    import socket
+    import time
+
+    from roompainter.web import server
+
+    monkeypatch.setattr(server.Handler, "timeout", 0.5)
+    s = Served([fake_run(tmp_path / "run")])
+    try:
+        socks = [socket.create_connection(("127.0.0.1", s.port), timeout=5) for _ in range(20)]
+        time.sleep(1.5)
+        closed = 0
+        for k in socks:
+            try:
+                closed += k.recv(1) == b""
+            except OSError:
+                closed += 1
+            k.close()
+        assert closed == 20
+        assert s.get("/run/0/api/status")[0] == 200                       # and the server still answers
+    finally:
+        s.close()
+    assert server.SOCKET_TIMEOUT_S <= 60
+
+
+def test_three_js_opens_the_users_own_glb_given_back(browser, tmp_path):
+    """A glTF input's textured.glb (the user's tree, painted) loads in three.js: every primitive textured and
+    told to its instance through the materials' extras."""
+    from test_scene_back import nested_glb
+
+    src = nested_glb(tmp_path / "nested.glb")
+    run = tmp_path / "run"
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "paint", str(src), "--out", str(run),
+                        "--model", "tiny", "--res", "64", "--steps", "2", "--no-mvrs", "--quiet",
+                        "--set", "atlas.max_size=128", "--set", "render.previews=2", "--set",
+                        "render.preview_res=64"], capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stderr[-2000:]
+    s = Served([run])
+    try:
+        page, msgs = open_page(browser, f"http://127.0.0.1:{s.port}/run/0/", 400)
+        state = page.evaluate("window.roompainter")
+        # Floor and Ceiling (the room frame), the table, the vase and the mirror's two primitives.
+        assert state["meshes"] == 6 and state["textures"] == 6 and state["instances"] == 4, state
+        assert state["errors"] == [] and msgs == [], (state, msgs)
+        page.close()
+    finally:
+        s.close()

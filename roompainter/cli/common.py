@@ -30,7 +30,8 @@ def add_scene_args(p: argparse.ArgumentParser) -> None:
                    help="multiply coordinates (e.g. 0.01 for centimetres)")
     p.add_argument("--split-components", action="store_true",
                    help="split a single mesh into connected components")
-    p.add_argument("--room", default=None, help="3D-FRONT room instance id")
+    p.add_argument("--room", default=None,
+                   help="3D-FRONT room instance id (paint: 'all' paints every room, each as its own run)")
     p.add_argument("--future-dir", default=None, help="3D-FUTURE models folder (<jid>/raw_model.obj)")
 
 

@@ -17,7 +17,7 @@ def _info(args) -> int:
     import torch
 
     dev = "cuda" if torch.cuda.is_available() else "cpu"
-    info = context_info(get_context(dev))
+    info = context_info(get_context(dev, args.gl))
     info["torch_device"] = dev
     if args.json:
         print(json.dumps(info))
@@ -64,18 +64,18 @@ def _render_buffers(args) -> int:
     import numpy as np
 
     from ..atlas import unwrap_scene
+    from ..files import writable_folder
     from ..imaging import (contact_sheet, depth_picture, instance_picture, normal_picture, save_png,
                            uv_picture)
     from ..render import make_rasterizer
 
     setup_logging(args.quiet)
     cfg = build_config(args)
+    out = writable_folder(args.out)
     scene = unwrap_scene(load_scene_from_args(args, cfg), cfg.atlas)
     rig, draw = _rig(scene, cfg, args)
     rast = make_rasterizer(scene, args.backend, "cpu")
     gb = rast.gbuffers(rig.cameras, draw).numpy()
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     k = len(scene)
     names = np.array(scene.names)
     np.savez_compressed(out / "buffers.npz", depth=gb["depth"], normal=gb["normal"], similarity=gb["similarity"],
@@ -132,8 +132,10 @@ def build_parser() -> argparse.ArgumentParser:
     ap = Parser(prog="roompainter-gl", description="Debug the GL renderer and its buffers.")
     sub = ap.add_subparsers(dest="command", required=True)
 
-    p = sub.add_parser("info", help="GL vendor, renderer, version, device and max texture size")
+    p = sub.add_parser("info", help="GL platform, vendor, renderer, version, device and max texture size")
     p.add_argument("--json", action="store_true")
+    p.add_argument("--gl", choices=["auto", "egl", "osmesa"], default=None,
+                   help="OpenGL platform (default: $ROOMPAINTER_GL, else auto: EGL, then OSMesa)")
     p.set_defaults(func=_info)
 
     p = sub.add_parser("render-buffers", help="render G-buffers of a rig to PNGs, contact.png and buffers.npz")

@@ -12,14 +12,17 @@ from .common import (Parser, add_config_args, add_scene_args, apply_flags, build
 
 
 def _scene_info(args: argparse.Namespace) -> int:
-    from ..atlas import texture_size_for
+    from ..atlas import uv_choice
 
     setup_logging()  # warnings go to stderr; --json output on stdout stays one object
     cfg = build_config(args)
     scene = load_scene_from_args(args, cfg)
-    insts = [{"name": i.name, "category": i.category, "kind": i.kind, "triangles": i.triangles,
-              "bbox": [[round(float(x), 4) for x in row] for row in i.bbox],
-              "texture_size": texture_size_for(i.area, cfg.atlas)} for i in scene.instances]
+    insts = []
+    for i in scene.instances:
+        uvs, size = uv_choice(i, cfg.atlas)
+        insts.append({"name": i.name, "category": i.category, "kind": i.kind, "triangles": i.triangles,
+                      "bbox": [[round(float(x), 4) for x in row] for row in i.bbox], "texture_size": size,
+                      "uvs": uvs})
     bounds = [[round(float(x), 4) for x in row] for row in scene.bounds]
     if args.json:
         print(json.dumps({"instances": insts, "bounds": bounds, "up": scene.up, "source": scene.source,
@@ -31,12 +34,12 @@ def _scene_info(args: argparse.Namespace) -> int:
           f"  size {hi[0]-lo[0]:.2f} x {hi[1]-lo[1]:.2f} x {hi[2]-lo[2]:.2f}")
     w = max(len(i["name"]) for i in insts)
     wc = max(len(i["category"]) for i in insts)
-    print(f"{'name':<{w}}  {'category':<{wc}}  {'kind':<10}  {'tris':>7}  {'atlas':>5}  size (m)")
+    print(f"{'name':<{w}}  {'category':<{wc}}  {'kind':<10}  {'tris':>7}  {'atlas':>5}  {'size (m)':<18}  UVs")
     for i in insts:
         (a, b) = i["bbox"]
         size = " x ".join(f"{hi - lo:.2f}" for lo, hi in zip(a, b))
         print(f"{i['name']:<{w}}  {i['category']:<{wc}}  {i['kind']:<10}  {i['triangles']:>7}  "
-              f"{i['texture_size']:>5}  {size}")
+              f"{i['texture_size']:>5}  {size:<18}  {i['uvs']['used']}: {i['uvs']['why']}")
     return 0
 
 
@@ -57,6 +60,8 @@ def _paint(args: argparse.Namespace) -> int:
     apply_flags(cfg, [(key, getattr(args, dest), flag) for dest, key, flag in PAINT_FLAGS]
                 + [(key, False, flag) for dest, key, flag in PAINT_SWITCHES if getattr(args, dest)])
     cfg.instance_prompts.update(args.instance_prompt or {})
+    if args.room == "all":
+        return _paint_house(args, cfg)
     opts = RunOptions(scene=args.scene, room=args.room, future_dir=args.future_dir, out=args.out,
                       stage1_only=args.stage1_only, force=args.force, quiet=args.quiet, device=args.device)
     p = plan(cfg, opts)
@@ -70,6 +75,35 @@ def _paint(args: argparse.Namespace) -> int:
         print(f"painted {opts.out} in {t:.1f} s with {m['model']} on {m['device']}: consistency RMSE "
               f"{m['consistency_rmse']:.4f}, coverage {m['coverage_final']:.3f}{extra}")
     return 0
+
+
+def _paint_house(args: argparse.Namespace, cfg) -> int:
+    """`paint house.json --room all`: every room of the house as its own run (a batch), then house.glb."""
+    from pathlib import Path
+
+    from ..batch import BatchOptions, house_jobs, job_plan, run_batch, write_house_glb
+    from ..errors import RoomPainterError
+
+    if not args.scene or not args.scene.lower().endswith(".json"):
+        raise RoomPainterError("--room all paints every room of a 3D-FRONT house: give the house's .json")
+    if args.stage1_only:
+        raise RoomPainterError("--room all paints whole runs (with their exports); leave out --stage1-only")
+    jobs = house_jobs(args.scene, args.future_dir)
+    out = Path(args.out)
+    if args.dry_run:
+        plans = [job_plan(cfg, j, out.resolve(), args.device) for j in jobs]
+        print(json.dumps([{"room": j.room, **p.to_dict()} for j, p in zip(jobs, plans)], indent=2) if args.json
+              else "\n\n".join(f"room {j.room}:\n{dry_run_text(p)}" for j, p in zip(jobs, plans)))
+        return 0
+    rows = run_batch(jobs, out, cfg, BatchOptions(use_ray=True, device=args.device, quiet=args.quiet))
+    n = write_house_glb(out / "house.glb", out.resolve(), jobs, rows)
+    failed = [r for r in rows if r["status"] != "done"]
+    if not args.quiet:
+        print(f"painted {n} of {len(jobs)} rooms of {args.scene} into {out} (house.glb; each room's run in its "
+              f"folder; summary.md)")
+    for r in failed:
+        print(f"failed: room {r['job']}: {r['error']}", file=sys.stderr)
+    return 1 if failed else 0
 
 
 def dry_run_text(p) -> str:
@@ -161,14 +195,25 @@ def _eval(args: argparse.Namespace) -> int:
     device = args.device if args.device != "auto" else "cpu"
     result = evaluate(args.runs, device)
     if args.json:
-        print(json.dumps(result, indent=2))
+        print(json.dumps(_finite(result), indent=2, allow_nan=False))
     else:
         print(markdown_table(result))
     return 0
 
 
+def _finite(v):
+    """NaN and infinity (a metric of an empty set) as JSON null: `eval --json` prints strict JSON."""
+    import math
+
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    if isinstance(v, dict):
+        return {k: _finite(x) for k, x in v.items()}
+    return [_finite(x) for x in v] if isinstance(v, (list, tuple)) else v
+
+
 def _batch(args: argparse.Namespace) -> int:
-    from ..batch import BatchOptions, read_manifest, run_batch, shorthand_jobs
+    from ..batch import BatchOptions, PaintJob, read_manifest, run_batch, shorthand_jobs
     from ..errors import RoomPainterError
 
     setup_logging(args.quiet)
@@ -184,7 +229,7 @@ def _batch(args: argparse.Namespace) -> int:
     else:
         raise RoomPainterError("give a MANIFEST (.jsonl or .csv) or --scenes with --prompt-template")
     for j in jobs:
-        if args.model and j.model is None:
+        if args.model and j.model is None and isinstance(j, PaintJob):    # an edit keeps its run's model
             j.model = args.model
     opts = BatchOptions(address=args.address, gpus_per_job=args.gpus_per_job, cpus_per_job=args.cpus_per_job,
                         local_cpus=args.local_cpus, retries=args.retries, retry_failed=args.retry_failed,

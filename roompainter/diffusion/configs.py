@@ -85,7 +85,6 @@ DEMO_UNET = dict(
     up_block_types=("CrossAttnUpBlock2D", "CrossAttnUpBlock2D", "UpBlock2D"), block_out_channels=(32, 64, 96),
     layers_per_block=1, attention_head_dim=(2, 4, 6), transformer_layers_per_block=(1, 1, 1),
 )
-DEMO_VAE = dict(TINY_VAE, scaling_factor=1.0)
 DEMO_TEXT = TINY_TEXT
 # Words the demo tokenizer keeps whole (every word of the training prompts and a few common ones); any other
 # word falls back to its letters.

@@ -230,11 +230,6 @@ def build_random(family: str = "sdxl", device="cpu", dtype: torch.dtype = torch.
     return to_device(m, dev, dtype)
 
 
-def build_sdxl_random(device="cpu", dtype: torch.dtype = torch.float32) -> Models:
-    """The full-size SDXL architecture with random weights (see build_random)."""
-    return build_random("sdxl", device, dtype)
-
-
 def to_device(m: Models, device: torch.device, dtype: torch.dtype) -> Models:
     """Move to `device`; UNet/ControlNet/text encoders in `dtype`, the VAE in float32 when fp16 would overflow."""
     force_upcast = bool(getattr(m.vae.config, "force_upcast", False))
@@ -303,7 +298,7 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
 
     if name in REGISTRY:
         entry = REGISTRY[name]
-        base, cn_id, family, res = entry["base"], entry["controlnet"], entry["family"], entry["res"]
+        base, cn_id, family, res, extra = entry["base"], entry["controlnet"], entry["family"], entry["res"], {}
     else:
         folder = Path(name)
         if not folder.is_dir():
@@ -311,14 +306,14 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
         base = str(folder)
         cn_id = str(folder / "controlnet") if (folder / "controlnet").is_dir() else None
         family = "sdxl" if (folder / "text_encoder_2").is_dir() else "sd15"
-        meta = folder / "roompainter.json"
-        res = read_meta(meta).get("native_res", 1024) if meta.exists() else (1024 if family == "sdxl" else 512)
+        extra = read_meta(folder / "roompainter.json") if (folder / "roompainter.json").exists() else {}
+        res = extra.get("native_res", 1024 if family == "sdxl" else 512)
+    prediction = _prediction_type(base)        # a folder is checked whole before any weight loads
+    _quiet_loaders()
     kw = {"torch_dtype": dtype}
     unet = _from_pretrained(UNet2DConditionModel, base, subfolder="unet", **kw)
     vae_id = FP16_FIX_VAE if (fp16_fix_vae and family == "sdxl") else base
     vae = _from_pretrained(AutoencoderKL, vae_id, **({} if vae_id != base else {"subfolder": "vae"}), **kw)
-    extra = read_meta(Path(name) / "roompainter.json") if name not in REGISTRY and \
-        (Path(name) / "roompainter.json").exists() else {}
     if vae_id == base:
         mods = dict(vae.named_modules())
         for mod_name, eps in extra.get("vae_norm_eps", {}).items():
@@ -333,8 +328,18 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
     real = extra.get("real_weights", True)
     m = Models(name, family, unet, controlnet, vae, toks, encs, real_weights=real, native_res=res,
                extra={k: v for k, v in extra.items() if k in ("source", "trained_on", "styles", "sampler", "config")},
-               prediction_type=_prediction_type(base))
+               prediction_type=prediction)
     return to_device(m, device, dtype)
+
+
+def _quiet_loaders() -> None:
+    """No loading bars or notices from diffusers and transformers: a run prints its own progress."""
+    import diffusers.utils.logging as dlog
+    import transformers.utils.logging as tlog
+
+    for lib in (dlog, tlog):
+        lib.disable_progress_bar()
+        lib.set_verbosity_error()
 
 
 def _prediction_type(base: str) -> str:

@@ -52,15 +52,15 @@ def compose(room: Scene, pieces: list[tuple[Scene, tuple[float, float, float], f
 
 
 def save_glb(scene: Scene, path) -> None:
-    """Write the scene's geometry (no textures) as a GLB with one node per instance, named as the instances.
-
-    Y up, metres: reading it back gives the same instances (the room frame as one node "room_frame").
+    """Write the scene's geometry and UVs (no textures) as a GLB with one node per instance, named as the
+    instances. Y up, metres: reading it back gives the same instances (the room frame as one node "room_frame").
     """
     import trimesh
 
     out = trimesh.Scene()
     for inst in scene.instances:
-        mesh = trimesh.Trimesh(inst.vertices, inst.faces, vertex_normals=inst.normals, process=False)
+        vis = None if inst.uv is None else trimesh.visual.TextureVisuals(uv=inst.uv.astype(np.float64))
+        mesh = trimesh.Trimesh(inst.vertices, inst.faces, vertex_normals=inst.normals, visual=vis, process=False)
         out.add_geometry(mesh, node_name=inst.name, geom_name=inst.name)
     with open(path, "wb") as f:
         f.write(out.export(file_type="glb"))

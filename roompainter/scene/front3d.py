@@ -71,18 +71,22 @@ def _model_categories(future_dir: Path | None) -> dict[str, str]:
     return {}
 
 
-def _read_obj(path: Path) -> tuple[np.ndarray, np.ndarray]:
+def _read_obj(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """(vertices, faces, UVs or None) of a 3D-FUTURE raw_model.obj; its UVs are an atlas of its own, which
+    atlas.uvs = "auto" keeps where usable."""
     import trimesh
 
     try:
         m = trimesh.load(str(path), file_type="obj", force="mesh", process=False)
         v, f = np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int64).reshape(-1, 3)
+        uv = getattr(m.visual, "uv", None)
     except Exception as e:  # noqa: BLE001 - trimesh raises many types for malformed files
         msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise SceneError(f"{path}: cannot read the furniture model ({msg[:160]})") from None
     if len(f) == 0:
         raise SceneError(f"{path}: the furniture model holds no triangles (damaged or not an OBJ file)")
-    return v, f
+    uv = np.asarray(uv, np.float64)[:, :2] if uv is not None and len(uv) == len(v) else None
+    return v, f, uv
 
 
 def _numbers(value, count: int | None, what: str) -> np.ndarray:
@@ -101,7 +105,12 @@ def _numbers(value, count: int | None, what: str) -> np.ndarray:
     return a
 
 
-def load_front3d(path: Path, room: str | None, future_dir: str | Path | None, cfg: SceneConfig) -> Scene:
+def room_ids(path: Path) -> list[str]:
+    """The instance ids of a house's rooms that hold anything to paint (`--room all` paints each of them)."""
+    return [str(r.get("instanceid")) for r in _read_house(Path(path))["scene"]["room"] if r.get("children")]
+
+
+def _read_house(path: Path) -> dict:
     try:
         house = json.loads(Path(path).read_text())
     except (OSError, ValueError) as e:
@@ -117,10 +126,16 @@ def load_front3d(path: Path, room: str | None, future_dir: str | Path | None, cf
     for r in rooms:
         if not isinstance(r.get("children", []), list) or not all(isinstance(c, dict) for c in r.get("children", [])):
             raise SceneError(f"{path}: room '{r.get('instanceid', '?')}': children must be a list of objects")
+    return house
+
+
+def load_front3d(path: Path, room: str | None, future_dir: str | Path | None, cfg: SceneConfig) -> Scene:
+    house = _read_house(path)
+    rooms = house["scene"]["room"]
     ids = [str(r.get("instanceid", "?")) for r in rooms]
     if room is None:
         listing = ", ".join(f"{r.get('instanceid', '?')} ({len(r.get('children', []))} parts)" for r in rooms)
-        raise RoomListError(f"{path}: choose a room with --room ID; rooms: {listing}")
+        raise RoomListError(f"{path}: choose a room with --room ID (or --room all); rooms: {listing}")
     match = [r for r in rooms if r.get("instanceid") == room]
     if not match:
         raise SceneError(f"{path}: no room '{room}' (rooms: {', '.join(ids)})")
@@ -139,7 +154,7 @@ def _build(path: Path, room: str, rm: dict, house: dict, fdir: Path | None, cfg:
     furn = {f["uid"]: f for f in house.get("furniture", []) if "uid" in f}
     cats_by_jid = _model_categories(fdir)
 
-    parts, categories, frame_flags, fronts, replaced = [], {}, {}, {}, []
+    parts, categories, frame_flags, fronts, replaced, records = [], {}, {}, {}, [], {}
     seen: dict[str, int] = {}
     for k, child in enumerate(rm.get("children", [])):
         ref = child.get("ref")
@@ -160,6 +175,7 @@ def _build(path: Path, room: str, rm: dict, house: dict, fdir: Path | None, cfg:
             name = f"{mtype}_{ref}/{k}"
             v = (v * scale) @ rot.T + pos
             parts.append((name, v, f, None, None))
+            records[name] = {"uid": str(ref), "type": mtype}
             cat, is_frame = parse_name(mtype)
             frame_flags[name] = is_frame
             categories[name] = cat
@@ -170,17 +186,23 @@ def _build(path: Path, room: str, rm: dict, house: dict, fdir: Path | None, cfg:
             cat = cats_by_jid.get(jid) or parse_name(title)[0]
             seen[cat] = seen.get(cat, 0) + 1
             name = cat if seen[cat] == 1 else f"{cat}#{seen[cat]}"
-            v = f = None
+            v = f = uv = None
             if fdir is not None:
                 mp = _safe_model_path(fdir, jid, path)
                 if mp.exists():
-                    v, f = _read_obj(mp)
-            if v is None:
+                    v, f, uv = _read_obj(mp)
+            boxed = v is None
+            if boxed:
                 size = _numbers(item.get("bbox") or item.get("size") or [0.5, 0.5, 0.5], 3, f"furniture {ref}: size")
                 v, f = _box(size)
                 replaced.append(cat)
             v = (v * scale) @ rot.T + pos
-            parts.append((name, v, f, None, None))
+            parts.append((name, v, f, None, uv))
+            # What rebuilds the house with the painted model (export's front3d.json).
+            records[name] = {"uid": str(ref), "jid": jid, "instanceid": child.get("instanceid"),
+                             "pos": pos.tolist(), "rot": [float(x) for x in child.get("rot", [0, 0, 0, 1])],
+                             "scale": scale.tolist(),
+                             "model": "box" if boxed else "3D-FUTURE"}
             categories[name] = cat
             frame_flags[name] = False
             # 3D-FUTURE models face +Z in their own frame.
@@ -193,7 +215,8 @@ def _build(path: Path, room: str, rm: dict, house: dict, fdir: Path | None, cfg:
     # 3D-FRONT is Y up by definition: no detection.
     cfg2 = SceneConfig(**{**cfg.__dict__, "up": "y" if cfg.up == "auto" else cfg.up})
     scene = build_scene(parts, cfg2, source=str(path), categories=categories, frame_flags=frame_flags,
-                        fronts=fronts)
+                        fronts=fronts, records=records)
+    scene.room = room
     if replaced:
         where = "no --future-dir given" if fdir is None else f"missing in {fdir}"
         scene.warnings.append(f"{path}: {len(replaced)} furniture model(s) {where}, replaced by boxes: "

@@ -56,10 +56,14 @@ def load_scene(path: str | Path | None = None, cfg: SceneConfig | None = None, *
     for opt, val in (("--room", room), ("--future-dir", future_dir)):
         if val is not None:
             raise SceneError(f"{path}: {opt} is for 3D-FRONT house files (.json), not {ext} scenes")
+    origins = None
     if ext in (".gltf", ".glb"):
         check_gltf_uris(path)
-    parts = _read_trimesh(path, MESH_FORMATS[ext], cfg)
-    scene = build_scene(parts, cfg, source=str(path), default_up="y")
+        from .gltf import gltf_parts, read_gltf
+        parts, origins = gltf_parts(read_gltf(path), str(path))
+    else:
+        parts = _read_trimesh(path, MESH_FORMATS[ext], cfg)
+    scene = build_scene(parts, cfg, source=str(path), default_up="y", origins=origins)
     # Names that say nothing ("mesh20-geometry") get the file's name instead ("chair_model.obj" -> "chair").
     stem_cat, _ = parse_name(path.stem)
     for inst in scene.furniture:
@@ -81,35 +85,14 @@ def check_scene_path(path: str | Path) -> Path:
     return path
 
 
-def _gltf_json(path: Path) -> dict:
-    """The JSON of a .gltf, or the JSON chunk of a .glb."""
-    import json
-    import struct
-
-    data = path.read_bytes()
-    try:
-        if path.suffix.lower() == ".glb":
-            if len(data) < 20 or data[:4] != b"glTF":
-                raise ValueError("no glTF header")
-            (n,) = struct.unpack_from("<I", data, 12)
-            if data[16:20] != b"JSON":
-                raise ValueError("first chunk is not JSON")
-            tree = json.loads(data[20:20 + n])
-        else:
-            tree = json.loads(data)
-    except (ValueError, struct.error, UnicodeDecodeError) as e:
-        raise SceneError(f"{path}: cannot read {path.suffix[1:].upper()} file ({e})") from None
-    if not isinstance(tree, dict):
-        raise SceneError(f"{path}: cannot read {path.suffix[1:].upper()} file (its JSON is not an object)")
-    return tree
-
-
 def check_gltf_uris(path: Path) -> None:
     """Refuse a glTF whose buffers or images point outside the scene's folder (`../`, absolute paths, a
     symlink out, URLs), whatever the installed trimesh would do with them. `data:` URIs are embedded."""
     from urllib.parse import unquote, urlparse
 
-    tree = _gltf_json(path)
+    from .gltf import gltf_json
+
+    tree = gltf_json(path)[0]
     root = path.resolve().parent
     for kind in ("buffers", "images"):
         items = tree.get(kind, [])
@@ -223,11 +206,13 @@ def _z_to_y(a: np.ndarray) -> np.ndarray:
     return np.stack([a[:, 0], a[:, 2], -a[:, 1]], axis=1)
 
 
-def clean_part(name: str, v: np.ndarray, f: np.ndarray, source: str) -> tuple[np.ndarray, np.ndarray]:
-    """Reject NaN/inf vertices; drop degenerate and out-of-range faces. Returns (vertices, faces)."""
+def clean_part(name: str, v: np.ndarray, f: np.ndarray, source: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Reject NaN/inf vertices; drop degenerate and out-of-range faces. Returns (vertices, faces, (F,) bool
+    which of the input faces were kept)."""
     if len(v) and not np.isfinite(v).all():
         raise SceneError(f"{source}: node '{name}' has NaN or infinite vertex coordinates")
     f = np.asarray(f, dtype=np.int64).reshape(-1, 3)
+    keep = np.ones(len(f), bool)
     if len(f):
         bad_idx = (f < 0) | (f >= len(v))
         if bad_idx.any():
@@ -236,16 +221,20 @@ def clean_part(name: str, v: np.ndarray, f: np.ndarray, source: str) -> tuple[np
         tri = v[f]
         area2 = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
         scale = max(float(np.abs(v).max()), 1e-9)
-        f = f[~repeated & (area2 > 1e-12 * scale * scale)]
-    return v, f
+        keep = ~repeated & (area2 > 1e-12 * scale * scale)
+        f = f[keep]
+    return v, f, keep
 
 
 def build_scene(parts: list[Part], cfg: SceneConfig, source: str, default_up: str = "y",
                 categories: dict[str, str] | None = None, frame_flags: dict[str, bool] | None = None,
-                fronts: dict[str, np.ndarray] | None = None) -> Scene:
+                fronts: dict[str, np.ndarray] | None = None, origins: list | None = None,
+                records: dict[str, dict] | None = None) -> Scene:
     """Turn raw parts into a Scene: clean, orient, scale, categorise and merge the room frame.
 
     `categories` / `frame_flags` / `fronts` override the name rules per part name (3D-FRONT knows them).
+    `origins`: per part, its gltf.SourceRefs (where its primitives came from), kept on the instances;
+    `records`: per part name, what the source knows of it (3D-FRONT's uid, jid and placement), kept likewise.
     """
     if cfg.up not in ("auto", "y", "z"):
         raise SceneError(f"{source}: up axis must be auto, y or z (got '{cfg.up}')")
@@ -253,19 +242,22 @@ def build_scene(parts: list[Part], cfg: SceneConfig, source: str, default_up: st
     warn: list[str] = []
     cleaned = []
     empty = []
-    for name, v, f, n, uv in parts:
-        v, f2 = clean_part(name, v, f, source)
+    refs: dict[int, list] = {}       # cleaned part -> its SourceRefs, face ranges after cleaning
+    for i, (name, v, f, n, uv) in enumerate(parts):
+        v, f2, keep = clean_part(name, v, f, source)
         if len(f2) == 0:
             empty.append(name)
             continue
         if len(f2) < len(f):
             log.debug("%s: node '%s': dropped %d degenerate faces", source, name, len(f) - len(f2))
+        if origins is not None:
+            refs[len(cleaned)] = _kept_refs(origins[i], keep)
         cleaned.append((name, v, f2, n, uv))
     if not cleaned:
         which = f"node '{empty[0]}'" if len(empty) == 1 else f"{len(empty)} nodes"
         raise SceneError(f"{source}: {which}: mesh has no faces")
     if cfg.split_components and len(cleaned) == 1:
-        cleaned = _split_part(*cleaned[0])
+        cleaned, refs = _split_part(*cleaned[0]), {}
     if empty:
         warn.append(f"{source}: skipped {len(empty)} node(s) with no faces: {', '.join(empty[:5])}")
 
@@ -277,7 +269,7 @@ def build_scene(parts: list[Part], cfg: SceneConfig, source: str, default_up: st
                      np.max([v[f.reshape(-1)].max(0) for _, v, f, _, _ in cleaned], 0) * cfg.scale, source)
     frame_parts, furniture = [], []
     used: dict[str, int] = {}
-    for name, v, f, n, uv in cleaned:
+    for i, (name, v, f, n, uv) in enumerate(cleaned):
         v = v * cfg.scale
         if up == "z":
             v = _z_to_y(v)
@@ -296,7 +288,8 @@ def build_scene(parts: list[Part], cfg: SceneConfig, source: str, default_up: st
                         is_room_frame=is_frame,
                         normals=None if n is None else n.astype(np.float32),
                         uv=None if uv is None else uv.astype(np.float32),
-                        front=None if not fronts or name not in fronts else fronts[name])
+                        front=None if not fronts or name not in fronts else fronts[name], sources=refs.get(i),
+                        records=[{"part": name, **records[name]}] if records and name in records else None)
         (frame_parts if is_frame else furniture).append(inst)
 
     if not frame_parts and cfg.frame_footprint_fraction > 0 and len(furniture) > 1:
@@ -314,8 +307,19 @@ def build_scene(parts: list[Part], cfg: SceneConfig, source: str, default_up: st
         else:
             used[base] = 1
         instances.append(inst)
-    scene = Scene(instances=instances, up=up, source=source, warnings=warn)
-    return scene
+    return Scene(instances=instances, up=up, source=source, warnings=warn, scale=float(cfg.scale))
+
+
+def _kept_refs(refs: list, keep: np.ndarray) -> list:
+    """The SourceRefs of a part after cleaning kept the faces `keep` (F,) bool of its faces."""
+    from dataclasses import replace
+
+    out, start = [], 0
+    for r in refs:
+        k = keep[r.face_start:r.face_start + len(r.faces)]
+        out.append(replace(r, face_start=start, faces=r.faces[k]))
+        start += int(k.sum())
+    return out
 
 
 def _frame_by_footprint(insts: list[Instance], fraction: float) -> tuple[list[Instance], list[Instance]]:
@@ -347,8 +351,15 @@ def merge_instances(parts: list[Instance], name: str, category: str, is_room_fra
     f = np.concatenate([p.faces + o for p, o in zip(parts, offs)]).astype(np.int32)
     n = np.concatenate([p.normals for p in parts]) if all(p.normals is not None for p in parts) else None
     uv = np.concatenate([p.uv for p in parts]) if all(p.uv is not None for p in parts) else None
+    sources = None
+    if all(p.sources is not None for p in parts):
+        from dataclasses import replace
+        foffs = np.cumsum([0] + [len(p.faces) for p in parts[:-1]])
+        sources = [replace(r, vertex_start=r.vertex_start + int(o), face_start=r.face_start + int(fo))
+                   for p, o, fo in zip(parts, offs, foffs) for r in p.sources]
+    recs = [r for p in parts for r in p.records or []] or None
     return Instance(name=name, category=category, vertices=v, faces=f, is_room_frame=is_room_frame,
-                    normals=n, uv=uv)
+                    normals=n, uv=uv, sources=sources, records=recs)
 
 
 def _split_part(name: str, v: np.ndarray, f: np.ndarray, n, uv) -> list:

@@ -24,6 +24,14 @@ class Instance:
             before unwrapping.
         texture_size: side of the square texture (texels) once an atlas is made, else None.
         front: (3,) unit horizontal vector the piece faces, when the source says so (3D-FRONT), else None.
+        uvs: after unwrapping, which UVs the atlas uses and why (atlas.check_uvs): {"used": "kept" |
+            "unwrapped", "why": text, and the measured overlap, degenerate share and density}.
+        vertex_map: (V,) int64, after xatlas unwrapped it: vertex i was vertex vertex_map[i] before (xatlas
+            splits vertices along chart seams); None where the vertices are the loaded ones.
+        sources: where its triangles came from in a glTF input (scene.gltf.SourceRef per primitive), so the
+            export can write the user's own file back; None for other inputs.
+        records: per source part, what a 3D-FRONT house says of it ({"part", "uid", "jid", "pos", "rot",
+            "scale", ...}), for the export's front3d.json; None for other inputs.
     """
 
     name: str
@@ -35,6 +43,10 @@ class Instance:
     uv: np.ndarray | None = None
     texture_size: int | None = None
     front: np.ndarray | None = None
+    uvs: dict | None = None
+    vertex_map: np.ndarray | None = None
+    sources: list | None = None
+    records: list | None = None
 
     @property
     def kind(self) -> str:
@@ -84,12 +96,16 @@ class Scene:
         instances: the instances; an instance's id in every buffer is its index here.
         up: the source file's up axis ("y" or "z"); coordinates here are always Y up.
         source: the file it was read from, or "sample".
+        scale: the scene.scale the coordinates were multiplied by (an export divides it back out).
+        room: the room of a 3D-FRONT house it is, else None.
     """
 
     instances: list[Instance]
     up: str = "y"
     source: str = ""
     warnings: list[str] = field(default_factory=list)
+    scale: float = 1.0
+    room: str | None = None
 
     def __len__(self) -> int:
         return len(self.instances)

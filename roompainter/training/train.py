@@ -1,17 +1,16 @@
 """Train the demo model on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
-    python -m roompainter.training --out runs/demo-train --seed 0 [--rooms 24] [--vae-steps 0]
-                                   [--decoder-steps 3000] [--steps 2500] [--room-share 0.5] [--minutes 90]
+    python -m roompainter.training --out runs/demo-train --seed 0 [--rooms 24] [--decoder-steps 3000]
+                                   [--steps 2500] [--room-share 0.5] [--minutes 90]
 
 Stages, each resumable from the output folder (a rerun continues where the last one stopped):
   1. data/room_XXX.npz: the training views of each random room (data.py);
-  2. the VAE: by default tiny's constructed x8 encoder (8 x 8 block colours, exact) with a decoder trained on
-     top of it for --decoder-steps (`train_decoder`: L1, per-block detail and block-mean terms), so the latent
-     space is the constructed one and the decoder puts back the detail its blur lost; --decoder-steps 0 keeps
-     the constructed decoder. With --vae-steps N > 0 an AutoencoderKL of the same architecture is trained whole
-     for N steps instead (L1 + image-gradient L1 + a small KL). Then the latents of every view and its mirror
-     image (latents.npz), used as they come (the exported VAE has scaling factor 1, so the sampler sees what
-     the networks were trained on; their spread is recorded);
+  2. the VAE: tiny's constructed x8 encoder (8 x 8 block colours, exact) with a decoder trained on top of it
+     for --decoder-steps (`train_decoder`: L1, per-block detail and block-mean terms), so the latent space is
+     the constructed one and the decoder puts back the detail its blur lost (a whole VAE trained here
+     reconstructed worse: CHANGELOG 0.2.0); --decoder-steps 0 keeps the constructed decoder. Then the latents
+     of every view and its mirror image (latents.npz), used as they come (the exported VAE has scaling factor
+     1, so the sampler sees what the networks were trained on; their spread is recorded);
   3. UNet + ControlNet + both text encoders together on SDXL's noise schedule, 10% of the captions dropped to
      the zero embedding the sampler uses for an empty negative prompt, an EMA of the weights (the EMA is what
      is saved). The target is v = sqrt(abar) eps - sqrt(1 - abar) x0 by default (`--prediction epsilon` for
@@ -44,7 +43,7 @@ from ..diffusion.ddpm import alphas_cumprod
 from ..files import atomic_npz, atomic_write
 from .materials import STYLES
 
-DEFAULTS = dict(rooms=24, res=256, vae_steps=0, vae_batch=8, vae_crop=128, vae_lr=1e-3, decoder_steps=3000,
+DEFAULTS = dict(rooms=24, res=256, vae_batch=8, vae_crop=128, decoder_steps=3000,
                 decoder_lr=5e-4, detail_weight=2.0, steps=2500, batch=16, room_share=0.0,
                 lr=5e-4, warmup=200, ema=0.999, cfg_drop=0.1, ckpt_every=200, prediction="v_prediction")
 PREDICTIONS = ("v_prediction", "epsilon")
@@ -101,15 +100,6 @@ def build_data(out: Path, seed: int, rooms: int, res: int) -> dict:
 
 
 # -- 2. VAE ----------------------------------------------------------------------------------------------------
-def _grad_l1(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
-    def dx(t):
-        return t[..., :, 1:] - t[..., :, :-1]
-
-    def dy(t):
-        return t[..., 1:, :] - t[..., :-1, :]
-    return (dx(a) - dx(b)).abs().mean() + (dy(a) - dy(b)).abs().mean()
-
-
 def _crops(imgs: np.ndarray, n: int, c: int, gen: torch.Generator) -> torch.Tensor:
     """(n, 3, c, c) random crops in [-1, 1] of random views of (V, H, W, 3) uint8 images."""
     v, h, w, _ = imgs.shape
@@ -203,32 +193,14 @@ def train_decoder(out: Path, vae, data: dict, seed: int, p: dict, deadline: floa
 
 
 def train_vae(out: Path, data: dict, seed: int, p: dict, deadline: float):
-    from diffusers import AutoencoderKL
-
+    """The constructed x8 VAE (tiny_vae.py) with its decoder trained on top of it (train_decoder)."""
     from ..diffusion import configs
+    from ..diffusion.tiny_vae import build_tiny_vae
 
-    if p["vae_steps"] <= 0:
-        # The constructed x8 VAE (tiny_vae.py): 8 x 8 block colours, exact, with a decoder trained on top of it
-        # (train_decoder). A whole VAE of this size trained here for 3000 steps (12 min) reconstructed the
-        # training views worse (see RESULTS.md).
-        from ..diffusion.tiny_vae import build_tiny_vae
-
-        # The constructed VAE leaves its mid-block attention's q, k, v at their random initialisation (its
-        # output projection is zero, so they do not matter to it), but the decoder trains from them: seeded.
-        torch.manual_seed(seed + 4)
-        return train_decoder(out, build_tiny_vae(configs.TINY_VAE), data, seed, p, deadline).eval()
-    torch.manual_seed(seed)
-    vae = AutoencoderKL(**configs.DEMO_VAE)
-    gen = torch.Generator().manual_seed(seed + 1)
-
-    def loss_of(x):
-        post = vae.encode(x).latent_dist
-        rec = vae.decode(post.sample(generator=gen)).sample
-        kl = post.kl().mean() / (x.shape[-1] * x.shape[-2])
-        return (rec - x).abs().mean() + 0.5 * _grad_l1(rec, x) + 1e-4 * kl
-
-    return _fit(vae, list(vae.parameters()), "vae", p["vae_steps"], lambda step: p["vae_lr"], loss_of, out, data,
-                gen, p, deadline)
+    # The constructed VAE leaves its mid-block attention's q, k, v at their random initialisation (its output
+    # projection is zero, so they do not matter to it), but the decoder trains from them: seeded.
+    torch.manual_seed(seed + 4)
+    return train_decoder(out, build_tiny_vae(configs.TINY_VAE), data, seed, p, deadline).eval()
 
 
 @torch.no_grad()
@@ -409,39 +381,93 @@ def export(out: Path, folder: Path, tok, ema: _Nets, vae, scale: float, record: 
     return folder
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m roompainter.training", description=__doc__.splitlines()[0])
+# The settings that decide what a training folder holds (its data, its VAE, its networks): a rerun in the same
+# folder must keep them (it resumes); --steps, --minutes, --threads, --ckpt-every and --model-dir may change.
+FIXED = ("seed", "rooms", "res", "decoder_steps", "batch", "prediction", "room_share")
+
+
+def _check_settings(out: Path, p: dict, seed: int) -> None:
+    """Record the folder's FIXED settings on its first run; refuse a rerun that changes any of them."""
+    from ..errors import InputError
+
+    want = {"seed": seed, **{k: p[k] for k in FIXED if k != "seed"}}
+    f = out / "settings.json"
+    if f.exists():
+        try:
+            had = json.loads(f.read_text())
+        except (OSError, UnicodeDecodeError, ValueError):
+            raise InputError(f"{f}: damaged; use another --out") from None
+        changed = [k for k in FIXED if k in had and had[k] != want[k]]
+        if changed:
+            raise InputError(f"--out {out}: holds a training run made with other settings ("
+                             + ", ".join(f"--{k.replace('_', '-')} {had[k]}, not {want[k]}" for k in changed)
+                             + "); use another --out, or the same settings to resume it")
+    elif (out / "data").exists() or (out / "diffusion_ckpt.pt").exists():
+        raise InputError(f"--out {out}: holds training files of unknown settings (no settings.json); use another "
+                         f"--out")
+    atomic_write(f, json.dumps(want, indent=2))
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from ..cli.common import Parser, positive_float, positive_int
+
+    ap = Parser(prog="python -m roompainter.training", description=__doc__.splitlines()[0])
     ap.add_argument("--out", required=True, help="training folder (resumable)")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--minutes", type=float, default=90.0, help="safety stop for the whole run")
-    ap.add_argument("--threads", type=int, default=2, help="torch CPU threads (recorded; rounding depends on it)")
-    for k in ("rooms", "vae_steps", "decoder_steps", "steps", "batch", "res", "ckpt_every"):
-        ap.add_argument("--" + k.replace("_", "-"), type=int, default=DEFAULTS[k])
+    ap.add_argument("--minutes", type=positive_float, default=90.0, help="safety stop for the whole run")
+    ap.add_argument("--threads", type=positive_int, default=2,
+                    help="torch CPU threads (recorded; rounding depends on it)")
+    for k in ("rooms", "decoder_steps", "steps", "batch", "res", "ckpt_every"):
+        ap.add_argument("--" + k.replace("_", "-"), type=int if k in ("decoder_steps", "steps") else positive_int,
+                        default=DEFAULTS[k])
     ap.add_argument("--prediction", choices=PREDICTIONS, default=DEFAULTS["prediction"],
                     help="the UNet's target (default v_prediction; epsilon is SDXL's)")
     ap.add_argument("--room-share", type=float, default=DEFAULTS["room_share"],
                     help="share of each batch drawn from whole-room and room-frame views (0: uniform over views)")
     ap.add_argument("--model-dir", default=None, help="where the model goes (default OUT/model)")
-    a = ap.parse_args(argv)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    from ..cli.common import run_cli
+
+    a = build_parser().parse_args(argv)
+    return run_cli(lambda: _train(a, argv))
+
+
+def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
+    from ..errors import InputError
+    from ..files import writable_folder
+
+    if a.steps < 1 or a.decoder_steps < 0:
+        raise InputError("--steps must be at least 1 and --decoder-steps at least 0")
+    if a.res % 8 or a.res < 64:
+        raise InputError(f"--res {a.res}: must be a multiple of 8 of at least 64")
+    if not 0.0 <= a.room_share <= 1.0:
+        raise InputError(f"--room-share {a.room_share}: must be in [0, 1]")
     torch.set_num_threads(a.threads)
-    p = dict(DEFAULTS, rooms=a.rooms, vae_steps=a.vae_steps, decoder_steps=a.decoder_steps, steps=a.steps,
+    p = dict(DEFAULTS, rooms=a.rooms, decoder_steps=a.decoder_steps, steps=a.steps,
              batch=a.batch, res=a.res, ckpt_every=a.ckpt_every, prediction=a.prediction, room_share=a.room_share)
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = writable_folder(a.out)
+    _check_settings(out, p, a.seed)
     t0 = time.time()
     deadline = t0 + 60 * a.minutes
-    data = build_data(out, a.seed, p["rooms"], p["res"])
-    _log(f"data: {len(data['prompts'])} views from {p['rooms']} rooms")
-    vae = train_vae(out, data, a.seed, p, deadline)
-    latents, scale = encode_all(out, vae, data)
-    _log(f"vae: latent scale {scale:.4f}")
-    tok, ema, step, stopped = train_diffusion(out, data, latents, a.seed, p, deadline)
+    try:
+        data = build_data(out, a.seed, p["rooms"], p["res"])
+        _log(f"data: {len(data['prompts'])} views from {p['rooms']} rooms")
+        vae = train_vae(out, data, a.seed, p, deadline)
+        latents, scale = encode_all(out, vae, data)
+        _log(f"vae: latent scale {scale:.4f}")
+        tok, ema, step, stopped = train_diffusion(out, data, latents, a.seed, p, deadline)
+    except KeyboardInterrupt:
+        print(f"interrupted: the last checkpoint in {out} is kept; the same command resumes it", file=sys.stderr)
+        return 130
     record = {"command": "python -m roompainter.training " + " ".join(argv if argv is not None else sys.argv[1:]),
               "seed": a.seed, "threads": a.threads, "params": p, "views": len(data["prompts"]),
-              "vae_final_loss": _final_loss(out / "vae_loss.csv"),
               "decoder_final_loss": _final_loss(out / "decoder_loss.csv"), "steps_done": step,
               "final_loss": _final_loss(out / "loss.csv"), "stopped_by_minutes": stopped,
               "minutes_this_session": (time.time() - t0) / 60, "torch": torch.__version__}
     folder = export(out, Path(a.model_dir) if a.model_dir else out / "model", tok, ema, vae, scale, record)
-    _log(f"saved {folder} (steps {step}, final loss {record['final_loss']})")
+    _log(f"saved {folder} (steps {step}, final loss {record['final_loss']})" + (
+        f"; stopped by --minutes {a.minutes:g} before step {p['steps']}: rerun to continue" if stopped else ""))
     return 0

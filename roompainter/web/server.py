@@ -30,6 +30,7 @@ from urllib.parse import unquote, urlsplit
 import numpy as np
 
 from .. import runs as run_files
+from ..files import inside
 from ..runs import is_finished, is_run_folder, read_progress, result_stamp
 
 STATIC = Path(__file__).resolve().parent / "static"
@@ -37,6 +38,8 @@ MAGENTA = (255, 0, 255)
 _TEX = re.compile(r"^(\d{3})_(.+)\.png$")
 mimetypes.add_type("text/javascript", ".js")
 mimetypes.add_type("model/gltf-binary", ".glb")
+# Seconds an idle connection may hold its thread (a client that opens many and sends nothing).
+SOCKET_TIMEOUT_S = 20
 
 
 def find_runs(paths: list[Path]) -> list[Path]:
@@ -57,38 +60,17 @@ def find_runs(paths: list[Path]) -> list[Path]:
     return runs
 
 
-def safe_file(root: Path, rel: str) -> Path | None:
-    """The file `rel` (percent-decoded, '/'-separated) inside `root`, or None when it would leave the folder
-    or is not a plain file."""
-    if not rel or "\\" in rel or "\x00" in rel or rel.startswith("/"):
-        return None
-    parts = rel.split("/")
-    if any(p in ("", ".", "..") for p in parts):
-        return None
-    base = root.resolve()
-    try:
-        real = (base / rel).resolve(strict=True)
-    except (OSError, RuntimeError):
-        return None
-    if not real.is_relative_to(base) or not real.is_file():
-        return None
-    return real
+# Every file any endpoint reads goes through `inside` (files.py): its real path must lie in the run folder.
+safe_file = inside
 
 
-def _read_json(p: Path):
-    try:
-        return json.loads(p.read_text())
-    except (OSError, ValueError):
-        return None
-
-
-def textures(root: Path, sub: str = "textures") -> list[tuple[int, str, str]]:
-    """(k, slug, relative path) of the PNG textures in root/sub, by instance index."""
+def textures(root: Path, sub: str = run_files.TEXTURES) -> list[tuple[int, str, str]]:
+    """(k, slug, relative path) of the PNG textures in root/sub that really lie in the run, by instance index."""
     d = root / sub
     out = []
     for p in sorted(d.glob("*.png")) if d.is_dir() else []:
         m = _TEX.match(p.name)
-        if m:
+        if m and inside(root, f"{sub}/{p.name}") is not None:
             out.append((int(m.group(1)), m.group(2), f"{sub}/{p.name}"))
     return out
 
@@ -97,21 +79,22 @@ def run_status(root: Path) -> dict:
     """Where a run stands, from its folder (progress.json, which the pipeline writes, and the finished files):
     {"complete", "stage", "instances_done", "instances", "eta_s", "message", "latest", "stamp"}. `stamp`
     changes whenever the run writes a result (the page reloads on it)."""
-    complete = is_finished(root, "full")
-    prog = read_progress(root) or {}
+    complete = is_finished(root, "full", contained=True)
+    prog = read_progress(root, contained=True) or {}
     live = prog.get("stage") in ("stage 1", "stage 2", "exports")
-    total = prog.get("instances") or None
-    if live:
-        n = int(prog.get("instances_done") or 0)
+    total = prog.get("instances") if isinstance(prog.get("instances"), int) else None
+    if live and isinstance(prog.get("instances_done"), int):
+        n = prog["instances_done"]
     else:       # no progress, or it says done while the run's files say otherwise: count the finished instances
-        n = len(list((root / run_files.INSTANCES).glob("*.npz"))) if (root / run_files.INSTANCES).is_dir() else 0
+        n = len(run_files.finished_instances(root, contained=True))
     if complete:
         stage, msg = "done", "finished"
     elif live:
         stage = prog["stage"]
     else:
-        stage = "stage 2" if (root / run_files.STAGE1_DONE).exists() else "stage 1"
-    eta = prog.get("eta_s") if live and stage == "stage 2" else None
+        stage = "stage 2" if inside(root, run_files.STAGE1_DONE) is not None else "stage 1"
+    eta = prog.get("eta_s") if live and stage == "stage 2" and isinstance(prog.get("eta_s"), (int, float)) \
+        else None
     if not complete:
         msg = {"stage 1": "stage 1 (MVIS): painting the whole room",
                "stage 2": f"stage 2 (MVRS): {n}/{total if total else '?'} instances repainted",
@@ -121,73 +104,94 @@ def run_status(root: Path) -> dict:
     latest = str(prog.get("latest", "")) if live else ""
     return {"complete": bool(complete), "stage": stage, "instances_done": n, "instances": total, "eta_s": eta,
             "message": msg + (f" (latest: {latest})" if latest and not complete else ""), "latest": latest,
-            "stamp": result_stamp(root)}
+            "stamp": result_stamp(root, contained=True)}
 
 
 def run_info(root: Path) -> dict:
-    """What the page shows of a run (see the module docstring)."""
+    """What the page shows of a run (see the module docstring). A run whose files are damaged or of the wrong
+    shape shows what can be read of it."""
     from ..errors import RoomPainterError
 
     try:
-        cfg = run_files.read_config(root)
+        cfg = run_files.read_config(root, contained=True)
         prompt, model_cfg = cfg.prompt, cfg.model.name
     except RoomPainterError:
         prompt, model_cfg = "", ""
-    metrics = run_files.read_metrics(root) or {}
-    model = metrics.get("model", model_cfg)
-    real = metrics.get("real_weights")
+    metrics = run_files.read_metrics(root, contained=True) or {}
+    model = str(metrics.get("model", model_cfg))
+    real = metrics.get("real_weights") if isinstance(metrics.get("real_weights"), bool) else None
     if real is False:
         note = ("demo model: a small model trained by RoomPainter on procedural rooms, not SDXL" if model == "demo"
                 else f"{model} model: random weights, not a real painting")
     else:
         note = ""
-    rows = {r.get("name"): r for r in metrics.get("instances", []) if isinstance(r, dict)}
+    rows_in = metrics.get("instances") if isinstance(metrics.get("instances"), list) else []
+    rows = {r.get("name"): r for r in rows_in if isinstance(r, dict)}
     st1 = {k: rel for k, _, rel in textures(root, run_files.STAGE1_TEXTURES)}
     insts = []
     names = list(rows)
     for k, sl, rel in textures(root):
         row = rows.get(names[k]) if k < len(names) else None
-        insts.append({"index": k, "name": row["name"] if row else sl, "category": row.get("category", "") if row
-                      else "", "kind": row.get("kind", "") if row else "", "texture": rel,
+        insts.append({"index": k, "name": str(row["name"]) if row else sl,
+                      "category": str(row.get("category", "")) if row else "",
+                      "kind": str(row.get("kind", "")) if row else "", "texture": rel,
                       "stage1_texture": st1.get(k), "mask": f"api/mask/{k}.png",
                       "edited": bool(row.get("edited")) if row else False})
     keys = ("consistency_rmse", "coverage_stage1", "coverage_final", "novel_view_unpainted", "nfe", "res", "steps",
             "seed", "device")
-    shown = {k: metrics[k] for k in keys if k in metrics}
+    shown = {k: metrics[k] for k in keys if isinstance(metrics.get(k), (int, float, str))}
     if isinstance(metrics.get("time_s"), dict):
         shown["time_s"] = metrics["time_s"].get("total")
-    cams = _read_json(root / "previews" / "cameras.json") or []
-    sheets = {k: v for k, v in (("previews", "previews/contact.png"), ("stage 1", "stage1/contact.png"))
-              if (root / v).exists()}
-    previews = sorted(f"previews/{p.name}" for p in (root / "previews").glob("preview*.png")) \
-        if (root / "previews").is_dir() else []
+    cams = run_files.read_cameras(root, contained=True)
+    sheets = {k: v for k, v in (("previews", f"{run_files.PREVIEWS}/{run_files.CONTACT}"),
+                                ("stage 1", f"{run_files.STAGE1}/{run_files.CONTACT}")) if inside(root, v)}
+    pdir = root / run_files.PREVIEWS
+    previews = sorted(f"{run_files.PREVIEWS}/{p.name}" for p in pdir.glob("preview*.png")
+                      if inside(root, f"{run_files.PREVIEWS}/{p.name}")) if pdir.is_dir() else []
+    edited = metrics.get("edited") if isinstance(metrics.get("edited"), list) else []
     return {"title": root.name, "prompt": prompt, "model": model, "real_weights": real, "note": note,
             "metrics": shown, "instances": insts, "cameras": cams, "previews": previews, "sheets": sheets,
-            "glb": "textured.glb" if (root / "textured.glb").exists() else None,
-            "edited": metrics.get("edited", []), "status": run_status(root)}
+            "start_view": _start_view(cams), "glb": run_files.GLB if inside(root, run_files.GLB) else None,
+            "edited": [str(e) for e in edited], "status": run_status(root)}
+
+
+def _start_view(cams: list) -> int:
+    """The preview the viewer opens on: the one that sees the most instances (export.preview_cameras records
+    how many each sees), else the first."""
+    seen = [c.get("instances_seen", 0) if isinstance(c.get("instances_seen", 0), int) else 0 for c in cams]
+    return int(max(range(len(seen)), key=lambda i: (seen[i], -i))) if seen else 0
 
 
 def mask_png(root: Path, k: int) -> bytes | None:
-    """Instance k's final texture with its unpainted texels in magenta (PNG bytes), or None."""
-    from PIL import Image
+    """Instance k's final texture with its unpainted texels in magenta (PNG bytes), or None where the run's
+    files cannot give it (missing, outside the run, not an image, of the wrong size)."""
+    from PIL import Image, UnidentifiedImageError
 
     tex = {i: rel for i, _, rel in textures(root)}
     if k not in tex:
         return None
-    img = np.asarray(Image.open(root / tex[k]).convert("RGB")).copy()
-    side = img.shape[0]
-    painted = None
-    inst = sorted((root / "instances").glob(f"{k:03d}_*.npz")) if (root / "instances").is_dir() else []
     try:
+        with Image.open(inside(root, tex[k])) as im:
+            img = np.asarray(im.convert("RGB")).copy()
+        side = img.shape[0]
+        inst = [rel for rel in run_files.finished_instances(root, contained=True)
+                if Path(rel).name.startswith(f"{k:03d}_")]
+        painted = None
         if inst:
-            painted = np.load(inst[0])["painted"]
-        elif (root / run_files.STAGE1_PAINTED).exists():
-            all_p = np.load(root / run_files.STAGE1_PAINTED)["painted"]
-            sizes = [np.asarray(Image.open(root / rel)).shape[0] for _, _, rel in textures(root)]
+            with np.load(inside(root, inst[0]), allow_pickle=False) as z:
+                painted = z["painted"]
+        elif inside(root, run_files.STAGE1_PAINTED) is not None:
+            with np.load(inside(root, run_files.STAGE1_PAINTED), allow_pickle=False) as z:
+                all_p = z["painted"]
+            sizes = []
+            for _, _, rel in textures(root):
+                with Image.open(inside(root, rel)) as im:
+                    sizes.append(im.size[1])
             off = int(sum(s * s for s in sizes[:k]))
             painted = all_p[off:off + side * side]
-    except (OSError, ValueError, KeyError):
-        painted = None
+    except (OSError, ValueError, KeyError, TypeError, AttributeError, SyntaxError, UnidentifiedImageError,
+            Image.DecompressionBombError):
+        return None
     if painted is None or painted.size != side * side:
         return None
     img[~painted.reshape(side, side).astype(bool)] = MAGENTA
@@ -197,15 +201,22 @@ def mask_png(root: Path, k: int) -> bytes | None:
 
 
 def index_html(runs: list[Path]) -> str:
+    from ..errors import RoomPainterError
+
     rows = []
     for i, r in enumerate(runs):
-        st = run_status(r)
-        info = run_files.read_metrics(r) or {}
-        cfg = _read_json(r / run_files.CONFIG) or {}
+        try:      # one damaged run must not take the whole index down
+            st, info = run_status(r)["message"], run_files.read_metrics(r, contained=True) or {}
+            try:
+                prompt = run_files.read_config(r, contained=True).prompt
+            except RoomPainterError:
+                prompt = ""
+        except Exception as e:  # noqa: BLE001 - whatever is wrong with it, the page shows the others
+            st, info, prompt = f"unreadable ({type(e).__name__})", {}, ""
         rows.append(f'<tr><td><a href="/run/{i}/">{html.escape(r.name)}</a></td>'
-                    f'<td>{html.escape(str(cfg.get("prompt", "")))}</td>'
+                    f'<td>{html.escape(str(prompt))}</td>'
                     f'<td>{html.escape(str(info.get("model", "")))}</td>'
-                    f'<td>{html.escape(st["message"])}</td></tr>')
+                    f'<td>{html.escape(st)}</td></tr>')
     return ("<!doctype html><html><head><meta charset='utf-8'><title>RoomPainter runs</title>"
             "<link rel='icon' href='data:,'><link rel='stylesheet' href='/static/viewer.css'></head>"
             "<body class='index'>"
@@ -216,6 +227,7 @@ def index_html(runs: list[Path]) -> str:
 class Handler(BaseHTTPRequestHandler):
     runs: list[Path] = []
     server_version = "RoomPainter"
+    timeout = SOCKET_TIMEOUT_S
 
     def log_message(self, fmt, *args):   # quiet: the terminal shows the URL, not every request
         pass
@@ -248,23 +260,33 @@ class Handler(BaseHTTPRequestHandler):
         self.do_GET()
 
     def do_GET(self):
-        raw = urlsplit(self.path).path
+        try:
+            self._get()
+        except (BrokenPipeError, ConnectionResetError):
+            pass
+        except Exception as e:  # noqa: BLE001 - one bad request or run must not take the server down
+            self._send(HTTPStatus.INTERNAL_SERVER_ERROR, f"error: {type(e).__name__}\n".encode(),
+                       "text/plain; charset=utf-8")
+
+    def _get(self):
+        url = urlsplit(self.path)
+        raw, query = url.path, f"?{url.query}" if url.query else ""
         low = raw.lower()
         # Encoded slashes, backslashes and dots never name a file of a run: refuse before decoding.
         if any(x in low for x in ("%2f", "%5c", "%00", "%2e")) or "\\" in raw:
             return self._not_found()
         path = unquote(raw)
         if path in ("/", "/index.html"):
-            if len(self.runs) == 1:
-                return self._send(HTTPStatus.FOUND, b"", "text/plain", {"Location": "/run/0/"})
+            if len(self.runs) == 1:     # the query (?view=N, ?ui=0) goes along
+                return self._send(HTTPStatus.FOUND, b"", "text/plain", {"Location": f"/run/0/{query}"})
             return self._send(HTTPStatus.OK, index_html(self.runs).encode(), "text/html; charset=utf-8")
         if path.startswith("/static/"):
             return self._file(safe_file(STATIC, path[len("/static/"):]))
-        m = re.match(r"^/run/(\d+)(/.*)?$", path)
+        m = re.match(r"^/run/(\d{1,9})(/.*)?$", path)
         if not m or int(m.group(1)) >= len(self.runs):
             return self._not_found()
         if m.group(2) is None:            # the page's relative URLs need the slash
-            return self._send(HTTPStatus.FOUND, b"", "text/plain", {"Location": f"/run/{m.group(1)}/"})
+            return self._send(HTTPStatus.FOUND, b"", "text/plain", {"Location": f"/run/{m.group(1)}/{query}"})
         root, rest = self.runs[int(m.group(1))], m.group(2)
         if rest == "/":
             return self._file(STATIC / "viewer.html")
@@ -272,7 +294,7 @@ class Handler(BaseHTTPRequestHandler):
             return self._json(run_info(root))
         if rest == "/api/status":
             return self._json(run_status(root))
-        mm = re.match(r"^/api/mask/(\d+)\.png$", rest)
+        mm = re.match(r"^/api/mask/(\d{1,9})\.png$", rest)
         if mm:
             body = mask_png(root, int(mm.group(1)))
             return self._not_found() if body is None else self._send(HTTPStatus.OK, body, "image/png")

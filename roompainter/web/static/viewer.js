@@ -2,7 +2,8 @@
 // modes (final, stage 1, painted coverage), per-instance visibility, the run's prompt, model, metrics and contact
 // sheets, and live progress while the run paints. Everything comes from the run folder through the server.
 //
-// URL parameters: ?view=N starts from preview camera N (default 0), ?ui=0 hides the panel (for screenshots).
+// URL parameters: ?view=N starts from preview camera N (default: the preview that sees the most instances,
+// info.start_view), ?ui=0 hides the panel (for screenshots).
 // window.roompainter reports the page's state for tests: {ready, meshes, textures, instances, errors}.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
@@ -87,7 +88,10 @@ async function applyMode() {
 }
 
 function instanceIndex(gltf, mesh) {
-  // Meshes are named "<k>_<name>" by the export (k: the instance's index, three digits).
+  // A user's own glTF given back (export_gltf.py) names the instance in its materials' extras; the export of
+  // other inputs names its meshes "<k>_<name>" (k: the instance's index, three digits).
+  const k = mesh.material && mesh.material.userData ? mesh.material.userData.roompainter_instance : undefined;
+  if (Number.isInteger(k)) return k;
   const a = gltf.parser.associations.get(mesh);
   const def = a && a.meshes !== undefined ? gltf.parser.json.meshes[a.meshes] : null;
   const m = def && /^(\d{3})_/.exec(def.name || '');
@@ -168,7 +172,8 @@ function showInfo() {
   }
   const sel = $('camera');
   sel.innerHTML = '';
-  info.cameras.forEach((_, i) => sel.add(new Option(`preview view ${i}`, String(i))));
+  info.cameras.forEach((c, i) => sel.add(new Option(
+    `preview view ${i}` + (c.instances_seen ? ` (${c.instances_seen} instances)` : ''), String(i))));
   $('status').textContent = info.status.message;
 }
 
@@ -178,8 +183,9 @@ async function refresh(first) {
   showInfo();
   await loadRoom();
   if (first) {
-    const v = parseInt(params.get('view') || '0', 10);
-    setCamera(Number.isFinite(v) ? v : 0);
+    const asked = parseInt(params.get('view') ?? '', 10);
+    const v = Number.isFinite(asked) ? asked : (info.start_view || 0);
+    setCamera(v);
     $('camera').value = String(v);
   }
   renderer.render(scene, camera);

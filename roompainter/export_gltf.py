@@ -1,0 +1,214 @@
+"""The user's own glTF back, painted: textured.glb written from the input file's tree, not rebuilt.
+
+    export_like_source(Path("runs/x/textured.glb"), scene, textures)   # False where the scene has no glTF source
+
+Everything of the input is kept: node names, hierarchy and transforms (meshes stay in their local
+coordinates), cameras, lights, extras, and every material property but the base colour (normal, occlusion
+and emissive textures, roughness and metallic factors, alpha mode). Per painted instance, each of its
+primitives gets a copy of its material whose base colour texture is the instance's painted texture (one texture
+per instance: a multi-material mesh keeps its primitives, which share the instance's atlas).
+
+Where the atlas is the mesh's own UVs (atlas.uvs), vertices and indices stay the input's, and the base colour
+reads TEXCOORD_0 (or a shifted copy, where the UVs lay in another unit tile). Where xatlas unwrapped the mesh,
+the primitive's vertices are rewritten through the instance's `vertex_map` (every attribute of vertex i is the
+input's vertex vertex_map[i]) with a new TEXCOORD set for the atlas; its other texture coordinates still serve
+its other maps. External buffers and images are embedded, so the GLB stands alone.
+"""
+from __future__ import annotations
+
+import copy
+import io
+import json
+import mimetypes
+import struct
+from pathlib import Path
+
+import numpy as np
+
+from .files import atomic_write, slug
+from .render.texturing import TextureSet
+from .scene.gltf import GltfFile, accessor, read_gltf
+from .scene.model import Scene
+
+_ARRAY, _ELEMENTS = 34962, 34963
+_CTYPE = {np.dtype(np.int8): 5120, np.dtype(np.uint8): 5121, np.dtype(np.int16): 5122,
+          np.dtype(np.uint16): 5123, np.dtype(np.uint32): 5125, np.dtype(np.float32): 5126}
+_KIND = {1: "SCALAR", 2: "VEC2", 3: "VEC3", 4: "VEC4", 16: "MAT4"}
+# Linear filtering with mipmaps, clamped at the edges (an atlas must not wrap into its opposite border).
+_SAMPLER = {"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 33071}
+
+
+def has_gltf_source(scene: Scene) -> bool:
+    """Whether the scene came from a glTF file whose every textured instance knows its primitives."""
+    return Path(scene.source).suffix.lower() in (".glb", ".gltf") and Path(scene.source).is_file() and all(
+        i.sources is not None for i in scene.instances)
+
+
+class _Writer:
+    """The output tree and its one binary buffer, grown as views, accessors, images and materials are added."""
+
+    def __init__(self, g: GltfFile):
+        self.tree = copy.deepcopy(g.tree)
+        self.blob = bytearray()
+        base = []
+        for b in g.buffers:
+            self._align()
+            base.append(len(self.blob))
+            self.blob += b
+        for bv in self.tree.get("bufferViews", []):
+            bv["byteOffset"] = base[bv.get("buffer", 0)] + int(bv.get("byteOffset", 0))
+            bv["buffer"] = 0
+        for im in self.tree.get("images", []):
+            uri = im.pop("uri", None)
+            if uri is None:
+                continue
+            if uri.startswith("data:"):
+                import base64
+                head, data = uri.split(",", 1)
+                im["mimeType"] = im.get("mimeType") or head[5:].split(";")[0]
+                im["bufferView"] = self.view(base64.b64decode(data))
+            else:
+                from urllib.parse import unquote
+                im["mimeType"] = im.get("mimeType") or mimetypes.guess_type(uri)[0] or "image/png"
+                im["bufferView"] = self.view((g.path.parent / unquote(uri)).read_bytes())
+
+    def _align(self) -> None:
+        self.blob += b"\0" * (-len(self.blob) % 4)
+
+    def _append(self, key: str, item: dict) -> int:
+        self.tree.setdefault(key, []).append(item)
+        return len(self.tree[key]) - 1
+
+    def view(self, data: bytes, target: int | None = None) -> int:
+        self._align()
+        bv = {"buffer": 0, "byteOffset": len(self.blob), "byteLength": len(data)}
+        if target:
+            bv["target"] = target
+        self.blob += data
+        return self._append("bufferViews", bv)
+
+    def accessor(self, arr: np.ndarray, target: int, normalized: bool = False, bounds: bool = False) -> int:
+        arr = np.ascontiguousarray(arr)
+        comps = 1 if arr.ndim == 1 else arr.shape[1]
+        acc = {"bufferView": self.view(arr.tobytes(), target), "componentType": _CTYPE[arr.dtype],
+               "count": int(len(arr)), "type": _KIND[comps]}
+        if normalized:
+            acc["normalized"] = True
+        if bounds:
+            a = arr.reshape(len(arr), -1)
+            acc["min"], acc["max"] = [float(x) for x in a.min(0)], [float(x) for x in a.max(0)]
+        return self._append("accessors", acc)
+
+    def texture(self, png: bytes) -> int:
+        img = self._append("images", {"bufferView": self.view(png), "mimeType": "image/png"})
+        return self._append("textures", {"source": img, "sampler": self._append("samplers", dict(_SAMPLER))})
+
+    def glb(self) -> bytes:
+        self._align()
+        self.tree["buffers"] = [{"byteLength": len(self.blob)}]
+        self.tree.setdefault("asset", {"version": "2.0"})["generator"] = "RoomPainter"
+        js = json.dumps(self.tree, separators=(",", ":")).encode()
+        js += b" " * (-len(js) % 4)
+        body = struct.pack("<I4s", len(js), b"JSON") + js + struct.pack("<I4s", len(self.blob), b"BIN\0")
+        return struct.pack("<4sII", b"glTF", 2, 12 + len(body) + len(self.blob)) + body + bytes(self.blob)
+
+
+def _png(img: np.ndarray) -> bytes:
+    from PIL import Image
+
+    buf = io.BytesIO()
+    Image.fromarray(img).save(buf, format="PNG")
+    return buf.getvalue()
+
+
+def export_like_source(path: Path, scene: Scene, tex: TextureSet) -> bool:
+    """Write `path` (GLB) as the scene's source file with the painted textures (see the module docstring).
+    Returns False, writing nothing, where the scene did not come from a glTF file (has_gltf_source)."""
+    from .export import texture_images
+
+    if not has_gltf_source(scene):
+        return False
+    g = read_gltf(Path(scene.source))
+    w = _Writer(g)
+    meshes = w.tree.get("meshes", [])
+    nodes = w.tree["nodes"]
+    owner: dict[int, int] = {}          # mesh index -> the node whose copy it is
+    materials: dict[tuple, int] = {}
+    for k, (inst, img) in enumerate(zip(scene.instances, texture_images(scene, tex))):
+        if img is None or not inst.sources:
+            continue
+        tex_index = w.texture(_png(img))
+        for r in inst.sources:
+            mi = nodes[r.node]["mesh"]
+            if owner.setdefault(mi, r.node) != r.node:        # a mesh two nodes share: each gets its own
+                mi = len(meshes)
+                meshes.append(copy.deepcopy(g.tree["meshes"][r.mesh]))
+                nodes[r.node]["mesh"] = mi
+                owner[mi] = r.node
+            prim = meshes[mi]["primitives"][r.primitive]
+            uv = inst.uv[r.vertex_start:r.vertex_start + r.vertex_count] if inst.vertex_map is None else None
+            if uv is not None:                  # the mesh's own UVs: its vertices and indices stay
+                gl_uv = np.stack([uv[:, 0], 1.0 - uv[:, 1]], 1).astype(np.float32)
+                own = prim["attributes"].get("TEXCOORD_0")
+                same = own is not None and np.allclose(accessor(g, own)[:, :2], gl_uv, atol=1e-6)
+                uv_set = 0 if same else _add_uv(w, prim, gl_uv)
+            else:
+                uv_set = _rewrite(w, g, prim, inst, r)
+            key = (k, prim.get("material"), uv_set)
+            if key not in materials:
+                materials[key] = _material(w, g, prim.get("material"), k, inst.name, tex_index, uv_set)
+            prim["material"] = materials[key]
+    atomic_write(path, w.glb())
+    return True
+
+
+def _add_uv(w: _Writer, prim: dict, gl_uv: np.ndarray) -> int:
+    n = next(i for i in range(8) if f"TEXCOORD_{i}" not in prim["attributes"])
+    prim["attributes"][f"TEXCOORD_{n}"] = w.accessor(gl_uv.astype(np.float32), _ARRAY)
+    return n
+
+
+def _rewrite(w: _Writer, g: GltfFile, prim: dict, inst, r) -> int:
+    """The primitive's vertices through the instance's vertex_map and its faces as the instance keeps them,
+    with the atlas as a new TEXCOORD set; returns that set's number."""
+    faces = inst.faces[r.face_start:r.face_start + len(r.faces)]
+    new, local = np.unique(faces.reshape(-1), return_inverse=True)
+    orig = inst.vertex_map[new] - r.vertex_start          # the primitive's own vertex of each new vertex
+    if len(orig) and (orig.min() < 0 or orig.max() >= r.vertex_count):
+        raise ValueError(f"instance {inst.name}: its vertex map leaves primitive {r.primitive} of mesh {r.mesh}")
+
+    def gathered(acc_index: int, bounds: bool) -> int:
+        normalized = bool(g.tree["accessors"][acc_index].get("normalized"))
+        return w.accessor(accessor(g, acc_index, as_float=False)[orig], _ARRAY, normalized, bounds)
+
+    attrs = prim["attributes"]
+    for name in list(attrs):
+        attrs[name] = gathered(attrs[name], name == "POSITION")
+    for target in prim.get("targets", []):
+        for name in list(target):
+            target[name] = gathered(target[name], name == "POSITION")
+    tri = local.reshape(-1, 3).astype(np.uint32)
+    if r.flipped:                               # the instance's winding was reversed for a mirroring node
+        tri = tri[:, [0, 2, 1]]
+    prim["indices"] = w.accessor(tri.reshape(-1), _ELEMENTS)
+    prim["mode"] = 4
+    prim.pop("extensions", None)
+    uv = inst.uv[new]
+    return _add_uv(w, prim, np.stack([uv[:, 0], 1.0 - uv[:, 1]], 1))
+
+
+def _material(w: _Writer, g: GltfFile, index: int | None, k: int, name: str, tex_index: int, uv_set: int) -> int:
+    """A copy of material `index` (a plain one where the primitive had none) whose base colour is instance k's
+    painted texture; everything else of it is kept. Its extras name the instance (`roompainter_instance`: k),
+    which is how `roompainter serve` tells the instances apart in a file whose node names are the user's."""
+    orig = g.tree["materials"][index] if index is not None else {}
+    mat = copy.deepcopy(orig)
+    mat["name"] = f"{orig.get('name') or slug(name)}_painted"
+    extras = mat.get("extras") if isinstance(mat.get("extras"), dict) else {}
+    mat["extras"] = {**extras, "roompainter_instance": k, "roompainter_name": name}
+    pbr = mat.setdefault("pbrMetallicRoughness", {} if orig else {"metallicFactor": 0.0, "roughnessFactor": 1.0})
+    pbr["baseColorTexture"] = {"index": tex_index, "texCoord": uv_set}
+    if "baseColorFactor" in pbr:     # the painting is the colour: keep only the alpha
+        pbr["baseColorFactor"] = [1.0, 1.0, 1.0, float(pbr["baseColorFactor"][3])]
+    mat.get("extensions", {}).pop("KHR_materials_pbrSpecularGlossiness", None)
+    return w._append("materials", mat)
