@@ -534,12 +534,21 @@ class _Runner:
 
 def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions | None = None) -> list[dict]:
     """Run every job not yet finished; returns one summary row per job (also written to summary.csv/.md)."""
-    from tqdm import tqdm
-
+    from .files import writable_folder
+    from .runs import FolderLock
 
     opts = opts or BatchOptions()
-    out = Path(out).resolve()
-    out.mkdir(parents=True, exist_ok=True)
+    out = writable_folder(Path(out).resolve())
+    lock = FolderLock(out, "batch folder").acquire()      # one batch per folder (each job locks its own run)
+    try:
+        return _run_batch(jobs, out, base, opts)
+    finally:
+        lock.release()
+
+
+def _run_batch(jobs: list[Job], out: Path, base: Config, opts: BatchOptions) -> list[dict]:
+    from tqdm import tqdm
+
     rows: dict[str, dict] = {}
     plans: dict = {}
     todo = []

@@ -151,6 +151,20 @@ def _candidates(scene: Scene, cfg: Config, res: int, n: int, seed: int) -> list[
     return cams
 
 
+def export_vertex_maps(path: Path, scene: Scene) -> bool:
+    """vertex_map.npz: per instance that xatlas unwrapped (key: its texture name, `003_double_bed`), the (V',)
+    int64 index of the loaded vertex each exported vertex is a copy of (textured.obj's vertices, in order, map
+    back to the input's through it; a room frame's index runs over its parts in the order of scene-info).
+    False (nothing written) where every atlas is the meshes' own UVs."""
+    maps = {f"{k:03d}_{slug(i.name)}": i.vertex_map for k, i in enumerate(scene.instances) if i.vertex_map is not None}
+    if not maps:
+        return False
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **maps)
+    atomic_write(path, buf.getvalue())
+    return True
+
+
 def preview_cameras(scene: Scene, cfg: Config, res: int, n: int = 10, seed: int = 1234,
                     rast=None) -> tuple[list[Camera], list[int]]:
     """`n` novel viewpoints that show the room, and how many instances each sees.
@@ -215,6 +229,7 @@ def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor,
     export_glb(root / "textured.glb", scene, tex)
     export_obj(root / "textured.obj", scene, tex)
     export_front3d(root / "front3d.json", scene)
+    export_vertex_maps(root / "vertex_map.npz", scene)
     cams, seen = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews, rast=rast)
     _, imgs, unpainted = render_previews(scene, tex, painted, cfg, rast, cams)
     arr = imgs.cpu().numpy()

@@ -40,6 +40,7 @@ TOOL = "roompainter"    # run.json's "tool": this folder's run.json was written 
 
 # What a run writes into its folder, relative paths with glob patterns: --force removes these and nothing else.
 RUN_OUTPUTS = (CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT, GLB, "textured.obj", "textured.mtl", "front3d.json",
+               "vertex_map.npz",
                STAGE1_DONE, STAGE1_PAINTED, "stage1/contact.png", "stage1/textures/*.png", "stage1/views/view*.png",
                "instances/*.npz", "instances/*.png", "textures/*.png", "previews/preview*.png",
                "previews/contact.png", CAMERAS)

@@ -146,3 +146,19 @@ def test_retries_errors_but_not_bad_input(tmp_path, monkeypatch):
     assert calls == {"flaky": 2, "bad": 1}
     assert rows["flaky"]["status"] == "done" and rows["flaky"]["attempts"] == 2
     assert rows["bad"]["status"] == "failed" and rows["bad"]["attempts"] == 1
+
+
+def test_one_batch_per_folder(tmp_path):
+    import roompainter.batch as b
+    from roompainter.config import Config
+    from roompainter.errors import RoomPainterError
+    from roompainter.runs import FolderLock
+
+    out = tmp_path / "o"
+    out.mkdir()
+    held = FolderLock(out).acquire()
+    try:
+        with pytest.raises(RoomPainterError, match="batch folder is in use by another RoomPainter process"):
+            b.run_batch([b.PaintJob(id="a", scene=None)], out, Config(), b.BatchOptions(use_ray=False, quiet=True))
+    finally:
+        held.release()

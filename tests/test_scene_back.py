@@ -200,6 +200,12 @@ def test_painted_nested_glb_end_to_end(tmp_path):
     assert all(np.abs(wa[k] - wb[k]).max() < 1e-5 for k in wa)
     m = json.loads((run / "metrics.json").read_text())
     assert m["uvs"]["table"]["used"] == "kept" and "overlaps" in m["uvs"]["mirror"]["why"]
+    # vertex_map.npz: per unwrapped instance, the loaded vertex each exported vertex copies (OBJ order).
+    vm = np.load(run / "vertex_map.npz")
+    assert sorted(k.split("_", 1)[1] for k in vm.files) == ["mirror", "room_frame", "vase"]
+    obj_v = sum(1 for ln in (run / "textured.obj").read_text().splitlines() if ln.startswith("v "))
+    kept = next(i for i in load_scene(src).instances if i.name == "table")
+    assert obj_v == sum(len(vm[k]) for k in vm.files) + len(kept.vertices)
 
 
 def test_obj_comes_back_in_its_own_frame_and_units(tmp_path):
