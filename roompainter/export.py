@@ -165,8 +165,8 @@ def export_vertex_maps(path: Path, scene: Scene) -> bool:
     return True
 
 
-def preview_cameras(scene: Scene, cfg: Config, res: int, n: int = 10, seed: int = 1234,
-                    rast=None) -> tuple[list[Camera], list[int]]:
+def preview_cameras(scene: Scene, cfg: Config, res: int, n: int, rast, seed: int = 1234
+                    ) -> tuple[list[Camera], list[int]]:
     """`n` novel viewpoints that show the room, and how many instances each sees.
 
     PREVIEW_CANDIDATES x n candidates (`_candidates`) are rendered at PREVIEW_JUDGE_RES px (instance ids);
@@ -174,11 +174,8 @@ def preview_cameras(scene: Scene, cfg: Config, res: int, n: int = 10, seed: int 
     first the candidates that add the most instances not yet seen (so that together they see every instance any
     candidate sees), then the ones that see the most; each must see at least `render.preview_min_share` of the
     instances where any candidate does. Ordered by instances seen, most first: preview 0 shows the most.
-    Without a rasterizer, the first n candidates.
     """
     cands = _candidates(scene, cfg, res, PREVIEW_CANDIDATES * n, seed)
-    if rast is None:
-        return cands[:n], [0] * min(n, len(cands))
     small = [Camera(c.eye, c.target, c.fov_y, PREVIEW_JUDGE_RES, PREVIEW_JUDGE_RES, c.up, c.near, c.far)
              for c in cands]
     ids = rast.gbuffers(small).instance.cpu().numpy().reshape(len(small), -1)
@@ -226,22 +223,24 @@ def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor,
     """Write textured.glb, textured.obj/.mtl (and front3d.json for a 3D-FRONT room) and previews/; returns the
     preview metrics. `title_note` ends the contact sheet's title (what model made it, where it has no real
     weights)."""
-    export_glb(root / "textured.glb", scene, tex)
-    export_obj(root / "textured.obj", scene, tex)
-    export_front3d(root / "front3d.json", scene)
-    export_vertex_maps(root / "vertex_map.npz", scene)
+    from . import runs      # the run folder's layout is runs.py's
+
+    export_glb(root / runs.GLB, scene, tex)
+    export_obj(root / runs.OBJ, scene, tex)
+    export_front3d(root / runs.FRONT3D, scene)
+    export_vertex_maps(root / runs.VERTEX_MAP, scene)
     cams, seen = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews, rast=rast)
     _, imgs, unpainted = render_previews(scene, tex, painted, cfg, rast, cams)
     arr = imgs.cpu().numpy()
     # The preview cameras, for viewers that show the same views (roompainter serve), with what each sees.
-    atomic_write(root / "previews" / "cameras.json",
+    atomic_write(root / runs.CAMERAS,
                  json.dumps([{**camera_dict(c), "instances_seen": n} for c, n in zip(cams, seen)], indent=1))
     for i, im in enumerate(arr):
-        save_png(root / "previews" / f"preview{i:02d}.png", im)
+        save_png(root / runs.PREVIEWS / f"preview{i:02d}.png", im)
     rows = [list(arr[i:i + 5]) for i in range(0, len(arr), 5)]
     labels = [[f"novel view {i + j} ({seen[i + j]} instances)" for j in range(len(r))]
               for i, r in zip(range(0, len(arr), 5), rows)]
-    save_png(root / "previews" / "contact.png",
+    save_png(root / runs.PREVIEWS / runs.CONTACT,
              contact_sheet(rows, [""] * len(rows), [], title=f"{cfg.prompt}: {len(arr)} novel views{title_note}",
                            cell=256, cell_labels=labels))
     return {"novel_view_unpainted": unpainted, "previews": len(arr), "preview_instances_seen": seen}

@@ -33,14 +33,13 @@ STAGE1 = "stage1"
 STAGE1_DONE, STAGE1_PAINTED, STAGE1_TEXTURES, STAGE1_VIEWS = ("stage1/done.json", "stage1/painted.npz",
                                                               "stage1/textures", "stage1/views")
 INSTANCES, TEXTURES, PREVIEWS, EDITS = "instances", "textures", "previews", "edits"
-GLB = "textured.glb"
+GLB, OBJ, MTL, FRONT3D, VERTEX_MAP = "textured.glb", "textured.obj", "textured.mtl", "front3d.json", "vertex_map.npz"
 CAMERAS = "previews/cameras.json"
 LOCK = ".lock"          # held (flock) by the one process that writes the run; the kernel lets go when it dies
 TOOL = "roompainter"    # run.json's "tool": this folder's run.json was written by RoomPainter
 
 # What a run writes into its folder, relative paths with glob patterns: --force removes these and nothing else.
-RUN_OUTPUTS = (CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT, GLB, "textured.obj", "textured.mtl", "front3d.json",
-               "vertex_map.npz",
+RUN_OUTPUTS = (CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT, GLB, OBJ, MTL, FRONT3D, VERTEX_MAP,
                STAGE1_DONE, STAGE1_PAINTED, "stage1/contact.png", "stage1/textures/*.png", "stage1/views/view*.png",
                "instances/*.npz", "instances/*.png", "textures/*.png", "previews/preview*.png",
                "previews/contact.png", CAMERAS)

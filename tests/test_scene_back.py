@@ -184,15 +184,21 @@ def test_exported_glb_passes_the_khronos_validator(tmp_path):
         out.unlink()
 
 
-def test_painted_nested_glb_end_to_end(tmp_path):
-    """Painted with the tiny model: the run's textured.glb is the input's tree."""
+def paint_nested(tmp_path: Path, steps: int = 3) -> tuple[Path, Path]:
+    """(nested_glb, its run folder) painted with the tiny model at tiny sizes (stage 1, exported)."""
     src = nested_glb(tmp_path / "nested.glb")
     run = tmp_path / "run"
     r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "paint", str(src), "--out", str(run),
-                        "--model", "tiny", "--res", "64", "--steps", "3", "--no-mvrs", "--quiet",
+                        "--model", "tiny", "--res", "64", "--steps", str(steps), "--no-mvrs", "--quiet",
                         "--set", "atlas.max_size=128", "--set", "render.previews=2", "--set",
                         "render.preview_res=64"], capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stderr[-2000:]
+    return src, run
+
+
+def test_painted_nested_glb_end_to_end(tmp_path):
+    """Painted with the tiny model: the run's textured.glb is the input's tree."""
+    src, run = paint_nested(tmp_path)
     a, b = read_gltf(src).tree, read_gltf(run / "textured.glb").tree
     assert [n.get("name") for n in a["nodes"]] == [n.get("name") for n in b["nodes"]]
     assert [n.get("children") for n in a["nodes"]] == [n.get("children") for n in b["nodes"]]

@@ -318,15 +318,9 @@ def test_idle_connections_time_out(tmp_path, monkeypatch):
 def test_three_js_opens_the_users_own_glb_given_back(browser, tmp_path):
     """A glTF input's textured.glb (the user's tree, painted) loads in three.js: every primitive textured and
     told to its instance through the materials' extras."""
-    from test_scene_back import nested_glb
+    from test_scene_back import paint_nested
 
-    src = nested_glb(tmp_path / "nested.glb")
-    run = tmp_path / "run"
-    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "paint", str(src), "--out", str(run),
-                        "--model", "tiny", "--res", "64", "--steps", "2", "--no-mvrs", "--quiet",
-                        "--set", "atlas.max_size=128", "--set", "render.previews=2", "--set",
-                        "render.preview_res=64"], capture_output=True, text=True, timeout=900)
-    assert r.returncode == 0, r.stderr[-2000:]
+    _, run = paint_nested(tmp_path, steps=2)
     s = Served([run])
     try:
         page, msgs = open_page(browser, f"http://127.0.0.1:{s.port}/run/0/", 400)
