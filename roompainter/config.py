@@ -180,6 +180,27 @@ class ModelConfig:
 
 
 @dataclass
+class PbrConfig:
+    """The intrinsics step after stage 2 (beyond the paper, which paints colour only): per-view albedo, roughness
+    and metallic from an estimator, merged into each atlas as the colour is (intrinsics/bake.py)."""
+
+    # auto (Marigold where its weights are in the local cache, demo with the demo model, else none), marigold,
+    # demo, none, marigold-random, marigold-tiny, or a local folder (intrinsics/estimators.py)
+    estimator: str = "auto"
+    steps: int = 0                    # Marigold's denoising steps (0: the model's own default, 4 for v1.1)
+    ensemble: int = 1                 # Marigold's ensemble size
+    processing_res: int = 0           # Marigold's processing resolution, pixels (0: the model's own default)
+    batch: int = 4                    # views per estimator call: bounds memory
+
+
+@dataclass
+class ExportConfig:
+    # The GLB's base colour where the PBR step ran: "albedo" (the estimate, lit by the viewer's lights) or
+    # "painted" (the painted texture, its painted lighting included). The OBJ's map_Kd is always the painting.
+    base_color: str = "albedo"
+
+
+@dataclass
 class Config:
     prompt: str = "A Chinese style bedroom"
     seed: int = 0
@@ -193,6 +214,8 @@ class Config:
     texture: TextureConfig = field(default_factory=TextureConfig)
     sampler: SamplerConfig = field(default_factory=SamplerConfig)
     model: ModelConfig = field(default_factory=ModelConfig)
+    pbr: PbrConfig = field(default_factory=PbrConfig)
+    export: ExportConfig = field(default_factory=ExportConfig)
 
     def __post_init__(self) -> None:
         # Dotted key -> where it was given ("file", "--set", or the CLI flag that set it); a model profile's
@@ -381,6 +404,11 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("texture.detail_exponent", _at_least(0), "at least 0"),
     ("texture.detail_sigma_px", lambda v: v > 0, "positive"),
     ("texture.border_feather_px", _at_least(0), "at least 0"),
+    ("pbr.steps", _at_least(0), "at least 0 (0: the estimator's own default)"),
+    ("pbr.ensemble", _at_least(1), "at least 1"),
+    ("pbr.processing_res", lambda v: v >= 0 and v % 8 == 0, "0 (the estimator's default) or a multiple of 8"),
+    ("pbr.batch", _at_least(1), "at least 1"),
+    ("export.base_color", lambda v: v in ("albedo", "painted"), "'albedo' or 'painted'"),
 ]
 
 

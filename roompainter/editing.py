@@ -82,7 +82,7 @@ def run_edit(p: Plan, models=None) -> dict:
 
 
 def _edit(s, p: Plan, src: Path, src_run) -> dict:
-    from .pipeline import finish, repaint_instances, run_header
+    from .pipeline import finish, pbr_maps, repaint_instances, run_header
 
     o: EditOptions = p.options
     src_metrics = p.source_metrics
@@ -111,7 +111,8 @@ def _edit(s, p: Plan, src: Path, src_run) -> dict:
             all_rows.append(edited_rows[inst.name])
             continue
         name = runs.texture_name(k, inst.name)
-        for sub, ext in ((runs.TEXTURES, ".png"), (runs.INSTANCES, ".npz"), (runs.INSTANCES, ".png")):
+        for sub, ext in ((runs.TEXTURES, ".png"), (runs.INSTANCES, ".npz"), (runs.INSTANCES, ".png"),
+                         (runs.PBR, ".npz"), *((m, ".png") for m in runs.PBR_MAPS)):
             f = src / sub / (name + ext)
             if f.exists():
                 _copy(f, run.path(sub) / (name + ext))
@@ -128,7 +129,11 @@ def _edit(s, p: Plan, src: Path, src_run) -> dict:
                     "edited": list(o.instances), "edit_source": str(src.resolve()), "edits": history,
                     "stage1_nfe_source": done1.get("nfe")})
     s.times["stage2"] = time.perf_counter() - s.t_start
-    metrics = finish(s, metrics, r2.textures, r2.painted, ks=set(p.edited))
+    # The PBR maps of the repainted instances (and of any the source has none for) are made again; the others
+    # are the source's.
+    redo = [k for k in range(len(s.scene)) if k in p.edited or k not in src_run.pbr_instances]
+    maps = pbr_maps(s, r2.textures, redo, base=src_run.pbr)
+    metrics = finish(s, metrics, r2.textures, r2.painted, ks=set(p.edited), pbr=maps, pbr_ks=set(redo))
     run.log(f"edit finished in {metrics['time_s']['total']:.1f} s")
     return metrics
 

@@ -127,7 +127,7 @@ COLUMNS = [("run", "run"), ("model", "model"), ("real_weights", "real weights"),
            ("coverage_final", "coverage"), ("novel_view_unpainted", "unpainted"),
            ("consistency_rmse", "consistency RMSE"), ("seam_score", "seam"),
            ("clip_score", "CLIP"), ("aesthetic_score", "AS"), ("time_min", "time (min)"), ("nfe", "NFE"),
-           ("edited", "edited")]
+           ("pbr", "PBR"), ("roughness", "roughness"), ("metallic", "metallic"), ("edited", "edited")]
 
 
 def evaluate(roots: list[str | Path], device: str = "cpu", learned: LearnedScores | None = None) -> dict:
@@ -140,7 +140,7 @@ def evaluate(roots: list[str | Path], device: str = "cpu", learned: LearnedScore
         m.update(learned.score(imgs.cpu().numpy(), run.cfg.prompt))
         saved = run.metrics
         t = saved.get("time_s", {}).get("total")
-        rows.append({"run": str(root), "prompt": run.cfg.prompt, "model": saved.get("model"),
+        rows.append({**_materials(saved), "run": str(root), "prompt": run.cfg.prompt, "model": saved.get("model"),
                      "real_weights": saved.get("real_weights"), "time_min": t / 60 if t is not None else None,
                      "nfe": saved.get("nfe"), **m, "edited": ", ".join(saved.get("edited", [])),
                      "edit_source": saved.get("edit_source"),
@@ -152,6 +152,18 @@ def evaluate(roots: list[str | Path], device: str = "cpu", learned: LearnedScore
     if learned.aesthetic is None:
         unavailable["aesthetic_score"] = learned.aesthetic_reason
     return {"runs": rows, "unavailable": unavailable}
+
+
+def _materials(saved: dict) -> dict:
+    """The run's PBR figures from its metrics.json: the estimator, each instance's mean roughness and metallic
+    ("materials") and their means over the instances; {} for a run without PBR maps."""
+    pbr = saved.get("pbr") if isinstance(saved.get("pbr"), dict) else None
+    per = pbr.get("instances") if pbr and isinstance(pbr.get("instances"), dict) else {}
+    if not per:
+        return {}
+    rows = {n: v for n, v in per.items() if isinstance(v, dict)}
+    mean = {k: sum(float(v.get(k, 0.0)) for v in rows.values()) / max(len(rows), 1) for k in ("roughness", "metallic")}
+    return {"pbr": str(pbr.get("estimator", "")), **mean, "materials": rows}
 
 
 def markdown_table(result: dict) -> str:
@@ -167,6 +179,12 @@ def markdown_table(result: dict) -> str:
     lines = ["| " + " | ".join(h for _, h in COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     for r in result["runs"]:
         lines.append("| " + " | ".join(fmt(k, r.get(k)) for k, _ in COLUMNS) + " |")
+    for r in result["runs"]:
+        if r.get("materials"):
+            lines += [f"\n{r['run']}: mean roughness and metallic per instance ({r['pbr']} estimator)\n",
+                      "| instance | roughness | metallic |", "|---|---|---|"]
+            lines += [f"| {n} | {v.get('roughness', 0.0):.3f} | {v.get('metallic', 0.0):.3f} |"
+                      for n, v in r["materials"].items()]
     for k, why in result["unavailable"].items():
         lines.append(f"\n{dict(COLUMNS)[k]}: unavailable here: {why}.")
     lines.append("\nseam: mean colour jump across chart borders / inside charts in the novel views (1 = seamless); "

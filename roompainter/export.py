@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import io
 import json
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -25,6 +26,35 @@ from .scene.model import Scene
 
 def texture_images(scene: Scene, tex: TextureSet) -> list[np.ndarray | None]:
     return [to_uint8(tex.view(k).cpu().numpy()) if tex.sizes[k] else None for k in range(len(scene))]
+
+
+@dataclass
+class Material:
+    """What the GLB's material of one instance holds: the base colour image (T, T, 3) uint8 and, where the PBR
+    step ran, the metallic-roughness image (T, T, 3) uint8 in glTF's packing (roughness in G, metallic in B,
+    R unused at 255)."""
+
+    base: np.ndarray
+    metallic_roughness: np.ndarray | None = None
+
+
+def materials(scene: Scene, tex: TextureSet, pbr: TextureSet | None = None, base_color: str = "albedo"
+              ) -> list[Material | None]:
+    """Per instance (None without an atlas): the painted texture as the base colour, or with `pbr` (5 channels)
+    the albedo where `base_color` is "albedo", and the packed metallic-roughness image."""
+    out: list[Material | None] = []
+    for k in range(len(scene)):
+        if not tex.sizes[k]:
+            out.append(None)
+            continue
+        if pbr is None:
+            out.append(Material(to_uint8(tex.view(k).cpu().numpy())))
+            continue
+        m = to_uint8(pbr.view(k).cpu().numpy())
+        base = m[..., :3] if base_color == "albedo" else to_uint8(tex.view(k).cpu().numpy())
+        mr = np.stack([np.full_like(m[..., 3], 255), m[..., 3], m[..., 4]], -1)
+        out.append(Material(np.ascontiguousarray(base), mr))
+    return out
 
 
 def _shading_arrays(inst) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -57,25 +87,31 @@ def _set_buffer_targets(tree: dict) -> None:
                     views[bv]["target"] = target
 
 
-def export_glb(path: Path, scene: Scene, tex: TextureSet) -> None:
+def export_glb(path: Path, scene: Scene, tex: TextureSet, pbr: TextureSet | None = None,
+               base_color: str = "albedo") -> None:
     """textured.glb: for a glTF input, the user's own file with the painted textures (export_gltf); for other
     inputs, one node, mesh, material and embedded PNG texture per instance, with NORMAL, the node keeping the
-    instance's name (glTF names are JSON strings, so any text is safe there)."""
+    instance's name (glTF names are JSON strings, so any text is safe there). With `pbr` (the PBR step's maps)
+    each material is pbrMetallicRoughness with a metallicRoughnessTexture and factors 1 (`materials`); without,
+    a matte dielectric (metallic 0, roughness 1) as before."""
     import trimesh
     from PIL import Image
 
     from .export_gltf import export_like_source
 
-    if export_like_source(path, scene, tex):
+    mats = materials(scene, tex, pbr, base_color)
+    if export_like_source(path, scene, mats):
         return
 
     out = trimesh.Scene()
-    for k, (inst, img) in enumerate(zip(scene.instances, texture_images(scene, tex))):
-        if img is None:
+    for k, (inst, m) in enumerate(zip(scene.instances, mats)):
+        if m is None:
             continue
+        mr = {} if m.metallic_roughness is None else {
+            "metallicRoughnessTexture": Image.fromarray(m.metallic_roughness), "metallicFactor": 1.0}
         mat = trimesh.visual.material.PBRMaterial(name=f"{slug(inst.name)}_material",
-                                                  baseColorTexture=Image.fromarray(img), metallicFactor=0.0,
-                                                  roughnessFactor=1.0)
+                                                  baseColorTexture=Image.fromarray(m.base),
+                                                  **{"metallicFactor": 0.0, "roughnessFactor": 1.0, **mr})
         v, f, n, uv = _shading_arrays(inst)
         vis = trimesh.visual.TextureVisuals(uv=uv.astype(np.float64), material=mat)
         mesh = trimesh.Trimesh(v, f, vertex_normals=n, visual=vis, process=False)
@@ -92,9 +128,12 @@ def to_source_frame(v: np.ndarray, scene: Scene) -> np.ndarray:
     return v / scene.scale if scene.scale != 1.0 else v
 
 
-def export_obj(path: Path, scene: Scene, tex: TextureSet) -> None:
+def export_obj(path: Path, scene: Scene, tex: TextureSet, pbr: TextureSet | None = None) -> None:
     """textured.obj + textured.mtl, in the input's own frame and units (to_source_frame); textures go to
-    textures/ beside them (written by the pipeline)."""
+    textures/ beside them (written by the pipeline). With `pbr` each material also gets the PBR extension's
+    Pr/Pm (the instance's mean roughness and metallic) and map_Pr/map_Pm (textures/roughness/, metallic/);
+    map_Kd stays the painted texture."""
+    from . import runs
 
     obj, mtl = io.StringIO(), io.StringIO()
     obj.write(f"# RoomPainter export: {len(scene)} instances\nmtllib {path.with_suffix('.mtl').name}\n")
@@ -103,7 +142,12 @@ def export_obj(path: Path, scene: Scene, tex: TextureSet) -> None:
         if not tex.sizes[k]:
             continue
         name = f"{k:03d}_{slug(inst.name)}"
-        mtl.write(f"newmtl {name}\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd textures/{name}.png\n\n")
+        mtl.write(f"newmtl {name}\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd textures/{name}.png\n")
+        if pbr is not None:
+            rm = pbr.view(k)[..., 3:5].reshape(-1, 2).mean(0).tolist()
+            mtl.write(f"Pr {rm[0]:.4f}\nPm {rm[1]:.4f}\nmap_Pr {runs.ROUGHNESS}/{name}.png\n"
+                      f"map_Pm {runs.METALLIC}/{name}.png\n")
+        mtl.write("\n")
         # The name goes on one line of its own: control characters and line breaks could start directives.
         obj.write(f"o {text_safe(inst.name)}\nusemtl {name}\n")
         np.savetxt(obj, to_source_frame(inst.vertices, scene), fmt="v %.6f %.6f %.6f")
@@ -219,14 +263,14 @@ def render_previews(scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: C
 
 
 def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: Config, rast,
-               title_note: str = "") -> dict:
+               title_note: str = "", pbr: TextureSet | None = None) -> dict:
     """Write textured.glb, textured.obj/.mtl (and front3d.json for a 3D-FRONT room) and previews/; returns the
     preview metrics. `title_note` ends the contact sheet's title (what model made it, where it has no real
-    weights)."""
+    weights); `pbr`: the PBR step's maps (5 channels), for the materials."""
     from . import runs      # the run folder's layout is runs.py's
 
-    export_glb(root / runs.GLB, scene, tex)
-    export_obj(root / runs.OBJ, scene, tex)
+    export_glb(root / runs.GLB, scene, tex, pbr, cfg.export.base_color)
+    export_obj(root / runs.OBJ, scene, tex, pbr)
     export_front3d(root / runs.FRONT3D, scene)
     export_vertex_maps(root / runs.VERTEX_MAP, scene)
     cams, seen = preview_cameras(scene, cfg, cfg.render.preview_res, cfg.render.previews, rast=rast)

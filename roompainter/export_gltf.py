@@ -1,6 +1,6 @@
 """The user's own glTF back, painted: textured.glb written from the input file's tree, not rebuilt.
 
-    export_like_source(Path("runs/x/textured.glb"), scene, textures)   # False where the scene has no glTF source
+    export_like_source(Path("runs/x/textured.glb"), scene, export.materials(scene, textures))  # False: no glTF
 
 Everything of the input is kept: node names, hierarchy and transforms (meshes stay in their local
 coordinates), cameras, lights, extras, and every material property but the base colour (normal, occlusion
@@ -26,7 +26,6 @@ from pathlib import Path
 import numpy as np
 
 from .files import atomic_write, slug
-from .render.texturing import TextureSet
 from .scene.gltf import GltfFile, accessor, read_gltf
 from .scene.model import Scene
 
@@ -121,11 +120,10 @@ def _png(img: np.ndarray) -> bytes:
     return buf.getvalue()
 
 
-def export_like_source(path: Path, scene: Scene, tex: TextureSet) -> bool:
-    """Write `path` (GLB) as the scene's source file with the painted textures (see the module docstring).
+def export_like_source(path: Path, scene: Scene, mats: list) -> bool:
+    """Write `path` (GLB) as the scene's source file with the painted materials (export.materials: per instance
+    its base colour image and, where the PBR step ran, its metallic-roughness image; see the module docstring).
     Returns False, writing nothing, where the scene did not come from a glTF file (has_gltf_source)."""
-    from .export import texture_images
-
     if not has_gltf_source(scene):
         return False
     g = read_gltf(Path(scene.source))
@@ -134,10 +132,11 @@ def export_like_source(path: Path, scene: Scene, tex: TextureSet) -> bool:
     nodes = w.tree["nodes"]
     owner: dict[int, int] = {}          # mesh index -> the node whose copy it is
     materials: dict[tuple, int] = {}
-    for k, (inst, img) in enumerate(zip(scene.instances, texture_images(scene, tex))):
-        if img is None or not inst.sources:
+    for k, (inst, m) in enumerate(zip(scene.instances, mats)):
+        if m is None or not inst.sources:
             continue
-        tex_index = w.texture(_png(img))
+        tex_index = w.texture(_png(m.base))
+        mr_index = None if m.metallic_roughness is None else w.texture(_png(m.metallic_roughness))
         for r in inst.sources:
             mi = nodes[r.node]["mesh"]
             if owner.setdefault(mi, r.node) != r.node:        # a mesh two nodes share: each gets its own
@@ -156,7 +155,7 @@ def export_like_source(path: Path, scene: Scene, tex: TextureSet) -> bool:
                 uv_set = _rewrite(w, g, prim, inst, r)
             key = (k, prim.get("material"), uv_set)
             if key not in materials:
-                materials[key] = _material(w, g, prim.get("material"), k, inst.name, tex_index, uv_set)
+                materials[key] = _material(w, g, prim.get("material"), k, inst.name, tex_index, uv_set, mr_index)
             prim["material"] = materials[key]
     atomic_write(path, w.glb())
     return True
@@ -197,10 +196,12 @@ def _rewrite(w: _Writer, g: GltfFile, prim: dict, inst, r) -> int:
     return _add_uv(w, prim, np.stack([uv[:, 0], 1.0 - uv[:, 1]], 1))
 
 
-def _material(w: _Writer, g: GltfFile, index: int | None, k: int, name: str, tex_index: int, uv_set: int) -> int:
+def _material(w: _Writer, g: GltfFile, index: int | None, k: int, name: str, tex_index: int, uv_set: int,
+              mr_index: int | None = None) -> int:
     """A copy of material `index` (a plain one where the primitive had none) whose base colour is instance k's
-    painted texture; everything else of it is kept. Its extras name the instance (`roompainter_instance`: k),
-    which is how `roompainter serve` tells the instances apart in a file whose node names are the user's."""
+    painted texture (or its albedo) and, with `mr_index`, whose metallic-roughness is the PBR step's (factors
+    1); everything else of it is kept. Its extras name the instance (`roompainter_instance`: k), which is how
+    `roompainter serve` tells the instances apart in a file whose node names are the user's."""
     orig = g.tree["materials"][index] if index is not None else {}
     mat = copy.deepcopy(orig)
     mat["name"] = f"{orig.get('name') or slug(name)}_painted"
@@ -210,5 +211,8 @@ def _material(w: _Writer, g: GltfFile, index: int | None, k: int, name: str, tex
     pbr["baseColorTexture"] = {"index": tex_index, "texCoord": uv_set}
     if "baseColorFactor" in pbr:     # the painting is the colour: keep only the alpha
         pbr["baseColorFactor"] = [1.0, 1.0, 1.0, float(pbr["baseColorFactor"][3])]
+    if mr_index is not None:         # the estimate is the material: its factors would scale it
+        pbr.update(metallicRoughnessTexture={"index": mr_index, "texCoord": uv_set}, metallicFactor=1.0,
+                   roughnessFactor=1.0)
     mat.get("extensions", {}).pop("KHR_materials_pbrSpecularGlossiness", None)
     return w._append("materials", mat)

@@ -4,9 +4,11 @@
     metrics = run(plan(cfg, options))              # the same, from a plan (what the CLI and batch do)
 
 Stage 1 (MVIS) paints the whole room from the global rig; stage 2 (MVRS, `repaint_instances`) repaints
-instances from their own rigs, starting from a base texture; the finish writes the textures, exports, previews
-and the metrics. A paint runs all three; an edit (editing.py) copies stage 1 and the untouched instances of
-its source and runs the same stage 2 and finish on the instances it repaints.
+instances from their own rigs, starting from a base texture; the PBR step (`pbr_maps`, beyond the paper)
+estimates albedo, roughness and metallic in the final views and merges them into each atlas; the finish writes
+the textures, exports, previews and the metrics. A paint runs them all; an edit (editing.py) copies stage 1 and
+the untouched instances of its source and runs the same stage 2, PBR step and finish on the instances it
+repaints.
 
 Every finished stage and instance is written atomically into the run folder (runs.py), with its own random
 stream (seeded from the seed, the stage and the instance), so a rerun skips finished work and ends with
@@ -47,12 +49,21 @@ def random_stream(device: torch.device, seed: int, *salt: int) -> torch.Generato
 
 def texture_pngs(folder, scene: Scene, tex: TextureSet, ks=None) -> None:
     """One PNG per instance in `ks` (default all; row 0 = top of the texture = v 1, as glTF expects with
-    v' = 1 - v)."""
+    v' = 1 - v): RGB for 3 channels, grey for 1."""
     from .imaging import save_png
 
     for k, inst in enumerate(scene.instances):
         if tex.sizes[k] and (ks is None or k in ks):
-            save_png(folder / f"{runs.texture_name(k, inst.name)}.png", tex.view(k).cpu().numpy())
+            img = tex.view(k).cpu().numpy()
+            save_png(folder / f"{runs.texture_name(k, inst.name)}.png", img[..., 0] if img.shape[-1] == 1 else img)
+
+
+def pbr_pngs(root, scene: Scene, maps: TextureSet, ks=None) -> None:
+    """textures/albedo/, roughness/ and metallic/: one PNG per instance in `ks` (default all) from 5-channel maps."""
+    from pathlib import Path
+
+    for rel, chans in zip(runs.PBR_MAPS, (slice(0, 3), slice(3, 4), slice(4, 5))):
+        texture_pngs(Path(root) / rel, scene, TextureSet(maps.sizes, maps.data[:, chans]), ks)
 
 
 @dataclass
@@ -108,6 +119,7 @@ class Session:
     times: dict = field(default_factory=dict)
     breakdown: dict = field(default_factory=dict)     # stage -> timing.breakdown
     integrated: dict = field(default_factory=dict)    # "mvis"/"mvrs" -> the timesteps that integrated
+    estimator: object = None     # the PBR estimator, loaded when the PBR step first needs it
 
     @property
     def cfg(self) -> Config:
@@ -297,6 +309,88 @@ def _eta(t0: float, worked: int, left: int) -> float | None:
     return (time.perf_counter() - t0) / worked * left if worked and left > 0 else None
 
 
+# -- the PBR step ------------------------------------------------------------------------------------------
+def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None = None) -> TextureSet | None:
+    """The PBR step of the instances `ks`: each instance's final views through the estimator, merged into its
+    atlas (intrinsics/bake.py), resuming from the run folder (pbr/<k>_<name>.npz per finished instance).
+
+    The final views are the final texture rendered into the instance's stage-2 rig (the instance alone, as
+    stage 2 painted it); a run without stage 2 (--no-mvrs) takes the stage-1 (global) rig for all of them.
+    `base` (5 channels): the maps of the other instances (an edit's source); default zeros. Returns the maps of
+    every instance, or None where the plan's estimator is none.
+    """
+    from .intrinsics.bake import CHANNELS, bake
+    from .intrinsics.estimators import load_estimator
+    from .progress import Progress
+    from .sampling.mvrs import instance_views
+    from .sampling.views import prepare
+
+    resolved = s.plan.pbr
+    if resolved is None or resolved.name == "none":
+        return None
+    run, cfg, sc, scene = s.run, s.cfg, s.sc, s.scene
+    dev = sc.denoiser.device
+    maps = base.clone().to(dev) if base is not None else TextureSet.zeros(sc.sizes, CHANNELS, dev)
+    offs = maps.offsets
+    t0, clock0, done_before = time.perf_counter(), CLOCK.snapshot(), 0.0
+    todo = []
+    for k in ks:
+        if not sc.sizes[k]:
+            continue
+        z = run.load_pbr(k, scene.instances[k].name, offs[k + 1] - offs[k])
+        if z is None:
+            todo.append(k)
+            continue
+        maps.data[offs[k]:offs[k + 1]] = torch.from_numpy(z["maps"]).to(dev).float() / 255
+        done_before += float(z["time_s"])
+    if todo and s.estimator is None:
+        p = cfg.pbr
+        s.estimator = load_estimator(resolved.name, dev, s.models.dtype, p.steps, p.ensemble, p.processing_res,
+                                     p.batch, cfg.seed)
+        run.log(f"PBR estimator {resolved.name}" + (f" ({resolved.why})" if resolved.why else ""))
+    if todo and not cfg.sampler.use_mvrs:             # no stage-2 rigs: the stage-1 views, all at once
+        from .cameras import global_rig
+
+        groups = [(todo, prepare(global_rig(scene, cfg.rigs, sc.res), sc.rast, sc.maps, sc.sizes, cfg.texture,
+                                 [], paint_instances=set(todo)))]
+    else:
+        groups = [([k], None) for k in todo]
+    prog = Progress(len(todo), "PBR maps", "inst", s.plan.quiet)
+    for group, views in groups:
+        ti = time.perf_counter()
+        if views is None:
+            views = instance_views(scene, group[0], cfg, sc.res, sc.rast, sc.maps, sc.sizes)
+        run.progress("pbr", elapsed=time.perf_counter() - s.t_start,
+                     latest=f"PBR maps of {scene.instances[group[0]].name}")
+        baked, _ = bake(views, tex, s.estimator, cfg, sc.valid)
+        dt = (time.perf_counter() - ti) / len(group)
+        for k in group:
+            sl = slice(offs[k], offs[k + 1])
+            maps.data[sl] = baked.data[sl]
+            u8 = (maps.data[sl].clamp(0, 1) * 255 + 0.5).to(torch.uint8).cpu().numpy()
+            run.save_pbr(k, scene.instances[k].name, maps=u8, time_s=dt, views=len(views.rig))
+            maps.data[sl] = torch.from_numpy(u8).to(dev).float() / 255      # as saved, so a resume is the same
+            prog.update(f"{scene.instances[k].name} PBR maps in {dt:.1f} s")
+    prog.close()
+    s.times["pbr"] = time.perf_counter() - t0 + done_before
+    s.breakdown["pbr"] = breakdown(clock0, CLOCK.snapshot(), time.perf_counter() - t0)
+    return maps
+
+
+def pbr_summary(s: Session, maps: TextureSet) -> dict:
+    """metrics.json's "pbr": the estimator, the step's time and each instance's mean roughness and metallic over
+    its valid texels."""
+    valid, offs = s.sc.valid, maps.offsets
+    per = {}
+    for k, inst in enumerate(s.scene.instances):
+        sel = valid[offs[k]:offs[k + 1]]
+        if maps.sizes[k] and sel.any():
+            part = maps.data[offs[k]:offs[k + 1]][sel]
+            per[inst.name] = {"roughness": float(part[:, 3].mean()), "metallic": float(part[:, 4].mean())}
+    return {"estimator": s.plan.pbr.name, "why": s.plan.pbr.why, "base_color": s.cfg.export.base_color,
+            "time_s": s.times.get("pbr", 0.0), "instances": per}
+
+
 # -- the finish --------------------------------------------------------------------------------------------
 def run_header(s: Session) -> dict:
     """The metrics keys every finished run starts with: what ran, with which model and settings."""
@@ -308,9 +402,10 @@ def run_header(s: Session) -> dict:
 
 
 def finish(s: Session, metrics: dict, tex: TextureSet, painted: torch.Tensor, ks=None, exports: bool = True,
-           lines: bool = False) -> dict:
-    """Write the final textures of `ks` (default all), the exports and previews (unless `exports` is off),
-    and the metrics file (`metrics` plus NFE, coverage, memory and times), which marks the run finished."""
+           lines: bool = False, pbr: TextureSet | None = None, pbr_ks=None) -> dict:
+    """Write the final textures of `ks` (default all) and their PBR maps (where `pbr` is given), the exports and
+    previews (unless `exports` is off), and the metrics file (`metrics` plus NFE, coverage, memory and times),
+    which marks the run finished. `pbr_ks`: the instances whose map PNGs to write (default `ks`)."""
     from .export import export_all
     from .metrics import coverage, peak_memory
 
@@ -321,11 +416,14 @@ def finish(s: Session, metrics: dict, tex: TextureSet, painted: torch.Tensor, ks
     # Per instance, whether the atlas is the mesh's own UVs or xatlas's, and why (atlas.check_uvs).
     metrics["uvs"] = {i.name: i.uvs for i in s.scene.instances if i.uvs is not None}
     texture_pngs(run.path(runs.TEXTURES), s.scene, tex, ks)
+    if pbr is not None:
+        pbr_pngs(run.root, s.scene, pbr, ks if pbr_ks is None else pbr_ks)
+        metrics["pbr"] = pbr_summary(s, pbr)
     if exports:
         if lines:
             log.info("exports and previews")
         run.progress("exports", elapsed=time.perf_counter() - s.t_start, latest="writing the exports and previews")
-        metrics.update(export_all(run.root, s.scene, tex, painted, s.cfg, sc.rast, s.note))
+        metrics.update(export_all(run.root, s.scene, tex, painted, s.cfg, sc.rast, s.note, pbr))
     metrics["peak_mem_bytes"] = peak_memory(sc.denoiser.device)
     s.breakdown["finish"] = breakdown(clock0, CLOCK.snapshot(), time.perf_counter() - t0)
     # Seconds per part and stage (this process's work: a resumed run's earlier instances are not in stage2).
@@ -336,6 +434,8 @@ def finish(s: Session, metrics: dict, tex: TextureSet, painted: torch.Tensor, ks
     total = time.perf_counter() - s.t_start
     metrics["time_s"] = {"total": total, "stage1": s.times.get("stage1", 0.0), "stage2": s.times.get("stage2", 0.0),
                          "instances": s.times.get("instances", {})}
+    if "pbr" in s.times:
+        metrics["time_s"]["pbr"] = s.times["pbr"]
     run.write_metrics(metrics)
     run.progress("done", elapsed=total, latest="finished")
     return metrics
@@ -373,6 +473,8 @@ def _paint(s: Session, p: Plan, progress: bool, lines: bool) -> dict:
     o = p.options
     run_folder = s.run
     run_folder.log(f"scene {p.scene.source}: {len(p.scene)} instances, {p.scene.triangles} triangles")
+    if p.pbr.why:
+        run_folder.log(f"PBR: {p.pbr.why}")
     if p.applied:
         run_folder.log("the model's profile: " + ", ".join(f"{k}={v}" for k, v in p.applied.items())
                        + " (--set them to choose others)")
@@ -389,11 +491,17 @@ def _paint(s: Session, p: Plan, progress: bool, lines: bool) -> dict:
         metrics["instances"] = r2.rows
         metrics["consistency_rmse_stage2"] = float(sum(r["consistency_rmse"] for r in r2.rows)
                                                    / max(len(r2.rows), 1))
-    metrics = finish(s, metrics, final_tex, final_painted, exports=not o.stage1_only, lines=lines)
+    maps = None
+    if not o.stage1_only:
+        if lines and p.pbr.name != "none":
+            log.info("PBR maps (%s)", p.pbr.name)
+        maps = pbr_maps(s, final_tex, list(range(len(s.scene))))
+    metrics = finish(s, metrics, final_tex, final_painted, exports=not o.stage1_only, lines=lines, pbr=maps)
     run_folder.log(f"finished in {metrics['time_s']['total']:.1f} s")
     if banner(s.models):
         print(banner(s.models), file=sys.stderr)
     return metrics
 
 
-__all__ = ["RunOptions", "paint", "run", "plan", "repaint_instances", "finish", "random_stream", "sampling_context"]
+__all__ = ["RunOptions", "paint", "run", "plan", "repaint_instances", "pbr_maps", "finish", "random_stream",
+           "sampling_context"]

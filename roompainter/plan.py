@@ -59,7 +59,8 @@ class EditOptions:
 
 
 # Config keys that say what a run is (its text, seed, model), not how the paper's method runs.
-NOT_METHOD = ("prompt", "seed", "instance_prompts", "model")
+# The PBR step and the export's material choice come after the method's painting and change none of it.
+NOT_METHOD = ("prompt", "seed", "instance_prompts", "model", "pbr", "export")
 
 
 @dataclass
@@ -85,6 +86,7 @@ class Plan:
     guidance_from: str = "config"    # "model" where the profile gave the guidance pair
     source_metrics: dict | None = None   # an edit: the edited run's metrics
     edited: list[int] = field(default_factory=list)   # an edit: the instances it repaints
+    pbr: object = None               # the PBR estimator it runs (intrinsics.estimators.Resolved)
 
     @property
     def stage1_only(self) -> bool:
@@ -113,7 +115,8 @@ class Plan:
                 "profile": {"source": self.profile_source, "applied": self.applied},
                 "device": str(self.device), "out": str(self.out), "fingerprint": self.fingerprint,
                 "res": self.res, "config": self.cfg.to_dict(), "differs_from_paper": self.differs_from_paper(),
-                "fixes": FIXES, "views": self.views, "nfe": self.nfe, "estimate": est}
+                "fixes": FIXES, "views": self.views, "nfe": self.nfe, "estimate": est,
+                "pbr": {"estimator": self.pbr.name, "why": self.pbr.why}}
 
 
 # The departures from the paper that fix or settle it, for every model (README "Where RoomPainter differs from
@@ -246,6 +249,16 @@ def _steps_run(cfg: Config, strength: float = 1.0) -> int:
     return max(sum(t <= strength * cfg.sampler.train_timesteps for t in ts), 1)
 
 
+def _pbr(cfg: Config, model: str, exports: bool = True):
+    """The PBR estimator the run uses (`pbr.estimator` resolved; a run without exports makes no maps)."""
+    from .diffusion.models import demo_trained
+    from .intrinsics.estimators import Resolved, resolve_estimator
+
+    if not exports:
+        return Resolved("none", "stage 1 only: no exports, so no PBR maps")
+    return resolve_estimator(cfg.pbr.estimator, model, demo_trained(model))
+
+
 # -- the plan ---------------------------------------------------------------------------------------------
 def plan(cfg: Config | None, options: RunOptions | EditOptions, models=None) -> Plan:
     """The plan of a paint (`cfg` and RunOptions) or of an edit (EditOptions; the config is the edited run's,
@@ -304,7 +317,8 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     nfe = 2 * _steps_run(cfg) * sum(views.values())
     meta = {"scene": _absolute(o.scene), "room": o.room, "future_dir": _absolute(o.future_dir)}
     return Plan("paint", cfg, o, device, cfg.model.name, prof.resolved, prof.source, applied, Path(o.out), fp, meta,
-                scene, res, views, nfe, "model" if "sampler.guidance_start" in applied else "config")
+                scene, res, views, nfe, "model" if "sampler.guidance_start" in applied else "config",
+                pbr=_pbr(cfg, prof.resolved, exports=not o.stage1_only))
 
 
 def edit_fingerprint_key(src: Path, o: EditOptions) -> dict:
@@ -364,7 +378,7 @@ def _plan_edit(o: EditOptions, models) -> Plan:
     guidance_from = src_metrics.get("guidance", {}).get("from", "config") \
         if isinstance(src_metrics.get("guidance"), dict) else "config"
     return Plan("edit", cfg, o, device, cfg.model.name, prof.resolved, None, {}, out, fp, run_meta, scene, res,
-                views, nfe, guidance_from, src_metrics, edited)
+                views, nfe, guidance_from, src_metrics, edited, _pbr(cfg, prof.resolved))
 
 
 def _default_edit_out(root: Path, fp: str) -> Path:

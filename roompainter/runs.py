@@ -5,7 +5,9 @@ Every other module reaches a run's files through here; none spells their names.
     config.json  run.json  metrics.json  log.txt  progress.json  contact.png
     stage1/      textures/*.png, painted.npz, views/view_XX.png, contact.png, done.json
     instances/   <k>_<name>.npz (one per repainted instance, with its contact sheet <k>_<name>.png)
-    textures/    *.png, the final texture of every instance
+    textures/    *.png, the final texture of every instance; where the PBR step ran, albedo/, roughness/ and
+                 metallic/ beside them (one PNG per instance each)
+    pbr/         <k>_<name>.npz (one per instance whose PBR maps are done: the step resumes from them)
     textured.glb  textured.obj  textured.mtl  previews/  (an edit's default home: edits/<n>/)
 
 `run.json` is written first and carries the run's fingerprint (what makes two runs the same); every finished
@@ -35,6 +37,9 @@ STAGE1_DONE, STAGE1_PAINTED, STAGE1_TEXTURES, STAGE1_VIEWS = ("stage1/done.json"
 INSTANCES, TEXTURES, PREVIEWS, EDITS = "instances", "textures", "previews", "edits"
 GLB, OBJ, MTL, FRONT3D, VERTEX_MAP = "textured.glb", "textured.obj", "textured.mtl", "front3d.json", "vertex_map.npz"
 CAMERAS = "previews/cameras.json"
+PBR = "pbr"
+ALBEDO, ROUGHNESS, METALLIC = "textures/albedo", "textures/roughness", "textures/metallic"
+PBR_MAPS = (ALBEDO, ROUGHNESS, METALLIC)
 LOCK = ".lock"          # held (flock) by the one process that writes the run; the kernel lets go when it dies
 TOOL = "roompainter"    # run.json's "tool": this folder's run.json was written by RoomPainter
 
@@ -42,10 +47,13 @@ TOOL = "roompainter"    # run.json's "tool": this folder's run.json was written 
 RUN_OUTPUTS = (CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT, GLB, OBJ, MTL, FRONT3D, VERTEX_MAP,
                STAGE1_DONE, STAGE1_PAINTED, "stage1/contact.png", "stage1/textures/*.png", "stage1/views/view*.png",
                "instances/*.npz", "instances/*.png", "textures/*.png", "previews/preview*.png",
-               "previews/contact.png", CAMERAS)
-RUN_FOLDERS = ("", STAGE1, STAGE1_TEXTURES, STAGE1_VIEWS, INSTANCES, TEXTURES, PREVIEWS)
+               "previews/contact.png", CAMERAS, "pbr/*.npz", *(f"{m}/*.png" for m in PBR_MAPS))
+RUN_FOLDERS = ("", STAGE1, STAGE1_TEXTURES, STAGE1_VIEWS, INSTANCES, TEXTURES, PREVIEWS, PBR, *PBR_MAPS)
 # The arrays of an instance's stage-2 file (instances/<k>_<name>.npz).
 INSTANCE_KEYS = ("texels", "painted", "time_s", "consistency_rmse", "nfe", "views", "fingerprint")
+# The arrays of an instance's PBR file (pbr/<k>_<name>.npz): maps (T * T, 5) uint8 (albedo RGB, roughness,
+# metallic, x 255), the seconds it took and the views it came from.
+PBR_KEYS = ("maps", "time_s", "views", "fingerprint")
 
 
 def texture_name(k: int, name: str) -> str:
@@ -56,6 +64,11 @@ def texture_name(k: int, name: str) -> str:
 def instance_file(root: str | Path, k: int, name: str) -> Path:
     """Where a run folder keeps instance k's stage-2 result (texels, painted, timings)."""
     return Path(root) / INSTANCES / f"{texture_name(k, name)}.npz"
+
+
+def pbr_file(root: str | Path, k: int, name: str) -> Path:
+    """Where a run folder keeps instance k's PBR maps (PBR_KEYS)."""
+    return Path(root) / PBR / f"{texture_name(k, name)}.npz"
 
 
 def _file(root: str | Path, rel: str, contained: bool = False) -> Path | None:
@@ -336,6 +349,24 @@ class RunFolder:
     def save_instance(self, k: int, name: str, **arrays) -> None:
         atomic_npz(self.instance_path(k, name), **arrays, fingerprint=np.array(self.fp))
 
+    # -- the PBR step --------------------------------------------------------------------------------------
+    def load_pbr(self, k: int, name: str, texels: int) -> dict | None:
+        """Instance k's saved PBR maps when whole, of `texels` texels and made with these settings, else None."""
+        path = pbr_file(self.root, k, name)
+        if not path.exists():
+            return None
+        try:
+            z = read_npz(path, PBR_KEYS)
+            if str(z["fingerprint"]) != self.fp or z["maps"].shape != (texels, 5):
+                raise DamagedFileError(f"{path}: made with other settings")
+        except DamagedFileError as e:
+            self.log(f"instance {name}: PBR maps recomputed: {e}")
+            return None
+        return z
+
+    def save_pbr(self, k: int, name: str, **arrays) -> None:
+        atomic_npz(pbr_file(self.root, k, name), **arrays, fingerprint=np.array(self.fp))
+
     def write_metrics(self, metrics: dict) -> None:
         """metrics.json, the run's last file: it marks the run finished."""
         atomic_write(self.root / METRICS, json.dumps(metrics, indent=2))
@@ -371,6 +402,8 @@ class Run:
     painted: torch.Tensor    # (sum T^2,) bool final painted texels
     painted1: torch.Tensor   # stage 1's
     textures1: object        # stage 1's TextureSet (seam-padded, float)
+    pbr: object = None       # the PBR maps (5 channels) where the run made them, else None
+    pbr_instances: frozenset = frozenset()   # the instances whose maps it holds
 
 
 def load_run(root: str | Path, device: str = "cpu", scene=None) -> Run:
@@ -410,4 +443,24 @@ def load_run(root: str | Path, device: str = "cpu", scene=None) -> Run:
                 raise DamagedFileError(f"{p}: its texels do not match the run's atlas")
             painted[offs[k]:offs[k + 1]] = torch.from_numpy(part)
     dev = torch.device(device)
-    return Run(root, cfg, metrics, meta, scene, tex.to(dev), painted.to(dev), painted1.to(dev), tex1.to(dev))
+    pbr, have = read_pbr(root, scene, tex.sizes)
+    return Run(root, cfg, metrics, meta, scene, tex.to(dev), painted.to(dev), painted1.to(dev), tex1.to(dev),
+               None if pbr is None else pbr.to(dev), frozenset(have))
+
+
+def read_pbr(root: str | Path, scene, sizes: list[int]):
+    """A finished run's PBR maps (pbr/*.npz) as one 5-channel TextureSet (zeros where an instance has none) and
+    the set of instances it has them for; (None, set()) where it has none."""
+    from .render.texturing import TextureSet
+
+    maps = TextureSet.zeros(sizes, 5)
+    offs, have = maps.offsets, set()
+    for k, inst in enumerate(scene.instances):
+        p = pbr_file(root, k, inst.name)
+        if sizes[k] and p.exists():
+            z = read_npz(p, ("maps",))["maps"]
+            if z.shape != (offs[k + 1] - offs[k], 5):
+                raise DamagedFileError(f"{p}: its maps do not match the run's atlas")
+            maps.data[offs[k]:offs[k + 1]] = torch.from_numpy(z).float() / 255
+            have.add(k)
+    return (maps, have) if have else (None, have)

@@ -65,3 +65,17 @@ def pytest_sessionfinish(session, exitstatus):
     if skipped:
         reporter.write_line(f"ROOMPAINTER_FAIL_ON_SKIP: {len(skipped)} tests skipped; failing the run", red=True)
         session.exitstatus = 1
+
+
+@pytest.fixture(scope="module")
+def browser():
+    """A headless Chromium (Debian's, driven by Playwright; nothing downloaded), one per test module."""
+    from playwright.sync_api import sync_playwright
+
+    from test_serve import CHROMIUM, CHROMIUM_ARGS
+
+    assert CHROMIUM, "Debian's chromium is not installed (apt-get install chromium)"
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        yield b
+        b.close()

@@ -184,14 +184,15 @@ def test_exported_glb_passes_the_khronos_validator(tmp_path):
         out.unlink()
 
 
-def paint_nested(tmp_path: Path, steps: int = 3) -> tuple[Path, Path]:
-    """(nested_glb, its run folder) painted with the tiny model at tiny sizes (stage 1, exported)."""
+def paint_nested(tmp_path: Path, steps: int = 3, *extra: str) -> tuple[Path, Path]:
+    """(nested_glb, its run folder) painted with the tiny model at tiny sizes (stage 1, exported); `extra`: more
+    paint arguments."""
     src = nested_glb(tmp_path / "nested.glb")
     run = tmp_path / "run"
     r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "paint", str(src), "--out", str(run),
                         "--model", "tiny", "--res", "64", "--steps", str(steps), "--no-mvrs", "--quiet",
                         "--set", "atlas.max_size=128", "--set", "render.previews=2", "--set",
-                        "render.preview_res=64"], capture_output=True, text=True, timeout=900)
+                        "render.preview_res=64", *extra], capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stderr[-2000:]
     return src, run
 

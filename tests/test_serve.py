@@ -121,17 +121,6 @@ def test_serve_cli_warns_off_localhost_and_refuses_non_runs(tmp_path):
         p.wait(timeout=30)
 
 
-@pytest.fixture(scope="module")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    assert CHROMIUM, "Debian's chromium is not installed (apt-get install chromium)"
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-        yield b
-        b.close()
-
-
 def open_page(browser, url, size):
     page = browser.new_page(viewport={"width": size, "height": size})
     msgs = []

@@ -46,7 +46,8 @@ def _scene_info(args: argparse.Namespace) -> int:
 # Paint flags that set a config key: (argparse dest, dotted key, flag); the flag is recorded as the key's source.
 PAINT_FLAGS = (("prompt", "prompt", "--prompt"), ("seed", "seed", "--seed"), ("model", "model.name", "--model"),
                ("dtype", "model.dtype", "--dtype"), ("res", "render.res", "--res"),
-               ("steps", "sampler.steps", "--steps"), ("backend", "render.backend", "--backend"))
+               ("steps", "sampler.steps", "--steps"), ("backend", "render.backend", "--backend"),
+               ("pbr", "pbr.estimator", "--pbr"))
 PAINT_SWITCHES = (("no_attn", "sampler.attention", "--no-attn"), ("no_mvis", "sampler.use_mvis", "--no-mvis"),
                   ("no_mvrs", "sampler.use_mvrs", "--no-mvrs"))
 
@@ -125,6 +126,7 @@ def dry_run_text(p) -> str:
     t = "unknown" if e["time_s"] is None else f"about {e['time_s'] / 60:.1f} min"
     lines.append(f"NFE {d['nfe']}; peak memory {mem} ({e['dtype']}; {e['memory_here_gib']} GiB here); time {t} "
                  f"({e['time_basis']})")
+    lines.append(f"PBR maps: {d['pbr']['estimator']}" + (f" ({d['pbr']['why']})" if d["pbr"]["why"] else ""))
     lines.append(f"run folder: {d['out']} (nothing written: --dry-run)")
     return "\n".join(lines)
 
@@ -268,6 +270,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--steps", type=positive_int, default=None, help="sampling steps (default 50)")
     p.add_argument("--backend", choices=["gl", "torch"], default=None, help="rasterizer (default gl)")
     p.add_argument("--stage1-only", action="store_true", help="run stage 1 only (no exports)")
+    p.add_argument("--pbr", default=None, metavar="ESTIMATOR",
+                   help="PBR maps after stage 2: auto (default), marigold, demo, none, or a Marigold folder")
     p.add_argument("--no-attn", action="store_true", help="ablation: no related-view attention")
     p.add_argument("--no-mvis", action="store_true", help="ablation: sample views independently, merge at the end")
     p.add_argument("--no-mvrs", action="store_true", help="ablation: stage 1 only, exported like a full run")

@@ -396,6 +396,20 @@ def load_demo(device: torch.device, dtype: torch.dtype) -> Models:
     return m
 
 
+def demo_trained(name: str) -> bool:
+    """Whether model `name` is the demo model or a folder that `python -m roompainter.training` made (its
+    roompainter.json's source is "demo"), read without loading it."""
+    if name == "demo":
+        return True
+    meta = _meta_file(name) if name not in REGISTRY else None
+    if meta is None or not meta.is_file():
+        return False
+    try:
+        return read_meta(meta).get("source") == "demo"
+    except ModelError:
+        return False
+
+
 def weights_note(m: Models) -> str:
     """What a picture made by this model is, for titles: "" for real weights."""
     if m.real_weights:

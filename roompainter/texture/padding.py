@@ -60,12 +60,13 @@ def dilate(color: torch.Tensor, alpha: torch.Tensor, rings: int) -> tuple[torch.
     return c[0].permute(1, 2, 0), a[0, 0]
 
 
-def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tensor, radius: int,
+def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tensor, radius: int | None,
                  instances: set[int] | None = None) -> TextureSet:
     """Seam-pad every atlas.
 
     Texels outside charts (not `valid`) are all filled; valid texels that are not `painted` are filled only
-    within `radius` texels of a painted one (holes further in stay unpainted: stage 2 repaints them).
+    within `radius` texels of a painted one (holes further in stay unpainted: stage 2 repaints them); radius
+    None fills them all.
 
     Args:
         textures: the textures; valid, painted: (sum T^2,) bool.
@@ -84,8 +85,11 @@ def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tenso
             continue
         v = valid[sl].view(s, s)
         filled = push_pull(*dilate(textures.view(k), p.float(), DILATE_RINGS))
-        near = F.max_pool2d(p[None, None].float(), 2 * radius + 1, stride=1, padding=radius)[0, 0] > 0 \
-            if radius > 0 else torch.zeros_like(p)
+        if radius is None:
+            near = torch.ones_like(p)
+        else:
+            near = F.max_pool2d(p[None, None].float(), 2 * radius + 1, stride=1, padding=radius)[0, 0] > 0 \
+                if radius > 0 else torch.zeros_like(p)
         fill = ~p & (~v | near)
         view = out.view(k)
         view[fill] = filled[fill]

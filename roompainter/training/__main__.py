@@ -1,5 +1,10 @@
 import sys
 
-from .train import main
+# `python -m roompainter.training pbr ...` trains the demo PBR estimator; anything else, the demo model.
+if sys.argv[1:2] == ["pbr"]:
+    from .pbr import main
+    sys.exit(main(sys.argv[2:]))
+
+from .train import main  # noqa: E402 - chosen by the first argument
 
 sys.exit(main())

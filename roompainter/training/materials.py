@@ -4,9 +4,10 @@ A material is a function of surface points (world positions in metres and unit n
 paints texels of an atlas (from its texel map) or anything else with positions. Patterns are laid out in a
 plane picked by the normal's dominant axis: floors and ceilings in (x, z), walls along the wall and up.
 
-Each style gives every material class a base colour and a pattern; `category_class` maps an instance's
-category to a class (beds and seats are fabric, lamps metal, everything else wood), and the room frame's
-texels take floor, ceiling or wall by their normal.
+Each style gives every material class a base colour and a pattern, and a roughness and a metallic value
+(STYLE_SURFACES, what the PBR estimator learns); `category_class` maps an instance's category to a class (beds
+and seats are fabric, lamps metal, everything else wood), and the room frame's texels take floor, ceiling or wall
+by their normal.
 """
 from __future__ import annotations
 
@@ -32,6 +33,19 @@ STYLE_MATERIALS: dict[str, dict[str, tuple[tuple[float, float, float], str]]] = 
     "Scandinavian": {"floor": ((0.86, 0.73, 0.55), "planks"), "wall": ((0.70, 0.79, 0.88), "plaster"),
                      "ceiling": ((0.97, 0.97, 0.96), "plaster"), "wood": ((0.93, 0.86, 0.73), "grain"),
                      "fabric": ((0.60, 0.70, 0.60), "weave"), "metal": ((0.80, 0.64, 0.30), "smooth")},
+}
+
+# style -> class -> (roughness, metallic), both in [0, 1] as glTF's metallic-roughness model has them: lacquer
+# and polished brass are glossy, paper, plaster and brick matte; the metal class is metal in every style.
+STYLE_SURFACES: dict[str, dict[str, tuple[float, float]]] = {
+    "Chinese": {"floor": (0.45, 0.0), "wall": (0.9, 0.0), "ceiling": (0.85, 0.0), "wood": (0.2, 0.0),
+                "fabric": (0.7, 0.0), "metal": (0.35, 1.0)},
+    "Japanese": {"floor": (0.9, 0.0), "wall": (0.95, 0.0), "ceiling": (0.6, 0.0), "wood": (0.55, 0.0),
+                 "fabric": (0.85, 0.0), "metal": (0.4, 1.0)},
+    "industrial": {"floor": (0.8, 0.0), "wall": (0.95, 0.0), "ceiling": (0.85, 0.0), "wood": (0.65, 0.0),
+                   "fabric": (0.45, 0.0), "metal": (0.3, 1.0)},
+    "Scandinavian": {"floor": (0.5, 0.0), "wall": (0.9, 0.0), "ceiling": (0.95, 0.0), "wood": (0.6, 0.0),
+                     "fabric": (0.9, 0.0), "metal": (0.2, 1.0)},
 }
 
 _FABRIC = ("bed", "sofa", "armchair", "couch", "ottoman", "cushion", "pillow", "mattress", "bench")
@@ -174,6 +188,11 @@ def shade(style: str, cls: str, pos: torch.Tensor, normal: torch.Tensor, params:
     f = _pattern(pattern, u, v, params)
     col = torch.tensor(base, dtype=pos.dtype, device=pos.device)[None] * f[:, None]
     return col.clamp(0, 1)
+
+
+def surface(style: str, cls: str) -> tuple[float, float]:
+    """A class's (roughness, metallic) in a style."""
+    return STYLE_SURFACES[style][cls]
 
 
 def palette(style: str, cls: str) -> tuple[float, float, float]:

@@ -355,7 +355,7 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
     return tok, ema.eval(), step, stopped
 
 
-def _final_loss(path: Path, last: int = 200) -> float | None:
+def final_loss(path: Path, last: int = 200) -> float | None:
     if not path.exists():
         return None
     rows = [r for r in csv.reader(open(path)) if r]
@@ -386,23 +386,23 @@ def export(out: Path, folder: Path, tok, ema: _Nets, vae, scale: float, record: 
 FIXED = ("seed", "rooms", "res", "decoder_steps", "batch", "prediction", "room_share")
 
 
-def _check_settings(out: Path, p: dict, seed: int) -> None:
-    """Record the folder's FIXED settings on its first run; refuse a rerun that changes any of them."""
+def check_settings(out: Path, want: dict, fixed: tuple[str, ...], markers: tuple[str, ...]) -> None:
+    """Record a training folder's `fixed` settings (`want`) on its first run; refuse a rerun that changes any of
+    them, and a folder that holds training files (`markers`) but no record of their settings."""
     from ..errors import InputError
 
-    want = {"seed": seed, **{k: p[k] for k in FIXED if k != "seed"}}
     f = out / "settings.json"
     if f.exists():
         try:
             had = json.loads(f.read_text())
         except (OSError, UnicodeDecodeError, ValueError):
             raise InputError(f"{f}: damaged; use another --out") from None
-        changed = [k for k in FIXED if k in had and had[k] != want[k]]
+        changed = [k for k in fixed if k in had and had[k] != want[k]]
         if changed:
             raise InputError(f"--out {out}: holds a training run made with other settings ("
                              + ", ".join(f"--{k.replace('_', '-')} {had[k]}, not {want[k]}" for k in changed)
                              + "); use another --out, or the same settings to resume it")
-    elif (out / "data").exists() or (out / "diffusion_ckpt.pt").exists():
+    elif any((out / m).exists() for m in markers):
         raise InputError(f"--out {out}: holds training files of unknown settings (no settings.json); use another "
                          f"--out")
     atomic_write(f, json.dumps(want, indent=2))
@@ -449,7 +449,8 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     p = dict(DEFAULTS, rooms=a.rooms, decoder_steps=a.decoder_steps, steps=a.steps,
              batch=a.batch, res=a.res, ckpt_every=a.ckpt_every, prediction=a.prediction, room_share=a.room_share)
     out = writable_folder(a.out)
-    _check_settings(out, p, a.seed)
+    check_settings(out, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
+                   ("data", "diffusion_ckpt.pt"))
     t0 = time.time()
     deadline = t0 + 60 * a.minutes
     try:
@@ -464,8 +465,8 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
         return 130
     record = {"command": "python -m roompainter.training " + " ".join(argv if argv is not None else sys.argv[1:]),
               "seed": a.seed, "threads": a.threads, "params": p, "views": len(data["prompts"]),
-              "decoder_final_loss": _final_loss(out / "decoder_loss.csv"), "steps_done": step,
-              "final_loss": _final_loss(out / "loss.csv"), "stopped_by_minutes": stopped,
+              "decoder_final_loss": final_loss(out / "decoder_loss.csv"), "steps_done": step,
+              "final_loss": final_loss(out / "loss.csv"), "stopped_by_minutes": stopped,
               "minutes_this_session": (time.time() - t0) / 60, "torch": torch.__version__}
     folder = export(out, Path(a.model_dir) if a.model_dir else out / "model", tok, ema, vae, scale, record)
     _log(f"saved {folder} (steps {step}, final loss {record['final_loss']})" + (

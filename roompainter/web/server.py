@@ -81,7 +81,7 @@ def run_status(root: Path) -> dict:
     changes whenever the run writes a result (the page reloads on it)."""
     complete = is_finished(root, "full", contained=True)
     prog = read_progress(root, contained=True) or {}
-    live = prog.get("stage") in ("stage 1", "stage 2", "exports")
+    live = prog.get("stage") in ("stage 1", "stage 2", "pbr", "exports")
     total = prog.get("instances") if isinstance(prog.get("instances"), int) else None
     if live and isinstance(prog.get("instances_done"), int):
         n = prog["instances_done"]
@@ -98,6 +98,7 @@ def run_status(root: Path) -> dict:
     if not complete:
         msg = {"stage 1": "stage 1 (MVIS): painting the whole room",
                "stage 2": f"stage 2 (MVRS): {n}/{total if total else '?'} instances repainted",
+               "pbr": "PBR maps: albedo, roughness and metallic of the final views",
                "exports": "writing the exports and previews"}[stage]
         if eta is not None:
             msg += f", ETA {eta / 60:.1f} min" if eta >= 90 else f", ETA {eta:.0f} s"
@@ -128,6 +129,9 @@ def run_info(root: Path) -> dict:
     rows_in = metrics.get("instances") if isinstance(metrics.get("instances"), list) else []
     rows = {r.get("name"): r for r in rows_in if isinstance(r, dict)}
     st1 = {k: rel for k, _, rel in textures(root, run_files.STAGE1_TEXTURES)}
+    # The PBR maps, where the run made them (the lit mode shows the GLB's materials, which hold them).
+    maps = {name: {k: rel for k, _, rel in textures(root, folder)}
+            for name, folder in zip(("albedo", "roughness", "metallic"), run_files.PBR_MAPS)}
     insts = []
     names = list(rows)
     for k, sl, rel in textures(root):
@@ -136,6 +140,7 @@ def run_info(root: Path) -> dict:
                       "category": str(row.get("category", "")) if row else "",
                       "kind": str(row.get("kind", "")) if row else "", "texture": rel,
                       "stage1_texture": st1.get(k), "mask": f"api/mask/{k}.png",
+                      **{name: m.get(k) for name, m in maps.items()},
                       "edited": bool(row.get("edited")) if row else False})
     keys = ("consistency_rmse", "coverage_stage1", "coverage_final", "novel_view_unpainted", "nfe", "res", "steps",
             "seed", "device")
@@ -152,7 +157,8 @@ def run_info(root: Path) -> dict:
     return {"title": root.name, "prompt": prompt, "model": model, "real_weights": real, "note": note,
             "metrics": shown, "instances": insts, "cameras": cams, "previews": previews, "sheets": sheets,
             "start_view": _start_view(cams), "glb": run_files.GLB if inside(root, run_files.GLB) else None,
-            "edited": [str(e) for e in edited], "status": run_status(root)}
+            "edited": [str(e) for e in edited], "status": run_status(root),
+            "pbr": any(i["roughness"] for i in insts)}
 
 
 def _start_view(cams: list) -> int:

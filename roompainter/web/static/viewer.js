@@ -1,16 +1,21 @@
-// The RoomPainter run page: the textured room (unlit, textures as painted), orbit and walk cameras, the texture
-// modes (final, stage 1, painted coverage), per-instance visibility, the run's prompt, model, metrics and contact
-// sheets, and live progress while the run paints. Everything comes from the run folder through the server.
+// The RoomPainter run page: the textured room, unlit (textures as painted) or lit (the GLB's own standard
+// materials, with the PBR maps where the run made them, under a room environment light), orbit and walk
+// cameras, the texture modes (final, stage 1, painted coverage), per-instance visibility, the run's prompt,
+// model, metrics and contact sheets, and live progress while the run paints. Everything comes from the run
+// folder through the server.
 //
 // URL parameters: ?view=N starts from preview camera N (default: the preview that sees the most instances,
-// info.start_view), ?ui=0 hides the panel (for screenshots).
-// window.roompainter reports the page's state for tests: {ready, meshes, textures, instances, errors}.
+// info.start_view), ?ui=0 hides the panel (for screenshots), ?lit=1 starts lit.
+// window.roompainter reports the page's state for tests: {ready, meshes, textures, instances, errors, lit,
+// pbrMaterials (meshes shown with a roughness and a metalness map)}.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { PointerLockControls } from 'three/addons/controls/PointerLockControls.js';
 
-const state = window.roompainter = { ready: false, meshes: 0, textures: 0, instances: 0, errors: [] };
+const state = window.roompainter = { ready: false, meshes: 0, textures: 0, instances: 0, errors: [], lit: false,
+  pbrMaterials: 0 };
 window.addEventListener('error', (e) => state.errors.push(String(e.message || e)));
 window.addEventListener('unhandledrejection', (e) => state.errors.push(String(e.reason)));
 
@@ -31,8 +36,9 @@ const camera = new THREE.PerspectiveCamera(70, 1, 0.02, 100);
 const orbit = new OrbitControls(camera, canvas);
 const walk = new PointerLockControls(camera, document.body);
 const keys = new Set();
-let info = null, room = null, stamp = null, mode = 'final';
+let info = null, room = null, stamp = null, mode = 'final', lit = params.get('lit') === '1';
 const perInstance = new Map();      // index -> {meshes: [], final: Texture, stage1, mask}
+let environment = null;             // the lit mode's environment map, made on first use
 const loader = new THREE.TextureLoader();
 
 function asPainted(tex) {
@@ -72,19 +78,45 @@ function setCamera(i) {
   resize();
 }
 
+function setLighting() {
+  // Lit: each mesh's material as the GLB has it (MeshStandardMaterial: base colour, roughness and metalness
+  // maps), lit by a room environment; unlit: the painted texture on a basic material.
+  if (lit && !environment) {
+    const pmrem = new THREE.PMREMGenerator(renderer);
+    environment = pmrem.fromScene(new RoomEnvironment(), 0.04).texture;
+    pmrem.dispose();
+  }
+  scene.environment = lit ? environment : null;
+  renderer.toneMapping = lit ? THREE.ACESFilmicToneMapping : THREE.NoToneMapping;
+  let pbr = 0;
+  for (const inst of perInstance.values()) {
+    for (const m of inst.meshes) {
+      m.material = lit ? m.userData.standard : m.userData.basic;
+      if (lit && m.material.roughnessMap && m.material.metalnessMap) pbr += 1;
+    }
+  }
+  state.lit = lit;
+  state.pbrMaterials = pbr;
+}
+
 async function applyMode() {
   for (const [k, inst] of perInstance) {
     let tex = inst.final;
     const meta = info.instances.find((x) => x.index === k);
-    if (mode === 'stage1' && meta && meta.stage1_texture) {
+    if (mode === 'final' && info.pbr && meta && meta.texture) {
+      // The GLB's base colour is the albedo where the run made PBR maps: unlit shows the painting itself.
+      inst.painted = inst.painted || await loadTexture(`files/${meta.texture}`);
+      tex = inst.painted;
+    } else if (mode === 'stage1' && meta && meta.stage1_texture) {
       inst.stage1 = inst.stage1 || await loadTexture(`files/${meta.stage1_texture}`);
       tex = inst.stage1;
     } else if (mode === 'mask' && meta) {
       inst.mask = inst.mask || await loadTexture(meta.mask);
       tex = inst.mask;
     }
-    for (const m of inst.meshes) { m.material.map = tex; m.material.needsUpdate = true; }
+    for (const m of inst.meshes) { m.userData.basic.map = tex; m.userData.basic.needsUpdate = true; }
   }
+  setLighting();
 }
 
 function instanceIndex(gltf, mesh) {
@@ -108,8 +140,10 @@ async function loadRoom() {
   room.traverse((o) => {
     if (!o.isMesh) return;
     const k = instanceIndex(gltf, o);
-    const map = o.material.map ? asPainted(o.material.map) : null;
-    o.material = new THREE.MeshBasicMaterial({ map, side: THREE.DoubleSide });
+    o.userData.standard = o.material;
+    o.material.side = THREE.DoubleSide;
+    const map = o.material.map ? asPainted(o.material.map.clone()) : null;
+    o.userData.basic = o.material = new THREE.MeshBasicMaterial({ map, side: THREE.DoubleSide });
     meshes += 1;
     if (map) textures += 1;
     if (!perInstance.has(k)) perInstance.set(k, { meshes: [], final: map });
@@ -208,6 +242,10 @@ document.querySelectorAll('input[name=mode]').forEach((r) => r.addEventListener(
   mode = r.value;
   await applyMode();
 }));
+document.querySelectorAll('input[name=lighting]').forEach((r) => {
+  r.checked = (r.value === 'lit') === lit;
+  r.addEventListener('change', () => { lit = r.value === 'lit'; setLighting(); });
+});
 $('camera').addEventListener('change', (e) => setCamera(parseInt(e.target.value, 10)));
 $('walk').addEventListener('click', () => walk.lock());
 walk.addEventListener('lock', () => { orbit.enabled = false; });

@@ -1,0 +1,215 @@
+"""The PBR step's evidence (issue #31): the demo estimator on rooms it never saw, and what the step costs.
+
+    python benchmarks/pbr_bench.py [--parts views,paint,time] [--steps 10] [--out runs/pbr-bench] [--no-write]
+
+- views: held-out procedural rooms (seeds no training used) rendered shaded and unlit, as the estimator's
+  training data are (training/pbr.py `room_views`). Per pixel of the foreground: roughness MAE, metallic
+  accuracy (estimate > 0.5 against the truth), and the albedo's error against that of the shaded image itself.
+- paint: a held-out procedural room and the fixture kitchen painted by the demo model in each of the four
+  styles (every stage, the PBR step with the demo estimator). Per part (the room frame's floor, walls and ceiling
+  by texel normal, and each piece; training/style.py `parts`), against the part's true material (its class in
+  the prompt's style, training/materials.py STYLE_SURFACES): the roughness MAE over its texels and the share of
+  its texels whose metallic is right; beside them the baseline that predicts the training mean everywhere.
+- time: the sample room painted by the demo model with the defaults; the PBR step's share of the paint.
+- marigold: Marigold's full-size architecture with random weights (`--pbr marigold-random`) on --marigold-views
+  views of 1024 px at its processing resolution (default 768) and 4 steps: seconds per view, peak memory
+  (`--marigold-size tiny` runs the test-size build, to check the script on a CPU).
+
+Runs are normal run folders (rerunning resumes). Tables go into RESULTS.md between the pbr markers.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from report import describe, paint_variant, write_section  # noqa: E402
+
+import torch  # noqa: E402
+
+from roompainter.evaluate import load_run  # noqa: E402
+from roompainter.files import slug  # noqa: E402
+from roompainter.intrinsics.estimators import DEMO_FOLDER, load_estimator  # noqa: E402
+from roompainter.scene.compose import fixture_room, save_glb  # noqa: E402
+from roompainter.training.materials import STYLES, surface  # noqa: E402
+from roompainter.training.pbr import room_views  # noqa: E402
+from roompainter.training.rooms import random_room  # noqa: E402
+from roompainter.training.style import parts  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+HELD_OUT = (910_001, 910_002, 910_003)      # random-room seeds no training of the demo model or estimator used
+
+
+def train_mean() -> dict:
+    return json.loads((DEMO_FOLDER / "roompainter.json").read_text())["train_mean"]
+
+
+def views_part() -> list[str]:
+    est = load_estimator("demo")
+    mean = train_mean()
+    rows = []
+    for seed in HELD_OUT:
+        d = room_views(seed, 256, 3)
+        mask = torch.from_numpy(d["mask"])
+        alb = torch.from_numpy(d["albedo"]).float() / 255
+        rough_t = torch.from_numpy(d["roughness"]).float()[mask] / 255
+        metal_t = torch.from_numpy(d["metallic"] > 127)[mask]
+        for key in ("shaded", "albedo"):
+            img = torch.from_numpy(d[key]).float() / 255
+            out = est(img)
+            r = {"room": seed, "input": "shaded" if key == "shaded" else "unlit", "views": int(len(mask)),
+                 "rough_mae": float((out[..., 3][mask] - rough_t).abs().mean()),
+                 "rough_base": float((mean["roughness"] - rough_t).abs().mean()),
+                 "metal_acc": float(((out[..., 4][mask] > 0.5) == metal_t).float().mean()),
+                 "metal_base": float(((mean["metallic"] > 0.5) == metal_t).float().mean()),
+                 "metal_acc_metal": float((out[..., 4][mask][metal_t] > 0.5).float().mean()) if metal_t.any()
+                 else None,
+                 "albedo_err": float((out[..., :3] - alb).abs()[mask].mean()),
+                 "input_err": float((img - alb).abs()[mask].mean())}
+            rows.append(r)
+    lines = ["| room seed | input | views | roughness MAE | baseline | metallic acc. | baseline | metal pixels "
+             "found | albedo error | input's error | ratio |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        mm = "-" if r["metal_acc_metal"] is None else f"{r['metal_acc_metal']:.3f}"
+        lines.append(f"| {r['room']} | {r['input']} | {r['views']} | {r['rough_mae']:.3f} | {r['rough_base']:.3f} | "
+                     f"{r['metal_acc']:.3f} | {r['metal_base']:.3f} | {mm} | {r['albedo_err']:.3f} | "
+                     f"{r['input_err']:.3f} | " + (f"{r['albedo_err'] / r['input_err']:.2f} |" if r["input"] == "shaded"
+                                                   else "- |"))
+    sh = [r for r in rows if r["input"] == "shaded"]
+    worst = max(r["albedo_err"] / r["input_err"] for r in sh)
+    lines.append(f"\nShaded views: albedo error at most {worst:.2f} of the shaded image's own (target at most 0.5); "
+                 f"roughness MAE at most {max(r['rough_mae'] for r in rows):.3f}; metallic accuracy at least "
+                 f"{min(r['metal_acc'] for r in rows):.3f}.")
+    return lines
+
+
+def _paint_rows(run_dir: Path, style: str) -> list[dict]:
+    from roompainter.render import make_rasterizer
+
+    run = load_run(run_dir)
+    mean = train_mean()
+    rast = make_rasterizer(run.scene, run.cfg.render.backend, "cpu")
+    try:
+        maps = rast.texel_maps()
+    finally:
+        rast.release()
+    offs = run.pbr.offsets
+    rows = []
+    for k, label, cls, sel in parts(run.scene, maps):
+        s = run.pbr.sizes[k]
+        tex = run.pbr.data[offs[k]:offs[k + 1]].view(s, s, 5)[sel]
+        if len(tex) < 16:
+            continue
+        rough, metal = surface(style, cls)
+        rows.append({"part": label, "class": cls, "texels": int(len(tex)),
+                     "rough_true": rough, "rough_mean": float(tex[:, 3].mean()),
+                     "rough_mae": float((tex[:, 3] - rough).abs().mean()),
+                     "rough_base": abs(mean["roughness"] - rough),
+                     "metal_true": metal, "metal_acc": float(((tex[:, 4] > 0.5) == (metal > 0.5)).float().mean()),
+                     "metal_base": float((mean["metallic"] > 0.5) == (metal > 0.5))})
+    return rows
+
+
+def paint_part(a, out: Path) -> list[str]:
+    rooms = [("held-out room", out / "held_out.glb", "bedroom")]
+    save_glb(random_room(HELD_OUT[0]), rooms[0][1])
+    kitchen = out / "fixture_kitchen.glb"
+    save_glb(fixture_room(ROOT / "tests" / "data"), kitchen)
+    rooms.append(("fixture kitchen", kitchen, "kitchen"))
+    lines = ["| room | style | parts | roughness MAE, mean (max) | baseline, mean | metallic acc., mean (min) | "
+             "baseline, mean | parts over 0.1 MAE or under 0.9 acc. |", "|---|---|---|---|---|---|---|---|"]
+    detail = []
+    for name, scene, word in rooms:
+        for style in STYLES:
+            run_dir = out / f"{slug(name)}_{slug(style)}"
+            paint_variant(f"A {style} style {word}", "demo", 0, a.steps, ["pbr.estimator=demo"], str(scene), run_dir,
+                          a.device, f"{name}: {style}")
+            rows = _paint_rows(run_dir, style)
+            n = len(rows)
+            bad = [f"{r['part']} ({r['rough_mae']:.2f}, {r['metal_acc']:.2f})" for r in rows
+                   if r["rough_mae"] > 0.1 or r["metal_acc"] < 0.9]
+            lines.append(f"| {name} | {style} | {n} | {sum(r['rough_mae'] for r in rows) / n:.3f} "
+                         f"({max(r['rough_mae'] for r in rows):.3f}) | {sum(r['rough_base'] for r in rows) / n:.3f} | "
+                         f"{sum(r['metal_acc'] for r in rows) / n:.3f} ({min(r['metal_acc'] for r in rows):.3f}) | "
+                         f"{sum(r['metal_base'] for r in rows) / n:.3f} | {', '.join(bad) or 'none'} |")
+            detail += [{"room": name, "style": style, **r} for r in rows]
+    (out / "paint_parts.json").write_text(json.dumps(detail, indent=1))
+    return lines
+
+
+def time_part(a, out: Path) -> list[str]:
+    m = paint_variant("A Chinese style bedroom", "demo", 0, a.time_steps, ["pbr.estimator=demo"], None,
+                      out / "time_sample", a.device, "sample room, timed")
+    t, pbr = m["time_s"]["total"], m["time_s"].get("pbr", 0.0)
+    return [f"Sample room, demo model, {a.time_steps} steps, demo estimator: paint {t:.1f} s in all, of which the "
+            f"PBR step {pbr:.1f} s: it adds {pbr / (t - pbr):.1%} to the paint without it (target at most 15%). "
+            f"Where that time goes (metrics.json time_breakdown.pbr, s): "
+            + ", ".join(f"{k} {v:.1f}" for k, v in m["time_breakdown"].get("pbr", {}).items() if v >= 0.05) + "."]
+
+
+def marigold_part(a) -> list[str]:
+    import time
+
+    from roompainter.intrinsics.estimators import MarigoldEstimator, build_marigold
+
+    dev = torch.device(a.device)
+    dtype = torch.bfloat16 if dev.type == "cuda" else torch.float32
+    t0 = time.perf_counter()
+    pipe = build_marigold(a.marigold_size, dev, dtype)
+    build = time.perf_counter() - t0
+    est = MarigoldEstimator(pipe, "marigold-random", False, 4, 1, a.marigold_res, 4, 0)
+    views = torch.rand(a.marigold_views, 1024 if a.marigold_size == "full" else 64, 1024 if a.marigold_size ==
+                       "full" else 64, 3)
+    est(views[:1])                                   # warm-up
+    if dev.type == "cuda":
+        torch.cuda.synchronize()
+        torch.cuda.reset_peak_memory_stats()
+    t0 = time.perf_counter()
+    out = est(views)
+    if dev.type == "cuda":
+        torch.cuda.synchronize()
+    dt = time.perf_counter() - t0
+    mem = torch.cuda.max_memory_allocated() / 2**30 if dev.type == "cuda" else None
+    return [f"Marigold ({a.marigold_size} architecture, random weights, {str(dtype).replace('torch.', '')}) on "
+            f"{describe()}: {len(views)} views of {views.shape[1]} px at processing resolution "
+            f"{a.marigold_res or pipe.default_processing_resolution}, 4 steps: {dt / len(views):.2f} s per view"
+            + (f", peak {mem:.1f} GiB" if mem is not None else "") + f" (built in {build:.1f} s); output "
+            f"{tuple(out.shape)}."]
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--parts", default="views,paint,time")
+    ap.add_argument("--steps", type=int, default=10, help="sampling steps of the paint part's runs")
+    ap.add_argument("--time-steps", type=int, default=50, help="sampling steps of the time part's run")
+    ap.add_argument("--out", default=str(ROOT / "runs" / "pbr-bench"))
+    ap.add_argument("--device", default="cpu")
+    ap.add_argument("--marigold-views", type=int, default=12)
+    ap.add_argument("--marigold-res", type=int, default=0, help="processing resolution (0: the model's, 768)")
+    ap.add_argument("--marigold-size", choices=("full", "tiny"), default="full")
+    ap.add_argument("--no-write", action="store_true")
+    a = ap.parse_args()
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    torch.set_num_threads(2)
+    titles = {"views": "PBR maps: the demo estimator on held-out procedural views (per pixel)",
+              "paint": f"PBR maps: rooms painted by the demo model ({a.steps} steps), per part of the merged maps",
+              "time": "PBR maps: what the step costs",
+              "marigold": "PBR maps: Marigold's architecture timed"}
+    for part in a.parts.split(","):
+        lines = {"views": views_part, "paint": lambda: paint_part(a, out), "time": lambda: time_part(a, out),
+                 "marigold": lambda: marigold_part(a)}[part]()
+        print("\n".join(lines), flush=True)
+        if not a.no_write:
+            mean = train_mean()
+            write_section(f"pbr_{part}", "\n".join([
+                f"### {titles[part]} (benchmarks/pbr_bench.py)\n", f"Machine: {describe()}. Command `python "
+                f"benchmarks/pbr_bench.py --parts {part}" + (f" --steps {a.steps}" if part == "paint" else "")
+                + (f" --time-steps {a.time_steps}" if part == "time" else "") + "`. Baseline: the training mean "
+                f"everywhere (roughness {mean['roughness']:.3f}, metallic {mean['metallic']:.3f}: never metal).\n",
+                *lines]))
+
+if __name__ == "__main__":
+    main()

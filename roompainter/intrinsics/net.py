@@ -1,0 +1,58 @@
+"""The demo estimator's network: a small U-Net from one sRGB view to its albedo, roughness and metallic.
+
+    net = IntrinsicsNet()
+    out = net(images)          # (N, 3, H, W) sRGB in [0, 1] -> (N, 5, H, W): albedo RGB, roughness, metallic
+
+Four levels (full, 1/2, 1/4, 1/8 resolution), two 3x3 convolutions each: a receptive field of about 90 px, enough
+to see a material's pattern and the part it lies on. H and W must be multiples of 8. The network predicts the
+shading, not the albedo: albedo = image x exp(-s) with s its log-shading per colour channel, so an unlit view (s =
+0) keeps its own colours and detail, and only the lighting has to be learnt. Roughness and metallic come through
+a sigmoid (`raw` gives all five before that: the training loss takes metallic as a logit).
+"""
+from __future__ import annotations
+
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+WIDTHS = (16, 32, 64, 128)
+CHANNELS = ("albedo_r", "albedo_g", "albedo_b", "roughness", "metallic")
+
+
+def _block(cin: int, cout: int) -> nn.Sequential:
+    return nn.Sequential(nn.Conv2d(cin, cout, 3, padding=1), nn.GroupNorm(4, cout), nn.SiLU(),
+                         nn.Conv2d(cout, cout, 3, padding=1), nn.GroupNorm(4, cout), nn.SiLU())
+
+
+class IntrinsicsNet(nn.Module):
+    def __init__(self, widths: tuple[int, ...] = WIDTHS):
+        super().__init__()
+        self.widths = tuple(widths)
+        self.down = nn.ModuleList()
+        cin = 3
+        for w in widths:
+            self.down.append(_block(cin, w))
+            cin = w
+        self.up = nn.ModuleList(_block(widths[i + 1] + widths[i], widths[i]) for i in reversed(range(len(widths) - 1)))
+        self.head = nn.Conv2d(widths[0], len(CHANNELS), 1)
+
+    def raw(self, images: torch.Tensor) -> torch.Tensor:
+        """(N, 3, H, W) sRGB in [0, 1] -> (N, 5, H, W): log-shading RGB, roughness and metallic logits."""
+        x = images * 2 - 1
+        skips = []
+        for i, blk in enumerate(self.down):
+            x = blk(x if i == 0 else F.avg_pool2d(x, 2))
+            skips.append(x)
+        for blk, skip in zip(self.up, reversed(skips[:-1])):
+            x = blk(torch.cat([F.interpolate(x, scale_factor=2, mode="nearest"), skip], 1))
+        return self.head(x)
+
+    @staticmethod
+    def decode(raw: torch.Tensor, images: torch.Tensor) -> torch.Tensor:
+        """`raw` outputs of `images` -> (N, 5, H, W) in [0, 1]: albedo (sRGB), roughness, metallic."""
+        albedo = (images * torch.exp(-raw[:, :3])).clamp(0, 1)
+        return torch.cat([albedo, torch.sigmoid(raw[:, 3:])], 1)
+
+    def forward(self, images: torch.Tensor) -> torch.Tensor:
+        """(N, 3, H, W) sRGB in [0, 1] -> (N, 5, H, W) in [0, 1]: albedo (sRGB), roughness, metallic."""
+        return self.decode(self.raw(images), images)

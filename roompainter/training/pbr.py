@@ -1,0 +1,385 @@
+"""Train the demo PBR estimator on procedural rooms: seeded, resumable, with a progress bar and a loss log.
+
+    python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--steps 2600] [--minutes 30]
+
+Stages, each resumable from the output folder:
+  1. data/room_XXX.npz: views of random rooms (rooms.py) in each style, from the rigs of both stages (a share of
+     each rig's views), each rendered twice: unlit (the procedural albedo, what the demo diffusion model was
+     trained on and paints) and shaded (`shade_views`: two or three point lights and an ambient term, Lambert
+     plus a GGX specular lobe with the material's roughness, metals tinted by their albedo), with the
+     per-pixel albedo, roughness and metallic of STYLE_SURFACES;
+  2. the network (intrinsics/net.py) on random crops: half of each batch shaded, half unlit with the blur,
+     noise and colour drift of a decoded painting; L1 on albedo and roughness, binary cross-entropy on
+     metallic, foreground pixels only. Adam with a cosine schedule and an EMA of the weights (what is saved);
+  3. model/: model.safetensors and roompainter.json (what the estimator loads), training.json the record.
+
+Results depend only on the seed and the settings (one seeded generator, checkpointed with the model), up to
+float rounding that differs with the CPU thread count.
+"""
+from __future__ import annotations
+
+import argparse
+import copy
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from ..files import atomic_npz, atomic_write
+from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
+
+DEFAULTS = dict(rooms=10, res=256, views_per_rig=3, steps=2600, batch=8, crop=96, lr=2e-3, warmup=100,
+                ema=0.998, ckpt_every=100)
+FIXED = ("seed", "rooms", "res", "views_per_rig", "batch", "crop")
+
+
+def _log(msg: str) -> None:
+    print(f"[train-pbr {time.strftime('%H:%M:%S')}] {msg}", file=sys.stderr, flush=True)
+
+
+# -- 1. data ---------------------------------------------------------------------------------------------------
+def srgb_to_linear(x: torch.Tensor) -> torch.Tensor:
+    return torch.where(x <= 0.04045, x / 12.92, ((x + 0.055) / 1.055).clamp_min(0) ** 2.4)
+
+
+def linear_to_srgb(x: torch.Tensor) -> torch.Tensor:
+    x = x.clamp(0, 1)
+    return torch.where(x <= 0.0031308, x * 12.92, 1.055 * x.clamp_min(1e-9) ** (1 / 2.4) - 0.055)
+
+
+def shade_views(albedo: torch.Tensor, rough: torch.Tensor, metal: torch.Tensor, pos: torch.Tensor,
+                normal: torch.Tensor, eyes: torch.Tensor, room: tuple, gen: torch.Generator) -> torch.Tensor:
+    """Shaded sRGB renders of N views from their per-pixel materials and geometry.
+
+    albedo: (N, H, W, 3) sRGB; rough, metal: (N, H, W); pos: (N, H, W, 3) world metres; normal: (N, H, W, 3)
+    unit; eyes: (N, 3) camera positions; room: (lo, hi) bounds, metres (Y up), where the lights go. Each view
+    gets its own 2 or 3 point lights under the ceiling and an ambient level, from `gen`.
+    """
+    lo, hi = (torch.as_tensor(b, dtype=torch.float32) for b in room)
+    base = srgb_to_linear(albedo)
+    f0 = 0.04 * (1 - metal[..., None]) + base * metal[..., None]
+    diffuse = base * (1 - metal[..., None])
+    v = F.normalize(eyes[:, None, None, :] - pos, dim=-1)
+    n = torch.where(((normal * v).sum(-1, keepdim=True) < 0), -normal, normal)
+    nv = (n * v).sum(-1).clamp_min(1e-4)
+    a2 = (rough.clamp_min(0.05) ** 2) ** 2
+    k = (rough + 1) ** 2 / 8
+    out = []
+    for i in range(len(albedo)):
+        amb = 0.15 + 0.2 * float(torch.rand((), generator=gen))
+        col = amb * (diffuse[i] + 0.6 * f0[i])
+        for _ in range(2 + int(torch.rand((), generator=gen) < 0.5)):
+            lp = lo + (hi - lo) * torch.tensor([0.15, 0.8, 0.15]) + (hi - lo) * torch.rand(3, generator=gen) * \
+                torch.tensor([0.7, 0.15, 0.7])
+            power = 1.2 + 1.6 * float(torch.rand((), generator=gen))
+            d = lp - pos[i]
+            dist2 = (d * d).sum(-1)
+            ldir = d / dist2.sqrt()[..., None].clamp_min(1e-6)
+            nl = (n[i] * ldir).sum(-1).clamp_min(0)
+            h = F.normalize(ldir + v[i], dim=-1)
+            nh = (n[i] * h).sum(-1).clamp_min(0)
+            vh = (v[i] * h).sum(-1).clamp_min(0)
+            dd = a2[i] / (math.pi * (nh * nh * (a2[i] - 1) + 1) ** 2)
+            fr = f0[i] + (1 - f0[i]) * ((1 - vh) ** 5)[..., None]
+            g = (nl / (nl * (1 - k[i]) + k[i])) * (nv[i] / (nv[i] * (1 - k[i]) + k[i]))
+            spec = fr * (dd * g / (4 * nl.clamp_min(1e-4) * nv[i]))[..., None]
+            irr = (power / (1 + 0.3 * dist2) * nl)[..., None]
+            col = col + irr * (diffuse[i] + math.pi * spec.clamp(max=20.0))
+        out.append(linear_to_srgb(col))
+    return torch.stack(out)
+
+
+def room_views(seed: int, res: int, views_per_rig: int, atlas=None) -> dict[str, np.ndarray]:
+    """Training views of random room `seed` in every style: up to `views_per_rig` views of each rig (the global
+    rig, the room rig with the frame alone, each piece's rig with the piece alone), unlit and shaded.
+    `atlas`: the AtlasConfig to unwrap with (default the config's, uncached).
+
+    Returns uint8 arrays: albedo, shaded (V, H, W, 3) sRGB; roughness, metallic (V, H, W) x 255; mask (V, H, W)
+    bool; style (V,) index into STYLES.
+    """
+    from ..atlas import unwrap_scene
+    from ..cameras import furniture_rig, global_rig, room_rig
+    from ..config import AtlasConfig, RigsConfig
+    from ..render import make_rasterizer
+    from ..render.texturing import TextureSet, render
+    from ..texture.padding import pad_textures
+    from .data import paint_scene
+    from .rooms import random_room
+
+    gen = torch.Generator().manual_seed(20_000 + seed)
+    scene = unwrap_scene(random_room(seed), atlas or AtlasConfig(cache=False))
+    rigs = RigsConfig()
+    rast = make_rasterizer(scene, "gl", "cpu")
+    try:
+        maps = rast.texel_maps()
+        sizes = [int(i.texture_size or 0) for i in scene.instances]
+        frame = next(k for k, i in enumerate(scene.instances) if i.is_room_frame)
+        chosen = [(global_rig(scene, rigs, res), None), (room_rig(scene, rigs, res), frame)]
+        chosen += [(furniture_rig(scene, inst, rigs, res), k) for k, inst in enumerate(scene.instances)
+                   if not inst.is_room_frame]
+        views = []
+        for rig, k in chosen:
+            pick = torch.randperm(len(rig.cameras), generator=gen)[:views_per_rig].sort().values.tolist()
+            cams = [rig.cameras[j] for j in pick]
+            views.append((cams, rast.gbuffers(cams, None if k is None else [k])))
+        geo = TextureSet(sizes, torch.cat([torch.cat([m.position.reshape(-1, 3), m.normal.reshape(-1, 3)], 1)
+                                           for m in maps]).float())
+        valid = torch.cat([m.valid.reshape(-1) for m in maps])
+        params = room_params(seed)
+        out: dict[str, list] = {k: [] for k in ("albedo", "shaded", "roughness", "metallic", "mask", "style")}
+        for si, style in enumerate(STYLES):
+            rm = torch.cat([_surface_texels(scene, k, maps[k], style) for k in range(len(scene))])
+            tex = paint_scene(scene, maps, sizes, style, params)
+            full = pad_textures(TextureSet(sizes, torch.cat([tex.data, rm, geo.data], 1)), valid, valid, radius=0)
+            for cams, gb in views:
+                img = render(full, gb, background=(0.0,) * full.channels)
+                mask = gb.mask
+                eyes = torch.tensor(np.array([c.eye for c in cams]), dtype=torch.float32)
+                shaded = shade_views(img[..., :3], img[..., 3], img[..., 4], img[..., 5:8],
+                                     F.normalize(img[..., 8:11], dim=-1), eyes, scene.room_bounds, gen)
+                shaded = torch.where(mask[..., None], shaded, torch.zeros_like(shaded))
+                out["albedo"].append(_u8(img[..., :3]))
+                out["shaded"].append(_u8(shaded))
+                out["roughness"].append(_u8(img[..., 3]))
+                out["metallic"].append(_u8(img[..., 4]))
+                out["mask"].append(mask.cpu().numpy())
+                out["style"].append(np.full(len(cams), si))
+    finally:
+        rast.release()
+    return {k: np.concatenate(v) for k, v in out.items()}
+
+
+def _surface_texels(scene, k: int, m, style: str) -> torch.Tensor:
+    """(T * T, 2) roughness and metallic of instance k's texels in `style` (room frame: by the texel's normal)."""
+    nrm = m.normal.reshape(-1, 3).float()
+    inst = scene.instances[k]
+    if not inst.is_room_frame:
+        return torch.tensor(surface(style, category_class(inst.category))).expand(len(nrm), 2).clone()
+    table = torch.tensor([surface(style, c) for c in FRAME_CLASSES])
+    return table[frame_class(nrm)]
+
+
+def _u8(x: torch.Tensor) -> np.ndarray:
+    return (x.clamp(0, 1) * 255 + 0.5).to(torch.uint8).cpu().numpy()
+
+
+def build_data(out: Path, seed: int, rooms: int, res: int, views_per_rig: int) -> dict[str, np.ndarray]:
+    d = out / "data"
+    d.mkdir(parents=True, exist_ok=True)
+    for r in range(rooms):
+        f = d / f"room_{r:03d}.npz"
+        if f.exists():
+            continue
+        t0 = time.perf_counter()
+        atomic_npz(f, **room_views(training_room(seed, r), res, views_per_rig))
+        _log(f"data: room {r + 1}/{rooms} in {time.perf_counter() - t0:.1f} s")
+    parts = [np.load(d / f"room_{r:03d}.npz") for r in range(rooms)]
+    return {k: np.concatenate([p[k] for p in parts]) for k in parts[0].files}
+
+
+def training_room(seed: int, r: int) -> int:
+    """The random-room seed of training room r (held-out rooms for the benchmark use seeds beyond these)."""
+    return 50_000 + seed * 1000 + r
+
+
+# -- 2. training -----------------------------------------------------------------------------------------------
+def _degrade(x: torch.Tensor, gen: torch.Generator) -> torch.Tensor:
+    """(B, 3, H, W) unlit views made to look like decoded paintings: a slight blur, per-image colour gain and
+    offset, and noise."""
+    b = x.shape[0]
+    s = torch.rand(b, 1, 1, 1, generator=gen)
+    blur = F.avg_pool2d(F.pad(x, (1, 1, 1, 1), mode="replicate"), 3, stride=1)
+    x = x * (1 - s) + blur * s
+    gain = 1 + 0.08 * (torch.rand(b, 3, 1, 1, generator=gen) * 2 - 1)
+    off = 0.03 * (torch.rand(b, 3, 1, 1, generator=gen) * 2 - 1)
+    noise = 0.02 * torch.rand(b, 1, 1, 1, generator=gen) * torch.randn(x.shape, generator=gen)
+    return (x * gain + off + noise).clamp(0, 1)
+
+
+def _batch(data: dict, idx: torch.Tensor, crop: int, gen: torch.Generator):
+    n, h, w = data["mask"].shape
+    c = min(crop, h, w)
+    oy = torch.randint(0, h - c + 1, (len(idx),), generator=gen)
+    ox = torch.randint(0, w - c + 1, (len(idx),), generator=gen)
+
+    def cut(key):
+        return torch.stack([torch.from_numpy(np.ascontiguousarray(data[key][int(i), int(a):int(a) + c,
+                                                                             int(b):int(b) + c]))
+                            for i, a, b in zip(idx, oy, ox)])
+
+    alb = cut("albedo").permute(0, 3, 1, 2).float() / 255
+    shaded = cut("shaded").permute(0, 3, 1, 2).float() / 255
+    rough = cut("roughness").float()[:, None] / 255
+    metal = cut("metallic").float()[:, None] / 255
+    mask = cut("mask")[:, None].float()
+    lit = (torch.arange(len(idx)) % 2 == 0)[:, None, None, None]
+    x = torch.where(lit, shaded, _degrade(alb, gen))
+    flip = torch.rand(len(idx), generator=gen) < 0.5
+    f = flip[:, None, None, None]
+    return [torch.where(f, t.flip(-1), t) for t in (x, alb, rough, metal, mask)]
+
+
+def loss_of(raw: torch.Tensor, x: torch.Tensor, alb, rough, metal, mask) -> torch.Tensor:
+    """L1 on albedo and roughness, binary cross-entropy on the metallic logit, over the foreground `mask`."""
+    from ..intrinsics.net import IntrinsicsNet
+
+    m = mask.expand_as(alb)
+    pa = IntrinsicsNet.decode(raw, x)[:, :3]
+    pr = torch.sigmoid(raw[:, 3:4])
+    la = ((pa - alb).abs() * m).sum() / m.sum().clamp_min(1)
+    lr = ((pr - rough).abs() * mask).sum() / mask.sum().clamp_min(1)
+    lm = (F.binary_cross_entropy_with_logits(raw[:, 4:5], metal, reduction="none") * mask).sum() \
+        / mask.sum().clamp_min(1)
+    return la + lr + 0.5 * lm
+
+
+def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
+    from ..intrinsics.net import IntrinsicsNet
+    from .train import _torch_save, bar
+
+    torch.manual_seed(seed + 11)
+    net = IntrinsicsNet()
+    ema = copy.deepcopy(net).requires_grad_(False)
+    opt = torch.optim.Adam(net.parameters(), lr=p["lr"])
+    gen = torch.Generator().manual_seed(seed + 12)
+    step = 0
+    ck = out / "pbr_ckpt.pt"
+    if ck.exists():
+        s = torch.load(ck, weights_only=False)
+        net.load_state_dict(s["model"])
+        ema.load_state_dict(s["ema"])
+        opt.load_state_dict(s["opt"])
+        gen.set_state(s["gen"])
+        step = s["step"]
+    fg = torch.from_numpy(data["mask"].reshape(len(data["mask"]), -1).mean(1) > 0.02)
+    usable = torch.nonzero(fg)[:, 0]
+    logf = open(out / "loss.csv", "a")
+    pb = bar(p["steps"], "pbr estimator", initial=step)
+    net.train()
+    stopped = False
+    while step < p["steps"]:
+        idx = usable[torch.randint(len(usable), (p["batch"],), generator=gen)]
+        x, alb, rough, metal, mask = _batch(data, idx, p["crop"], gen)
+        loss = loss_of(net.raw(x), x, alb, rough, metal, mask)
+        lr = p["lr"] * min(1.0, (step + 1) / p["warmup"]) * (0.5 + 0.5 * math.cos(math.pi * step / p["steps"]))
+        for g in opt.param_groups:
+            g["lr"] = lr
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        with torch.no_grad():
+            d = min(p["ema"], (1 + step) / (10 + step))
+            for pe, pm in zip(ema.parameters(), net.parameters()):
+                pe.mul_(d).add_(pm.detach(), alpha=1 - d)
+            for be, bm in zip(ema.buffers(), net.buffers()):
+                be.copy_(bm)
+        step += 1
+        logf.write(f"{step},{loss.item():.5f},{lr:.6f}\n")
+        pb.set_postfix(loss=f"{loss.item():.4f}", refresh=False)
+        pb.update(1)
+        if step % p["ckpt_every"] == 0 or step == p["steps"] or time.time() > deadline:
+            _torch_save({"model": net.state_dict(), "ema": ema.state_dict(), "opt": opt.state_dict(),
+                         "gen": gen.get_state(), "step": step}, ck)
+            logf.flush()
+            if time.time() > deadline and step < p["steps"]:
+                stopped = True
+                break
+    pb.close()
+    logf.close()
+    return ema.eval(), step, stopped
+
+
+def train_mean(data: dict) -> dict:
+    """The training views' mean roughness, metallic and albedo over their foreground pixels: the baseline the
+    benchmark compares the estimator with."""
+    m = data["mask"]
+    return {"roughness": float(data["roughness"][m].mean() / 255), "metallic": float(data["metallic"][m].mean() / 255),
+            "albedo": [float(v) for v in data["albedo"][m].mean(0) / 255]}
+
+
+def export(folder: Path, ema, record: dict, mean: dict) -> Path:
+    from safetensors.torch import save_file
+
+    from ..intrinsics.net import CHANNELS
+
+    folder.mkdir(parents=True, exist_ok=True)
+    save_file({k: v.contiguous() for k, v in ema.state_dict().items()}, str(folder / "model.safetensors"))
+    atomic_write(folder / "roompainter.json", json.dumps(
+        {"kind": "pbr-estimator", "architecture": "IntrinsicsNet", "widths": list(ema.widths),
+         "outputs": list(CHANNELS), "trained_on": "procedural rooms (roompainter.training pbr)",
+         "styles": list(STYLES), "train_mean": mean}, indent=2))
+    atomic_write(folder / "training.json", json.dumps(record, indent=2))
+    return folder
+
+
+def _read_record(path: Path) -> dict:
+    """An earlier session's training.json (its minutes add up), {} where there is none."""
+    try:
+        d = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return {}
+    return d if isinstance(d, dict) else {}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from ..cli.common import Parser, positive_float, positive_int
+
+    ap = Parser(prog="python -m roompainter.training pbr", description=__doc__.splitlines()[0])
+    ap.add_argument("--out", required=True, help="training folder (resumable)")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--minutes", type=positive_float, default=30.0, help="safety stop for the whole run")
+    ap.add_argument("--threads", type=positive_int, default=2,
+                    help="torch CPU threads (recorded; rounding depends on it)")
+    for k in ("rooms", "res", "views_per_rig", "steps", "batch", "crop", "ckpt_every"):
+        ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
+    ap.add_argument("--model-dir", default=None, help="where the estimator goes (default OUT/model)")
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    from ..cli.common import run_cli
+
+    a = build_parser().parse_args(argv)
+    return run_cli(lambda: _train(a, argv))
+
+
+def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
+    from ..errors import InputError
+    from ..files import writable_folder
+    from .train import check_settings, final_loss
+
+    if a.res % 8 or a.res < 64 or a.crop % 8:
+        raise InputError(f"--res {a.res} and --crop {a.crop}: must be multiples of 8, --res at least 64")
+    torch.set_num_threads(a.threads)
+    p = dict(DEFAULTS, **{k: getattr(a, k) for k in ("rooms", "res", "views_per_rig", "steps", "batch", "crop",
+                                                       "ckpt_every")})
+    out = writable_folder(a.out)
+    check_settings(out, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
+                   ("data", "pbr_ckpt.pt"))
+    t0 = time.time()
+    deadline = t0 + 60 * a.minutes
+    try:
+        data = build_data(out, a.seed, p["rooms"], p["res"], p["views_per_rig"])
+        _log(f"data: {len(data['mask'])} views from {p['rooms']} rooms")
+        ema, step, stopped = train(out, data, a.seed, p, deadline)
+    except KeyboardInterrupt:
+        print(f"interrupted: the last checkpoint in {out} is kept; the same command resumes it", file=sys.stderr)
+        return 130
+    prev = _read_record(out / "model" / "training.json") if not a.model_dir else {}
+    minutes = (time.time() - t0) / 60
+    record = {"command": "python -m roompainter.training pbr " + " ".join(argv if argv is not None
+                                                                          else sys.argv[2:]),
+              "seed": a.seed, "threads": a.threads, "params": p, "views": int(len(data["mask"])),
+              "rooms": [training_room(a.seed, r) for r in range(p["rooms"])], "steps_done": step,
+              "final_loss": final_loss(out / "loss.csv"), "stopped_by_minutes": stopped,
+              "minutes_this_session": minutes, "minutes_total": float(prev.get("minutes_total", 0.0)) + minutes,
+              "torch": torch.__version__}
+    folder = export(Path(a.model_dir) if a.model_dir else out / "model", ema, record, train_mean(data))
+    _log(f"saved {folder} (steps {step}, final loss {record['final_loss']})" + (
+        f"; stopped by --minutes {a.minutes:g} before step {p['steps']}: rerun to continue" if stopped else ""))
+    return 0

@@ -1,0 +1,215 @@
+"""The PBR step: estimators (the registry, Marigold's pipeline on a random-weights build saved and loaded back,
+the shipped demo estimator), the maps merged into each atlas, their exports (GLB metallic-roughness, OBJ
+Pr/Pm), resuming, edits, the viewer's lit mode and the demo estimator's training command."""
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from PIL import Image
+
+from test_pipeline import metrics, paint, textures
+
+TOOLS = Path(__file__).parent / "tools"
+VIEWS = ["--set", "rigs.global_.views=3", "--set", "rigs.room.views=3", "--set", "rigs.furniture.views=3",
+         "--steps", "3", "--seed", "5"]
+
+
+@pytest.fixture(scope="module")
+def marigold_folder(tmp_path_factory):
+    """Marigold's pipeline at test size with random weights, saved (safetensors) as a local folder."""
+    from roompainter.intrinsics.estimators import build_marigold
+
+    folder = tmp_path_factory.mktemp("marigold") / "marigold-tiny"
+    build_marigold("tiny").save_pretrained(folder, safe_serialization=True)
+    return folder
+
+
+@pytest.fixture(scope="module")
+def pbr_run(tmp_path_factory, marigold_folder):
+    out = tmp_path_factory.mktemp("runs") / "pbr"
+    paint(out, *VIEWS, "--pbr", str(marigold_folder))
+    return out
+
+
+def _glb(path: Path) -> dict:
+    from roompainter.scene.gltf import read_gltf
+    return read_gltf(path).tree
+
+
+def test_the_marigold_path_paints_pbr_maps_end_to_end(pbr_run, marigold_folder, tmp_path):
+    """Loaded from its folder through MarigoldIntrinsicsPipeline.from_pretrained: maps for every instance, merged
+    into the atlases, in textures/albedo|roughness|metallic, in the GLB and the MTL; the colour untouched."""
+    m = metrics(pbr_run)
+    assert m["pbr"]["estimator"] == str(marigold_folder) and m["time_s"]["pbr"] > 0
+    tex = textures(pbr_run)
+    assert set(m["pbr"]["instances"]) == {r["name"] for r in m["instances"]}
+    for name, img in tex.items():
+        for sub, ch in (("albedo", 3), ("roughness", None), ("metallic", None)):
+            mp = np.asarray(Image.open(pbr_run / "textures" / sub / name))
+            assert mp.shape[:2] == img.shape[:2] and (mp.ndim == 3) == (ch == 3), (sub, name, mp.shape)
+    for v in m["pbr"]["instances"].values():
+        assert 0.0 <= v["roughness"] <= 1.0 and 0.0 <= v["metallic"] <= 1.0
+    # The GLB: pbrMetallicRoughness with the albedo as base colour and the packed map, factors 1.
+    tree = _glb(pbr_run / "textured.glb")
+    assert len(tree["materials"]) == len(tex)
+    for mat in tree["materials"]:
+        pbr = mat["pbrMetallicRoughness"]
+        assert "metallicRoughnessTexture" in pbr and pbr["metallicFactor"] == 1.0
+        assert pbr.get("roughnessFactor", 1.0) == 1.0
+    mtl = (pbr_run / "textured.mtl").read_text()
+    assert mtl.count("map_Pr textures/roughness/") == len(tex) and mtl.count("map_Pm textures/metallic/") == len(tex)
+    assert mtl.count("\nPr ") == len(tex) and mtl.count("map_Kd textures/0") == len(tex)
+    # --pbr none: the same painting, bit for bit, and the GLB as it always was (no maps).
+    none = tmp_path / "none"
+    paint(none, *VIEWS, "--pbr", "none")
+    assert textures(none).keys() == tex.keys() and all(np.array_equal(textures(none)[k], tex[k]) for k in tex)
+    assert (none / "textured.obj").read_bytes() == (pbr_run / "textured.obj").read_bytes()
+    assert not (none / "textures" / "albedo").exists() and "pbr" not in metrics(none)
+    assert all("metallicRoughnessTexture" not in mt["pbrMetallicRoughness"]
+               for mt in _glb(none / "textured.glb")["materials"])
+    # A rerun resumes: every instance's maps are read back, nothing estimated again.
+    log_before = (pbr_run / "log.txt").read_text()
+    paint(pbr_run, *VIEWS, "--pbr", str(marigold_folder))
+    assert "PBR estimator" not in (pbr_run / "log.txt").read_text()[len(log_before):]
+
+
+@pytest.mark.skipif(shutil.which("node") is None, reason="the Khronos validator needs node (apt install nodejs)")
+def test_pbr_glbs_pass_the_khronos_validator(pbr_run, marigold_folder, tmp_path):
+    """Both GLB writers with PBR maps: the per-instance export and the user's own glTF given back (painted
+    without stage 2, so its maps come from the stage-1 views)."""
+    from test_scene_back import paint_nested
+
+    _, nested = paint_nested(tmp_path, 2, "--pbr", str(marigold_folder))
+    m = metrics(nested)
+    assert set(m["pbr"]["instances"]) == {"room_frame", "table", "vase", "mirror"}
+    mats = [mt for mt in _glb(nested / "textured.glb")["materials"] if "roompainter_instance" in mt.get("extras", {})]
+    assert mats and all("metallicRoughnessTexture" in mt["pbrMetallicRoughness"] for mt in mats)
+    for glb in (pbr_run / "textured.glb", nested / "textured.glb"):
+        r = subprocess.run(["node", str(TOOLS / "validate_gltf.js"), str(glb)], capture_output=True, text=True,
+                           timeout=120)
+        report = json.loads(r.stdout.strip().splitlines()[-1])
+        assert report["errors"] == 0, report
+
+
+def test_an_edit_recomputes_the_maps_of_what_it_repaints(pbr_run, marigold_folder, tmp_path):
+    from test_edit import edit
+
+    out = tmp_path / "edit"
+    edit(pbr_run, "--instance", "double_bed", "--seed", "9", "--out", str(out))
+    m = metrics(out)
+    assert set(m["pbr"]["instances"]) == set(metrics(pbr_run)["pbr"]["instances"])
+    for p in sorted((pbr_run / "textures" / "roughness").glob("*.png")):
+        same = (out / "textures" / "roughness" / p.name).read_bytes() == p.read_bytes()
+        assert same == ("double_bed" not in p.name), p.name
+    assert "PBR estimator" in (out / "log.txt").read_text()
+
+
+def test_estimator_names_and_missing_weights_are_one_line_errors(tmp_path, monkeypatch):
+    from roompainter.errors import ModelError
+    from roompainter.intrinsics.estimators import resolve_estimator
+
+    monkeypatch.setenv("HF_HUB_CACHE", str(tmp_path / "empty-cache"))
+    monkeypatch.setattr("huggingface_hub.constants.HF_HUB_CACHE", str(tmp_path / "empty-cache"))
+    assert resolve_estimator("auto", "demo").name == "demo"
+    r = resolve_estimator("auto", "tiny")
+    assert r.name == "none" and "hf download prs-eth/marigold-iid-appearance-v1-1" in r.why
+    with pytest.raises(ModelError, match="hf download prs-eth/marigold-iid-appearance-v1-1"):
+        resolve_estimator("marigold", "demo")
+    with pytest.raises(ModelError, match="unknown PBR estimator"):
+        resolve_estimator("nonsense", "demo")
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "paint", "--model", "tiny", "--pbr", "nope",
+                        "--out", str(tmp_path / "x"), "--dry-run"], capture_output=True, text=True, timeout=120)
+    assert r.returncode != 0 and len(r.stderr.strip().splitlines()) == 1 and "unknown PBR estimator" in r.stderr
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "paint", "--model", "demo", "--dry-run",
+                        "--json", "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=120,
+                       env={**__import__("os").environ, "HF_HUB_CACHE": str(tmp_path / "empty-cache")})
+    d = json.loads(r.stdout)
+    assert d["pbr"]["estimator"] == "demo" and "pbr.estimator" not in d["differs_from_paper"]
+
+
+def test_the_shipped_demo_estimator_reads_materials_off_procedural_views():
+    """On a room its training never saw, shaded and unlit: roughness and metallic right; an unlit view's colours
+    kept, some of a shaded view's lighting taken out (not yet half of it: RESULTS "pbr_views")."""
+    from roompainter.config import AtlasConfig
+    from roompainter.intrinsics.estimators import load_estimator
+    from roompainter.training.pbr import room_views
+
+    d = room_views(987_654, 256, 1, AtlasConfig(cache=False, texels_per_metre=128))
+    est = load_estimator("demo")
+    mask = torch.from_numpy(d["mask"])
+    alb = torch.from_numpy(d["albedo"]).float() / 255
+    for key in ("shaded", "albedo"):
+        out = est(torch.from_numpy(d[key]).float() / 255)
+        rough = (out[..., 3] - torch.from_numpy(d["roughness"]).float() / 255).abs()[mask].mean()
+        metal = ((out[..., 4] > 0.5) == torch.from_numpy(d["metallic"] > 127))[mask].float().mean()
+        assert rough < 0.12 and metal > 0.95, (key, float(rough), float(metal))
+        err = (out[..., :3] - alb).abs()[mask].mean()
+        if key == "shaded":
+            assert err < (torch.from_numpy(d["shaded"]).float() / 255 - alb).abs()[mask].mean()
+        else:
+            assert err < 0.04
+
+
+def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_path):
+    from roompainter.intrinsics.estimators import load_estimator, resolve_estimator
+
+    out = tmp_path / "train"
+    args = [sys.executable, "-m", "roompainter.training", "pbr", "--out", str(out), "--rooms", "1", "--res", "64",
+            "--views-per-rig", "1", "--steps", "3", "--batch", "2", "--crop", "32", "--ckpt-every", "2"]
+    r = subprocess.run(args, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-2000:]
+    rec = json.loads((out / "model" / "training.json").read_text())
+    assert rec["steps_done"] == 3 and len((out / "loss.csv").read_text().splitlines()) == 3
+    first = (out / "model" / "model.safetensors").read_bytes()
+    r = subprocess.run(args, capture_output=True, text=True, timeout=600)        # finished: nothing more to do
+    assert r.returncode == 0 and len((out / "loss.csv").read_text().splitlines()) == 3
+    assert (out / "model" / "model.safetensors").read_bytes() == first
+    r = subprocess.run(args[:-2] + ["--crop", "40"], capture_output=True, text=True, timeout=600)
+    assert r.returncode != 0 and "--crop 32, not 40" in r.stderr and "Traceback" not in r.stderr
+    est = load_estimator(resolve_estimator(str(out / "model"), "tiny").name)
+    y = est(torch.rand(2, 64, 64, 3))
+    assert y.shape == (2, 64, 64, 5) and float(y.min()) >= 0 and float(y.max()) <= 1
+
+
+def test_eval_shows_the_materials(pbr_run):
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "eval", str(pbr_run), "--json"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-2000:]
+    row = json.loads(r.stdout)["runs"][0]
+    saved = metrics(pbr_run)["pbr"]["instances"]
+    assert row["materials"] == saved and row["roughness"] == pytest.approx(
+        sum(v["roughness"] for v in saved.values()) / len(saved))
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "eval", str(pbr_run)], capture_output=True,
+                       text=True, timeout=600)
+    assert "| double_bed |" in r.stdout and "roughness" in r.stdout
+
+
+def test_the_viewer_lights_the_pbr_materials(pbr_run, browser):
+    """Lit: the GLB's standard materials with their roughness and metalness maps under the room light; unlit:
+    the painting as the previews show it (not the albedo the GLB's base colour holds)."""
+    from test_serve import Served, open_page
+
+    cams = json.loads((pbr_run / "previews" / "cameras.json").read_text())
+    size = cams[0]["width"]
+    s = Served([pbr_run])
+    try:
+        page, msgs = open_page(browser, f"http://127.0.0.1:{s.port}/run/0/?view=0&ui=0&lit=1", size)
+        state = page.evaluate("window.roompainter")
+        assert state["lit"] and state["pbrMaterials"] == state["meshes"] > 0, state
+        lit = np.asarray(Image.open(__import__("io").BytesIO(page.screenshot())).convert("RGB")).astype(np.float32)
+        assert lit.mean() > 10 and state["errors"] == [] and msgs == [], (state, msgs)
+        page.evaluate("document.querySelector('input[value=unlit]').click()")     # the panel is hidden (ui=0)
+        page.wait_for_timeout(500)
+        assert not page.evaluate("window.roompainter.lit")
+        shot = np.asarray(Image.open(__import__("io").BytesIO(page.screenshot())).convert("RGB")).astype(np.float32)
+        ref = np.asarray(Image.open(pbr_run / "previews" / "preview00.png").convert("RGB")).astype(np.float32)
+        assert np.abs(shot - ref).mean() / 255 < 0.03
+        assert np.abs(lit - ref).mean() / 255 > 0.03          # lit is not the painting shown flat
+        page.close()
+    finally:
+        s.close()
