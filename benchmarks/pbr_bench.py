@@ -113,11 +113,13 @@ def _paint_rows(run_dir: Path, style: str) -> list[dict]:
 
 
 def paint_part(a, out: Path) -> list[str]:
-    rooms = [("held-out room", out / "held_out.glb", "bedroom")]
-    save_glb(random_room(HELD_OUT[0]), rooms[0][1])
-    kitchen = out / "fixture_kitchen.glb"
-    save_glb(fixture_room(ROOT / "tests" / "data"), kitchen)
-    rooms.append(("fixture kitchen", kitchen, "kitchen"))
+    rooms = []
+    if "held-out" in a.rooms:
+        rooms.append(("held-out room", out / "held_out.glb", "bedroom"))
+        save_glb(random_room(HELD_OUT[0]), rooms[-1][1])
+    if "kitchen" in a.rooms:
+        rooms.append(("fixture kitchen", out / "fixture_kitchen.glb", "kitchen"))
+        save_glb(fixture_room(ROOT / "tests" / "data"), rooms[-1][1])
     lines = ["| room | style | parts | roughness MAE, mean (max) | baseline, mean | metallic acc., mean (min) | "
              "baseline, mean | parts over 0.1 MAE or under 0.9 acc. |", "|---|---|---|---|---|---|---|---|"]
     detail = []
@@ -183,6 +185,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--parts", default="views,paint,time")
     ap.add_argument("--steps", type=int, default=10, help="sampling steps of the paint part's runs")
+    ap.add_argument("--rooms", default="held-out,kitchen", help="the paint part's rooms: held-out, kitchen")
     ap.add_argument("--time-steps", type=int, default=50, help="sampling steps of the time part's run")
     ap.add_argument("--out", default=str(ROOT / "runs" / "pbr-bench"))
     ap.add_argument("--device", default="cpu")
@@ -206,7 +209,8 @@ def main() -> None:
             mean = train_mean()
             write_section(f"pbr_{part}", "\n".join([
                 f"### {titles[part]} (benchmarks/pbr_bench.py)\n", f"Machine: {describe()}. Command `python "
-                f"benchmarks/pbr_bench.py --parts {part}" + (f" --steps {a.steps}" if part == "paint" else "")
+                f"benchmarks/pbr_bench.py --parts {part}" + (f" --steps {a.steps} --rooms {a.rooms}" if part == "paint"
+                                                             else "")
                 + (f" --time-steps {a.time_steps}" if part == "time" else "") + "`. Baseline: the training mean "
                 f"everywhere (roughness {mean['roughness']:.3f}, metallic {mean['metallic']:.3f}: never metal).\n",
                 *lines]))

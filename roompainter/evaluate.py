@@ -155,7 +155,7 @@ def evaluate(roots: list[str | Path], device: str = "cpu", learned: LearnedScore
 
 
 def _materials(saved: dict) -> dict:
-    """The run's PBR figures from its metrics.json: the estimator, each instance's mean roughness and metallic
+    """The run's PBR figures from its saved metrics: the estimator, each instance's mean roughness and metallic
     ("materials") and their means over the instances; {} for a run without PBR maps."""
     pbr = saved.get("pbr") if isinstance(saved.get("pbr"), dict) else None
     per = pbr.get("instances") if pbr and isinstance(pbr.get("instances"), dict) else {}

@@ -378,7 +378,7 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
 
 
 def pbr_summary(s: Session, maps: TextureSet) -> dict:
-    """metrics.json's "pbr": the estimator, the step's time and each instance's mean roughness and metallic over
+    """The run metrics' "pbr": the estimator, the step's time and each instance's mean roughness and metallic over
     its valid texels."""
     valid, offs = s.sc.valid, maps.offsets
     per = {}
