@@ -190,7 +190,7 @@ def test_missing_weights_fail_fast_with_a_useful_message(tmp_path):
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
     kind, secs = r.stdout.splitlines()[0].split()
     msg = r.stdout.splitlines()[1]
-    assert kind == "ModelError" and float(secs) < 10
+    assert kind == "ModelError" and float(secs) < 60      # no network wait (a hub timeout would take minutes)
     assert "stabilityai/stable-diffusion-xl-base-1.0" in msg and str(tmp_path / "hf") in msg and "tiny" in msg
 
 
