@@ -161,7 +161,7 @@ def marigold_part(a) -> list[str]:
     t0 = time.perf_counter()
     pipe = build_marigold(a.marigold_size, dev, dtype)
     build = time.perf_counter() - t0
-    est = MarigoldEstimator(pipe, "marigold-random", False, 4, 1, a.marigold_res, 4, 0)
+    est = MarigoldEstimator(pipe, "marigold-random", 4, 1, a.marigold_res, 4, 0)
     views = torch.rand(a.marigold_views, 1024 if a.marigold_size == "full" else 64, 1024 if a.marigold_size ==
                        "full" else 64, 3)
     est(views[:1])                                   # warm-up

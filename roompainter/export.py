@@ -24,10 +24,6 @@ from .render.texturing import TextureSet, render
 from .scene.model import Scene
 
 
-def texture_images(scene: Scene, tex: TextureSet) -> list[np.ndarray | None]:
-    return [to_uint8(tex.view(k).cpu().numpy()) if tex.sizes[k] else None for k in range(len(scene))]
-
-
 @dataclass
 class Material:
     """What the GLB's material of one instance holds: the base colour image (T, T, 3) uint8 and, where the PBR

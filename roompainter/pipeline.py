@@ -333,11 +333,12 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
     maps = base.clone().to(dev) if base is not None else TextureSet.zeros(sc.sizes, CHANNELS, dev)
     offs = maps.offsets
     t0, clock0, done_before = time.perf_counter(), CLOCK.snapshot(), 0.0
+    weights = resolved.weights()
     todo = []
     for k in ks:
         if not sc.sizes[k]:
             continue
-        z = run.load_pbr(k, scene.instances[k].name, offs[k + 1] - offs[k])
+        z = run.load_pbr(k, scene.instances[k].name, offs[k + 1] - offs[k], weights)
         if z is None:
             todo.append(k)
             continue
@@ -362,14 +363,13 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
             views = instance_views(scene, group[0], cfg, sc.res, sc.rast, sc.maps, sc.sizes)
         run.progress("pbr", elapsed=time.perf_counter() - s.t_start,
                      latest=f"PBR maps of {scene.instances[group[0]].name}")
-        baked, _ = bake(views, tex, s.estimator, cfg, sc.valid)
+        baked = bake(views, tex, s.estimator, cfg, sc.valid)
         dt = (time.perf_counter() - ti) / len(group)
         for k in group:
             sl = slice(offs[k], offs[k + 1])
-            maps.data[sl] = baked.data[sl]
-            u8 = (maps.data[sl].clamp(0, 1) * 255 + 0.5).to(torch.uint8).cpu().numpy()
-            run.save_pbr(k, scene.instances[k].name, maps=u8, time_s=dt, views=len(views.rig))
-            maps.data[sl] = torch.from_numpy(u8).to(dev).float() / 255      # as saved, so a resume is the same
+            u8 = (baked.data[sl].clamp(0, 1) * 255 + 0.5).to(torch.uint8)
+            run.save_pbr(k, scene.instances[k].name, weights, maps=u8.cpu().numpy(), time_s=dt, views=len(views.rig))
+            maps.data[sl] = u8.float() / 255          # as saved, so a resumed run exports the same maps
             prog.update(f"{scene.instances[k].name} PBR maps in {dt:.1f} s")
     prog.close()
     s.times["pbr"] = time.perf_counter() - t0 + done_before
@@ -387,7 +387,8 @@ def pbr_summary(s: Session, maps: TextureSet) -> dict:
         if maps.sizes[k] and sel.any():
             part = maps.data[offs[k]:offs[k + 1]][sel]
             per[inst.name] = {"roughness": float(part[:, 3].mean()), "metallic": float(part[:, 4].mean())}
-    return {"estimator": s.plan.pbr.name, "why": s.plan.pbr.why, "base_color": s.cfg.export.base_color,
+    return {"estimator": s.plan.pbr.name, "weights": s.plan.pbr.weights(), "why": s.plan.pbr.why,
+            "base_color": s.cfg.export.base_color,
             "time_s": s.times.get("pbr", 0.0), "instances": per}
 
 

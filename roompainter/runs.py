@@ -53,7 +53,7 @@ RUN_FOLDERS = ("", STAGE1, STAGE1_TEXTURES, STAGE1_VIEWS, INSTANCES, TEXTURES, P
 INSTANCE_KEYS = ("texels", "painted", "time_s", "consistency_rmse", "nfe", "views", "fingerprint")
 # The arrays of an instance's PBR file (pbr/<k>_<name>.npz): maps (T * T, 5) uint8 (albedo RGB, roughness,
 # metallic, x 255), the seconds it took and the views it came from.
-PBR_KEYS = ("maps", "time_s", "views", "fingerprint")
+PBR_KEYS = ("maps", "time_s", "views", "fingerprint", "estimator")
 
 
 def texture_name(k: int, name: str) -> str:
@@ -332,40 +332,41 @@ class RunFolder:
     def instance_path(self, k: int, name: str) -> Path:
         return instance_file(self.root, k, name)
 
-    def load_instance(self, k: int, name: str) -> dict | None:
-        """Instance k's saved stage-2 result when whole and made with these settings, else None (logged)."""
-        path = self.instance_path(k, name)
+    def _load_piece(self, path: Path, keys: tuple[str, ...], what: str, shape: tuple | None = None,
+                    estimator: str | None = None) -> dict | None:
+        """A finished piece's arrays when whole, made with these settings (and, with `shape`, its "maps" of that
+        shape; with `estimator`, by those weights), else None with the reason in log.txt (`what` names the piece
+        there)."""
         if not path.exists():
             return None
         try:
-            z = read_npz(path, INSTANCE_KEYS)
-            if str(z["fingerprint"]) != self.fp:
+            z = read_npz(path, keys)
+            if str(z["fingerprint"]) != self.fp or (shape is not None and z["maps"].shape != shape):
                 raise DamagedFileError(f"{path}: made with other settings")
+            if estimator is not None and str(z["estimator"]) != estimator:
+                raise DamagedFileError(f"{path}: made by other estimator weights ({z['estimator']})")
         except DamagedFileError as e:
-            self.log(f"instance {name}: recomputed: {e}")
+            self.log(f"{what}: recomputed: {e}")
             return None
         return z
+
+    def load_instance(self, k: int, name: str) -> dict | None:
+        """Instance k's saved stage-2 result when whole and made with these settings, else None (logged)."""
+        return self._load_piece(self.instance_path(k, name), INSTANCE_KEYS, f"instance {name}")
 
     def save_instance(self, k: int, name: str, **arrays) -> None:
         atomic_npz(self.instance_path(k, name), **arrays, fingerprint=np.array(self.fp))
 
     # -- the PBR step --------------------------------------------------------------------------------------
-    def load_pbr(self, k: int, name: str, texels: int) -> dict | None:
-        """Instance k's saved PBR maps when whole, of `texels` texels and made with these settings, else None."""
-        path = pbr_file(self.root, k, name)
-        if not path.exists():
-            return None
-        try:
-            z = read_npz(path, PBR_KEYS)
-            if str(z["fingerprint"]) != self.fp or z["maps"].shape != (texels, 5):
-                raise DamagedFileError(f"{path}: made with other settings")
-        except DamagedFileError as e:
-            self.log(f"instance {name}: PBR maps recomputed: {e}")
-            return None
-        return z
+    def load_pbr(self, k: int, name: str, texels: int, estimator: str) -> dict | None:
+        """Instance k's saved PBR maps when whole, of `texels` texels and made with these settings by the
+        `estimator` weights (Resolved.weights), else None."""
+        return self._load_piece(pbr_file(self.root, k, name), PBR_KEYS, f"instance {name}: PBR maps", (texels, 5),
+                                estimator)
 
-    def save_pbr(self, k: int, name: str, **arrays) -> None:
-        atomic_npz(pbr_file(self.root, k, name), **arrays, fingerprint=np.array(self.fp))
+    def save_pbr(self, k: int, name: str, estimator: str, **arrays) -> None:
+        atomic_npz(pbr_file(self.root, k, name), **arrays, fingerprint=np.array(self.fp),
+                   estimator=np.array(estimator))
 
     def write_metrics(self, metrics: dict) -> None:
         """metrics.json, the run's last file: it marks the run finished."""

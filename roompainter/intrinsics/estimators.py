@@ -57,10 +57,29 @@ SCHEDULER = dict(num_train_timesteps=1000, beta_start=0.00085, beta_end=0.012, b
 
 @dataclass
 class Resolved:
-    """What an estimator name becomes here: `name` (marigold, demo, none, a folder) and why (for `auto`)."""
+    """What an estimator name becomes here: `name` (marigold, demo, none, a folder) and why (for `auto`).
+    `weights()` names the weights it would load, so maps saved with other weights are not resumed."""
 
     name: str
     why: str = ""
+
+    def weights(self) -> str:
+        """The weights' identity: the sha256 (16 hex) of a demo estimator's model.safetensors, the cached
+        snapshot of Marigold's hub id, the name itself for the random builds and a Marigold folder."""
+        if self.name == "none" or self.name.startswith("marigold-"):
+            return self.name
+        if self.name == "marigold":
+            from huggingface_hub import try_to_load_from_cache
+
+            index = try_to_load_from_cache(MARIGOLD_ID, "model_index.json")
+            return f"{MARIGOLD_ID}@{Path(index).parent.name}" if isinstance(index, str) else MARIGOLD_ID
+        folder = DEMO_FOLDER if self.name == "demo" else Path(self.name)
+        weights = folder / "model.safetensors"
+        if not weights.is_file():
+            return self.name
+        import hashlib
+
+        return f"{self.name}@{hashlib.sha256(weights.read_bytes()).hexdigest()[:16]}"
 
 
 def marigold_cached() -> bool:
@@ -106,8 +125,6 @@ def _missing_marigold(source: str) -> ModelError:
 class DemoEstimator:
     """The small network trained on procedural rooms (net.py, `python -m roompainter.training pbr`)."""
 
-    real_weights = False
-
     def __init__(self, net, device: torch.device, batch: int):
         self.net, self.device, self.batch = net.to(device).eval(), device, batch
         self.name = "demo"
@@ -116,19 +133,18 @@ class DemoEstimator:
     def __call__(self, images: torch.Tensor) -> torch.Tensor:
         out = [self.net(images[i:i + self.batch].to(self.device).permute(0, 3, 1, 2).float())
                for i in range(0, len(images), self.batch)]
-        return torch.cat(out).permute(0, 2, 3, 1)
+        return torch.cat(out).permute(0, 2, 3, 1).to(images.device)
 
 
 class MarigoldEstimator:
     """diffusers' MarigoldIntrinsicsPipeline with the appearance targets: albedo, roughness, metallicity."""
 
-    def __init__(self, pipe, name: str, real_weights: bool, steps: int, ensemble: int, processing_res: int,
-                 batch: int, seed: int):
+    def __init__(self, pipe, name: str, steps: int, ensemble: int, processing_res: int, batch: int, seed: int):
         props = pipe.target_properties or {}
         if props.get("target_names") != APPEARANCE["target_names"]:
             raise ModelError(f"{name}: not Marigold's appearance model (its targets are "
                              f"{props.get('target_names')}, not albedo and material)")
-        self.pipe, self.name, self.real_weights = pipe, name, real_weights
+        self.pipe, self.name = pipe, name
         self.steps, self.ensemble, self.res, self.batch, self.seed = steps, ensemble, processing_res, batch, seed
 
     @torch.no_grad()
@@ -141,7 +157,7 @@ class MarigoldEstimator:
                         generator=gen, output_type="pt").prediction.float()
         pred = out.view(n, 2, 3, *out.shape[-2:])                   # (N, targets, 3, H, W)
         maps = torch.cat([pred[:, 0], pred[:, 1, :2]], 1)           # albedo RGB, roughness, metallicity
-        return maps.permute(0, 2, 3, 1).clamp(0, 1).cpu()
+        return maps.permute(0, 2, 3, 1).clamp(0, 1).to(images.device)
 
 
 def build_marigold(size: str = "full", device="cpu", dtype: torch.dtype = torch.float32, seed: int = 0):
@@ -200,8 +216,8 @@ def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER) 
         raise ModelError(f"the demo PBR estimator's weights are not in the package ({folder}); reinstall "
                          f"RoomPainter, or train them with `python -m roompainter.training pbr --out DIR`")
     try:
-        widths = tuple(json.loads(meta.read_text())["widths"])
-        net = IntrinsicsNet(widths)
+        info = json.loads(meta.read_text())
+        net = IntrinsicsNet(tuple(info["widths"]), bool(info.get("context", False)))
         net.load_state_dict(load_file(str(folder / "model.safetensors")))
     except (OSError, ValueError, KeyError, RuntimeError) as e:
         raise ModelError(f"{folder}: damaged PBR estimator ({str(e).splitlines()[0][:200]})") from None
@@ -217,13 +233,12 @@ def load_estimator(name: str, device="cpu", dtype: torch.dtype = torch.float32, 
     if name == "demo":
         return load_demo(device, batch)
     if name in ("marigold-random", "marigold-tiny"):
-        pipe, real = build_marigold("full" if name == "marigold-random" else "tiny", device, dtype), False
+        pipe = build_marigold("full" if name == "marigold-random" else "tiny", device, dtype)
     elif name == "marigold" or Path(name).is_dir():
         folder = Path(name) if name != "marigold" else None
         if folder is not None and not (folder / "model_index.json").exists():
             return load_demo(device, batch, folder)          # a demo estimator trained here (roompainter.json)
         pipe = _load_marigold(str(folder) if folder else MARIGOLD_ID, device, dtype)
-        real = True
     else:
         raise ModelError(f"unknown PBR estimator '{name}' (expected {NAMES})")
-    return MarigoldEstimator(pipe, name, real, steps, ensemble, processing_res, batch, seed)
+    return MarigoldEstimator(pipe, name, steps, ensemble, processing_res, batch, seed)

@@ -36,6 +36,7 @@ from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_
 DEFAULTS = dict(rooms=10, res=256, views_per_rig=3, steps=2600, batch=8, crop=96, lr=2e-3, warmup=100,
                 ema=0.998, ckpt_every=100)
 FIXED = ("seed", "rooms", "res", "views_per_rig", "batch", "crop")
+SETTINGS = ("rooms", "res", "views_per_rig", "steps", "batch", "crop", "ckpt_every")     # given on the command line
 
 
 def _log(msg: str) -> None:
@@ -240,7 +241,7 @@ def loss_of(raw: torch.Tensor, x: torch.Tensor, alb, rough, metal, mask) -> torc
 
 def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
     from ..intrinsics.net import IntrinsicsNet
-    from .train import _torch_save, bar
+    from .train import _torch_save, bar, ema_step
 
     torch.manual_seed(seed + 11)
     net = IntrinsicsNet()
@@ -272,12 +273,7 @@ def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
-        with torch.no_grad():
-            d = min(p["ema"], (1 + step) / (10 + step))
-            for pe, pm in zip(ema.parameters(), net.parameters()):
-                pe.mul_(d).add_(pm.detach(), alpha=1 - d)
-            for be, bm in zip(ema.buffers(), net.buffers()):
-                be.copy_(bm)
+        ema_step(ema, net, step, p["ema"])           # GroupNorm only: the network has no buffers to copy
         step += 1
         logf.write(f"{step},{loss.item():.5f},{lr:.6f}\n")
         pb.set_postfix(loss=f"{loss.item():.4f}", refresh=False)
@@ -311,8 +307,9 @@ def export(folder: Path, ema, record: dict, mean: dict) -> Path:
     save_file({k: v.contiguous() for k, v in ema.state_dict().items()}, str(folder / "model.safetensors"))
     atomic_write(folder / "roompainter.json", json.dumps(
         {"kind": "pbr-estimator", "architecture": "IntrinsicsNet", "widths": list(ema.widths),
-         "outputs": list(CHANNELS), "trained_on": "procedural rooms (roompainter.training pbr)",
-         "styles": list(STYLES), "train_mean": mean}, indent=2))
+         "context": ema.has_context, "outputs": list(CHANNELS),
+         "trained_on": "procedural rooms (roompainter.training pbr)", "styles": list(STYLES),
+         "train_mean": mean}, indent=2))
     atomic_write(folder / "training.json", json.dumps(record, indent=2))
     return folder
 
@@ -327,17 +324,13 @@ def _read_record(path: Path) -> dict:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from ..cli.common import Parser, positive_float, positive_int
+    from ..cli.common import Parser, positive_int
+    from .train import common_arguments
 
     ap = Parser(prog="python -m roompainter.training pbr", description=__doc__.splitlines()[0])
-    ap.add_argument("--out", required=True, help="training folder (resumable)")
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--minutes", type=positive_float, default=30.0, help="safety stop for the whole run")
-    ap.add_argument("--threads", type=positive_int, default=2,
-                    help="torch CPU threads (recorded; rounding depends on it)")
-    for k in ("rooms", "res", "views_per_rig", "steps", "batch", "crop", "ckpt_every"):
+    common_arguments(ap, 30.0, "estimator")
+    for k in SETTINGS:
         ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
-    ap.add_argument("--model-dir", default=None, help="where the estimator goes (default OUT/model)")
     return ap
 
 
@@ -356,8 +349,7 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     if a.res % 8 or a.res < 64 or a.crop % 8:
         raise InputError(f"--res {a.res} and --crop {a.crop}: must be multiples of 8, --res at least 64")
     torch.set_num_threads(a.threads)
-    p = dict(DEFAULTS, **{k: getattr(a, k) for k in ("rooms", "res", "views_per_rig", "steps", "batch", "crop",
-                                                       "ckpt_every")})
+    p = dict(DEFAULTS, **{k: getattr(a, k) for k in SETTINGS})
     out = writable_folder(a.out)
     check_settings(out, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
                    ("data", "pbr_ckpt.pt"))

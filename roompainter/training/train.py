@@ -68,6 +68,26 @@ def bar(total: int, desc: str, initial: int = 0):
                 ascii=not tty, dynamic_ncols=tty)
 
 
+@torch.no_grad()
+def ema_step(ema: torch.nn.Module, net: torch.nn.Module, step: int, decay: float) -> None:
+    """One step of the weights' exponential moving average, its decay warmed up over the first steps."""
+    d = min(decay, (1 + step) / (10 + step))
+    for pe, pm in zip(ema.parameters(), net.parameters()):
+        pe.mul_(d).add_(pm.detach(), alpha=1 - d)
+
+
+def common_arguments(ap: argparse.ArgumentParser, minutes: float, what: str) -> None:
+    """The options every training command has: --out, --seed, --minutes, --threads and --model-dir."""
+    from ..cli.common import positive_float, positive_int
+
+    ap.add_argument("--out", required=True, help="training folder (resumable)")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--minutes", type=positive_float, default=minutes, help="safety stop for the whole run")
+    ap.add_argument("--threads", type=positive_int, default=2,
+                    help="torch CPU threads (recorded; rounding depends on it)")
+    ap.add_argument("--model-dir", default=None, help=f"where the {what} goes (default OUT/model)")
+
+
 def _log(msg: str) -> None:
     print(f"[train {time.strftime('%H:%M:%S')}] {msg}", file=sys.stderr, flush=True)
 
@@ -335,10 +355,7 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
         loss.backward()
         torch.nn.utils.clip_grad_norm_(nets.parameters(), 1.0)
         opt.step()
-        with torch.no_grad():
-            d = min(p["ema"], (1 + step) / (10 + step))
-            for pe, pm in zip(ema.parameters(), nets.parameters()):
-                pe.mul_(d).add_(pm.detach(), alpha=1 - d)
+        ema_step(ema, nets, step, p["ema"])
         step += 1
         logf.write(f"{step},{loss.item():.5f},{lr:.6f}\n")
         pb.set_postfix(loss=f"{loss.item():.4f}", refresh=False)
@@ -409,14 +426,10 @@ def check_settings(out: Path, want: dict, fixed: tuple[str, ...], markers: tuple
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from ..cli.common import Parser, positive_float, positive_int
+    from ..cli.common import Parser, positive_int
 
     ap = Parser(prog="python -m roompainter.training", description=__doc__.splitlines()[0])
-    ap.add_argument("--out", required=True, help="training folder (resumable)")
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--minutes", type=positive_float, default=90.0, help="safety stop for the whole run")
-    ap.add_argument("--threads", type=positive_int, default=2,
-                    help="torch CPU threads (recorded; rounding depends on it)")
+    common_arguments(ap, 90.0, "model")
     for k in ("rooms", "decoder_steps", "steps", "batch", "res", "ckpt_every"):
         ap.add_argument("--" + k.replace("_", "-"), type=int if k in ("decoder_steps", "steps") else positive_int,
                         default=DEFAULTS[k])
@@ -424,7 +437,6 @@ def build_parser() -> argparse.ArgumentParser:
                     help="the UNet's target (default v_prediction; epsilon is SDXL's)")
     ap.add_argument("--room-share", type=float, default=DEFAULTS["room_share"],
                     help="share of each batch drawn from whole-room and room-frame views (0: uniform over views)")
-    ap.add_argument("--model-dir", default=None, help="where the model goes (default OUT/model)")
     return ap
 
 
