@@ -5,6 +5,9 @@
 - views: held-out procedural rooms (seeds no training used) rendered shaded and unlit, as the estimator's
   training data are (training/pbr.py `room_views`). Per pixel of the foreground: roughness MAE, metallic
   accuracy (estimate > 0.5 against the truth), and the albedo's error against that of the shaded image itself.
+  For the shaded views, how much lighting the estimate takes out: each view's mean log-shading in linear light
+  (log shaded - log albedo), true and estimated, their spread across views and correlation, and the error left
+  by an oracle that divides out each view's true mean shading (what a perfect per-view gain would reach).
 - paint: a held-out procedural room and the fixture kitchen painted by the demo model in each of the four
   styles (every stage, the PBR step with the demo estimator). Per part (the room frame's floor, walls and ceiling
   by texel normal, and each piece; training/style.py `parts`), against the part's true material (its class in
@@ -14,6 +17,9 @@
 - marigold: Marigold's full-size architecture with random weights (`--pbr marigold-random`) on --marigold-views
   views of 1024 px at its processing resolution (default 768) and 4 steps: seconds per view, peak memory
   (`--marigold-size tiny` runs the test-size build, to check the script on a CPU).
+- marigold-paint: the whole path on the full-size random-weights build: the sample room painted by the tiny
+  model (3 views a rig, 3 steps) with `--pbr marigold-random` at processing resolution --marigold-res (default
+  here 128) and 1 step; the PBR step's time and the maps it exported.
 
 Runs are normal run folders (rerunning resumes). Tables go into RESULTS.md between the pbr markers.
 """
@@ -34,7 +40,7 @@ from roompainter.files import slug  # noqa: E402
 from roompainter.intrinsics.estimators import DEMO_FOLDER, load_estimator  # noqa: E402
 from roompainter.scene.compose import fixture_room, save_glb  # noqa: E402
 from roompainter.training.materials import STYLES, surface  # noqa: E402
-from roompainter.training.pbr import room_views  # noqa: E402
+from roompainter.training.pbr import linear_to_srgb, room_views, srgb_to_linear  # noqa: E402
 from roompainter.training.rooms import random_room  # noqa: E402
 from roompainter.training.style import parts  # noqa: E402
 
@@ -68,6 +74,8 @@ def views_part() -> list[str]:
                  else None,
                  "albedo_err": float((out[..., :3] - alb).abs()[mask].mean()),
                  "input_err": float((img - alb).abs()[mask].mean())}
+            if key == "shaded":
+                r.update(_shading(img, out[..., :3], alb, mask))
             rows.append(r)
     lines = ["| room seed | input | views | roughness MAE | baseline | metallic acc. | baseline | metal pixels "
              "found | albedo error | input's error | ratio |", "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -78,11 +86,36 @@ def views_part() -> list[str]:
                      f"{r['input_err']:.3f} | " + (f"{r['albedo_err'] / r['input_err']:.2f} |" if r["input"] == "shaded"
                                                    else "- |"))
     sh = [r for r in rows if r["input"] == "shaded"]
+    lines += ["", "How much lighting the estimate takes out of the shaded views (per view: the mean log-shading in "
+              "linear light over the foreground):", "",
+              "| room seed | views | true: spread across views | estimated: spread | correlation | true spread "
+              "within a view | oracle per-view gain: error | its ratio |", "|---|---|---|---|---|---|---|---|"]
+    lines += [f"| {r['room']} | {r['views']} | {r['shade_sd']:.3f} | {r['shade_sd_est']:.3f} | {r['shade_corr']:.2f} "
+              f"| {r['shade_within']:.3f} | {r['oracle_err']:.3f} | {r['oracle_err'] / r['input_err']:.2f} |"
+              for r in sh]
     worst = max(r["albedo_err"] / r["input_err"] for r in sh)
     lines.append(f"\nShaded views: albedo error at most {worst:.2f} of the shaded image's own (target at most 0.5); "
                  f"roughness MAE at most {max(r['rough_mae'] for r in rows):.3f}; metallic accuracy at least "
                  f"{min(r['metal_acc'] for r in rows):.3f}.")
     return lines
+
+
+def _shading(img: torch.Tensor, est: torch.Tensor, alb: torch.Tensor, mask: torch.Tensor) -> dict:
+    """Shaded views (N, H, W, 3) sRGB, their estimated and true albedo, foreground (N, H, W): the per-view mean
+    log-shading, true and estimated (linear light), and the error an oracle per-view gain leaves."""
+    def log_lin(x):
+        return torch.log(srgb_to_linear(x).clamp_min(1e-3))
+
+    keep = mask.flatten(1).any(1)
+    img, est, alb, mask = img[keep], est[keep], alb[keep], mask[keep]
+    true_s, est_s = log_lin(img) - log_lin(alb), log_lin(img) - log_lin(est)
+    t = torch.stack([true_s[i][mask[i]].mean() for i in range(len(mask))])
+    e = torch.stack([est_s[i][mask[i]].mean() for i in range(len(mask))])
+    within = torch.stack([true_s[i][mask[i]].std() for i in range(len(mask))]).mean()
+    gained = linear_to_srgb(srgb_to_linear(img) * torch.exp(-t)[:, None, None, None])
+    return {"shade_sd": float(t.std()), "shade_sd_est": float(e.std()),
+            "shade_corr": float(torch.corrcoef(torch.stack([t, e]))[0, 1]), "shade_within": float(within),
+            "oracle_err": float((gained - alb).abs()[mask].mean())}
 
 
 def _paint_rows(run_dir: Path, style: str) -> list[dict]:
@@ -112,38 +145,38 @@ def _paint_rows(run_dir: Path, style: str) -> list[dict]:
     return rows
 
 
-def paint_part(a, out: Path) -> list[str]:
-    rooms = []
-    if "held-out" in a.rooms:
-        rooms.append(("held-out room", out / "held_out.glb", "bedroom"))
-        save_glb(random_room(HELD_OUT[0]), rooms[-1][1])
-    if "kitchen" in a.rooms:
-        rooms.append(("fixture kitchen", out / "fixture_kitchen.glb", "kitchen"))
-        save_glb(fixture_room(ROOT / "tests" / "data"), rooms[-1][1])
+ROOMS = {"held-out": ("held-out room", "bedroom", "held_out.glb"),       # room: label, prompt word, its GLB
+         "kitchen": ("fixture kitchen", "kitchen", "fixture_kitchen.glb")}
+
+
+def paint_part(a, out: Path, room: str) -> list[str]:
+    """One room (ROOMS) painted in the four styles; its per-part table (and paint_parts_<room>.json)."""
+    name, word, glb = ROOMS[room]
+    scene = out / glb
+    save_glb(random_room(HELD_OUT[0]) if room == "held-out" else fixture_room(ROOT / "tests" / "data"), scene)
     lines = ["| room | style | parts | roughness MAE, mean (max) | baseline, mean | metallic acc., mean (min) | "
              "baseline, mean | parts over 0.1 MAE or under 0.9 acc. |", "|---|---|---|---|---|---|---|---|"]
     detail = []
-    for name, scene, word in rooms:
-        for style in STYLES:
-            run_dir = out / f"{slug(name)}_{slug(style)}"
-            paint_variant(f"A {style} style {word}", "demo", 0, a.steps, ["pbr.estimator=demo"], str(scene), run_dir,
-                          a.device, f"{name}: {style}")
-            rows = _paint_rows(run_dir, style)
-            n = len(rows)
-            bad = [f"{r['part']} ({r['rough_mae']:.2f}, {r['metal_acc']:.2f})" for r in rows
-                   if r["rough_mae"] > 0.1 or r["metal_acc"] < 0.9]
-            lines.append(f"| {name} | {style} | {n} | {sum(r['rough_mae'] for r in rows) / n:.3f} "
-                         f"({max(r['rough_mae'] for r in rows):.3f}) | {sum(r['rough_base'] for r in rows) / n:.3f} | "
-                         f"{sum(r['metal_acc'] for r in rows) / n:.3f} ({min(r['metal_acc'] for r in rows):.3f}) | "
-                         f"{sum(r['metal_base'] for r in rows) / n:.3f} | {', '.join(bad) or 'none'} |")
-            detail += [{"room": name, "style": style, **r} for r in rows]
-    (out / "paint_parts.json").write_text(json.dumps(detail, indent=1))
+    for style in STYLES:
+        run_dir = out / f"{slug(name)}_{slug(style)}"
+        paint_variant(f"A {style} style {word}", "demo", 0, a.steps, ["pbr.estimator=demo"], str(scene), run_dir,
+                      a.device, f"{name}: {style}")
+        rows = _paint_rows(run_dir, style)
+        n = len(rows)
+        bad = [f"{r['part']} ({r['rough_mae']:.2f}, {r['metal_acc']:.2f})" for r in rows
+               if r["rough_mae"] > 0.1 or r["metal_acc"] < 0.9]
+        lines.append(f"| {name} | {style} | {n} | {sum(r['rough_mae'] for r in rows) / n:.3f} "
+                     f"({max(r['rough_mae'] for r in rows):.3f}) | {sum(r['rough_base'] for r in rows) / n:.3f} | "
+                     f"{sum(r['metal_acc'] for r in rows) / n:.3f} ({min(r['metal_acc'] for r in rows):.3f}) | "
+                     f"{sum(r['metal_base'] for r in rows) / n:.3f} | {', '.join(bad) or 'none'} |")
+        detail += [{"room": name, "style": style, **r} for r in rows]
+    (out / f"paint_parts_{slug(room)}.json").write_text(json.dumps(detail, indent=1))
     return lines
 
 
 def time_part(a, out: Path) -> list[str]:
     m = paint_variant("A Chinese style bedroom", "demo", 0, a.time_steps, ["pbr.estimator=demo"], None,
-                      out / "time_sample", a.device, "sample room, timed")
+                      out / f"time_sample_{a.time_steps}", a.device, "sample room, timed")
     t, pbr = m["time_s"]["total"], m["time_s"].get("pbr", 0.0)
     return [f"Sample room, demo model, {a.time_steps} steps, demo estimator: paint {t:.1f} s in all, of which the "
             f"PBR step {pbr:.1f} s: it adds {pbr / (t - pbr):.1%} to the paint without it (target at most 15%). "
@@ -181,6 +214,23 @@ def marigold_part(a) -> list[str]:
             f"{tuple(out.shape)}."]
 
 
+def marigold_paint_part(a, out: Path) -> list[str]:
+    from PIL import Image
+
+    res = a.marigold_res or 128
+    run_dir = out / f"marigold_random_{res}"
+    sets = ["pbr.estimator=marigold-random", f"pbr.processing_res={res}", "pbr.steps=1", "rigs.global_.views=3",
+            "rigs.room.views=3", "rigs.furniture.views=3"]
+    m = paint_variant("A Chinese style bedroom", "tiny", 0, 3, sets, None, run_dir, a.device, "marigold-random")
+    maps = sorted((run_dir / "textures" / "roughness").glob("*.png"))
+    sizes = sorted({Image.open(f).size[0] for f in maps})
+    return [f"The sample room painted by the tiny model (3 steps, 3 views a rig) with `--pbr marigold-random` "
+            f"(Marigold's full-size architecture, random weights) at processing resolution {res}, 1 step, on "
+            f"{describe()}: the PBR step {m['time_s']['pbr']:.1f} s of {m['time_s']['total']:.1f} s; "
+            f"{len(m['pbr']['instances'])} instances with maps, {len(maps)} roughness PNGs of "
+            f"{'/'.join(map(str, sizes))} px; estimator `{m['pbr']['weights']}`."]
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--parts", default="views,paint,time")
@@ -200,20 +250,25 @@ def main() -> None:
     titles = {"views": "PBR maps: the demo estimator on held-out procedural views (per pixel)",
               "paint": f"PBR maps: rooms painted by the demo model ({a.steps} steps), per part of the merged maps",
               "time": "PBR maps: what the step costs",
-              "marigold": "PBR maps: Marigold's architecture timed"}
-    for part in a.parts.split(","):
-        lines = {"views": views_part, "paint": lambda: paint_part(a, out), "time": lambda: time_part(a, out),
-                 "marigold": lambda: marigold_part(a)}[part]()
+              "marigold": "PBR maps: Marigold's architecture timed",
+              "marigold-paint": "PBR maps: the Marigold path end to end on its full-size random-weights build"}
+    jobs = [(p, r) for p in a.parts.split(",") for r in (a.rooms.split(",") if p == "paint" else [None])]
+    for part, room in jobs:
+        lines = {"views": views_part, "paint": lambda: paint_part(a, out, room), "time": lambda: time_part(a, out),
+                 "marigold": lambda: marigold_part(a), "marigold-paint": lambda: marigold_paint_part(a, out)}[part]()
         print("\n".join(lines), flush=True)
         if not a.no_write:
             mean = train_mean()
-            write_section(f"pbr_{part}", "\n".join([
-                f"### {titles[part]} (benchmarks/pbr_bench.py)\n", f"Machine: {describe()}. Command `python "
-                f"benchmarks/pbr_bench.py --parts {part}" + (f" --steps {a.steps} --rooms {a.rooms}" if part == "paint"
-                                                             else "")
-                + (f" --time-steps {a.time_steps}" if part == "time" else "") + "`. Baseline: the training mean "
-                f"everywhere (roughness {mean['roughness']:.3f}, metallic {mean['metallic']:.3f}: never metal).\n",
+            write_section(f"pbr_{part}" + (f"_{slug(room)}" if room else ""), "\n".join([
+                f"### {titles[part]}" + (f": {ROOMS[room][0]}" if room else "") + " (benchmarks/pbr_bench.py)\n",
+                f"Machine: {describe()}. Command `python benchmarks/pbr_bench.py --parts {part}"
+                + (f" --steps {a.steps} --rooms {room}" if part == "paint" else "")
+                + (f" --time-steps {a.time_steps}" if part == "time" else "")
+                + (f" --marigold-res {a.marigold_res}" if part.startswith("marigold") and a.marigold_res else "")
+                + "`." + (f" Baseline: the training mean everywhere (roughness {mean['roughness']:.3f}, metallic "
+                          f"{mean['metallic']:.3f}: never metal)." if part in ("views", "paint") else "") + "\n",
                 *lines]))
+
 
 if __name__ == "__main__":
     main()

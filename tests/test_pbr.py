@@ -76,6 +76,18 @@ def test_the_marigold_path_paints_pbr_maps_end_to_end(pbr_run, marigold_folder, 
     log_before = (pbr_run / "log.txt").read_text()
     paint(pbr_run, *VIEWS, "--pbr", str(marigold_folder))
     assert "PBR estimator" not in (pbr_run / "log.txt").read_text()[len(log_before):]
+    assert m["pbr"]["weights"].startswith(f"{marigold_folder}@") and len(m["pbr"]["weights"].split("@")[1]) == 16
+    # Maps that other weights made under the same name are estimated again, not resumed.
+    saved = {}
+    for f in sorted((pbr_run / "pbr").glob("*.npz")):
+        with np.load(f) as z:
+            saved[f] = {k: z[k] for k in z.files}
+        np.savez(f, **{**saved[f], "estimator": np.array("other@0123456789abcdef")})
+    log_before = (pbr_run / "log.txt").read_text()
+    paint(pbr_run, *VIEWS, "--pbr", str(marigold_folder))
+    log = (pbr_run / "log.txt").read_text()[len(log_before):]
+    assert "PBR estimator" in log and log.count("made by other estimator weights") == len(saved)
+    assert all(np.array_equal(np.load(f)["maps"], z["maps"]) for f, z in saved.items())
 
 
 @pytest.mark.skipif(shutil.which("node") is None, reason="the Khronos validator needs node (apt install nodejs)")

@@ -64,8 +64,9 @@ class Resolved:
     why: str = ""
 
     def weights(self) -> str:
-        """The weights' identity: the sha256 (16 hex) of a demo estimator's model.safetensors, the cached
-        snapshot of Marigold's hub id, the name itself for the random builds and a Marigold folder."""
+        """The weights' identity: "<name>@<16 hex>" from the estimator's safetensors files (their bytes up to
+        256 MB in all, as the demo estimator's; beyond that their names, sizes and times, as a Marigold folder's),
+        Marigold's cached snapshot for `marigold`, the name alone for none and the random builds."""
         if self.name == "none" or self.name.startswith("marigold-"):
             return self.name
         if self.name == "marigold":
@@ -73,13 +74,20 @@ class Resolved:
 
             index = try_to_load_from_cache(MARIGOLD_ID, "model_index.json")
             return f"{MARIGOLD_ID}@{Path(index).parent.name}" if isinstance(index, str) else MARIGOLD_ID
-        folder = DEMO_FOLDER if self.name == "demo" else Path(self.name)
-        weights = folder / "model.safetensors"
-        if not weights.is_file():
-            return self.name
-        import hashlib
+        return f"{self.name}@{_files_digest(DEMO_FOLDER if self.name == 'demo' else Path(self.name))}"
 
-        return f"{self.name}@{hashlib.sha256(weights.read_bytes()).hexdigest()[:16]}"
+
+def _files_digest(folder: Path, whole_below: int = 256 << 20) -> str:
+    import hashlib
+
+    files = sorted(folder.rglob("*.safetensors"))
+    h = hashlib.sha256()
+    whole = sum(f.stat().st_size for f in files) < whole_below
+    for f in files:
+        st = f.stat()
+        h.update(f"{f.relative_to(folder)}:{st.st_size}".encode())
+        h.update(f.read_bytes() if whole else str(st.st_mtime_ns).encode())
+    return h.hexdigest()[:16]
 
 
 def marigold_cached() -> bool:
@@ -216,8 +224,7 @@ def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER) 
         raise ModelError(f"the demo PBR estimator's weights are not in the package ({folder}); reinstall "
                          f"RoomPainter, or train them with `python -m roompainter.training pbr --out DIR`")
     try:
-        info = json.loads(meta.read_text())
-        net = IntrinsicsNet(tuple(info["widths"]), bool(info.get("context", False)))
+        net = IntrinsicsNet(tuple(json.loads(meta.read_text())["widths"]))
         net.load_state_dict(load_file(str(folder / "model.safetensors")))
     except (OSError, ValueError, KeyError, RuntimeError) as e:
         raise ModelError(f"{folder}: damaged PBR estimator ({str(e).splitlines()[0][:200]})") from None

@@ -3,18 +3,12 @@
     net = IntrinsicsNet()
     out = net(images)          # (N, 3, H, W) sRGB in [0, 1] -> (N, 5, H, W): albedo RGB, roughness, metallic
 
-Five levels (full to 1/16 resolution; the first shipped estimator had four), two 3x3 convolutions each: a
-receptive field of about 190 px, enough to see a material's pattern, the part it lies on and how the light falls
-across it. Any H and W: the view is padded to a multiple of 2^(levels - 1) and the outputs cropped back. The
-network predicts the shading, not the albedo: albedo = image x exp(-s) with s its log-shading per colour channel,
-so an unlit view (s = 0) keeps its own colours and detail, and only the lighting has to be learnt. Roughness and
-metallic come through a sigmoid (`raw` gives all five before that: the training loss takes metallic as a logit).
-
-With `context` (the default), the bottleneck is modulated by the whole view: the mean and spread of its features
-over the image go through a small MLP to a per-channel scale and shift. A crop's brightness alone cannot tell a
-dark material from a dim light; the view as a whole can (how bright its known materials look), so the light level
-is read off the view and only its local variation off the receptive field. The MLP's last layer starts at zero, so
-the branch starts as the identity.
+Four levels (full, 1/2, 1/4, 1/8 resolution), two 3x3 convolutions each: a receptive field of about 90 px, enough
+to see a material's pattern and the part it lies on. Any H and W: the view is padded to a multiple of 8 and the
+outputs cropped back. The network predicts the shading, not the albedo: albedo = image x exp(-s) with s its
+log-shading per colour channel, so an unlit view (s = 0) keeps its own colours and detail, and only the lighting
+has to be learnt. Roughness and metallic come through a sigmoid (`raw` gives all five before that: the training
+loss takes metallic as a logit).
 """
 from __future__ import annotations
 
@@ -22,7 +16,7 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
-WIDTHS = (16, 32, 64, 128, 128)
+WIDTHS = (16, 32, 64, 128)
 CHANNELS = ("albedo_r", "albedo_g", "albedo_b", "roughness", "metallic")
 
 
@@ -32,9 +26,9 @@ def _block(cin: int, cout: int) -> nn.Sequential:
 
 
 class IntrinsicsNet(nn.Module):
-    def __init__(self, widths: tuple[int, ...] = WIDTHS, context: bool = True):
+    def __init__(self, widths: tuple[int, ...] = WIDTHS):
         super().__init__()
-        self.widths, self.has_context = tuple(widths), context
+        self.widths = tuple(widths)
         self.down = nn.ModuleList()
         cin = 3
         for w in widths:
@@ -42,17 +36,6 @@ class IntrinsicsNet(nn.Module):
             cin = w
         self.up = nn.ModuleList(_block(widths[i + 1] + widths[i], widths[i]) for i in reversed(range(len(widths) - 1)))
         self.head = nn.Conv2d(widths[0], len(CHANNELS), 1)
-        if context:
-            w = widths[-1]
-            self.context = nn.Sequential(nn.Linear(2 * w, w), nn.SiLU(), nn.Linear(w, 2 * w))
-            nn.init.zeros_(self.context[2].weight)
-            nn.init.zeros_(self.context[2].bias)
-
-    def _modulate(self, x: torch.Tensor) -> torch.Tensor:
-        """(N, C, h, w) bottleneck features scaled and shifted per channel from their statistics over the view."""
-        stats = torch.cat([x.mean((2, 3)), x.std((2, 3), unbiased=False)], 1)
-        scale, shift = self.context(stats).chunk(2, 1)
-        return x * (1 + scale[..., None, None]) + shift[..., None, None]
 
     def raw(self, images: torch.Tensor) -> torch.Tensor:
         """(N, 3, H, W) sRGB in [0, 1] -> (N, 5, H, W): log-shading RGB, roughness and metallic logits."""
@@ -63,8 +46,6 @@ class IntrinsicsNet(nn.Module):
         for i, blk in enumerate(self.down):
             x = blk(x if i == 0 else F.avg_pool2d(x, 2))
             skips.append(x)
-        if self.has_context:
-            x = self._modulate(x)
         for blk, skip in zip(self.up, reversed(skips[:-1])):
             x = blk(torch.cat([F.interpolate(x, scale_factor=2, mode="nearest"), skip], 1))
         return self.head(x)[..., :h, :w]

@@ -30,7 +30,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from ..files import atomic_npz, atomic_write
+from ..files import atomic_write
 from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
 
 DEFAULTS = dict(rooms=10, res=256, views_per_rig=3, steps=2600, batch=8, crop=96, lr=2e-3, warmup=100,
@@ -170,16 +170,9 @@ def _u8(x: torch.Tensor) -> np.ndarray:
 
 
 def build_data(out: Path, seed: int, rooms: int, res: int, views_per_rig: int) -> dict[str, np.ndarray]:
-    d = out / "data"
-    d.mkdir(parents=True, exist_ok=True)
-    for r in range(rooms):
-        f = d / f"room_{r:03d}.npz"
-        if f.exists():
-            continue
-        t0 = time.perf_counter()
-        atomic_npz(f, **room_views(training_room(seed, r), res, views_per_rig))
-        _log(f"data: room {r + 1}/{rooms} in {time.perf_counter() - t0:.1f} s")
-    parts = [np.load(d / f"room_{r:03d}.npz") for r in range(rooms)]
+    from .train import room_files
+
+    parts = room_files(out, rooms, lambda r: room_views(training_room(seed, r), res, views_per_rig), _log)
     return {k: np.concatenate([p[k] for p in parts]) for k in parts[0].files}
 
 
@@ -307,7 +300,7 @@ def export(folder: Path, ema, record: dict, mean: dict) -> Path:
     save_file({k: v.contiguous() for k, v in ema.state_dict().items()}, str(folder / "model.safetensors"))
     atomic_write(folder / "roompainter.json", json.dumps(
         {"kind": "pbr-estimator", "architecture": "IntrinsicsNet", "widths": list(ema.widths),
-         "context": ema.has_context, "outputs": list(CHANNELS),
+         "outputs": list(CHANNELS),
          "trained_on": "procedural rooms (roompainter.training pbr)", "styles": list(STYLES),
          "train_mean": mean}, indent=2))
     atomic_write(folder / "training.json", json.dumps(record, indent=2))

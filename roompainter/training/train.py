@@ -99,9 +99,10 @@ def _torch_save(obj, path: Path) -> None:
 
 
 # -- 1. data ---------------------------------------------------------------------------------------------------
-def build_data(out: Path, seed: int, rooms: int, res: int) -> dict:
-    from .data import room_views
-
+def room_files(out: Path, rooms: int, make, log) -> list:
+    """out/data/room_XXX.npz for r < rooms, each made by `make(r)` (a dict of arrays, saved atomically; `log`
+    says how long it took) unless already there: the data stage both training commands resume. Returns them
+    loaded (np.load)."""
     d = out / "data"
     d.mkdir(parents=True, exist_ok=True)
     for r in range(rooms):
@@ -109,10 +110,21 @@ def build_data(out: Path, seed: int, rooms: int, res: int) -> dict:
         if f.exists():
             continue
         t0 = time.perf_counter()
+        arrays = make(r)
+        atomic_npz(f, **arrays)
+        log(f"data: room {r + 1}/{rooms}: {len(next(iter(arrays.values())))} views in "
+            f"{time.perf_counter() - t0:.1f} s")
+    return [np.load(d / f"room_{r:03d}.npz") for r in range(rooms)]
+
+
+def build_data(out: Path, seed: int, rooms: int, res: int) -> dict:
+    from .data import room_views
+
+    def make(r: int) -> dict:
         v = room_views(seed * 1000 + r, res)
-        atomic_npz(f, images=v.images, control=v.control, prompts=np.array(v.prompts), style=v.style, room=v.room)
-        _log(f"data: room {r + 1}/{rooms}: {len(v)} views in {time.perf_counter() - t0:.1f} s")
-    parts = [np.load(d / f"room_{r:03d}.npz") for r in range(rooms)]
+        return dict(images=v.images, control=v.control, prompts=np.array(v.prompts), style=v.style, room=v.room)
+
+    parts = room_files(out, rooms, make, _log)
     return {"images": np.concatenate([p["images"] for p in parts]),
             "control": np.concatenate([p["control"] for p in parts]),
             "prompts": [str(s) for p in parts for s in p["prompts"]],
