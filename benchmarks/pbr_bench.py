@@ -1,10 +1,12 @@
 """The PBR step's evidence (issue #31): the demo estimator on rooms it never saw, and what the step costs.
 
     python benchmarks/pbr_bench.py [--parts views,paint,time] [--steps 10] [--out runs/pbr-bench] [--no-write]
+                                   [--set KEY=VALUE]
 
 - views: held-out procedural rooms (seeds no training used) rendered shaded and unlit, as the estimator's
-  training data are (training/pbr.py `room_views`). Per pixel of the foreground: roughness MAE, metallic
-  accuracy (estimate > 0.5 against the truth), and the albedo's error against that of the shaded image itself.
+  training data are (training/pbr.py `room_views`), the estimator told which (its `lit` plane). Per pixel of
+  the foreground: roughness MAE, metallic accuracy (estimate > 0.5 against the truth), and the albedo's error
+  against that of the shaded image itself.
   For the shaded views, how much lighting the estimate takes out: each view's mean log-shading in linear light
   (log shaded - log albedo), true and estimated, their spread across views and correlation, and the error left
   by an oracle that divides out each view's true mean shading (what a perfect per-view gain would reach).
@@ -42,7 +44,7 @@ from roompainter.scene.compose import fixture_room, save_glb  # noqa: E402
 from roompainter.training.materials import STYLES, surface  # noqa: E402
 from roompainter.training.pbr import linear_to_srgb, room_views, srgb_to_linear  # noqa: E402
 from roompainter.training.rooms import random_room  # noqa: E402
-from roompainter.training.style import parts  # noqa: E402
+from roompainter.training.style import palettes, parts  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 HELD_OUT = (910_001, 910_002, 910_003)      # random-room seeds no training of the demo model or estimator used
@@ -64,6 +66,7 @@ def views_part() -> list[str]:
         metal_t = torch.from_numpy(d["metallic"] > 127)[mask]
         for key in ("shaded", "albedo"):
             img = torch.from_numpy(d[key]).float() / 255
+            est.shaded = key == "shaded"                   # what pbr.shaded_input tells it in a paint
             out = est(img)
             r = {"room": seed, "input": "shaded" if key == "shaded" else "unlit", "views": int(len(mask)),
                  "rough_mae": float((out[..., 3][mask] - rough_t).abs().mean()),
@@ -129,6 +132,7 @@ def _paint_rows(run_dir: Path, style: str) -> list[dict]:
     finally:
         rast.release()
     offs = run.pbr.offsets
+    pal = palettes()[style]
     rows = []
     for k, label, cls, sel in parts(run.scene, maps):
         s = run.pbr.sizes[k]
@@ -136,7 +140,10 @@ def _paint_rows(run_dir: Path, style: str) -> list[dict]:
         if len(tex) < 16:
             continue
         rough, metal = surface(style, cls)
-        rows.append({"part": label, "class": cls, "texels": int(len(tex)),
+        # What the painting model made of the part: the style's class nearest its painted mean colour.
+        colour = run.textures.view(k).float()[sel].mean(0).cpu()
+        near = {c: float((colour - torch.tensor(v)).norm()) for c, v in pal.items()}
+        rows.append({"part": label, "class": cls, "texels": int(len(tex)), "painted_as": min(near, key=near.get),
                      "rough_true": rough, "rough_mean": float(tex[:, 3].mean()),
                      "rough_mae": float((tex[:, 3] - rough).abs().mean()),
                      "rough_base": abs(mean["roughness"] - rough),
@@ -159,12 +166,13 @@ def paint_part(a, out: Path, room: str) -> list[str]:
     detail = []
     for style in STYLES:
         run_dir = out / f"{slug(name)}_{slug(style)}"
-        paint_variant(f"A {style} style {word}", "demo", 0, a.steps, ["pbr.estimator=demo"], str(scene), run_dir,
-                      a.device, f"{name}: {style}")
+        paint_variant(f"A {style} style {word}", "demo", 0, a.steps, ["pbr.estimator=demo", *a.set], str(scene),
+                      run_dir, a.device, f"{name}: {style}")
         rows = _paint_rows(run_dir, style)
         n = len(rows)
-        bad = [f"{r['part']} ({r['rough_mae']:.2f}, {r['metal_acc']:.2f})" for r in rows
-               if r["rough_mae"] > 0.1 or r["metal_acc"] < 0.9]
+        bad = [f"{r['part']} ({r['rough_mae']:.2f}, {r['metal_acc']:.2f}"
+               + ("" if r["painted_as"] == r["class"] else f"; {r['class']} painted as {r['painted_as']}") + ")"
+               for r in rows if r["rough_mae"] > 0.1 or r["metal_acc"] < 0.9]
         lines.append(f"| {name} | {style} | {n} | {sum(r['rough_mae'] for r in rows) / n:.3f} "
                      f"({max(r['rough_mae'] for r in rows):.3f}) | {sum(r['rough_base'] for r in rows) / n:.3f} | "
                      f"{sum(r['metal_acc'] for r in rows) / n:.3f} ({min(r['metal_acc'] for r in rows):.3f}) | "
@@ -242,6 +250,9 @@ def main() -> None:
     ap.add_argument("--marigold-views", type=int, default=12)
     ap.add_argument("--marigold-res", type=int, default=0, help="processing resolution (0: the model's, 768)")
     ap.add_argument("--marigold-size", choices=("full", "tiny"), default="full")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a config override for the paint part's runs (it enters their fingerprint, pbr.* keys "
+                         "too: give another --out)")
     ap.add_argument("--no-write", action="store_true")
     a = ap.parse_args()
     out = Path(a.out)

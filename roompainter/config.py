@@ -191,6 +191,9 @@ class PbrConfig:
     ensemble: int = 1                 # Marigold's ensemble size
     processing_res: int = 0           # Marigold's processing resolution, pixels (0: the model's own default)
     batch: int = 4                    # views per estimator call: bounds memory
+    # Whether the painted views have lighting in them, as SDXL paints (the paper's model); the demo model paints
+    # unlit albedo, and its profile sets false. The demo estimator takes it as an input (intrinsics/net.py).
+    shaded_input: bool = True
 
 
 @dataclass

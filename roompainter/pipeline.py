@@ -347,7 +347,7 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
     if todo and s.estimator is None:
         p = cfg.pbr
         s.estimator = load_estimator(resolved.name, dev, s.models.dtype, p.steps, p.ensemble, p.processing_res,
-                                     p.batch, cfg.seed)
+                                     p.batch, cfg.seed, shaded=not resolved.unlit)
         run.log(f"PBR estimator {resolved.name}" + (f" ({resolved.why})" if resolved.why else ""))
     if todo and not cfg.sampler.use_mvrs:             # no stage-2 rigs: the stage-1 views, all at once
         from .cameras import global_rig

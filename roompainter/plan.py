@@ -16,7 +16,7 @@ import hashlib
 import json
 import logging
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import torch
@@ -116,7 +116,7 @@ class Plan:
                 "device": str(self.device), "out": str(self.out), "fingerprint": self.fingerprint,
                 "res": self.res, "config": self.cfg.to_dict(), "differs_from_paper": self.differs_from_paper(),
                 "fixes": FIXES, "views": self.views, "nfe": self.nfe, "estimate": est,
-                "pbr": {"estimator": self.pbr.name, "why": self.pbr.why}}
+                "pbr": {"estimator": self.pbr.name, "why": self.pbr.why, "shaded_input": not self.pbr.unlit}}
 
 
 # The departures from the paper that fix or settle it, for every model (README "Where RoomPainter differs from
@@ -256,7 +256,7 @@ def _pbr(cfg: Config, model: str, exports: bool = True):
 
     if not exports:
         return Resolved("none", "stage 1 only: no exports, so no PBR maps")
-    return resolve_estimator(cfg.pbr.estimator, model, demo_trained(model))
+    return replace(resolve_estimator(cfg.pbr.estimator, model, demo_trained(model)), unlit=not cfg.pbr.shaded_input)
 
 
 # -- the plan ---------------------------------------------------------------------------------------------

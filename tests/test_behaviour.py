@@ -10,6 +10,12 @@ results (a new default, a fixed bug) regenerates the record, and says why in its
 Every setting that a default change could move (merge, feather, phase boundaries) is pinned for `tiny`, so
 that record holds the algorithms, not the defaults. The `demo` paint runs on what the demo model is given by
 default (its profile), so it holds that the profile keeps the settings the demo model was measured with.
+
+Bit for bit on a machine like the one that wrote the record. Another CPU (AVX-512 or not, another BLAS kernel)
+rounds floats differently: metrics then move in the sixth or seventh digit, and a few texels by one level,
+which changes every hash. So where a hash differs, the texture's 8 x 8 block means (also recorded) must agree
+within half a level, and metrics agree to a relative 1e-5: a change of behaviour moves both far more. Checking
+a refactor still means comparing before and after on one machine (the same run_both, two checkouts).
 """
 import hashlib
 import json
@@ -17,6 +23,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 from PIL import Image
 
 from test_edit import edit
@@ -43,13 +50,24 @@ def _stable(v):
     return v
 
 
+def _blocks(img: np.ndarray, n: int = 8) -> str:
+    """(H, W, C) uint8 -> its n x n block means, (n, n, C) in row order, as one line of numbers (levels, two
+    decimals): one line of the record per texture."""
+    h, w = img.shape[:2]
+    x = img[: h - h % n, : w - w % n].astype(np.float64).reshape(n, h // n, n, w // n, -1).mean((1, 3))
+    return " ".join(f"{v:.2f}" for v in x.ravel())
+
+
 def capture(run: Path) -> dict:
-    """What a run's behaviour is: each final texture's pixels (sha256) and its metrics.json values."""
-    tex = {p.name: hashlib.sha256(np.asarray(Image.open(p)).tobytes()).hexdigest()
-           for p in sorted((run / "textures").glob("*.png"))}
-    st1 = {p.name: hashlib.sha256(np.asarray(Image.open(p)).tobytes()).hexdigest()
-           for p in sorted((run / "stage1" / "textures").glob("*.png"))}
-    return {"textures": tex, "stage1_textures": st1, "metrics": _stable(metrics(run))}
+    """What a run's behaviour is: each final texture's pixels (sha256, and 8 x 8 block means) and its
+    metrics.json values."""
+    out = {}
+    for key, folder in (("textures", run / "textures"), ("stage1_textures", run / "stage1" / "textures")):
+        imgs = {p.name: np.asarray(Image.open(p)) for p in sorted(folder.glob("*.png"))}
+        out[key] = {k: hashlib.sha256(v.tobytes()).hexdigest() for k, v in imgs.items()}
+        out[key + "_blocks"] = {k: _blocks(v) for k, v in imgs.items()}
+    out["metrics"] = _stable(metrics(run))
+    return out
 
 
 def run_both(root: Path) -> dict:
@@ -64,8 +82,13 @@ def test_paint_and_edit_match_the_recorded_behaviour(tmp_path):
     want = json.loads(RECORD.read_text())
     got = run_both(tmp_path)
     for what in ("paint", "edit", "demo"):
-        assert got[what]["textures"] == want[what]["textures"], what
-        assert got[what]["stage1_textures"] == want[what]["stage1_textures"], what
+        for key in ("textures", "stage1_textures"):
+            assert got[what][key].keys() == want[what][key].keys(), (what, key)
+            for name, digest in want[what][key].items():
+                if got[what][key][name] != digest:           # another CPU's rounding, or a change (docstring)
+                    a, b = (np.array(d[what][key + "_blocks"][name].split(), float) for d in (want, got))
+                    assert a.shape == b.shape and np.abs(a - b).max() <= 0.5, (what, key, name,
+                                                                                float(np.abs(a - b).max()))
         # Only keys the record has (at every depth): new metrics may be added freely, none may change value.
         _holds(want[what]["metrics"], got[what]["metrics"], what)
 
@@ -80,6 +103,8 @@ def _holds(want, got, where):
         assert isinstance(got, list) and len(got) == len(want), where
         for i, (a, b) in enumerate(zip(want, got)):
             _holds(a, b, f"{where}[{i}]")
+    elif isinstance(want, float) and not isinstance(got, bool) and isinstance(got, (int, float)):
+        assert got == pytest.approx(want, rel=1e-5, abs=1e-9), (where, got, want)
     else:
         assert got == want, (where, got, want)
 

@@ -90,6 +90,29 @@ def test_the_marigold_path_paints_pbr_maps_end_to_end(pbr_run, marigold_folder, 
     assert all(np.array_equal(np.load(f)["maps"], z["maps"]) for f, z in saved.items())
 
 
+def test_the_estimator_is_told_whether_the_views_are_lit(tmp_path, monkeypatch):
+    """pbr.shaded_input reaches the estimator the run loads (the demo estimator's lit plane), and the maps'
+    identity says which way they were made."""
+    from roompainter.config import Config
+    from roompainter.intrinsics import estimators
+    from roompainter.pipeline import RunOptions, paint as paint_here
+
+    asked = []
+
+    def fake(name, *args, shaded=True, **kw):          # maps of zeros: the wiring is under test, not the network
+        asked.append((name, shaded))
+        return lambda images: torch.zeros(*images.shape[:-1], 5)
+
+    monkeypatch.setattr(estimators, "load_estimator", fake)
+    cfg = Config()
+    cfg.override(["model.name=tiny", "render.res=64", "sampler.steps=2", "seed=5", "atlas.max_size=256",
+                  "atlas.texels_per_metre=64", "render.preview_res=128", "rigs.global_.views=3", "rigs.room.views=3",
+                  "rigs.furniture.views=3", "pbr.estimator=demo", "pbr.shaded_input=false"])
+    m = paint_here(cfg, RunOptions(out=str(tmp_path / "run"), quiet=True, device="cpu"))
+    assert asked == [("demo", False)] and m["pbr"]["weights"].endswith("+unlit")
+    assert m["pbr"]["weights"] == estimators.Resolved("demo", unlit=True).weights()
+
+
 @pytest.mark.skipif(shutil.which("node") is None, reason="the Khronos validator needs node (apt install nodejs)")
 def test_pbr_glbs_pass_the_khronos_validator(pbr_run, marigold_folder, tmp_path):
     """Both GLB writers with PBR maps: the per-instance export and the user's own glTF given back (painted
@@ -142,11 +165,16 @@ def test_estimator_names_and_missing_weights_are_one_line_errors(tmp_path, monke
                        env={**__import__("os").environ, "HF_HUB_CACHE": str(tmp_path / "empty-cache")})
     d = json.loads(r.stdout)
     assert d["pbr"]["estimator"] == "demo" and "pbr.estimator" not in d["differs_from_paper"]
+    # The demo model paints unlit albedo: its profile tells the estimator so, and the maps' identity says it.
+    assert d["pbr"]["shaded_input"] is False and d["config"]["pbr"]["shaded_input"] is False
+    from roompainter.intrinsics.estimators import Resolved
+    assert Resolved("demo", unlit=True).weights() == Resolved("demo").weights() + "+unlit"
 
 
 def test_the_shipped_demo_estimator_reads_materials_off_procedural_views():
-    """On a room its training never saw, shaded and unlit: roughness and metallic right; an unlit view's colours
-    kept, some of a shaded view's lighting taken out (not yet half of it: RESULTS "pbr_views")."""
+    """On a room its training never saw, shaded and unlit, each told which (its lit plane): roughness and metallic
+    right; an unlit view's colours kept, some of a shaded view's lighting taken out (a quarter here, not yet half:
+    RESULTS "pbr_views"), less of it when the estimator is told the view is unlit."""
     from roompainter.config import AtlasConfig
     from roompainter.intrinsics.estimators import load_estimator
     from roompainter.training.pbr import room_views
@@ -156,13 +184,17 @@ def test_the_shipped_demo_estimator_reads_materials_off_procedural_views():
     mask = torch.from_numpy(d["mask"])
     alb = torch.from_numpy(d["albedo"]).float() / 255
     for key in ("shaded", "albedo"):
+        est.shaded = key == "shaded"
         out = est(torch.from_numpy(d[key]).float() / 255)
         rough = (out[..., 3] - torch.from_numpy(d["roughness"]).float() / 255).abs()[mask].mean()
         metal = ((out[..., 4] > 0.5) == torch.from_numpy(d["metallic"] > 127))[mask].float().mean()
         assert rough < 0.12 and metal > 0.95, (key, float(rough), float(metal))
         err = (out[..., :3] - alb).abs()[mask].mean()
         if key == "shaded":
-            assert err < (torch.from_numpy(d["shaded"]).float() / 255 - alb).abs()[mask].mean()
+            assert err < 0.85 * (torch.from_numpy(d["shaded"]).float() / 255 - alb).abs()[mask].mean()
+            est.shaded = False
+            told_unlit = est(torch.from_numpy(d[key]).float() / 255)
+            assert (told_unlit[..., :3] - alb).abs()[mask].mean() > err + 0.01
         else:
             assert err < 0.04
 
@@ -186,6 +218,21 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     est = load_estimator(resolve_estimator(str(out / "model"), "tiny").name)
     y = est(torch.rand(2, 64, 64, 3))
     assert y.shape == (2, 64, 64, 5) and float(y.min()) >= 0 and float(y.max()) <= 1
+    assert est.net.lit_input
+    # Weights saved before the lit plane (no "lit_input" in roompainter.json) load as a three-plane network.
+    from safetensors.torch import save_file
+
+    from roompainter.intrinsics.net import IntrinsicsNet
+
+    old = tmp_path / "old"
+    old.mkdir()
+    net = IntrinsicsNet(lit_input=False)
+    save_file(net.state_dict(), str(old / "model.safetensors"))
+    meta = json.loads((out / "model" / "roompainter.json").read_text())
+    meta.pop("lit_input")
+    (old / "roompainter.json").write_text(json.dumps(meta))
+    est = load_estimator(str(old))
+    assert not est.net.lit_input and est(torch.rand(1, 40, 48, 3)).shape == (1, 40, 48, 5)
 
 
 def test_eval_shows_the_materials(pbr_run):

@@ -126,7 +126,8 @@ def dry_run_text(p) -> str:
     t = "unknown" if e["time_s"] is None else f"about {e['time_s'] / 60:.1f} min"
     lines.append(f"NFE {d['nfe']}; peak memory {mem} ({e['dtype']}; {e['memory_here_gib']} GiB here); time {t} "
                  f"({e['time_basis']})")
-    lines.append(f"PBR maps: {d['pbr']['estimator']}" + (f" ({d['pbr']['why']})" if d["pbr"]["why"] else ""))
+    lines.append(f"PBR maps: {d['pbr']['estimator']}" + (f" ({d['pbr']['why']})" if d["pbr"]["why"] else "")
+                 + ("" if d["pbr"]["estimator"] == "none" or d["pbr"]["shaded_input"] else "; the views are unlit"))
     lines.append(f"run folder: {d['out']} (nothing written: --dry-run)")
     return "\n".join(lines)
 

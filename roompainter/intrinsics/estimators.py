@@ -62,11 +62,13 @@ class Resolved:
 
     name: str
     why: str = ""
+    unlit: bool = False      # the views are unlit (config pbr.shaded_input false): the demo estimator's input
 
     def weights(self) -> str:
         """The weights' identity: "<name>@<16 hex>" from the estimator's safetensors files (their bytes up to
         256 MB in all, as the demo estimator's; beyond that their names, sizes and times, as a Marigold folder's),
-        Marigold's cached snapshot for `marigold`, the name alone for none and the random builds."""
+        Marigold's cached snapshot for `marigold`, the name alone for none and the random builds; "+unlit" where
+        a demo or folder estimator is told its views are unlit (its maps differ)."""
         if self.name == "none" or self.name.startswith("marigold-"):
             return self.name
         if self.name == "marigold":
@@ -74,7 +76,8 @@ class Resolved:
 
             index = try_to_load_from_cache(MARIGOLD_ID, "model_index.json")
             return f"{MARIGOLD_ID}@{Path(index).parent.name}" if isinstance(index, str) else MARIGOLD_ID
-        return f"{self.name}@{_files_digest(DEMO_FOLDER if self.name == 'demo' else Path(self.name))}"
+        digest = _files_digest(DEMO_FOLDER if self.name == "demo" else Path(self.name))
+        return f"{self.name}@{digest}" + ("+unlit" if self.unlit else "")
 
 
 def _files_digest(folder: Path, whole_below: int = 256 << 20) -> str:
@@ -131,15 +134,16 @@ def _missing_marigold(source: str) -> ModelError:
 
 
 class DemoEstimator:
-    """The small network trained on procedural rooms (net.py, `python -m roompainter.training pbr`)."""
+    """The small network trained on procedural rooms (net.py, `python -m roompainter.training pbr`). `shaded`:
+    whether the views it is given have lighting in them (config pbr.shaded_input), its `lit` plane."""
 
-    def __init__(self, net, device: torch.device, batch: int):
+    def __init__(self, net, device: torch.device, batch: int, shaded: bool = True):
         self.net, self.device, self.batch = net.to(device).eval(), device, batch
-        self.name = "demo"
+        self.name, self.shaded = "demo", shaded
 
     @torch.no_grad()
     def __call__(self, images: torch.Tensor) -> torch.Tensor:
-        out = [self.net(images[i:i + self.batch].to(self.device).permute(0, 3, 1, 2).float())
+        out = [self.net(images[i:i + self.batch].to(self.device).permute(0, 3, 1, 2).float(), float(self.shaded))
                for i in range(0, len(images), self.batch)]
         return torch.cat(out).permute(0, 2, 3, 1).to(images.device)
 
@@ -214,7 +218,7 @@ def _load_marigold(source: str, device, dtype: torch.dtype):
     return pipe.to(device)
 
 
-def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER) -> DemoEstimator:
+def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER, shaded: bool = True) -> DemoEstimator:
     from safetensors.torch import load_file
 
     from .net import IntrinsicsNet
@@ -224,27 +228,29 @@ def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER) 
         raise ModelError(f"the demo PBR estimator's weights are not in the package ({folder}); reinstall "
                          f"RoomPainter, or train them with `python -m roompainter.training pbr --out DIR`")
     try:
-        net = IntrinsicsNet(tuple(json.loads(meta.read_text())["widths"]))
+        d = json.loads(meta.read_text())
+        net = IntrinsicsNet(tuple(d["widths"]), bool(d.get("lit_input", False)))
         net.load_state_dict(load_file(str(folder / "model.safetensors")))
     except (OSError, ValueError, KeyError, RuntimeError) as e:
         raise ModelError(f"{folder}: damaged PBR estimator ({str(e).splitlines()[0][:200]})") from None
-    return DemoEstimator(net, device, batch)
+    return DemoEstimator(net, device, batch, shaded)
 
 
 def load_estimator(name: str, device="cpu", dtype: torch.dtype = torch.float32, steps: int = 0, ensemble: int = 1,
-                   processing_res: int = 0, batch: int = 8, seed: int = 0):
-    """The estimator of a resolved name (resolve_estimator), on `device`; None for `none`."""
+                   processing_res: int = 0, batch: int = 8, seed: int = 0, shaded: bool = True):
+    """The estimator of a resolved name (resolve_estimator), on `device`; None for `none`. `shaded`: whether
+    its input views have lighting in them (the demo estimator's `lit` plane; Marigold takes every view as lit)."""
     device = torch.device(device)
     if name == "none":
         return None
     if name == "demo":
-        return load_demo(device, batch)
+        return load_demo(device, batch, shaded=shaded)
     if name in ("marigold-random", "marigold-tiny"):
         pipe = build_marigold("full" if name == "marigold-random" else "tiny", device, dtype)
     elif name == "marigold" or Path(name).is_dir():
         folder = Path(name) if name != "marigold" else None
         if folder is not None and not (folder / "model_index.json").exists():
-            return load_demo(device, batch, folder)          # a demo estimator trained here (roompainter.json)
+            return load_demo(device, batch, folder, shaded)  # a demo estimator trained here (roompainter.json)
         pipe = _load_marigold(str(folder) if folder else MARIGOLD_ID, device, dtype)
     else:
         raise ModelError(f"unknown PBR estimator '{name}' (expected {NAMES})")

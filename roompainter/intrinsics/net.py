@@ -1,7 +1,8 @@
 """The demo estimator's network: a small U-Net from one sRGB view to its albedo, roughness and metallic.
 
     net = IntrinsicsNet()
-    out = net(images)          # (N, 3, H, W) sRGB in [0, 1] -> (N, 5, H, W): albedo RGB, roughness, metallic
+    out = net(images, lit)     # (N, 3, H, W) sRGB in [0, 1], (N,) 1 shaded / 0 unlit -> (N, 5, H, W):
+                               # albedo RGB, roughness, metallic
 
 Four levels (full, 1/2, 1/4, 1/8 resolution), two 3x3 convolutions each: a receptive field of about 90 px, enough
 to see a material's pattern and the part it lies on. Any H and W: the view is padded to a multiple of 8 and the
@@ -9,6 +10,11 @@ outputs cropped back. The network predicts the shading, not the albedo: albedo =
 log-shading per colour channel, so an unlit view (s = 0) keeps its own colours and detail, and only the lighting
 has to be learnt. Roughness and metallic come through a sigmoid (`raw` gives all five before that: the training
 loss takes metallic as a logit).
+
+`lit`, a fourth input plane, says whether the view has lighting in it (1: shaded, as SDXL paints; 0: unlit, as
+the demo model paints its albedo). Without it the network cannot tell a dark material from a dimly lit one, and
+trained on both kinds it learns to take out about a tenth of the shading (RESULTS "pbr_training"). A network made
+with `lit_input=False` (weights trained before the plane existed) takes three planes and ignores `lit`.
 """
 from __future__ import annotations
 
@@ -26,22 +32,27 @@ def _block(cin: int, cout: int) -> nn.Sequential:
 
 
 class IntrinsicsNet(nn.Module):
-    def __init__(self, widths: tuple[int, ...] = WIDTHS):
+    def __init__(self, widths: tuple[int, ...] = WIDTHS, lit_input: bool = True):
         super().__init__()
-        self.widths = tuple(widths)
+        self.widths, self.lit_input = tuple(widths), lit_input
         self.down = nn.ModuleList()
-        cin = 3
+        cin = 4 if lit_input else 3
         for w in widths:
             self.down.append(_block(cin, w))
             cin = w
         self.up = nn.ModuleList(_block(widths[i + 1] + widths[i], widths[i]) for i in reversed(range(len(widths) - 1)))
         self.head = nn.Conv2d(widths[0], len(CHANNELS), 1)
 
-    def raw(self, images: torch.Tensor) -> torch.Tensor:
-        """(N, 3, H, W) sRGB in [0, 1] -> (N, 5, H, W): log-shading RGB, roughness and metallic logits."""
+    def raw(self, images: torch.Tensor, lit: torch.Tensor | float = 1.0) -> torch.Tensor:
+        """(N, 3, H, W) sRGB in [0, 1], `lit` (N,) or a number (1 shaded, 0 unlit) -> (N, 5, H, W): log-shading
+        RGB, roughness and metallic logits."""
         h, w = images.shape[-2:]
         m = 2 ** (len(self.widths) - 1)
-        x = F.pad(images * 2 - 1, (0, -w % m, 0, -h % m), mode="replicate")
+        x = images * 2 - 1
+        if self.lit_input:
+            plane = torch.as_tensor(lit, dtype=x.dtype, device=x.device).reshape(-1, 1, 1, 1)
+            x = torch.cat([x, plane.expand(len(x), 1, h, w)], 1)
+        x = F.pad(x, (0, -w % m, 0, -h % m), mode="replicate")
         skips = []
         for i, blk in enumerate(self.down):
             x = blk(x if i == 0 else F.avg_pool2d(x, 2))
@@ -56,6 +67,7 @@ class IntrinsicsNet(nn.Module):
         albedo = (images * torch.exp(-raw[:, :3])).clamp(0, 1)
         return torch.cat([albedo, torch.sigmoid(raw[:, 3:])], 1)
 
-    def forward(self, images: torch.Tensor) -> torch.Tensor:
-        """(N, 3, H, W) sRGB in [0, 1] -> (N, 5, H, W) in [0, 1]: albedo (sRGB), roughness, metallic."""
-        return self.decode(self.raw(images), images)
+    def forward(self, images: torch.Tensor, lit: torch.Tensor | float = 1.0) -> torch.Tensor:
+        """(N, 3, H, W) sRGB in [0, 1], `lit` as in `raw` -> (N, 5, H, W) in [0, 1]: albedo (sRGB), roughness,
+        metallic."""
+        return self.decode(self.raw(images, lit), images)

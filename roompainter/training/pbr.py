@@ -1,6 +1,6 @@
 """Train the demo PBR estimator on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
-    python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--steps 2600] [--minutes 30]
+    python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--steps 5000] [--minutes 30]
 
 Stages, each resumable from the output folder:
   1. data/room_XXX.npz: views of random rooms (rooms.py) in each style, from the rigs of both stages (a share of
@@ -9,8 +9,9 @@ Stages, each resumable from the output folder:
      plus a GGX specular lobe with the material's roughness, metals tinted by their albedo), with the
      per-pixel albedo, roughness and metallic of STYLE_SURFACES;
   2. the network (intrinsics/net.py) on random crops: half of each batch shaded, half unlit with the blur,
-     noise and colour drift of a decoded painting; L1 on albedo and roughness, binary cross-entropy on
-     metallic, foreground pixels only. Adam with a cosine schedule and an EMA of the weights (what is saved);
+     noise and colour drift of a decoded painting, each with its `lit` plane (1 shaded, 0 unlit); L1 on albedo
+     and roughness, binary cross-entropy on metallic, foreground pixels only. Adam with a cosine schedule and
+     an EMA of the weights (what is saved);
   3. model/: model.safetensors and roompainter.json (what the estimator loads), training.json the record.
 
 Results depend only on the seed and the settings (one seeded generator, checkpointed with the model), up to
@@ -33,7 +34,7 @@ import torch.nn.functional as F
 from ..files import atomic_write
 from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
 
-DEFAULTS = dict(rooms=10, res=256, views_per_rig=3, steps=2600, batch=8, crop=96, lr=2e-3, warmup=100,
+DEFAULTS = dict(rooms=10, res=256, views_per_rig=3, steps=5000, batch=8, crop=112, lr=2e-3, warmup=100,
                 ema=0.998, ckpt_every=100)
 FIXED = ("seed", "rooms", "res", "views_per_rig", "batch", "crop")
 SETTINGS = ("rooms", "res", "views_per_rig", "steps", "batch", "crop", "ckpt_every")     # given on the command line
@@ -211,11 +212,11 @@ def _batch(data: dict, idx: torch.Tensor, crop: int, gen: torch.Generator):
     rough = cut("roughness").float()[:, None] / 255
     metal = cut("metallic").float()[:, None] / 255
     mask = cut("mask")[:, None].float()
-    lit = (torch.arange(len(idx)) % 2 == 0)[:, None, None, None]
-    x = torch.where(lit, shaded, _degrade(alb, gen))
+    lit = torch.arange(len(idx)) % 2 == 0
+    x = torch.where(lit[:, None, None, None], shaded, _degrade(alb, gen))
     flip = torch.rand(len(idx), generator=gen) < 0.5
     f = flip[:, None, None, None]
-    return [torch.where(f, t.flip(-1), t) for t in (x, alb, rough, metal, mask)]
+    return [torch.where(f, t.flip(-1), t) for t in (x, alb, rough, metal, mask)] + [lit.float()]
 
 
 def loss_of(raw: torch.Tensor, x: torch.Tensor, alb, rough, metal, mask) -> torch.Tensor:
@@ -258,8 +259,8 @@ def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
     stopped = False
     while step < p["steps"]:
         idx = usable[torch.randint(len(usable), (p["batch"],), generator=gen)]
-        x, alb, rough, metal, mask = _batch(data, idx, p["crop"], gen)
-        loss = loss_of(net.raw(x), x, alb, rough, metal, mask)
+        x, alb, rough, metal, mask, lit = _batch(data, idx, p["crop"], gen)
+        loss = loss_of(net.raw(x, lit), x, alb, rough, metal, mask)
         lr = p["lr"] * min(1.0, (step + 1) / p["warmup"]) * (0.5 + 0.5 * math.cos(math.pi * step / p["steps"]))
         for g in opt.param_groups:
             g["lr"] = lr
@@ -300,6 +301,7 @@ def export(folder: Path, ema, record: dict, mean: dict) -> Path:
     save_file({k: v.contiguous() for k, v in ema.state_dict().items()}, str(folder / "model.safetensors"))
     atomic_write(folder / "roompainter.json", json.dumps(
         {"kind": "pbr-estimator", "architecture": "IntrinsicsNet", "widths": list(ema.widths),
+         "lit_input": ema.lit_input,
          "outputs": list(CHANNELS),
          "trained_on": "procedural rooms (roompainter.training pbr)", "styles": list(STYLES),
          "train_mean": mean}, indent=2))

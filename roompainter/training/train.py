@@ -54,9 +54,11 @@ PREDICTIONS = ("v_prediction", "epsilon")
 # - the two-band merge (detail_exponent 32, sigma 1.5 px): keeps the fine pattern the views draw out of step;
 # - the border feather (8 px): the decoded images drift in colour at their borders;
 # - phase boundaries moved to the view size (reference 1024 px): a 256 px view's layout forms at smaller t.
+# One is not tuned but a fact: the model learnt unlit procedural albedo, so its views hold no lighting for the
+# demo PBR estimator to take out (pbr.shaded_input false).
 RECOMMENDED_CONFIG = {"sampler.guidance_start": 5.0, "sampler.guidance_end": 3.5, "texture.detail_exponent": 32.0,
                       "texture.detail_sigma_px": 1.5, "texture.border_feather_px": 8.0,
-                      "sampler.phase_reference_res": 1024}
+                      "sampler.phase_reference_res": 1024, "pbr.shaded_input": False}
 
 
 def bar(total: int, desc: str, initial: int = 0):
