@@ -67,7 +67,7 @@ def views_part() -> list[str]:
         for key in ("shaded", "albedo"):
             img = torch.from_numpy(d[key]).float() / 255
             est.shaded = key == "shaded"                   # what pbr.shaded_input tells it in a paint
-            out = est(img)
+            out = est(img, torch.from_numpy(d["geometry"]).float() / 255 if est.takes_geometry else None)
             r = {"room": seed, "input": "shaded" if key == "shaded" else "unlit", "views": int(len(mask)),
                  "rough_mae": float((out[..., 3][mask] - rough_t).abs().mean()),
                  "rough_base": float((mean["roughness"] - rough_t).abs().mean()),

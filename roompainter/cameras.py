@@ -49,7 +49,8 @@ class Camera:
         d = self.target - self.eye
         return d / np.linalg.norm(d)
 
-    def _basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(right, up, forward): the camera's unit axes in world space (forward looks at the target)."""
         f = self.forward
         up = self.up
         if abs(float(np.dot(f, up))) > 0.999:  # looking straight along up: pick another hint
@@ -61,7 +62,7 @@ class Camera:
 
     def view_matrix(self) -> np.ndarray:
         """(4, 4) world -> camera (OpenGL: camera looks down -Z)."""
-        r, u, f = self._basis()
+        r, u, f = self.basis()
         m = np.eye(4)
         m[0, :3], m[1, :3], m[2, :3] = r, u, -f
         m[:3, 3] = -m[:3, :3] @ self.eye

@@ -319,7 +319,7 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
     `base` (5 channels): the maps of the other instances (an edit's source); default zeros. Returns the maps of
     every instance, or None where the plan's estimator is none.
     """
-    from .intrinsics.bake import CHANNELS, bake
+    from .intrinsics.bake import CHANNELS, bake, surface_set
     from .intrinsics.estimators import load_estimator
     from .progress import Progress
     from .sampling.mvrs import instance_views
@@ -349,6 +349,8 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
         s.estimator = load_estimator(resolved.name, dev, s.models.dtype, p.steps, p.ensemble, p.processing_res,
                                      p.batch, cfg.seed, shaded=not resolved.unlit)
         run.log(f"PBR estimator {resolved.name}" + (f" ({resolved.why})" if resolved.why else ""))
+    surface = surface_set(sc.maps, sc.sizes, sc.valid, dev) if getattr(s.estimator, "takes_geometry", False) \
+        else None
     if todo and not cfg.sampler.use_mvrs:             # no stage-2 rigs: the stage-1 views, all at once
         from .cameras import global_rig
 
@@ -363,7 +365,7 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
             views = instance_views(scene, group[0], cfg, sc.res, sc.rast, sc.maps, sc.sizes)
         run.progress("pbr", elapsed=time.perf_counter() - s.t_start,
                      latest=f"PBR maps of {scene.instances[group[0]].name}")
-        baked = bake(views, tex, s.estimator, cfg, sc.valid)
+        baked = bake(views, tex, s.estimator, cfg, sc.valid, surface, scene.room_bounds)
         dt = (time.perf_counter() - ti) / len(group)
         for k in group:
             sl = slice(offs[k], offs[k + 1])

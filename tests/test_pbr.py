@@ -97,11 +97,18 @@ def test_the_estimator_is_told_whether_the_views_are_lit(tmp_path, monkeypatch):
     from roompainter.intrinsics import estimators
     from roompainter.pipeline import RunOptions, paint as paint_here
 
-    asked = []
+    asked, given = [], []
 
-    def fake(name, *args, shaded=True, **kw):          # maps of zeros: the wiring is under test, not the network
+    class Fake:                                         # maps of zeros: the wiring is under test, not the network
+        takes_geometry = True
+
+        def __call__(self, images, geometry=None):
+            given.append((images.shape, geometry))
+            return torch.zeros(*images.shape[:-1], 5)
+
+    def fake(name, *args, shaded=True, **kw):
         asked.append((name, shaded))
-        return lambda images: torch.zeros(*images.shape[:-1], 5)
+        return Fake()
 
     monkeypatch.setattr(estimators, "load_estimator", fake)
     cfg = Config()
@@ -111,6 +118,33 @@ def test_the_estimator_is_told_whether_the_views_are_lit(tmp_path, monkeypatch):
     m = paint_here(cfg, RunOptions(out=str(tmp_path / "run"), quiet=True, device="cpu"))
     assert asked == [("demo", False)] and m["pbr"]["weights"].endswith("+unlit")
     assert m["pbr"]["weights"] == estimators.Resolved("demo", unlit=True).weights()
+    # Each instance's views came with their geometry planes: the floor's face up, from floor level.
+    assert given and all(g is not None and g.shape == (*shape[:-1], 5) for shape, g in given)
+    geo = torch.cat([g.reshape(-1, 5) for _, g in given])
+    fg = geo.abs().sum(1) > 0
+    assert float(geo[fg].min()) >= 0 and float(geo[fg].max()) <= 1
+    up = fg & (geo[:, 3] > 0.99)                         # world normal straight up: the floor and tops
+    assert up.sum() > 100 and float(geo[up, 4].min()) < 0.05
+
+
+def test_geometry_planes_turn_normals_to_the_camera():
+    """A floor seen from above at 45 degrees: the normal faces up in the world, and in the camera's axes it
+    points up and towards the camera equally, whichever side the mesh's normal was given on; the height plane
+    runs from floor to ceiling, and the background is 0."""
+    import math
+
+    from roompainter.cameras import Camera
+    from roompainter.intrinsics.net import geometry_planes
+
+    cam = Camera(eye=np.array([0.0, 2.0, 2.0]), target=np.array([0.0, 0.0, 0.0]), fov_y=1.0)
+    pos = torch.tensor([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 1.5, 0.0]]).view(1, 1, 3, 3)
+    nrm = torch.tensor([[0.0, 1.0, 0.0], [0.0, -2.0, 0.0], [0.0, 1.0, 0.0]]).view(1, 1, 3, 3)
+    mask = torch.tensor([[[True, True, False]]])
+    g = geometry_planes(pos, nrm, mask, [cam], np.array([[-1.0, 0.0, -1.0], [1.0, 3.0, 1.0]]))
+    h = (math.sqrt(0.5) + 1) / 2
+    want = torch.tensor([0.5, h, h, 1.0, 0.0])
+    assert torch.allclose(g[0, 0, 0], want, atol=1e-5) and torch.allclose(g[0, 0, 1], want, atol=1e-5)
+    assert torch.equal(g[0, 0, 2], torch.zeros(5))
 
 
 @pytest.mark.skipif(shutil.which("node") is None, reason="the Khronos validator needs node (apt install nodejs)")
@@ -183,9 +217,10 @@ def test_the_shipped_demo_estimator_reads_materials_off_procedural_views():
     est = load_estimator("demo")
     mask = torch.from_numpy(d["mask"])
     alb = torch.from_numpy(d["albedo"]).float() / 255
+    geo = torch.from_numpy(d["geometry"]).float() / 255
     for key in ("shaded", "albedo"):
         est.shaded = key == "shaded"
-        out = est(torch.from_numpy(d[key]).float() / 255)
+        out = est(torch.from_numpy(d[key]).float() / 255, geo)
         rough = (out[..., 3] - torch.from_numpy(d["roughness"]).float() / 255).abs()[mask].mean()
         metal = ((out[..., 4] > 0.5) == torch.from_numpy(d["metallic"] > 127))[mask].float().mean()
         assert rough < 0.12 and metal > 0.95, (key, float(rough), float(metal))
@@ -193,7 +228,7 @@ def test_the_shipped_demo_estimator_reads_materials_off_procedural_views():
         if key == "shaded":
             assert err < 0.85 * (torch.from_numpy(d["shaded"]).float() / 255 - alb).abs()[mask].mean()
             est.shaded = False
-            told_unlit = est(torch.from_numpy(d[key]).float() / 255)
+            told_unlit = est(torch.from_numpy(d[key]).float() / 255, geo)
             assert (told_unlit[..., :3] - alb).abs()[mask].mean() > err + 0.01
         else:
             assert err < 0.04
@@ -216,9 +251,11 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     r = subprocess.run(args[:-2] + ["--crop", "40"], capture_output=True, text=True, timeout=600)
     assert r.returncode != 0 and "--crop 32, not 40" in r.stderr and "Traceback" not in r.stderr
     est = load_estimator(resolve_estimator(str(out / "model"), "tiny").name)
-    y = est(torch.rand(2, 64, 64, 3))
+    y = est(torch.rand(2, 64, 64, 3), torch.rand(2, 64, 64, 5))
     assert y.shape == (2, 64, 64, 5) and float(y.min()) >= 0 and float(y.max()) <= 1
-    assert est.net.lit_input
+    assert est.net.lit_input and est.takes_geometry
+    with pytest.raises(ValueError, match="geometry planes"):
+        est(torch.rand(1, 64, 64, 3))
     # Weights saved before the lit plane (no "lit_input" in roompainter.json) load as a three-plane network.
     from safetensors.torch import save_file
 
@@ -226,13 +263,15 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
 
     old = tmp_path / "old"
     old.mkdir()
-    net = IntrinsicsNet(lit_input=False)
+    net = IntrinsicsNet(lit_input=False, geometry_input=False)
     save_file(net.state_dict(), str(old / "model.safetensors"))
     meta = json.loads((out / "model" / "roompainter.json").read_text())
     meta.pop("lit_input")
+    meta.pop("geometry_input")
     (old / "roompainter.json").write_text(json.dumps(meta))
     est = load_estimator(str(old))
-    assert not est.net.lit_input and est(torch.rand(1, 40, 48, 3)).shape == (1, 40, 48, 5)
+    assert not est.net.lit_input and not est.takes_geometry
+    assert est(torch.rand(1, 40, 48, 3)).shape == (1, 40, 48, 5)
 
 
 def test_eval_shows_the_materials(pbr_run):

@@ -4,6 +4,7 @@
     est = load_estimator("marigold", device="cuda")       # Marigold IID appearance v1.1, from the local cache
     est = load_estimator("/path/to/marigold-folder")      # a saved MarigoldIntrinsicsPipeline folder
     maps = est(images)            # (N, H, W, 3) sRGB in [0, 1] -> (N, H, W, 5): albedo RGB (sRGB), roughness, metallic
+    maps = est(images, geometry)  # where est.takes_geometry (the demo estimator): (N, H, W, 5) geometry planes too
 
 Names: `auto` (resolve_estimator: marigold where its weights are in the local cache, demo where the painting
 model is the demo model, else none), `marigold`, `demo`, `none`, `marigold-random` (Marigold's full-size
@@ -135,16 +136,21 @@ def _missing_marigold(source: str) -> ModelError:
 
 class DemoEstimator:
     """The small network trained on procedural rooms (net.py, `python -m roompainter.training pbr`). `shaded`:
-    whether the views it is given have lighting in them (config pbr.shaded_input), its `lit` plane."""
+    whether the views it is given have lighting in them (config pbr.shaded_input), its `lit` plane.
+    `takes_geometry`: whether it needs the views' geometry planes (net.py geometry_planes) beside the images."""
 
     def __init__(self, net, device: torch.device, batch: int, shaded: bool = True):
         self.net, self.device, self.batch = net.to(device).eval(), device, batch
-        self.name, self.shaded = "demo", shaded
+        self.name, self.shaded, self.takes_geometry = "demo", shaded, net.geometry_input
 
     @torch.no_grad()
-    def __call__(self, images: torch.Tensor) -> torch.Tensor:
-        out = [self.net(images[i:i + self.batch].to(self.device).permute(0, 3, 1, 2).float(), float(self.shaded))
-               for i in range(0, len(images), self.batch)]
+    def __call__(self, images: torch.Tensor, geometry: torch.Tensor | None = None) -> torch.Tensor:
+        """(N, H, W, 3) sRGB in [0, 1], geometry (N, H, W, 5) where `takes_geometry` -> (N, H, W, 5) maps."""
+        out = []
+        for i in range(0, len(images), self.batch):
+            geo = None if geometry is None else geometry[i:i + self.batch].to(self.device).permute(0, 3, 1, 2)
+            out.append(self.net(images[i:i + self.batch].to(self.device).permute(0, 3, 1, 2).float(),
+                                float(self.shaded), geo))
         return torch.cat(out).permute(0, 2, 3, 1).to(images.device)
 
 
@@ -156,11 +162,12 @@ class MarigoldEstimator:
         if props.get("target_names") != APPEARANCE["target_names"]:
             raise ModelError(f"{name}: not Marigold's appearance model (its targets are "
                              f"{props.get('target_names')}, not albedo and material)")
-        self.pipe, self.name = pipe, name
+        self.pipe, self.name, self.takes_geometry = pipe, name, False
         self.steps, self.ensemble, self.res, self.batch, self.seed = steps, ensemble, processing_res, batch, seed
 
     @torch.no_grad()
-    def __call__(self, images: torch.Tensor) -> torch.Tensor:
+    def __call__(self, images: torch.Tensor, geometry: torch.Tensor | None = None) -> torch.Tensor:
+        """(N, H, W, 3) sRGB in [0, 1] -> (N, H, W, 5) maps; Marigold sees the images alone (`geometry` unused)."""
         n = len(images)
         gen = torch.Generator(device=self.pipe.device).manual_seed(self.seed)
         out = self.pipe(images.permute(0, 3, 1, 2).float().clamp(0, 1).to(self.pipe.device, self.pipe.dtype),
@@ -229,7 +236,8 @@ def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER, 
                          f"RoomPainter, or train them with `python -m roompainter.training pbr --out DIR`")
     try:
         d = json.loads(meta.read_text())
-        net = IntrinsicsNet(tuple(d["widths"]), bool(d.get("lit_input", False)))
+        net = IntrinsicsNet(tuple(d["widths"]), bool(d.get("lit_input", False)),
+                            bool(d.get("geometry_input", False)))
         net.load_state_dict(load_file(str(folder / "model.safetensors")))
     except (OSError, ValueError, KeyError, RuntimeError) as e:
         raise ModelError(f"{folder}: damaged PBR estimator ({str(e).splitlines()[0][:200]})") from None

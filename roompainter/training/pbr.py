@@ -1,15 +1,17 @@
 """Train the demo PBR estimator on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
-    python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--steps 5000] [--minutes 30]
+    python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--steps 4000] [--minutes 30]
 
 Stages, each resumable from the output folder:
   1. data/room_XXX.npz: views of random rooms (rooms.py) in each style, from the rigs of both stages (a share of
      each rig's views), each rendered twice: unlit (the procedural albedo, what the demo diffusion model was
      trained on and paints) and shaded (`shade_views`: two or three point lights and an ambient term, Lambert
      plus a GGX specular lobe with the material's roughness, metals tinted by their albedo), with the
-     per-pixel albedo, roughness and metallic of STYLE_SURFACES;
+     per-pixel albedo, roughness and metallic of STYLE_SURFACES, and the views' geometry planes (normal and
+     height: intrinsics/net.py `geometry_planes`);
   2. the network (intrinsics/net.py) on random crops: half of each batch shaded, half unlit with the blur,
-     noise and colour drift of a decoded painting, each with its `lit` plane (1 shaded, 0 unlit); L1 on albedo
+     noise and colour drift of a decoded painting, each with its `lit` plane (1 shaded, 0 unlit) and its
+     geometry planes (mirrored with the crop where it is flipped); L1 on albedo
      and roughness, binary cross-entropy on metallic, foreground pixels only. Adam with a cosine schedule and
      an EMA of the weights (what is saved);
   3. model/: model.safetensors and roompainter.json (what the estimator loads), training.json the record.
@@ -34,7 +36,7 @@ import torch.nn.functional as F
 from ..files import atomic_write
 from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
 
-DEFAULTS = dict(rooms=10, res=256, views_per_rig=3, steps=5000, batch=8, crop=112, lr=2e-3, warmup=100,
+DEFAULTS = dict(rooms=10, res=256, views_per_rig=3, steps=4000, batch=8, crop=112, lr=2e-3, warmup=100,
                 ema=0.998, ckpt_every=100)
 FIXED = ("seed", "rooms", "res", "views_per_rig", "batch", "crop")
 SETTINGS = ("rooms", "res", "views_per_rig", "steps", "batch", "crop", "ckpt_every")     # given on the command line
@@ -101,12 +103,14 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None) -> dict[str,
     rig, the room rig with the frame alone, each piece's rig with the piece alone), unlit and shaded.
     `atlas`: the AtlasConfig to unwrap with (default the config's, uncached).
 
-    Returns uint8 arrays: albedo, shaded (V, H, W, 3) sRGB; roughness, metallic (V, H, W) x 255; mask (V, H, W)
-    bool; style (V,) index into STYLES.
+    Returns uint8 arrays: albedo, shaded (V, H, W, 3) sRGB; roughness, metallic (V, H, W) x 255; geometry
+    (V, H, W, 5) x 255 (intrinsics/net.py geometry_planes); mask (V, H, W) bool; style (V,) index into STYLES.
     """
     from ..atlas import unwrap_scene
     from ..cameras import furniture_rig, global_rig, room_rig
     from ..config import AtlasConfig, RigsConfig
+    from ..intrinsics.bake import surface_set
+    from ..intrinsics.net import geometry_planes
     from ..render import make_rasterizer
     from ..render.texturing import TextureSet, render
     from ..texture.padding import pad_textures
@@ -129,11 +133,11 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None) -> dict[str,
             pick = torch.randperm(len(rig.cameras), generator=gen)[:views_per_rig].sort().values.tolist()
             cams = [rig.cameras[j] for j in pick]
             views.append((cams, rast.gbuffers(cams, None if k is None else [k])))
-        geo = TextureSet(sizes, torch.cat([torch.cat([m.position.reshape(-1, 3), m.normal.reshape(-1, 3)], 1)
-                                           for m in maps]).float())
         valid = torch.cat([m.valid.reshape(-1) for m in maps])
+        geo = surface_set(maps, sizes, valid, "cpu")        # padded again below with the maps: the same values
         params = room_params(seed)
-        out: dict[str, list] = {k: [] for k in ("albedo", "shaded", "roughness", "metallic", "mask", "style")}
+        keys = ("albedo", "shaded", "roughness", "metallic", "geometry", "mask", "style")
+        out: dict[str, list] = {k: [] for k in keys}
         for si, style in enumerate(STYLES):
             rm = torch.cat([_surface_texels(scene, k, maps[k], style) for k in range(len(scene))])
             tex = paint_scene(scene, maps, sizes, style, params)
@@ -149,6 +153,8 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None) -> dict[str,
                 out["shaded"].append(_u8(shaded))
                 out["roughness"].append(_u8(img[..., 3]))
                 out["metallic"].append(_u8(img[..., 4]))
+                out["geometry"].append(_u8(geometry_planes(img[..., 5:8], img[..., 8:11], mask, cams,
+                                                           scene.room_bounds)))
                 out["mask"].append(mask.cpu().numpy())
                 out["style"].append(np.full(len(cams), si))
     finally:
@@ -212,11 +218,16 @@ def _batch(data: dict, idx: torch.Tensor, crop: int, gen: torch.Generator):
     rough = cut("roughness").float()[:, None] / 255
     metal = cut("metallic").float()[:, None] / 255
     mask = cut("mask")[:, None].float()
+    geo = cut("geometry").permute(0, 3, 1, 2).float() / 255
     lit = torch.arange(len(idx)) % 2 == 0
     x = torch.where(lit[:, None, None, None], shaded, _degrade(alb, gen))
     flip = torch.rand(len(idx), generator=gen) < 0.5
     f = flip[:, None, None, None]
-    return [torch.where(f, t.flip(-1), t) for t in (x, alb, rough, metal, mask)] + [lit.float()]
+    # A mirrored view mirrors its camera's right axis: the normal's right component changes sign (on the
+    # foreground; the background stays 0).
+    mirrored = torch.cat([torch.where(mask > 0, 1 - geo[:, :1], geo[:, :1]), geo[:, 1:]], 1)
+    geo = torch.where(f, mirrored.flip(-1), geo)
+    return [torch.where(f, t.flip(-1), t) for t in (x, alb, rough, metal, mask)] + [lit.float(), geo]
 
 
 def loss_of(raw: torch.Tensor, x: torch.Tensor, alb, rough, metal, mask) -> torch.Tensor:
@@ -259,8 +270,8 @@ def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
     stopped = False
     while step < p["steps"]:
         idx = usable[torch.randint(len(usable), (p["batch"],), generator=gen)]
-        x, alb, rough, metal, mask, lit = _batch(data, idx, p["crop"], gen)
-        loss = loss_of(net.raw(x, lit), x, alb, rough, metal, mask)
+        x, alb, rough, metal, mask, lit, geo = _batch(data, idx, p["crop"], gen)
+        loss = loss_of(net.raw(x, lit, geo), x, alb, rough, metal, mask)
         lr = p["lr"] * min(1.0, (step + 1) / p["warmup"]) * (0.5 + 0.5 * math.cos(math.pi * step / p["steps"]))
         for g in opt.param_groups:
             g["lr"] = lr
@@ -301,7 +312,7 @@ def export(folder: Path, ema, record: dict, mean: dict) -> Path:
     save_file({k: v.contiguous() for k, v in ema.state_dict().items()}, str(folder / "model.safetensors"))
     atomic_write(folder / "roompainter.json", json.dumps(
         {"kind": "pbr-estimator", "architecture": "IntrinsicsNet", "widths": list(ema.widths),
-         "lit_input": ema.lit_input,
+         "lit_input": ema.lit_input, "geometry_input": ema.geometry_input,
          "outputs": list(CHANNELS),
          "trained_on": "procedural rooms (roompainter.training pbr)", "styles": list(STYLES),
          "train_mean": mean}, indent=2))
