@@ -207,7 +207,7 @@ def test_estimator_names_and_missing_weights_are_one_line_errors(tmp_path, monke
 
 def test_the_shipped_demo_estimator_reads_materials_off_procedural_views():
     """On a room its training never saw, shaded and unlit, each told which (its lit plane): roughness and metallic
-    right; an unlit view's colours kept, some of a shaded view's lighting taken out (a quarter here, not yet half:
+    right; an unlit view's colours kept, some of a shaded view's lighting taken out (not yet half:
     RESULTS "pbr_views"), less of it when the estimator is told the view is unlit."""
     from roompainter.config import AtlasConfig
     from roompainter.intrinsics.estimators import load_estimator
