@@ -1,6 +1,6 @@
 """The PBR step's evidence (issue #31): the demo estimator on rooms it never saw, and what the step costs.
 
-    python benchmarks/pbr_bench.py [--parts views,paint,time] [--steps 10] [--out runs/pbr-bench] [--no-write]
+    python benchmarks/pbr_bench.py [--parts views,merged,paint,time] [--steps 10] [--out runs/pbr-bench] [--no-write]
                                    [--set KEY=VALUE]
 
 - views: held-out procedural rooms (seeds no training used) rendered shaded and unlit, as the estimator's
@@ -15,6 +15,10 @@
   by texel normal, and each piece; training/style.py `parts`), against the part's true material (its class in
   the prompt's style, training/materials.py STYLE_SURFACES): the roughness MAE over its texels and the share of
   its texels whose metallic is right; beside them the baseline that predicts the training mean everywhere.
+- merged: the held-out rooms' stage-2 views (the demo model's profile) rendered shaded from their true materials
+  and put through the PBR step's estimate and merge, per texel: the merged albedo's error against that of the
+  merged shaded views themselves (what the colour texture of a shaded painting would be), with each view lit by
+  its own lights (as a model paints each view) and with one set of lights for the whole room.
 - time: the sample room painted by the demo model with the defaults; the PBR step's share of the paint.
 - marigold: Marigold's full-size architecture with random weights (`--pbr marigold-random`) on --marigold-views
   views of 1024 px at its processing resolution (default 768) and 4 steps: seconds per view, peak memory
@@ -35,6 +39,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from report import describe, paint_variant, write_section  # noqa: E402
 
+import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
 from roompainter.evaluate import load_run  # noqa: E402
@@ -119,6 +124,89 @@ def _shading(img: torch.Tensor, est: torch.Tensor, alb: torch.Tensor, mask: torc
     return {"shade_sd": float(t.std()), "shade_sd_est": float(e.std()),
             "shade_corr": float(torch.corrcoef(torch.stack([t, e]))[0, 1]), "shade_within": float(within),
             "oracle_err": float((gained - alb).abs()[mask].mean())}
+
+
+def merged_part() -> list[str]:
+    """Shaded paintings of the held-out rooms through the PBR step's merge: the albedo error of the merged maps
+    against that of the merged shaded views (what the colour texture of a shaded painting would be)."""
+    from roompainter.atlas import unwrap_scene
+    from roompainter.config import Config
+    from roompainter.diffusion.models import model_profile
+    from roompainter.intrinsics.bake import surface_set
+    from roompainter.intrinsics.net import geometry_planes
+    from roompainter.render import make_rasterizer
+    from roompainter.sampling.mvrs import instance_views
+    from roompainter.training.materials import room_params
+    from roompainter.training.pbr import shade_views, true_surfaces
+
+    cfg = Config()
+    cfg.model.name = "demo"
+    prof = model_profile("demo", "cpu")
+    cfg.apply_profile(prof.recommends)
+    res = cfg.render.res or prof.native_res
+    est = load_estimator("demo")
+    est.shaded = True
+    rows = []
+    for seed in HELD_OUT:
+        scene = unwrap_scene(random_room(seed), cfg.atlas)
+        rast = make_rasterizer(scene, "gl", "cpu")
+        try:
+            maps = rast.texel_maps()
+            sizes = [int(i.texture_size or 0) for i in scene.instances]
+            valid = torch.cat([m.valid.reshape(-1) for m in maps])
+            geo = surface_set(maps, sizes, valid, "cpu")
+            rigs = [(k, instance_views(scene, k, cfg, res, rast, maps, sizes)) for k in range(len(scene)) if sizes[k]]
+        finally:
+            rast.release()
+        for style in STYLES:
+            truth = true_surfaces(scene, maps, sizes, valid, style, room_params(seed), geo)
+            for lights in ("per view", "one set"):
+                gen = torch.Generator().manual_seed(seed)
+                acc = torch.zeros(5, dtype=torch.float64)       # merged est., merged input, texels, views' est., input
+                npx = 0
+                for k, v in rigs:
+                    img = v.projector.render(truth, background=(0.0,) * truth.channels)
+                    eyes = torch.tensor(np.array([c.eye for c in v.rig.cameras]), dtype=torch.float32)
+                    args = (img[..., :3], img[..., 3], img[..., 4], img[..., 5:8], img[..., 8:11] /
+                            img[..., 8:11].norm(dim=-1, keepdim=True).clamp_min(1e-6), eyes, scene.room_bounds)
+                    shaded = shade_views(*args, gen) if lights == "per view" else torch.cat([
+                        shade_views(*(t[i:i + 1] for t in args[:6]), args[6], torch.Generator().manual_seed(seed))
+                        for i in range(len(img))])
+                    mask = v.mask
+                    shaded = torch.where(mask[..., None], shaded, torch.zeros_like(shaded))
+                    out = est(shaded, geometry_planes(img[..., 5:8], img[..., 8:11], mask, v.rig.cameras,
+                                                      scene.room_bounds))
+                    m_est, seen = v.projector.merge(out[..., :3], cfg.texture.exp_end)
+                    m_in, _ = v.projector.merge(shaded, cfg.texture.exp_end)
+                    o = m_est.offsets
+                    sel = torch.zeros_like(seen)
+                    sel[o[k]:o[k + 1]] = True
+                    sel &= seen & valid
+                    t = truth.data[sel][:, :3]
+                    acc[0] += float((m_est.data[sel] - t).abs().mean(1).sum())
+                    acc[1] += float((m_in.data[sel] - t).abs().mean(1).sum())
+                    acc[2] += int(sel.sum())
+                    acc[3] += float((out[..., :3] - img[..., :3]).abs()[mask].mean(1).sum())
+                    acc[4] += float((shaded - img[..., :3]).abs()[mask].mean(1).sum())
+                    npx += int(mask.sum())
+                rows.append({"room": seed, "style": style, "lights": lights, "texels": int(acc[2]),
+                             "merged_err": float(acc[0] / acc[2]), "merged_in": float(acc[1] / acc[2]),
+                             "view_err": float(acc[3] / npx), "view_in": float(acc[4] / npx)})
+                r = rows[-1]
+                print(f"{seed} {style} {lights}: merged {r['merged_err']:.3f}/{r['merged_in']:.3f}, views "
+                      f"{r['view_err']:.3f}/{r['view_in']:.3f}", file=sys.stderr, flush=True)
+    lines = ["| room seed | style | lights | texels | merged maps: albedo error | merged shaded views: error | ratio "
+             "| per view: ratio |", "|---|---|---|---|---|---|---|---|"]
+    lines += [f"| {r['room']} | {r['style']} | {r['lights']} | {r['texels']} | {r['merged_err']:.3f} | "
+              f"{r['merged_in']:.3f} | {r['merged_err'] / r['merged_in']:.2f} | {r['view_err'] / r['view_in']:.2f} |"
+              for r in rows]
+    for lights in ("per view", "one set"):
+        sel = [r for r in rows if r["lights"] == lights]
+        lines.append(f"\nLights {lights}: merged-map ratio {min(r['merged_err'] / r['merged_in'] for r in sel):.2f} "
+                     f"to {max(r['merged_err'] / r['merged_in'] for r in sel):.2f} (target at most 0.5); per view "
+                     f"{min(r['view_err'] / r['view_in'] for r in sel):.2f} to "
+                     f"{max(r['view_err'] / r['view_in'] for r in sel):.2f}.")
+    return lines
 
 
 def _paint_rows(run_dir: Path, style: str) -> list[dict]:
@@ -259,13 +347,15 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(2)
     titles = {"views": "PBR maps: the demo estimator on held-out procedural views (per pixel)",
+              "merged": "PBR maps: shaded paintings of held-out rooms through the PBR step's merge (per texel)",
               "paint": f"PBR maps: rooms painted by the demo model ({a.steps} steps), per part of the merged maps",
               "time": "PBR maps: what the step costs",
               "marigold": "PBR maps: Marigold's architecture timed",
               "marigold-paint": "PBR maps: the Marigold path end to end on its full-size random-weights build"}
     jobs = [(p, r) for p in a.parts.split(",") for r in (a.rooms.split(",") if p == "paint" else [None])]
     for part, room in jobs:
-        lines = {"views": views_part, "paint": lambda: paint_part(a, out, room), "time": lambda: time_part(a, out),
+        lines = {"views": views_part, "merged": merged_part, "paint": lambda: paint_part(a, out, room),
+                 "time": lambda: time_part(a, out),
                  "marigold": lambda: marigold_part(a), "marigold-paint": lambda: marigold_paint_part(a, out)}[part]()
         print("\n".join(lines), flush=True)
         if not a.no_write:

@@ -237,7 +237,7 @@ def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER, 
     try:
         d = json.loads(meta.read_text())
         net = IntrinsicsNet(tuple(d["widths"]), bool(d.get("lit_input", False)),
-                            bool(d.get("geometry_input", False)))
+                            bool(d.get("geometry_input", False)), bool(d.get("view_context", False)))
         net.load_state_dict(load_file(str(folder / "model.safetensors")))
     except (OSError, ValueError, KeyError, RuntimeError) as e:
         raise ModelError(f"{folder}: damaged PBR estimator ({str(e).splitlines()[0][:200]})") from None

@@ -1,6 +1,7 @@
 """Train the demo PBR estimator on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
     python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--steps 4000] [--minutes 30]
+                                       [--view-context]
 
 Stages, each resumable from the output folder:
   1. data/room_XXX.npz: views of random rooms (rooms.py) in each style, from the rigs of both stages (a share of
@@ -38,7 +39,7 @@ from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_
 
 DEFAULTS = dict(rooms=10, res=256, views_per_rig=3, steps=4000, batch=8, crop=112, lr=2e-3, warmup=100,
                 ema=0.998, ckpt_every=100)
-FIXED = ("seed", "rooms", "res", "views_per_rig", "batch", "crop")
+FIXED = ("seed", "rooms", "res", "views_per_rig", "batch", "crop", "view_context")
 SETTINGS = ("rooms", "res", "views_per_rig", "steps", "batch", "crop", "ckpt_every")     # given on the command line
 
 
@@ -112,9 +113,7 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None) -> dict[str,
     from ..intrinsics.bake import surface_set
     from ..intrinsics.net import geometry_planes
     from ..render import make_rasterizer
-    from ..render.texturing import TextureSet, render
-    from ..texture.padding import pad_textures
-    from .data import paint_scene
+    from ..render.texturing import render
     from .rooms import random_room
 
     gen = torch.Generator().manual_seed(20_000 + seed)
@@ -139,9 +138,7 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None) -> dict[str,
         keys = ("albedo", "shaded", "roughness", "metallic", "geometry", "mask", "style")
         out: dict[str, list] = {k: [] for k in keys}
         for si, style in enumerate(STYLES):
-            rm = torch.cat([_surface_texels(scene, k, maps[k], style) for k in range(len(scene))])
-            tex = paint_scene(scene, maps, sizes, style, params)
-            full = pad_textures(TextureSet(sizes, torch.cat([tex.data, rm, geo.data], 1)), valid, valid, radius=0)
+            full = true_surfaces(scene, maps, sizes, valid, style, params, geo)
             for cams, gb in views:
                 img = render(full, gb, background=(0.0,) * full.channels)
                 mask = gb.mask
@@ -160,6 +157,19 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None) -> dict[str,
     finally:
         rast.release()
     return {k: np.concatenate(v) for k, v in out.items()}
+
+
+def true_surfaces(scene, maps, sizes: list[int], valid: torch.Tensor, style: str, params: dict, geo):
+    """The procedural truth of every instance's texels in `style` as one seam-padded 11-channel TextureSet:
+    albedo RGB (sRGB), roughness, metallic, then the `geo` surface set's position (metres) and normal
+    (intrinsics/bake.py surface_set). maps: the texel maps; valid: (sum T^2,) bool; params: room_params."""
+    from ..render.texturing import TextureSet
+    from ..texture.padding import pad_textures
+    from .data import paint_scene
+
+    rm = torch.cat([_surface_texels(scene, k, maps[k], style) for k in range(len(scene))])
+    tex = paint_scene(scene, maps, sizes, style, params)
+    return pad_textures(TextureSet(sizes, torch.cat([tex.data, rm, geo.data], 1)), valid, valid, radius=0)
 
 
 def _surface_texels(scene, k: int, m, style: str) -> torch.Tensor:
@@ -249,7 +259,7 @@ def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
     from .train import _torch_save, bar, ema_step
 
     torch.manual_seed(seed + 11)
-    net = IntrinsicsNet()
+    net = IntrinsicsNet(view_context=p["view_context"])
     ema = copy.deepcopy(net).requires_grad_(False)
     opt = torch.optim.Adam(net.parameters(), lr=p["lr"])
     gen = torch.Generator().manual_seed(seed + 12)
@@ -313,6 +323,7 @@ def export(folder: Path, ema, record: dict, mean: dict) -> Path:
     atomic_write(folder / "roompainter.json", json.dumps(
         {"kind": "pbr-estimator", "architecture": "IntrinsicsNet", "widths": list(ema.widths),
          "lit_input": ema.lit_input, "geometry_input": ema.geometry_input,
+         "view_context": ema.view_context,
          "outputs": list(CHANNELS),
          "trained_on": "procedural rooms (roompainter.training pbr)", "styles": list(STYLES),
          "train_mean": mean}, indent=2))
@@ -337,6 +348,8 @@ def build_parser() -> argparse.ArgumentParser:
     common_arguments(ap, 30.0, "estimator")
     for k in SETTINGS:
         ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
+    ap.add_argument("--view-context", action="store_true",
+                    help="train the network with its view-context branch (intrinsics/net.py; not the shipped one)")
     return ap
 
 
@@ -355,7 +368,7 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     if a.res % 8 or a.res < 64 or a.crop % 8:
         raise InputError(f"--res {a.res} and --crop {a.crop}: must be multiples of 8, --res at least 64")
     torch.set_num_threads(a.threads)
-    p = dict(DEFAULTS, **{k: getattr(a, k) for k in SETTINGS})
+    p = dict(DEFAULTS, **{k: getattr(a, k) for k in SETTINGS}, view_context=a.view_context)
     out = writable_folder(a.out)
     check_settings(out, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
                    ("data", "pbr_ckpt.pt"))
