@@ -62,7 +62,7 @@ def train_mean() -> dict:
 def views_part() -> list[str]:
     est = load_estimator("demo")
     mean = train_mean()
-    rows = []
+    rows, by_style = [], {s: torch.zeros(6, dtype=torch.float64) for s in STYLES}
     for seed in HELD_OUT:
         d = room_views(seed, 256, 3)
         mask = torch.from_numpy(d["mask"])
@@ -84,6 +84,12 @@ def views_part() -> list[str]:
                  "input_err": float((img - alb).abs()[mask].mean())}
             if key == "shaded":
                 r.update(_shading(img, out[..., :3], alb, mask))
+                for si, style in enumerate(STYLES):       # foreground pixels' errors and mean sRGB levels
+                    m = mask & torch.from_numpy(d["style"] == si)[:, None, None]
+                    by_style[style] += torch.tensor([float((out[..., :3] - alb).abs()[m].sum() / 3),
+                                                     float((img - alb).abs()[m].sum() / 3), float(alb[m].sum() / 3),
+                                                     float(img[m].sum() / 3), float(out[..., :3][m].sum() / 3),
+                                                     float(m.sum())], dtype=torch.float64)
             rows.append(r)
     lines = ["| room seed | input | views | roughness MAE | baseline | metallic acc. | baseline | metal pixels "
              "found | albedo error | input's error | ratio |", "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -101,6 +107,13 @@ def views_part() -> list[str]:
     lines += [f"| {r['room']} | {r['views']} | {r['shade_sd']:.3f} | {r['shade_sd_est']:.3f} | {r['shade_corr']:.2f} "
               f"| {r['shade_within']:.3f} | {r['oracle_err']:.3f} | {r['oracle_err'] / r['input_err']:.2f} |"
               for r in sh]
+    lines += ["", "The shaded views by style (all three rooms; mean sRGB level over the foreground):", "",
+              "| style | albedo error | input's error | ratio | true albedo | shaded view | estimate |",
+              "|---|---|---|---|---|---|---|"]
+    for style, sums in by_style.items():
+        err, err_in, true, view, estimate, _ = (sums / sums[5]).tolist()
+        lines.append(f"| {style} | {err:.3f} | {err_in:.3f} | {err / err_in:.2f} | {true:.3f} | {view:.3f} | "
+                     f"{estimate:.3f} |")
     worst = max(r["albedo_err"] / r["input_err"] for r in sh)
     lines.append(f"\nShaded views: albedo error at most {worst:.2f} of the shaded image's own (target at most 0.5); "
                  f"roughness MAE at most {max(r['rough_mae'] for r in rows):.3f}; metallic accuracy at least "
