@@ -10,6 +10,7 @@
   For the shaded views, how much lighting the estimate takes out: each view's mean log-shading in linear light
   (log shaded - log albedo), true and estimated, their spread across views and correlation, and the error left
   by an oracle that divides out each view's true mean shading (what a perfect per-view gain would reach).
+  And the shaded views by style: the errors and the mean sRGB levels of the truth, the view and the estimate.
 - paint: a held-out procedural room and the fixture kitchen painted by the demo model in each of the four
   styles (every stage, the PBR step with the demo estimator). Per part (the room frame's floor, walls and ceiling
   by texel normal, and each piece; training/style.py `parts`), against the part's true material (its class in

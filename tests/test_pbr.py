@@ -147,7 +147,6 @@ def test_geometry_planes_turn_normals_to_the_camera():
     assert torch.equal(g[0, 0, 2], torch.zeros(5))
 
 
-@pytest.mark.skipif(shutil.which("node") is None, reason="the Khronos validator needs node (apt install nodejs)")
 def test_the_view_context_modulates_the_coarsest_level():
     """The view-context branch is a FiLM of the coarsest level by its foreground mean: zeroed, the network is the
     same network without it; trained (not zero), it changes the estimate; background pixels do not enter it."""
@@ -175,6 +174,7 @@ def test_the_view_context_modulates_the_coarsest_level():
     assert torch.allclose(seen[0], x[..., :5].mean((2, 3)), atol=1e-5)   # columns 0-39: 1/8 resolution 0-4
 
 
+@pytest.mark.skipif(shutil.which("node") is None, reason="the Khronos validator needs node (apt install nodejs)")
 def test_pbr_glbs_pass_the_khronos_validator(pbr_run, marigold_folder, tmp_path):
     """Both GLB writers with PBR maps: the per-instance export and the user's own glTF given back (painted
     without stage 2, so its maps come from the stage-1 views)."""

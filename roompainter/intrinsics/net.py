@@ -25,9 +25,8 @@ darker material, within a view as well as across views (RESULTS "pbr_training").
 `view_context`: the coarsest level's features, averaged over the view's foreground (where the geometry planes
 are), modulate that level (a FiLM branch), so that every pixel's estimate can depend on the whole view: the
 lights are the view's, and which faces they reach shows across all of it, beyond the 90 px receptive field. An
-option
-(`python -m roompainter.training pbr --view-context`), measured and not shipped: it lowered the albedo error
-of single shaded views but not of the merged maps, and painted kitchens lost metallic accuracy with it
+option (`python -m roompainter.training pbr --view-context`), measured and not shipped: it lowered the albedo
+error of single shaded views but not of the merged maps, and painted kitchens lost metallic accuracy with it
 (RESULTS "pbr_training").
 """
 from __future__ import annotations
