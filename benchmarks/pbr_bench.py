@@ -14,8 +14,10 @@
 - paint: a held-out procedural room and the fixture kitchen painted by the demo model in each of the four
   styles (every stage, the PBR step with the demo estimator). Per part (the room frame's floor, walls and ceiling
   by texel normal, and each piece; training/style.py `parts`), against the part's true material (its class in
-  the prompt's style, training/materials.py STYLE_SURFACES): the roughness MAE over its texels and the share of
-  its texels whose metallic is right; beside them the baseline that predicts the training mean everywhere.
+  the prompt's style, training/materials.py STYLE_SURFACES): the roughness MAE over its painted texels (those
+  the PBR step's views saw: elsewhere the maps are the seam padding's fill) and the share of them whose metallic
+  is right; beside them the baseline that predicts the training mean everywhere. Parts no view saw (the
+  kitchen's floor slab has sides and an underside) are listed apart; the misses counted over all texels too.
 - merged: the held-out rooms' stage-2 views (the demo model's profile) rendered shaded from their true materials
   and put through the PBR step's estimate and merge, per texel: the merged albedo's error against that of the
   merged shaded views themselves (what the colour texture of a shaded painting would be), with each view lit by
@@ -224,6 +226,9 @@ def merged_part() -> list[str]:
 
 
 def _paint_rows(run_dir: Path, style: str) -> list[dict]:
+    """Per part of a finished run: its PBR maps against the part's true material over the texels the run painted
+    (the PBR step's views saw them; the rest of the maps are the seam padding's fill), and over all its texels.
+    A part with no painted texel gets None for the painted-texel figures."""
     from roompainter.render import make_rasterizer
 
     run = load_run(run_dir)
@@ -238,20 +243,30 @@ def _paint_rows(run_dir: Path, style: str) -> list[dict]:
     rows = []
     for k, label, cls, sel in parts(run.scene, maps):
         s = run.pbr.sizes[k]
-        tex = run.pbr.data[offs[k]:offs[k + 1]].view(s, s, 5)[sel]
-        if len(tex) < 16:
+        if int(sel.sum()) < 16:
             continue
+        seen = sel & run.painted[offs[k]:offs[k + 1]].view(s, s).cpu()
         rough, metal = surface(style, cls)
-        # What the painting model made of the part: the style's class nearest its painted mean colour.
-        colour = run.textures.view(k).float()[sel].mean(0).cpu()
-        near = {c: float((colour - torch.tensor(v)).norm()) for c, v in pal.items()}
-        rows.append({"part": label, "class": cls, "texels": int(len(tex)), "painted_as": min(near, key=near.get),
-                     "rough_true": rough, "rough_mean": float(tex[:, 3].mean()),
-                     "rough_mae": float((tex[:, 3] - rough).abs().mean()),
-                     "rough_base": abs(mean["roughness"] - rough),
-                     "metal_true": metal, "metal_acc": float(((tex[:, 4] > 0.5) == (metal > 0.5)).float().mean()),
-                     "metal_base": float((mean["metallic"] > 0.5) == (metal > 0.5))})
+        r = {"part": label, "class": cls, "texels": int(sel.sum()), "painted": int(seen.sum()),
+             "rough_true": rough, "metal_true": metal, "rough_base": abs(mean["roughness"] - rough),
+             "metal_base": float((mean["metallic"] > 0.5) == (metal > 0.5))}
+        for key, m in (("", seen), ("_all", sel)):
+            ok = int(m.sum()) >= 16
+            tex = run.pbr.data[offs[k]:offs[k + 1]].view(s, s, 5)[m]
+            # What the painting model made of the part: the style's class nearest its painted mean colour.
+            colour = run.textures.view(k).float()[m].mean(0).cpu()
+            near = {c: float((colour - torch.tensor(v)).norm()) for c, v in pal.items()}
+            r.update({"painted_as" + key: min(near, key=near.get) if ok else None,
+                      "rough_mean" + key: float(tex[:, 3].mean()) if ok else None,
+                      "rough_mae" + key: float((tex[:, 3] - rough).abs().mean()) if ok else None,
+                      "metal_acc" + key: float(((tex[:, 4] > 0.5) == (metal > 0.5)).float().mean()) if ok else None})
+        rows.append(r)
     return rows
+
+
+def _misses(rows: list[dict], key: str = "") -> list[dict]:
+    return [r for r in rows if r["rough_mae" + key] is not None
+            and (r["rough_mae" + key] > 0.1 or r["metal_acc" + key] < 0.9)]
 
 
 ROOMS = {"held-out": ("held-out room", "bedroom", "held_out.glb"),       # room: label, prompt word, its GLB
@@ -263,22 +278,26 @@ def paint_part(a, out: Path, room: str) -> list[str]:
     name, word, glb = ROOMS[room]
     scene = out / glb
     save_glb(random_room(HELD_OUT[0]) if room == "held-out" else fixture_room(ROOT / "tests" / "data"), scene)
-    lines = ["| room | style | parts | roughness MAE, mean (max) | baseline, mean | metallic acc., mean (min) | "
-             "baseline, mean | parts over 0.1 MAE or under 0.9 acc. |", "|---|---|---|---|---|---|---|---|"]
+    lines = ["| room | style | parts seen | roughness MAE, mean (max) | baseline, mean | metallic acc., mean (min) | "
+             "baseline, mean | parts over 0.1 MAE or under 0.9 acc. | parts no view saw | all texels: parts missed |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     detail = []
     for style in STYLES:
         run_dir = out / f"{slug(name)}_{slug(style)}"
         paint_variant(f"A {style} style {word}", "demo", 0, a.steps, ["pbr.estimator=demo", *a.set], str(scene),
                       run_dir, a.device, f"{name}: {style}")
         rows = _paint_rows(run_dir, style)
-        n = len(rows)
+        seen = [r for r in rows if r["rough_mae"] is not None]
+        n = len(seen)
         bad = [f"{r['part']} ({r['rough_mae']:.2f}, {r['metal_acc']:.2f}"
                + ("" if r["painted_as"] == r["class"] else f"; {r['class']} painted as {r['painted_as']}") + ")"
-               for r in rows if r["rough_mae"] > 0.1 or r["metal_acc"] < 0.9]
-        lines.append(f"| {name} | {style} | {n} | {sum(r['rough_mae'] for r in rows) / n:.3f} "
-                     f"({max(r['rough_mae'] for r in rows):.3f}) | {sum(r['rough_base'] for r in rows) / n:.3f} | "
-                     f"{sum(r['metal_acc'] for r in rows) / n:.3f} ({min(r['metal_acc'] for r in rows):.3f}) | "
-                     f"{sum(r['metal_base'] for r in rows) / n:.3f} | {', '.join(bad) or 'none'} |")
+               for r in _misses(seen)]
+        unseen = [r["part"] for r in rows if r["rough_mae"] is None]
+        lines.append(f"| {name} | {style} | {n} of {len(rows)} | {sum(r['rough_mae'] for r in seen) / n:.3f} "
+                     f"({max(r['rough_mae'] for r in seen):.3f}) | {sum(r['rough_base'] for r in seen) / n:.3f} | "
+                     f"{sum(r['metal_acc'] for r in seen) / n:.3f} ({min(r['metal_acc'] for r in seen):.3f}) | "
+                     f"{sum(r['metal_base'] for r in seen) / n:.3f} | {', '.join(bad) or 'none'} | "
+                     f"{', '.join(unseen) or 'none'} | {len(_misses(rows, '_all'))} of {len(rows)} |")
         detail += [{"room": name, "style": style, **r} for r in rows]
     (out / f"paint_parts_{slug(room)}.json").write_text(json.dumps(detail, indent=1))
     return lines

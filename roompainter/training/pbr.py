@@ -133,7 +133,7 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None) -> dict[str,
             cams = [rig.cameras[j] for j in pick]
             views.append((cams, rast.gbuffers(cams, None if k is None else [k])))
         valid = torch.cat([m.valid.reshape(-1) for m in maps])
-        geo = surface_set(maps, sizes, valid, "cpu")        # padded again below with the maps: the same values
+        geo = surface_set(maps, sizes, valid, "cpu")        # seam-padded: true_surfaces takes it as it is
         params = room_params(seed)
         keys = ("albedo", "shaded", "roughness", "metallic", "geometry", "mask", "style")
         out: dict[str, list] = {k: [] for k in keys}
@@ -162,14 +162,19 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None) -> dict[str,
 def true_surfaces(scene, maps, sizes: list[int], valid: torch.Tensor, style: str, params: dict, geo):
     """The procedural truth of every instance's texels in `style` as one seam-padded 11-channel TextureSet:
     albedo RGB (sRGB), roughness, metallic, then the `geo` surface set's position (metres) and normal
-    (intrinsics/bake.py surface_set). maps: the texel maps; valid: (sum T^2,) bool; params: room_params."""
+    (intrinsics/bake.py surface_set, seam-padded from the same `valid`). maps: the texel maps; valid: (sum T^2,)
+    bool; params: room_params."""
     from ..render.texturing import TextureSet
     from ..texture.padding import pad_textures
     from .data import paint_scene
 
-    rm = torch.cat([_surface_texels(scene, k, maps[k], style) for k in range(len(scene))])
+    # Only roughness and metallic need padding here: the padding fills a texel from valid texels alone, and
+    # treats channels apart, so the albedo (paint_scene) and geo, padded already, would come out the same. The
+    # padding is most of a training room's data time.
+    rm = TextureSet(sizes, torch.cat([_surface_texels(scene, k, maps[k], style) for k in range(len(scene))]))
+    rm = pad_textures(rm, valid, valid, radius=0)
     tex = paint_scene(scene, maps, sizes, style, params)
-    return pad_textures(TextureSet(sizes, torch.cat([tex.data, rm, geo.data], 1)), valid, valid, radius=0)
+    return TextureSet(sizes, torch.cat([tex.data, rm.data, geo.data], 1))
 
 
 def _surface_texels(scene, k: int, m, style: str) -> torch.Tensor:
