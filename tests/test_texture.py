@@ -245,7 +245,6 @@ def test_padding_leaves_far_holes_unpainted():
     assert (out[1:3] > 0.9).all() and (out[5:] == 0).all()
 
 
-
 def test_padding_fills_from_painted_texels_alone_and_treats_channels_apart():
     """What training/pbr.py true_surfaces relies on to pad only the channels not padded already: padding a padded
     texture gives it back bit for bit, and padding channels together equals padding them one set at a time."""
@@ -260,6 +259,8 @@ def test_padding_fills_from_painted_texels_alone_and_treats_channels_apart():
     assert torch.equal(pad_textures(pa, valid, valid, radius=0).data, pa.data)
     both = pad_textures(TextureSet(sizes, torch.cat([a.data, b.data], 1)), valid, valid, radius=0)
     assert torch.equal(both.data, torch.cat([pa.data, pb.data], 1))
+
+
 def test_roundtrip_cli_contract():
     r = subprocess.run([sys.executable, "-m", "roompainter.cli.gl", "roundtrip", "--json", "--res", "128",
                         "--texture-size", "256"], capture_output=True, text=True)
