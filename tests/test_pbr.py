@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+import torch.nn.functional as F
 from PIL import Image
 
 from test_pipeline import metrics, paint, textures
@@ -261,13 +262,38 @@ def test_the_shipped_demo_estimator_reads_materials_off_procedural_views():
             assert err < 0.04
 
 
+def test_the_painting_degradation_blurs_the_pattern_and_leaves_the_background():
+    """`--degrade painting`: a patterned part comes out blurred (the demo model paints no procedural pattern),
+    about its colour, and the same for the same generator; the background stays black bit for bit."""
+    from roompainter.training.pbr import DEGRADE
+
+    yy, xx = torch.meshgrid(torch.arange(96), torch.arange(96), indexing="ij")
+    mask = ((yy > 16) & (yy < 80) & (xx > 16) & (xx < 80)).float()[None, None].expand(4, 1, 96, 96)
+    check = (((yy // 3) + (xx // 3)) % 2).float()
+    colour = torch.tensor([0.6, 0.3, 0.2])[:, None, None]
+    x = (colour * (0.7 + 0.3 * check))[None].expand(4, 3, 96, 96) * mask
+    y = DEGRADE["painting"](x, torch.Generator().manual_seed(3), mask)
+    assert torch.equal(y, DEGRADE["painting"](x, torch.Generator().manual_seed(3), mask))
+    assert torch.equal(y[mask.expand_as(y) == 0], x[mask.expand_as(x) == 0])
+    assert float(y.min()) >= 0 and float(y.max()) <= 1
+    inner = mask[:, :, 20:76, 20:76] > 0
+
+    def pattern(z):       # high-frequency energy inside the part
+        lap = z[:, :, 20:76, 20:76] - F.avg_pool2d(z, 3, 1, 1)[:, :, 20:76, 20:76]
+        return float(lap.abs()[inner.expand_as(lap)].mean())
+
+    assert pattern(y) < 0.5 * pattern(x)
+    fg = mask.expand_as(x) > 0
+    assert abs(float(y[fg].mean()) - float(x[fg].mean())) < 0.1
+
+
 def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_path):
     from roompainter.intrinsics.estimators import load_estimator, resolve_estimator
 
     out = tmp_path / "train"
     args = [sys.executable, "-m", "roompainter.training", "pbr", "--out", str(out), "--rooms", "1", "--res", "64",
-            "--views-per-rig", "1", "--steps", "3", "--batch", "2", "--crop", "32", "--ckpt-every", "2",
-            "--view-context"]
+            "--views-per-rig", "1", "--steps", "3", "--batch", "2", "--crop", "32", "--degrade", "painting",
+            "--ckpt-every", "2", "--view-context"]
     r = subprocess.run(args, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr[-2000:]
     rec = json.loads((out / "model" / "training.json").read_text())
@@ -276,9 +302,10 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     r = subprocess.run(args, capture_output=True, text=True, timeout=600)        # finished: nothing more to do
     assert r.returncode == 0 and len((out / "loss.csv").read_text().splitlines()) == 3
     assert (out / "model" / "model.safetensors").read_bytes() == first
-    r = subprocess.run(args[:-3] + ["--crop", "40"], capture_output=True, text=True, timeout=600)
+    other = [a for a in args[:-3] if a not in ("--degrade", "painting")] + ["--crop", "40"]
+    r = subprocess.run(other, capture_output=True, text=True, timeout=600)
     assert r.returncode != 0 and "--crop 32, not 40" in r.stderr and "Traceback" not in r.stderr
-    assert "--view-context True, not False" in r.stderr
+    assert "--view-context True, not False" in r.stderr and "--degrade painting, not mild" in r.stderr
     est = load_estimator(resolve_estimator(str(out / "model"), "tiny").name)
     y = est(torch.rand(2, 64, 64, 3), torch.rand(2, 64, 64, 5))
     assert y.shape == (2, 64, 64, 5) and float(y.min()) >= 0 and float(y.max()) <= 1
