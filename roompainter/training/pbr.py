@@ -205,9 +205,9 @@ def training_room(seed: int, r: int) -> int:
 
 
 # -- 2. training -----------------------------------------------------------------------------------------------
-def _degrade(x: torch.Tensor, gen: torch.Generator) -> torch.Tensor:
+def _degrade(x: torch.Tensor, gen: torch.Generator, mask: torch.Tensor | None = None) -> torch.Tensor:
     """(B, 3, H, W) unlit views made to look like decoded paintings: a slight blur, per-image colour gain and
-    offset, and noise (`--degrade mild`, the shipped weights')."""
+    offset, and noise, over the whole view (`mask` unused: `--degrade mild`, the shipped weights')."""
     b = x.shape[0]
     s = torch.rand(b, 1, 1, 1, generator=gen)
     blur = F.avg_pool2d(F.pad(x, (1, 1, 1, 1), mode="replicate"), 3, stride=1)
@@ -253,7 +253,7 @@ def _degrade_painting(x: torch.Tensor, gen: torch.Generator, mask: torch.Tensor)
     return torch.where(mask > 0, (y * gain + off + noise).clamp(0, 1), x)
 
 
-DEGRADE = {"mild": lambda x, gen, mask: _degrade(x, gen), "painting": _degrade_painting}
+DEGRADE = {"mild": _degrade, "painting": _degrade_painting}
 
 
 def _batch(data: dict, idx: torch.Tensor, crop: int, gen: torch.Generator, degrade: str = "mild"):
