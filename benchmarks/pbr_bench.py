@@ -65,7 +65,7 @@ def train_mean() -> dict:
 def views_part() -> list[str]:
     est = load_estimator("demo")
     mean = train_mean()
-    rows, by_style = [], {s: torch.zeros(6, dtype=torch.float64) for s in STYLES}
+    rows, by_style = [], {s: torch.zeros(7, dtype=torch.float64) for s in STYLES}
     for seed in HELD_OUT:
         d = room_views(seed, 256, 3)
         mask = torch.from_numpy(d["mask"])
@@ -86,13 +86,16 @@ def views_part() -> list[str]:
                  "albedo_err": float((out[..., :3] - alb).abs()[mask].mean()),
                  "input_err": float((img - alb).abs()[mask].mean())}
             if key == "shaded":
-                r.update(_shading(img, out[..., :3], alb, mask))
+                shading = _shading(img, out[..., :3], alb, mask)
+                levelled = shading.pop("levelled")
+                r.update(shading)
                 for si, style in enumerate(STYLES):       # foreground pixels' errors and mean sRGB levels
                     m = mask & torch.from_numpy(d["style"] == si)[:, None, None]
                     by_style[style] += torch.tensor([float((out[..., :3] - alb).abs()[m].sum() / 3),
                                                      float((img - alb).abs()[m].sum() / 3), float(alb[m].sum() / 3),
                                                      float(img[m].sum() / 3), float(out[..., :3][m].sum() / 3),
-                                                     float(m.sum())], dtype=torch.float64)
+                                                     float(m.sum()), float((levelled - alb).abs()[m].sum() / 3)],
+                                                    dtype=torch.float64)
             rows.append(r)
     lines = ["| room seed | input | views | roughness MAE | baseline | metallic acc. | baseline | metal pixels "
              "found | albedo error | input's error | ratio |", "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -106,17 +109,18 @@ def views_part() -> list[str]:
     lines += ["", "How much lighting the estimate takes out of the shaded views (per view: the mean log-shading in "
               "linear light over the foreground):", "",
               "| room seed | views | true: spread across views | estimated: spread | correlation | true spread "
-              "within a view | oracle per-view gain: error | its ratio |", "|---|---|---|---|---|---|---|---|"]
+              "within a view | oracle per-view gain: error | its ratio | estimate at each view's true level: error "
+              "| its ratio |", "|---|---|---|---|---|---|---|---|---|---|"]
     lines += [f"| {r['room']} | {r['views']} | {r['shade_sd']:.3f} | {r['shade_sd_est']:.3f} | {r['shade_corr']:.2f} "
-              f"| {r['shade_within']:.3f} | {r['oracle_err']:.3f} | {r['oracle_err'] / r['input_err']:.2f} |"
-              for r in sh]
+              f"| {r['shade_within']:.3f} | {r['oracle_err']:.3f} | {r['oracle_err'] / r['input_err']:.2f} | "
+              f"{r['level_err']:.3f} | {r['level_err'] / r['input_err']:.2f} |" for r in sh]
     lines += ["", "The shaded views by style (all three rooms; mean sRGB level over the foreground):", "",
-              "| style | albedo error | input's error | ratio | true albedo | shaded view | estimate |",
-              "|---|---|---|---|---|---|---|"]
+              "| style | albedo error | input's error | ratio | true albedo | shaded view | estimate "
+              "| estimate at each view's true level: ratio |", "|---|---|---|---|---|---|---|---|"]
     for style, sums in by_style.items():
-        err, err_in, true, view, estimate, _ = (sums / sums[5]).tolist()
+        err, err_in, true, view, estimate, _, level = (sums / sums[5]).tolist()
         lines.append(f"| {style} | {err:.3f} | {err_in:.3f} | {err / err_in:.2f} | {true:.3f} | {view:.3f} | "
-                     f"{estimate:.3f} |")
+                     f"{estimate:.3f} | {level / err_in:.2f} |")
     worst = max(r["albedo_err"] / r["input_err"] for r in sh)
     lines.append(f"\nShaded views: albedo error at most {worst:.2f} of the shaded image's own (target at most 0.5); "
                  f"roughness MAE at most {max(r['rough_mae'] for r in rows):.3f}; metallic accuracy at least "
@@ -126,20 +130,27 @@ def views_part() -> list[str]:
 
 def _shading(img: torch.Tensor, est: torch.Tensor, alb: torch.Tensor, mask: torch.Tensor) -> dict:
     """Shaded views (N, H, W, 3) sRGB, their estimated and true albedo, foreground (N, H, W): the per-view mean
-    log-shading, true and estimated (linear light), and the error an oracle per-view gain leaves."""
+    log-shading, true and estimated (linear light), the error an oracle per-view gain leaves, and the estimate's
+    error where each view's estimate is brought to the truth's mean level by one gain (linear light): what is
+    left once the view's overall brightness, which a view alone cannot tell from its albedo, is right
+    ("levelled", (N, H, W, 3), all views)."""
     def log_lin(x):
         return torch.log(srgb_to_linear(x).clamp_min(1e-3))
 
     keep = mask.flatten(1).any(1)
+    all_est = est
     img, est, alb, mask = img[keep], est[keep], alb[keep], mask[keep]
     true_s, est_s = log_lin(img) - log_lin(alb), log_lin(img) - log_lin(est)
     t = torch.stack([true_s[i][mask[i]].mean() for i in range(len(mask))])
     e = torch.stack([est_s[i][mask[i]].mean() for i in range(len(mask))])
     within = torch.stack([true_s[i][mask[i]].std() for i in range(len(mask))]).mean()
     gained = linear_to_srgb(srgb_to_linear(img) * torch.exp(-t)[:, None, None, None])
+    levelled = all_est.clone()
+    levelled[keep] = linear_to_srgb(srgb_to_linear(est) * torch.exp(e - t)[:, None, None, None])
     return {"shade_sd": float(t.std()), "shade_sd_est": float(e.std()),
             "shade_corr": float(torch.corrcoef(torch.stack([t, e]))[0, 1]), "shade_within": float(within),
-            "oracle_err": float((gained - alb).abs()[mask].mean())}
+            "oracle_err": float((gained - alb).abs()[mask].mean()),
+            "level_err": float((levelled[keep] - alb).abs()[mask].mean()), "levelled": levelled}
 
 
 def merged_part() -> list[str]:

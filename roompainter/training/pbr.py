@@ -300,29 +300,17 @@ def loss_of(raw: torch.Tensor, x: torch.Tensor, alb, rough, metal, mask) -> torc
 
 def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
     from ..intrinsics.net import IntrinsicsNet
-    from .train import _torch_save, bar, ema_step
+    from .train import ema_step, fit_steps
 
     torch.manual_seed(seed + 11)
     net = IntrinsicsNet(view_context=p["view_context"])
     ema = copy.deepcopy(net).requires_grad_(False)
     opt = torch.optim.Adam(net.parameters(), lr=p["lr"])
     gen = torch.Generator().manual_seed(seed + 12)
-    step = 0
-    ck = out / "pbr_ckpt.pt"
-    if ck.exists():
-        s = torch.load(ck, weights_only=False)
-        net.load_state_dict(s["model"])
-        ema.load_state_dict(s["ema"])
-        opt.load_state_dict(s["opt"])
-        gen.set_state(s["gen"])
-        step = s["step"]
     fg = torch.from_numpy(data["mask"].reshape(len(data["mask"]), -1).mean(1) > 0.02)
     usable = torch.nonzero(fg)[:, 0]
-    logf = open(out / "loss.csv", "a")
-    pb = bar(p["steps"], "pbr estimator", initial=step)
-    net.train()
-    stopped = False
-    while step < p["steps"]:
+
+    def one(step):
         idx = usable[torch.randint(len(usable), (p["batch"],), generator=gen)]
         x, alb, rough, metal, mask, lit, geo = _batch(data, idx, p["crop"], gen, p["degrade"])
         loss = loss_of(net.raw(x, lit, geo), x, alb, rough, metal, mask)
@@ -333,19 +321,11 @@ def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
         loss.backward()
         opt.step()
         ema_step(ema, net, step, p["ema"])           # GroupNorm only: the network has no buffers to copy
-        step += 1
-        logf.write(f"{step},{loss.item():.5f},{lr:.6f}\n")
-        pb.set_postfix(loss=f"{loss.item():.4f}", refresh=False)
-        pb.update(1)
-        if step % p["ckpt_every"] == 0 or step == p["steps"] or time.time() > deadline:
-            _torch_save({"model": net.state_dict(), "ema": ema.state_dict(), "opt": opt.state_dict(),
-                         "gen": gen.get_state(), "step": step}, ck)
-            logf.flush()
-            if time.time() > deadline and step < p["steps"]:
-                stopped = True
-                break
-    pb.close()
-    logf.close()
+        return loss.item(), lr
+
+    net.train()
+    step, stopped = fit_steps("pbr estimator", out / "pbr_ckpt.pt", out / "loss.csv", p["steps"],
+                              {"model": net, "ema": ema, "opt": opt}, gen, one, p["ckpt_every"], deadline)
     return ema.eval(), step, stopped
 
 

@@ -100,6 +100,45 @@ def _torch_save(obj, path: Path) -> None:
     tmp.replace(path)
 
 
+def fit_steps(name: str, ck: Path, logf: Path, steps: int, state: dict, gen: torch.Generator, step_fn,
+              every: int, deadline: float, extra: dict | None = None, check=None) -> tuple[int, bool]:
+    """The loop every training stage shares, resumable: load checkpoint `ck` where there is one (`check(it)`
+    first, then each of `state`'s modules and optimisers under its key, the generator and the step), then
+    `step_fn(step) -> (loss, lr or None)` up to `steps`, with a line "step,loss[,lr]" per step in `logf`, a
+    progress bar `name`, and a checkpoint (plus `extra`) every `every` steps, at the end and at `deadline`
+    (time.time()). Returns (steps done, whether the deadline stopped it before `steps`)."""
+    step = 0
+    if ck.exists():
+        s = torch.load(ck, weights_only=False)
+        if check is not None:
+            check(s)
+        for k, v in state.items():
+            v.load_state_dict(s[k])
+        gen.set_state(s["gen"])
+        step = s["step"]
+    if step >= steps:
+        return step, False
+    log = open(logf, "a")
+    pb = bar(steps, name, initial=step)
+    stopped = False
+    while step < steps:
+        loss, lr = step_fn(step)
+        step += 1
+        log.write(f"{step},{loss:.5f}" + (f",{lr:.6f}\n" if lr is not None else "\n"))
+        pb.set_postfix(loss=f"{loss:.4f}", refresh=False)
+        pb.update(1)
+        if step % every == 0 or step == steps or time.time() > deadline:
+            _torch_save({**{k: v.state_dict() for k, v in state.items()}, "gen": gen.get_state(), "step": step,
+                         **(extra or {})}, ck)
+            log.flush()
+            if time.time() > deadline and step < steps:
+                stopped = True
+                break
+    pb.close()
+    log.close()
+    return step, stopped
+
+
 # -- 1. data ---------------------------------------------------------------------------------------------------
 def room_files(out: Path, rooms: int, make, log) -> list:
     """out/data/room_XXX.npz for r < rooms, each made by `make(r)` (a dict of arrays, saved atomically; `log`
@@ -158,20 +197,8 @@ def _fit(vae, params: list, name: str, steps: int, lr_at, loss_of, out: Path, da
     loss `loss_of(x)` and learning rate `lr_at(step)`, a loss log OUT/{name}_loss.csv and a resumable
     checkpoint OUT/{name}_ckpt.pt (model, optimiser and crop generator)."""
     opt = torch.optim.Adam(params, lr=lr_at(0))
-    step = 0
-    ck = out / f"{name}_ckpt.pt"
-    if ck.exists():
-        s = torch.load(ck, weights_only=False)
-        vae.load_state_dict(s["model"])
-        opt.load_state_dict(s["opt"])
-        gen.set_state(s["gen"])
-        step = s["step"]
-    if step >= steps:
-        return vae.eval()
-    logf = open(out / f"{name}_loss.csv", "a")
-    pb = bar(steps, name, initial=step)
-    vae.train()
-    while step < steps:
+
+    def one(step):
         x = _crops(data["images"], p["vae_batch"], p["vae_crop"], gen)
         for g in opt.param_groups:
             g["lr"] = lr_at(step)
@@ -179,18 +206,11 @@ def _fit(vae, params: list, name: str, steps: int, lr_at, loss_of, out: Path, da
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
-        step += 1
-        logf.write(f"{step},{loss.item():.5f}\n")
-        pb.set_postfix(loss=f"{loss.item():.4f}", refresh=False)
-        pb.update(1)
-        if step % p["ckpt_every"] == 0 or step == steps or time.time() > deadline:
-            _torch_save({"model": vae.state_dict(), "opt": opt.state_dict(), "gen": gen.get_state(), "step": step},
-                        ck)
-            logf.flush()
-            if time.time() > deadline:
-                break
-    pb.close()
-    logf.close()
+        return loss.item(), None
+
+    vae.train()
+    fit_steps(name, out / f"{name}_ckpt.pt", out / f"{name}_loss.csv", steps, {"model": vae, "opt": opt}, gen, one,
+              p["ckpt_every"], deadline)
     return vae.eval()
 
 
@@ -313,18 +333,13 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
     ema = copy.deepcopy(nets).requires_grad_(False)
     opt = torch.optim.AdamW(nets.parameters(), lr=p["lr"], weight_decay=0.01)
     gen = torch.Generator().manual_seed(seed + 3)
-    step = 0
-    ck = out / "diffusion_ckpt.pt"
-    if ck.exists():
-        s = torch.load(ck, weights_only=False)
-        if s.get("prediction", "epsilon") != p["prediction"]:
-            raise SystemExit(f"{ck}: a checkpoint trained for {s.get('prediction', 'epsilon')}, not "
-                             f"{p['prediction']}; use another --out or the same --prediction")
-        nets.load_state_dict(s["model"])
-        ema.load_state_dict(s["ema"])
-        opt.load_state_dict(s["opt"])
-        gen.set_state(s["gen"])
-        step = s["step"]
+
+    def same_target(ckpt):
+        if ckpt.get("prediction", "epsilon") != p["prediction"]:
+            raise SystemExit(f"{out / 'diffusion_ckpt.pt'}: a checkpoint trained for "
+                             f"{ckpt.get('prediction', 'epsilon')}, not {p['prediction']}; use another --out or the "
+                             f"same --prediction")
+
     # SDXL's schedule: scaled-linear betas over 1000 steps.
     T = SCHEDULER["num_train_timesteps"]
     abar = alphas_cumprod(T, SCHEDULER["beta_start"], SCHEDULER["beta_end"]).float()
@@ -339,11 +354,8 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
     lat = torch.from_numpy(latents)
     ctrl = data["control"]
     res = int(ctrl.shape[-1])
-    logf = open(out / "loss.csv", "a")
-    pb = bar(p["steps"], "unet+controlnet", initial=step)
-    nets.train()
-    stopped = False
-    while step < p["steps"]:
+
+    def one(step):
         if n_room:
             idx = torch.cat([room_ix[torch.randint(len(room_ix), (n_room,), generator=gen)],
                              piece_ix[torch.randint(len(piece_ix), (p["batch"] - n_room,), generator=gen)]])
@@ -370,19 +382,12 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
         torch.nn.utils.clip_grad_norm_(nets.parameters(), 1.0)
         opt.step()
         ema_step(ema, nets, step, p["ema"])
-        step += 1
-        logf.write(f"{step},{loss.item():.5f},{lr:.6f}\n")
-        pb.set_postfix(loss=f"{loss.item():.4f}", refresh=False)
-        pb.update(1)
-        if step % p["ckpt_every"] == 0 or step == p["steps"] or time.time() > deadline:
-            _torch_save({"model": nets.state_dict(), "ema": ema.state_dict(), "opt": opt.state_dict(),
-                         "gen": gen.get_state(), "step": step, "prediction": p["prediction"]}, ck)
-            logf.flush()
-            if time.time() > deadline and step < p["steps"]:
-                stopped = True
-                break
-    pb.close()
-    logf.close()
+        return loss.item(), lr
+
+    nets.train()
+    step, stopped = fit_steps("unet+controlnet", out / "diffusion_ckpt.pt", out / "loss.csv", p["steps"],
+                              {"model": nets, "ema": ema, "opt": opt}, gen, one, p["ckpt_every"], deadline,
+                              extra={"prediction": p["prediction"]}, check=same_target)
     return tok, ema.eval(), step, stopped
 
 
