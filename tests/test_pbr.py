@@ -148,33 +148,6 @@ def test_geometry_planes_turn_normals_to_the_camera():
     assert torch.equal(g[0, 0, 2], torch.zeros(5))
 
 
-def test_the_view_context_modulates_the_coarsest_level():
-    """The view-context branch is a FiLM of the coarsest level by its foreground mean: zeroed, the network is the
-    same network without it; trained (not zero), it changes the estimate; background pixels do not enter it."""
-    from roompainter.intrinsics.net import IntrinsicsNet
-
-    torch.manual_seed(0)
-    net = IntrinsicsNet(widths=(8, 16, 16, 16), view_context=True).eval()
-    plain = IntrinsicsNet(widths=(8, 16, 16, 16), view_context=False).eval()
-    plain.load_state_dict({k: v for k, v in net.state_dict().items() if not k.startswith("context.")})
-    img, geo = torch.rand(2, 3, 48, 64), torch.rand(2, 5, 48, 64)
-    geo[:, :, :, 40:] = 0                                                  # the right side is background
-    torch.nn.init.zeros_(net.context[-1].weight)
-    torch.nn.init.zeros_(net.context[-1].bias)
-    with torch.no_grad():
-        assert torch.allclose(net(img, 1.0, geo), plain(img, 1.0, geo), atol=1e-6)
-        torch.nn.init.normal_(net.context[-1].weight, std=0.5)
-        assert not torch.allclose(net(img, 1.0, geo), plain(img, 1.0, geo), atol=1e-3)
-        seen = []
-        hook = net.context.register_forward_hook(lambda m, i, o: seen.append(i[0]))
-        net(img, 1.0, geo)
-        x = net.down[0](torch.cat([img * 2 - 1, torch.ones(2, 1, 48, 64), geo * 2 - 1], 1))
-        for blk in net.down[1:]:
-            x = blk(torch.nn.functional.avg_pool2d(x, 2))
-        hook.remove()
-    assert torch.allclose(seen[0], x[..., :5].mean((2, 3)), atol=1e-5)   # columns 0-39: 1/8 resolution 0-4
-
-
 @pytest.mark.skipif(shutil.which("node") is None, reason="the Khronos validator needs node (apt install nodejs)")
 def test_pbr_glbs_pass_the_khronos_validator(pbr_run, marigold_folder, tmp_path):
     """Both GLB writers with PBR maps: the per-instance export and the user's own glTF given back (painted
@@ -293,7 +266,7 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     out = tmp_path / "train"
     args = [sys.executable, "-m", "roompainter.training", "pbr", "--out", str(out), "--rooms", "1", "--res", "64",
             "--views-per-rig", "1", "--steps", "3", "--batch", "2", "--crop", "32", "--degrade", "painting",
-            "--ckpt-every", "2", "--view-context"]
+            "--ckpt-every", "2"]
     r = subprocess.run(args, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr[-2000:]
     rec = json.loads((out / "model" / "training.json").read_text())
@@ -302,14 +275,14 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     r = subprocess.run(args, capture_output=True, text=True, timeout=600)        # finished: nothing more to do
     assert r.returncode == 0 and len((out / "loss.csv").read_text().splitlines()) == 3
     assert (out / "model" / "model.safetensors").read_bytes() == first
-    other = [a for a in args[:-3] if a not in ("--degrade", "painting")] + ["--crop", "40"]
+    other = [a for a in args[:-2] if a not in ("--degrade", "painting")] + ["--crop", "40"]
     r = subprocess.run(other, capture_output=True, text=True, timeout=600)
     assert r.returncode != 0 and "--crop 32, not 40" in r.stderr and "Traceback" not in r.stderr
-    assert "--view-context True, not False" in r.stderr and "--degrade painting, not mild" in r.stderr
+    assert "--degrade painting, not mild" in r.stderr
     est = load_estimator(resolve_estimator(str(out / "model"), "tiny").name)
     y = est(torch.rand(2, 64, 64, 3), torch.rand(2, 64, 64, 5))
     assert y.shape == (2, 64, 64, 5) and float(y.min()) >= 0 and float(y.max()) <= 1
-    assert est.net.lit_input and est.takes_geometry and est.net.view_context
+    assert est.net.lit_input and est.takes_geometry
     with pytest.raises(ValueError, match="geometry planes"):
         est(torch.rand(1, 64, 64, 3))
     # Weights saved before the lit plane (no "lit_input" in roompainter.json) load as a three-plane network.
@@ -324,11 +297,16 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     meta = json.loads((out / "model" / "roompainter.json").read_text())
     meta.pop("lit_input")
     meta.pop("geometry_input")
-    meta.pop("view_context")
     (old / "roompainter.json").write_text(json.dumps(meta))
     est = load_estimator(str(old))
-    assert not est.net.lit_input and not est.takes_geometry and not est.net.view_context
+    assert not est.net.lit_input and not est.takes_geometry
     assert est(torch.rand(1, 40, 48, 3)).shape == (1, 40, 48, 5)
+    # A network trained with the removed view-context branch is refused in one line.
+    from roompainter.errors import ModelError
+
+    (old / "roompainter.json").write_text(json.dumps({**meta, "view_context": True}))
+    with pytest.raises(ModelError, match="view-context branch"):
+        load_estimator(str(old))
 
 
 def test_eval_shows_the_materials(pbr_run):

@@ -236,8 +236,10 @@ def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER, 
                          f"RoomPainter, or train them with `python -m roompainter.training pbr --out DIR`")
     try:
         d = json.loads(meta.read_text())
-        net = IntrinsicsNet(tuple(d["widths"]), bool(d.get("lit_input", False)),
-                            bool(d.get("geometry_input", False)), bool(d.get("view_context", False)))
+        if d.get("view_context"):
+            raise ModelError(f"{folder}: trained with the view-context branch (--view-context), which was measured, "
+                             f"not shipped, and removed in 0.4.0; train it again without it")
+        net = IntrinsicsNet(tuple(d["widths"]), bool(d.get("lit_input", False)), bool(d.get("geometry_input", False)))
         net.load_state_dict(load_file(str(folder / "model.safetensors")))
     except (OSError, ValueError, KeyError, RuntimeError) as e:
         raise ModelError(f"{folder}: damaged PBR estimator ({str(e).splitlines()[0][:200]})") from None

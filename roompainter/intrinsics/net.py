@@ -21,13 +21,6 @@ space, its normal's world-up component and its height in the room. Lighting foll
 and the lights hang under the ceiling, so with them the network can tell a face turned from the light from a
 darker material, within a view as well as across views (RESULTS "pbr_training"). A network made with
 `geometry_input=False` (weights trained before) ignores `geo`.
-
-`view_context`: the coarsest level's features, averaged over the view's foreground (where the geometry planes
-are), modulate that level (a FiLM branch), so that every pixel's estimate can depend on the whole view: the
-lights are the view's, and which faces they reach shows across all of it, beyond the 90 px receptive field. An
-option (`python -m roompainter.training pbr --view-context`), measured and not shipped: it lowered the albedo
-error of single shaded views but not of the merged maps, and painted kitchens lost metallic accuracy with it
-(RESULTS "pbr_training").
 """
 from __future__ import annotations
 
@@ -72,17 +65,9 @@ def _block(cin: int, cout: int) -> nn.Sequential:
 
 
 class IntrinsicsNet(nn.Module):
-    def __init__(self, widths: tuple[int, ...] = WIDTHS, lit_input: bool = True, geometry_input: bool = True,
-                 view_context: bool = False):
+    def __init__(self, widths: tuple[int, ...] = WIDTHS, lit_input: bool = True, geometry_input: bool = True):
         super().__init__()
         self.widths, self.lit_input, self.geometry_input = tuple(widths), lit_input, geometry_input
-        self.view_context = view_context
-        if view_context:
-            # The lights are the view's, not the pixel's: a face's shading depends on where they hang, which
-            # only the whole view shows. The coarsest level's features, averaged over the foreground, scale and
-            # shift that level everywhere (FiLM).
-            self.context = nn.Sequential(nn.Linear(widths[-1], widths[-1]), nn.SiLU(),
-                                         nn.Linear(widths[-1], 2 * widths[-1]))
         self.down = nn.ModuleList()
         cin = 3 + int(lit_input) + (len(GEOMETRY) if geometry_input else 0)
         for w in widths:
@@ -113,13 +98,6 @@ class IntrinsicsNet(nn.Module):
         for i, blk in enumerate(self.down):
             x = blk(x if i == 0 else F.avg_pool2d(x, 2))
             skips.append(x)
-        if self.view_context:
-            # The foreground: where the geometry planes are (0 on the background), else the pixels not black.
-            fg = ((geo if self.geometry_input else images).amax(1, keepdim=True) > 0).to(x.dtype)
-            wgt = F.adaptive_avg_pool2d(F.pad(fg, (0, -w % m, 0, -h % m)), x.shape[-2:])
-            pooled = (x * wgt).sum((2, 3)) / wgt.sum((2, 3)).clamp_min(1e-6)
-            scale, shift = self.context(pooled)[..., None, None].chunk(2, 1)
-            x = x * (1 + scale) + shift
         for blk, skip in zip(self.up, reversed(skips[:-1])):
             x = blk(torch.cat([F.interpolate(x, scale_factor=2, mode="nearest"), skip], 1))
         return self.head(x)[..., :h, :w]

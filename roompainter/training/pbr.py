@@ -1,7 +1,7 @@
 """Train the demo PBR estimator on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
     python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--steps 4000] [--minutes 30]
-                                       [--degrade mild|painting] [--view-context]
+                                       [--degrade mild|painting]
 
 Stages, each resumable from the output folder:
   1. data/room_XXX.npz: views of random rooms (rooms.py) in each style, from the rigs of both stages (a share of
@@ -40,7 +40,7 @@ from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_
 
 DEFAULTS = dict(rooms=10, res=256, views_per_rig=3, steps=4000, batch=8, crop=112, lr=2e-3, warmup=100,
                 ema=0.998, ckpt_every=100)
-FIXED = ("seed", "rooms", "res", "views_per_rig", "batch", "crop", "view_context", "degrade")
+FIXED = ("seed", "rooms", "res", "views_per_rig", "batch", "crop", "degrade")
 SETTINGS = ("rooms", "res", "views_per_rig", "steps", "batch", "crop", "ckpt_every")     # given on the command line
 
 
@@ -303,7 +303,7 @@ def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
     from .train import ema_step, fit_steps
 
     torch.manual_seed(seed + 11)
-    net = IntrinsicsNet(view_context=p["view_context"])
+    net = IntrinsicsNet()
     ema = copy.deepcopy(net).requires_grad_(False)
     opt = torch.optim.Adam(net.parameters(), lr=p["lr"])
     gen = torch.Generator().manual_seed(seed + 12)
@@ -346,9 +346,7 @@ def export(folder: Path, ema, record: dict, mean: dict) -> Path:
     save_file({k: v.contiguous() for k, v in ema.state_dict().items()}, str(folder / "model.safetensors"))
     atomic_write(folder / "roompainter.json", json.dumps(
         {"kind": "pbr-estimator", "architecture": "IntrinsicsNet", "widths": list(ema.widths),
-         "lit_input": ema.lit_input, "geometry_input": ema.geometry_input,
-         "view_context": ema.view_context,
-         "outputs": list(CHANNELS),
+         "lit_input": ema.lit_input, "geometry_input": ema.geometry_input, "outputs": list(CHANNELS),
          "trained_on": "procedural rooms (roompainter.training pbr)", "styles": list(STYLES),
          "train_mean": mean}, indent=2))
     atomic_write(folder / "training.json", json.dumps(record, indent=2))
@@ -375,8 +373,6 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--degrade", choices=tuple(DEGRADE), default="mild",
                     help="what the unlit views are made to look like: decoded paintings (mild: a slight blur and "
                          "colour drift, the shipped weights') or the demo model's paintings (painting)")
-    ap.add_argument("--view-context", action="store_true",
-                    help="train the network with its view-context branch (intrinsics/net.py; not the shipped one)")
     return ap
 
 
@@ -395,7 +391,7 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     if a.res % 8 or a.res < 64 or a.crop % 8:
         raise InputError(f"--res {a.res} and --crop {a.crop}: must be multiples of 8, --res at least 64")
     torch.set_num_threads(a.threads)
-    p = dict(DEFAULTS, **{k: getattr(a, k) for k in SETTINGS}, view_context=a.view_context, degrade=a.degrade)
+    p = dict(DEFAULTS, **{k: getattr(a, k) for k in SETTINGS}, degrade=a.degrade)
     out = writable_folder(a.out)
     check_settings(out, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
                    ("data", "pbr_ckpt.pt"))
