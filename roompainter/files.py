@@ -5,6 +5,7 @@ so that no layer reaches up into the orchestrator for them.
 """
 from __future__ import annotations
 
+import errno
 import os
 import re
 import tempfile
@@ -60,6 +61,22 @@ def writable_folder(path: str | Path, what: str = "--out") -> Path:
     except OSError as e:
         raise InputError(f"{what} {root}: cannot write into the folder ({e.strerror or e})") from None
     return root
+
+
+def check_writable(path: str | Path, what: str = "--out") -> None:
+    """Refuse, without writing anything, what `writable_folder` would refuse and can be told in advance: a
+    file, a path below a file, a folder whose nearest existing parent this process may not write into
+    (os.access). writable_folder's own write test stays the final word."""
+    root = Path(path)
+    if root.exists() and not root.is_dir():
+        raise InputError(f"{what} {root}: is a file, not a folder")
+    up = root.absolute()
+    while not up.exists() and up.parent != up:
+        up = up.parent
+    if not up.is_dir():
+        raise InputError(f"{what} {root}: cannot write into the folder ({os.strerror(errno.ENOTDIR)})")
+    if not os.access(up, os.W_OK | os.X_OK):
+        raise InputError(f"{what} {root}: cannot write into the folder ({os.strerror(errno.EACCES)})")
 
 
 def _temp(path: Path):

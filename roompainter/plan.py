@@ -287,6 +287,7 @@ def _profile(cfg: Config, device: torch.device):
 
 def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     from .cameras import global_rig
+    from .runs import RunFolder
     from .scene import load_scene
     from .scene.load import check_scene_path
 
@@ -303,6 +304,8 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
             raise
         raise ModelError(f"model {cfg.model.name}: its profile ({prof.source}) is not usable ({e})") from None
     fp = fingerprint(cfg, o.scene, o.room, o.future_dir)
+    meta = {"scene": _absolute(o.scene), "room": o.room, "future_dir": _absolute(o.future_dir)}
+    RunFolder(o.out, fp, meta, cfg, force=o.force).check()     # a bad --out is told before anything loads
     scene = load_scene(o.scene, cfg.scene, room=o.room, future_dir=o.future_dir)
     for w in scene.warnings:
         log.warning("%s", w)
@@ -315,7 +318,6 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     if not stage1_only:
         views.update(_instance_views(scene, cfg, res, range(len(scene.instances))))
     nfe = 2 * _steps_run(cfg) * sum(views.values())
-    meta = {"scene": _absolute(o.scene), "room": o.room, "future_dir": _absolute(o.future_dir)}
     return Plan("paint", cfg, o, device, cfg.model.name, prof.resolved, prof.source, applied, Path(o.out), fp, meta,
                 scene, res, views, nfe, "model" if "sampler.guidance_start" in applied else "config",
                 pbr=_pbr(cfg, prof.resolved, exports=not o.stage1_only))
@@ -327,7 +329,7 @@ def edit_fingerprint_key(src: Path, o: EditOptions) -> dict:
 
 
 def _plan_edit(o: EditOptions, models) -> Plan:
-    from .runs import EDITS, check_finished, read_config, read_meta
+    from .runs import EDITS, RunFolder, check_finished, read_config, read_meta
     from .scene import load_scene
     from .scene.load import check_scene_path
 
@@ -367,6 +369,8 @@ def _plan_edit(o: EditOptions, models) -> Plan:
     if inside and out.resolve().parent != (src / EDITS).resolve():
         raise InputError(f"--out {out}: lies inside the run being edited (an edit never modifies its source; "
                                f"edits of it go to {src / EDITS}/<name>/ or outside it)")
+    run_meta = {"scene": meta.get("scene"), "room": meta.get("room"), "future_dir": meta.get("future_dir")}
+    RunFolder(out, fp, run_meta, cfg, force=o.force).check()
     scene = load_scene(meta.get("scene"), cfg.scene, room=meta.get("room"), future_dir=meta.get("future_dir"))
     check_instance_names(scene, o.instances, "--instance")
     check_instance_names(scene, o.instance_prompts, "instance_prompts:")
@@ -374,7 +378,6 @@ def _plan_edit(o: EditOptions, models) -> Plan:
     res = cfg.render.res or prof.native_res
     views = _instance_views(scene, cfg, res, edited)
     nfe = 2 * _steps_run(cfg, o.strength) * sum(views.values())
-    run_meta = {"scene": meta.get("scene"), "room": meta.get("room"), "future_dir": meta.get("future_dir")}
     guidance_from = src_metrics.get("guidance", {}).get("from", "config") \
         if isinstance(src_metrics.get("guidance"), dict) else "config"
     return Plan("edit", cfg, o, device, cfg.model.name, prof.resolved, None, {}, out, fp, run_meta, scene, res,

@@ -27,7 +27,8 @@ import torch
 
 from .config import Config
 from .errors import DamagedFileError, InputError, RoomPainterError
-from .files import PARTIAL_SUFFIX, atomic_npz, atomic_write, inside, read_json, read_npz, slug, writable_folder
+from .files import (PARTIAL_SUFFIX, atomic_npz, atomic_write, check_writable, inside, read_json, read_npz, slug,
+                    writable_folder)
 
 CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT = ("config.json", "run.json", "metrics.json", "log.txt",
                                                 "progress.json", "contact.png")
@@ -239,18 +240,35 @@ class RunFolder:
             if sub and d.is_dir() and not any(d.iterdir()):
                 d.rmdir()
 
-    def open(self) -> None:
-        """Take the folder for this run: its lock (one writer at a time), then refuse a folder of other files,
-        one whose run.json another tool wrote, or a run of other settings with finished work (unless forced);
-        write run.json and config.json. The lock is held until `close`."""
+    def check(self) -> None:
+        """Refuse, without writing anything, what `open` refuses: a path that cannot be a folder here, a folder
+        of other files, one whose run.json another tool wrote, or a run of other settings with finished work
+        (unless forced). The plan calls it, so that a bad --out is told before a model loads; `open` calls it
+        again once it holds the lock."""
+        check_writable(self.root)
         meta = self.root / RUN
-        if self.root.is_dir() and any(p.name != LOCK for p in self.root.iterdir()) and not meta.exists():
-            raise RoomPainterError(f"{self.root}: folder exists, is not empty and holds no RoomPainter run "
-                                   f"(no {RUN}); --force only replaces run folders; use another --out")
+        if not meta.exists():
+            if self.root.is_dir() and any(p.name != LOCK for p in self.root.iterdir()):
+                raise RoomPainterError(f"{self.root}: folder exists, is not empty and holds no RoomPainter run "
+                                       f"(no {RUN}); --force only replaces run folders; use another --out")
+            return
+        old = read_meta(self.root)
+        if old is not None and not _ours(old):
+            raise RoomPainterError(f"{self.root}: its {RUN} was not written by RoomPainter; nothing in this "
+                                   f"folder is touched (not even with --force); use another --out")
+        old_fp = old.get("fingerprint") if old is not None else None
+        if old_fp is not None and old_fp != self.fp and self._has_work() and not self.force:
+            raise RoomPainterError(f"{self.root}: holds a run made with different settings or scene; use another "
+                                   f"--out, or --force to discard it")
+
+    def open(self) -> None:
+        """Take the folder for this run: `check` it, take its lock (one writer at a time) and check it again,
+        then write run.json and config.json. The lock is held until `close`."""
+        self.check()
         writable_folder(self.root)
         self._lock.acquire()
         try:
-            self._open(meta)
+            self._open(self.root / RUN)
         except BaseException:
             self.close()
             raise
@@ -260,19 +278,13 @@ class RunFolder:
         self._lock.release()
 
     def _open(self, meta: Path) -> None:
+        self.check()                  # again: another process may have written the folder since the plan
         if meta.exists():
             old = read_meta(self.root)
             old_fp = old.get("fingerprint") if old is not None else None
-            if old is not None and not _ours(old):
-                raise RoomPainterError(f"{self.root}: its {RUN} was not written by RoomPainter; nothing in this "
-                                       f"folder is touched (not even with --force); use another --out")
             if old is None:
                 self._notes.append(f"{RUN} was unreadable: rewritten; finished pieces are checked one by one")
             if old_fp is not None and old_fp != self.fp:
-                if self._has_work() and not self.force:
-                    raise RoomPainterError(
-                        f"{self.root}: holds a run made with different settings or scene; use another --out, or "
-                        f"--force to discard it")
                 self._clear()
                 self._notes.append("the folder held a run with other settings: "
                                    + ("discarded (--force)" if self.force else "it had no finished work"))

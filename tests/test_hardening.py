@@ -314,6 +314,27 @@ def test_bad_input_is_one_line(case, tmp_path):
     _check(_cli(*build(tmp_path), timeout=60), names)
 
 
+def test_the_plan_refuses_a_bad_out_before_anything_loads_or_is_written(tmp_path):
+    """The run folder is checked when the run is planned (plan.plan -> RunFolder.check), so a bad --out is told
+    before a model loads (SDXL's load takes minutes), and nothing is written into it."""
+    from roompainter.config import Config
+    from roompainter.errors import RoomPainterError
+    from roompainter.plan import RunOptions, plan
+
+    cfg = Config()
+    cfg.model.name = "tiny"
+    f = Path(_write(tmp_path / "f.txt", "x"))
+    foreign = Path(_write(tmp_path / "mine" / "notes.txt", "keep")).parent
+    other = Path(_write(tmp_path / "other" / "run.json", json.dumps({"tool": "sometool"}))).parent
+    for out, force, says in ((f, False, "is a file"), (f / "run", False, "Not a directory"),
+                             (foreign, True, "no RoomPainter run"), (other, True, "not written by RoomPainter")):
+        with pytest.raises(RoomPainterError, match=says):
+            plan(cfg, RunOptions(out=str(out), force=force))
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["f.txt", "mine", "notes.txt", "other", "run.json"]
+    assert plan(cfg, RunOptions(out=str(tmp_path / "new" / "run"))).out == tmp_path / "new" / "run"
+    assert not (tmp_path / "new").exists()
+
+
 @pytest.fixture(scope="module")
 def finished_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("hard") / "run"
