@@ -12,7 +12,13 @@ ROOT = Path(__file__).resolve().parents[1]
 FIXTURES = Path(os.environ.get("ROOMPAINTER_FIXTURES", ROOT / "tests" / "data"))
 MESH_FIXTURES = ["simple_room.glb", "chair.glb", "kitchen_counter.glb", "fridge_body.glb", "chair_model.obj"]
 
-torch.set_num_threads(min(2, os.cpu_count() or 1))
+# Under pytest-xdist (the README's test command runs one worker a core) each worker, and every command a test
+# starts, takes one torch thread: workers with a thread a core each would oversubscribe the cores.
+if os.environ.get("PYTEST_XDIST_WORKER"):
+    os.environ["OMP_NUM_THREADS"] = "1"
+    torch.set_num_threads(1)
+else:
+    torch.set_num_threads(min(2, os.cpu_count() or 1))
 
 
 def fixture(name: str) -> Path:

@@ -16,6 +16,9 @@ rounds floats differently: metrics then move in the sixth or seventh digit, and 
 which changes every hash. So where a hash differs, the texture's 8 x 8 block means (also recorded) must agree
 within half a level, and metrics agree to a relative 1e-5: a change of behaviour moves both far more. Checking
 a refactor still means comparing before and after on one machine (the same run_both, two checkouts).
+
+The commands run with the record's two torch threads (THREADS), whatever the suite's workers take: another
+thread count rounds differently too.
 """
 import hashlib
 import json
@@ -38,6 +41,7 @@ VIEWS = ["--set", "rigs.global_.views=3", "--set", "rigs.room.views=3", "--set",
 DEMO = ["--model", "demo", "--seed", "7", "--steps", "6", *VIEWS]
 EDIT = ["--instance", "double_bed", "--seed", "9", "--strength", "0.6"]
 # Values that differ between two identical runs (or two folders), or that name the config's structure.
+THREADS = "2"
 UNSTABLE = {"fingerprint", "time_s", "peak_mem_bytes", "profile_s", "time_breakdown", "edit_source", "source",
             "stage1_nfe_source"}
 
@@ -78,7 +82,8 @@ def run_both(root: Path) -> dict:
     return {"paint": capture(src), "edit": capture(root / "edit"), "demo": capture(root / "demo")}
 
 
-def test_paint_and_edit_match_the_recorded_behaviour(tmp_path):
+def test_paint_and_edit_match_the_recorded_behaviour(tmp_path, monkeypatch):
+    monkeypatch.setenv("OMP_NUM_THREADS", THREADS)
     want = json.loads(RECORD.read_text())
     got = run_both(tmp_path)
     for what in ("paint", "edit", "demo"):
@@ -121,8 +126,10 @@ def test_only_the_run_folder_module_spells_its_files():
 
 
 if __name__ == "__main__" and "--write" in sys.argv:
+    import os
     import tempfile
 
+    os.environ["OMP_NUM_THREADS"] = THREADS
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     with tempfile.TemporaryDirectory() as d:
         RECORD.write_text(json.dumps(run_both(Path(d)), indent=1, sort_keys=True) + "\n")
