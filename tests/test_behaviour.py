@@ -40,8 +40,9 @@ PINNED = ["--seed", "7", "--steps", "6", "--set", "texture.detail_exponent=32", 
 VIEWS = ["--set", "rigs.global_.views=3", "--set", "rigs.room.views=3", "--set", "rigs.furniture.views=3"]
 DEMO = ["--model", "demo", "--seed", "7", "--steps", "6", *VIEWS]
 EDIT = ["--instance", "double_bed", "--seed", "9", "--strength", "0.6"]
-# Values that differ between two identical runs (or two folders), or that name the config's structure.
+# The torch threads the record was written with (the commands' OMP_NUM_THREADS).
 THREADS = "2"
+# Values that differ between two identical runs (or two folders), or that name the config's structure.
 UNSTABLE = {"fingerprint", "time_s", "peak_mem_bytes", "profile_s", "time_breakdown", "edit_source", "source",
             "stage1_nfe_source"}
 
