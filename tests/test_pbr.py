@@ -202,23 +202,34 @@ def test_estimator_names_and_missing_weights_are_one_line_errors(tmp_path, monke
     assert d["pbr"]["estimator"] == "demo" and "pbr.estimator" not in d["differs_from_paper"]
     # The demo model paints unlit albedo: its profile tells the estimator so, and the maps' identity says it.
     assert d["pbr"]["shaded_input"] is False and d["config"]["pbr"]["shaded_input"] is False
-    from roompainter.intrinsics.estimators import Resolved
-    assert Resolved("demo", unlit=True).weights() == Resolved("demo").weights() + "+unlit"
+    from roompainter.intrinsics.estimators import DEMO_FOLDER, LEVEL_FILE, Resolved
+    shaded, unlit = Resolved("demo").weights(), Resolved("demo", unlit=True).weights()
+    assert unlit.startswith("demo@") and unlit.endswith("+unlit") and unlit != shaded + "+unlit"
+    # Unlit, the level model (shaded views only) is left out of the identity: the same as a folder without it.
+    bare = tmp_path / "bare"
+    shutil.copytree(DEMO_FOLDER, bare)
+    (bare / LEVEL_FILE).unlink()
+    digest = unlit.removeprefix("demo@").removesuffix("+unlit")
+    assert Resolved(str(bare)).weights() == f"{bare}@{digest}"
+    assert Resolved(str(bare), unlit=True).weights() == f"{bare}@{digest}+unlit"
 
 
 def test_the_shipped_demo_estimator_reads_materials_off_procedural_views():
     """On a room its training never saw, shaded and unlit, each told which (its lit plane): roughness and metallic
-    right; an unlit view's colours kept, some of a shaded view's lighting taken out (not yet half:
-    RESULTS "pbr_views"), less of it when the estimator is told the view is unlit."""
+    right; an unlit view's colours kept, most of a shaded view's lighting taken out, less of it when the
+    estimator is told the view is unlit. The level model sets the shaded views' level: without it the error is
+    higher, and the estimate follows a brightened or darkened view's level far more (RESULTS "pbr_views")."""
     from roompainter.config import AtlasConfig
     from roompainter.intrinsics.estimators import load_estimator
     from roompainter.training.pbr import room_views
 
     d = room_views(987_654, 256, 1, AtlasConfig(cache=False, texels_per_metre=128))
     est = load_estimator("demo")
+    assert est.level is not None
     mask = torch.from_numpy(d["mask"])
     alb = torch.from_numpy(d["albedo"]).float() / 255
     geo = torch.from_numpy(d["geometry"]).float() / 255
+    shaded = torch.from_numpy(d["shaded"]).float() / 255
     for key in ("shaded", "albedo"):
         est.shaded = key == "shaded"
         out = est(torch.from_numpy(d[key]).float() / 255, geo)
@@ -227,12 +238,57 @@ def test_the_shipped_demo_estimator_reads_materials_off_procedural_views():
         assert rough < 0.12 and metal > 0.95, (key, float(rough), float(metal))
         err = (out[..., :3] - alb).abs()[mask].mean()
         if key == "shaded":
-            assert err < 0.85 * (torch.from_numpy(d["shaded"]).float() / 255 - alb).abs()[mask].mean()
+            assert err < 0.6 * (shaded - alb).abs()[mask].mean()
             est.shaded = False
-            told_unlit = est(torch.from_numpy(d[key]).float() / 255, geo)
+            told_unlit = est(shaded, geo)
             assert (told_unlit[..., :3] - alb).abs()[mask].mean() > err + 0.01
         else:
             assert err < 0.04
+    est.shaded = True
+
+    def level(x):
+        return float(torch.log(est(x, geo)[..., :3][mask].mean()))
+
+    def response():          # d log(estimate's level) / d log(the view's gain), the view scaled by 0.7 and 1.4
+        return (level((shaded * 1.4).clamp(0, 1)) - level(shaded * 0.7)) / float(np.log(2))
+
+    with_level, lev = response(), est.level
+    est.level = None
+    without = response()
+    err_without = (est(shaded, geo)[..., :3] - alb).abs()[mask].mean()
+    est.level = lev
+    assert (est(shaded, geo)[..., :3] - alb).abs()[mask].mean() < 0.85 * err_without
+    assert with_level < 0.6 * without and without > 0.5, (with_level, without)
+    est.shaded = False                                   # unlit views: the level model is not used
+    unlit = est(alb, geo)
+    est.level = None
+    assert torch.equal(est(alb, geo), unlit)
+
+
+def test_the_level_model_sets_the_level_and_keeps_the_detail():
+    """A level model that expects one brightness everywhere brings a view's estimate to it in linear light, keeps
+    its pattern (the gain is smooth) and leaves the background alone."""
+    from roompainter.intrinsics import level as lv
+
+    net = lv.LevelNet(8)
+    with torch.no_grad():
+        for p in net.parameters():
+            p.zero_()
+        net.f[-1].bias.fill_(float(np.log(0.3)))                  # expected: mean linear channel 0.3
+    model = lv.LevelModel(net, 1 / 16)
+    x = torch.full((1, 64, 64, 3), 0.2)
+    x[..., 0] = 0.4
+    x[:, :, ::8] *= 0.7                                          # a pattern of stripes, 1 px every 8
+    mask = torch.zeros(1, 64, 64, dtype=torch.bool)
+    mask[:, 8:56, 8:56] = True
+    y = model.correct(x, mask)
+    lin = lv.srgb_to_linear(y[mask]).mean(-1)
+    assert abs(float(lin.mean()) - 0.3) < 0.02
+    assert torch.equal(y[~mask], x[~mask])
+    stripe, rest = y[0, 20:44, 16], y[0, 20:44, 20]              # column 16 is a stripe, 20 is not
+    assert bool((lv.srgb_to_linear(stripe)[:, 0] < 0.8 * lv.srgb_to_linear(rest)[:, 0]).all())
+    chroma_in = lv.features(x, mask)[0][mask]
+    assert torch.allclose(lv.features(y, mask)[0][mask], chroma_in, atol=0.05)       # the colour's hue kept
 
 
 def test_the_painting_degradation_blurs_the_pattern_and_leaves_the_background():
@@ -266,15 +322,34 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     out = tmp_path / "train"
     args = [sys.executable, "-m", "roompainter.training", "pbr", "--out", str(out), "--rooms", "1", "--res", "64",
             "--views-per-rig", "1", "--steps", "3", "--batch", "2", "--crop", "32", "--degrade", "painting",
-            "--ckpt-every", "2"]
+            "--ckpt-every", "2", "--level-steps", "4"]
     r = subprocess.run(args, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr[-2000:]
     rec = json.loads((out / "model" / "training.json").read_text())
     assert rec["steps_done"] == 3 and len((out / "loss.csv").read_text().splitlines()) == 3
     first = (out / "model" / "model.safetensors").read_bytes()
+    level = (out / "model" / "level.safetensors").read_bytes()
+    assert json.loads((out / "model" / "roompainter.json").read_text())["level"]["steps"] == 4
     r = subprocess.run(args, capture_output=True, text=True, timeout=600)        # finished: nothing more to do
     assert r.returncode == 0 and len((out / "loss.csv").read_text().splitlines()) == 3
     assert (out / "model" / "model.safetensors").read_bytes() == first
+    assert "level model: the network" not in r.stderr and (out / "model" / "level.safetensors").read_bytes() == level
+    # --level-only adds the level model to weights made before it, from the training folder's data.
+    bare = tmp_path / "bare"
+    shutil.copytree(out / "model", bare)
+    (bare / "level.safetensors").unlink()
+    meta = json.loads((bare / "roompainter.json").read_text())
+    meta.pop("level")
+    (bare / "roompainter.json").write_text(json.dumps(meta))
+    assert load_estimator(str(bare)).level is None
+    (out / "level.pt").unlink()
+    r = subprocess.run(args + ["--level-only", "--model-dir", str(bare)], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert (bare / "level.safetensors").read_bytes() == level and (bare / "model.safetensors").read_bytes() == first
+    assert "--level-only" in json.loads((bare / "roompainter.json").read_text())["level"]["command"]
+    r = subprocess.run(args + ["--level-only", "--model-dir", str(tmp_path / "none")], capture_output=True,
+                       text=True, timeout=600)
+    assert r.returncode != 0 and "no estimator in" in r.stderr and "Traceback" not in r.stderr
     other = [a for a in args[:-2] if a not in ("--degrade", "painting")] + ["--crop", "40"]
     r = subprocess.run(other, capture_output=True, text=True, timeout=600)
     assert r.returncode != 0 and "--crop 32, not 40" in r.stderr and "Traceback" not in r.stderr
@@ -282,7 +357,7 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     est = load_estimator(resolve_estimator(str(out / "model"), "tiny").name)
     y = est(torch.rand(2, 64, 64, 3), torch.rand(2, 64, 64, 5))
     assert y.shape == (2, 64, 64, 5) and float(y.min()) >= 0 and float(y.max()) <= 1
-    assert est.net.lit_input and est.takes_geometry
+    assert est.net.lit_input and est.takes_geometry and est.level is not None
     with pytest.raises(ValueError, match="geometry planes"):
         est(torch.rand(1, 64, 64, 3))
     # Weights saved before the lit plane (no "lit_input" in roompainter.json) load as a three-plane network.
@@ -297,6 +372,7 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     meta = json.loads((out / "model" / "roompainter.json").read_text())
     meta.pop("lit_input")
     meta.pop("geometry_input")
+    meta.pop("level")
     (old / "roompainter.json").write_text(json.dumps(meta))
     est = load_estimator(str(old))
     assert not est.net.lit_input and not est.takes_geometry

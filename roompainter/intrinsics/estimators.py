@@ -25,6 +25,7 @@ from ..errors import ModelError
 ESTIMATORS = ("auto", "marigold", "demo", "none", "marigold-random", "marigold-tiny")
 MARIGOLD_ID = "prs-eth/marigold-iid-appearance-v1-1"
 DEMO_FOLDER = Path(__file__).resolve().parents[1] / "weights" / "pbr_demo"
+LEVEL_FILE = "level.safetensors"      # the demo estimator's level model (level.py), beside model.safetensors
 NAMES = "auto, marigold, demo, none, marigold-random, marigold-tiny, or a local Marigold pipeline folder"
 
 # Marigold v1.1's appearance targets, as its model_index.json names them: the albedo (sRGB), then a stack of
@@ -69,7 +70,8 @@ class Resolved:
         """The weights' identity: "<name>@<16 hex>" from the estimator's safetensors files (their bytes up to
         256 MB in all, as the demo estimator's; beyond that their names, sizes and times, as a Marigold folder's),
         Marigold's cached snapshot for `marigold`, the name alone for none and the random builds; "+unlit" where
-        a demo or folder estimator is told its views are unlit (its maps differ)."""
+        a demo or folder estimator is told its views are unlit (its maps differ). Unlit, the demo estimator's
+        level model (LEVEL_FILE, shaded views only) is left out: it does not change those maps."""
         if self.name == "none" or self.name.startswith("marigold-"):
             return self.name
         if self.name == "marigold":
@@ -77,14 +79,15 @@ class Resolved:
 
             index = try_to_load_from_cache(MARIGOLD_ID, "model_index.json")
             return f"{MARIGOLD_ID}@{Path(index).parent.name}" if isinstance(index, str) else MARIGOLD_ID
-        digest = _files_digest(DEMO_FOLDER if self.name == "demo" else Path(self.name))
+        digest = _files_digest(DEMO_FOLDER if self.name == "demo" else Path(self.name),
+                               skip=(LEVEL_FILE,) if self.unlit else ())
         return f"{self.name}@{digest}" + ("+unlit" if self.unlit else "")
 
 
-def _files_digest(folder: Path, whole_below: int = 256 << 20) -> str:
+def _files_digest(folder: Path, whole_below: int = 256 << 20, skip: tuple[str, ...] = ()) -> str:
     import hashlib
 
-    files = sorted(folder.rglob("*.safetensors"))
+    files = sorted(f for f in folder.rglob("*.safetensors") if f.relative_to(folder).as_posix() not in skip)
     h = hashlib.sha256()
     whole = sum(f.stat().st_size for f in files) < whole_below
     for f in files:
@@ -137,11 +140,13 @@ def _missing_marigold(source: str) -> ModelError:
 class DemoEstimator:
     """The small network trained on procedural rooms (net.py, `python -m roompainter.training pbr`). `shaded`:
     whether the views it is given have lighting in them (config pbr.shaded_input), its `lit` plane.
-    `takes_geometry`: whether it needs the views' geometry planes (net.py geometry_planes) beside the images."""
+    `takes_geometry`: whether it needs the views' geometry planes (net.py geometry_planes) beside the images.
+    `level`: its level model (level.py) where it has one, which sets the level of shaded views' albedo; the
+    foreground it works on is where the geometry planes are not all 0."""
 
-    def __init__(self, net, device: torch.device, batch: int, shaded: bool = True):
+    def __init__(self, net, device: torch.device, batch: int, shaded: bool = True, level=None):
         self.net, self.device, self.batch = net.to(device).eval(), device, batch
-        self.name, self.shaded, self.takes_geometry = "demo", shaded, net.geometry_input
+        self.name, self.shaded, self.takes_geometry, self.level = "demo", shaded, net.geometry_input, level
 
     @torch.no_grad()
     def __call__(self, images: torch.Tensor, geometry: torch.Tensor | None = None) -> torch.Tensor:
@@ -149,9 +154,13 @@ class DemoEstimator:
         out = []
         for i in range(0, len(images), self.batch):
             geo = None if geometry is None else geometry[i:i + self.batch].to(self.device).permute(0, 3, 1, 2)
-            out.append(self.net(images[i:i + self.batch].to(self.device).permute(0, 3, 1, 2).float(),
-                                float(self.shaded), geo))
-        return torch.cat(out).permute(0, 2, 3, 1).to(images.device)
+            maps = self.net(images[i:i + self.batch].to(self.device).permute(0, 3, 1, 2).float(),
+                            float(self.shaded), geo).permute(0, 2, 3, 1)
+            if self.shaded and self.level is not None and geo is not None:
+                mask = geo.permute(0, 2, 3, 1).amax(-1) > 0
+                maps = torch.cat([self.level.correct(maps[..., :3], mask), maps[..., 3:]], -1)
+            out.append(maps)
+        return torch.cat(out).to(images.device)
 
 
 class MarigoldEstimator:
@@ -241,9 +250,20 @@ def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER, 
                              f"not shipped, and removed in 0.4.0; train it again without it")
         net = IntrinsicsNet(tuple(d["widths"]), bool(d.get("lit_input", False)), bool(d.get("geometry_input", False)))
         net.load_state_dict(load_file(str(folder / "model.safetensors")))
-    except (OSError, ValueError, KeyError, RuntimeError) as e:
+        level = None
+        if "level" in d:
+            from . import level as lv
+
+            got = {k: d["level"].get(k) for k in ("bins", "range", "eps")}
+            if got != {"bins": lv.BINS, "range": lv.RANGE, "eps": lv.EPS}:
+                raise ModelError(f"{folder}: its level model was fitted on other features ({got}); fit it again "
+                                 f"with `python -m roompainter.training pbr --level-only`")
+            lnet = lv.LevelNet(int(d["level"]["hidden"]))
+            lnet.load_state_dict(load_file(str(folder / LEVEL_FILE)))
+            level = lv.LevelModel(lnet.to(device), float(d["level"]["sigma"]))
+    except (OSError, ValueError, KeyError, RuntimeError, TypeError) as e:
         raise ModelError(f"{folder}: damaged PBR estimator ({str(e).splitlines()[0][:200]})") from None
-    return DemoEstimator(net, device, batch, shaded)
+    return DemoEstimator(net, device, batch, shaded, level)
 
 
 def load_estimator(name: str, device="cpu", dtype: torch.dtype = torch.float32, steps: int = 0, ensemble: int = 1,

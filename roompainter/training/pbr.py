@@ -16,7 +16,13 @@ Stages, each resumable from the output folder:
      geometry planes (mirrored with the crop where it is flipped); L1 on albedo
      and roughness, binary cross-entropy on metallic, foreground pixels only. Adam with a cosine schedule and
      an EMA of the weights (what is saved);
-  3. model/: model.safetensors and roompainter.json (what the estimator loads), training.json the record.
+  3. the level model (intrinsics/level.py): fitted to the trained network's estimates of the shaded views (every
+     LEVEL["fit_every"]-th view), its smoothing chosen on views it was not fitted on; OUT/level.pt;
+  4. model/: model.safetensors, level.safetensors and roompainter.json (what the estimator loads), training.json
+     the record.
+
+`--level-only` fits stage 3 alone for the estimator already in --model-dir (weights trained before the level
+model existed), on OUT's data, and adds it to that folder.
 
 Results depend only on the seed and the settings (one seeded generator, checkpointed with the model), up to
 float rounding that differs with the CPU thread count.
@@ -36,12 +42,16 @@ import torch
 import torch.nn.functional as F
 
 from ..files import atomic_write
+from ..intrinsics.level import linear_to_srgb, srgb_to_linear
 from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
 
 DEFAULTS = dict(rooms=10, res=256, views_per_rig=3, steps=4000, batch=8, crop=112, lr=2e-3, warmup=100,
-                ema=0.998, ckpt_every=100)
+                ema=0.998, ckpt_every=100, level_steps=3000)
+# the level model's stage: which views it is fitted on and which choose its smoothing (its steps: --level-steps)
+LEVEL = dict(fit_every=2, choose_every=6, choose_from=1)
 FIXED = ("seed", "rooms", "res", "views_per_rig", "batch", "crop", "degrade")
-SETTINGS = ("rooms", "res", "views_per_rig", "steps", "batch", "crop", "ckpt_every")     # given on the command line
+# given on the command line
+SETTINGS = ("rooms", "res", "views_per_rig", "steps", "batch", "crop", "ckpt_every", "level_steps")
 
 
 def _log(msg: str) -> None:
@@ -49,15 +59,6 @@ def _log(msg: str) -> None:
 
 
 # -- 1. data ---------------------------------------------------------------------------------------------------
-def srgb_to_linear(x: torch.Tensor) -> torch.Tensor:
-    return torch.where(x <= 0.04045, x / 12.92, ((x + 0.055) / 1.055).clamp_min(0) ** 2.4)
-
-
-def linear_to_srgb(x: torch.Tensor) -> torch.Tensor:
-    x = x.clamp(0, 1)
-    return torch.where(x <= 0.0031308, x * 12.92, 1.055 * x.clamp_min(1e-9) ** (1 / 2.4) - 0.055)
-
-
 def shade_views(albedo: torch.Tensor, rough: torch.Tensor, metal: torch.Tensor, pos: torch.Tensor,
                 normal: torch.Tensor, eyes: torch.Tensor, room: tuple, gen: torch.Generator) -> torch.Tensor:
     """Shaded sRGB renders of N views from their per-pixel materials and geometry.
@@ -329,6 +330,72 @@ def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
     return ema.eval(), step, stopped
 
 
+@torch.no_grad()
+def _estimates(net, data: dict, idx: np.ndarray, batch: int = 8) -> torch.Tensor:
+    """The network's albedo (N, H, W, 3) sRGB of the shaded views `idx`."""
+    out = []
+    for i in range(0, len(idx), batch):
+        j = idx[i:i + batch]
+        img = torch.from_numpy(data["shaded"][j]).permute(0, 3, 1, 2).float() / 255
+        geo = torch.from_numpy(data["geometry"][j]).permute(0, 3, 1, 2).float() / 255
+        out.append(net(img, 1.0, geo)[:, :3].permute(0, 2, 3, 1))
+    return torch.cat(out)
+
+
+def fit_level(out: Path, data: dict, net, seed: int, step: int, steps: int) -> dict:
+    """Stage 3: the level model of `net` (trained `step` steps), fitted `steps` steps: {"state": LevelNet state,
+    "sigma", "errors" (the albedo error of each candidate smoothing on the views that choose it), "uncorrected"
+    (theirs without it)}. Kept in OUT/level.pt for the same step and steps, so a rerun takes it back."""
+    from ..intrinsics import level as lv
+
+    path = out / "level.pt"
+    if path.is_file():
+        ck = torch.load(path, weights_only=True)
+        if ck.get("step") == step and ck.get("steps") == steps:
+            return ck
+    n = len(data["mask"])
+    fit_idx = np.arange(0, n, LEVEL["fit_every"])
+    choose_idx = np.arange(LEVEL["choose_from"], n, LEVEL["choose_every"])
+    if not len(choose_idx):                         # a folder of one view (tests): it chooses on what it fits
+        choose_idx = fit_idx
+    _log(f"level model: the network's estimates of {len(fit_idx) + len(choose_idx)} shaded views")
+    t0 = time.time()
+
+    def views(idx):
+        return (_estimates(net, data, idx), torch.from_numpy(data["albedo"][idx]).float() / 255,
+                torch.from_numpy(data["mask"][idx]))
+
+    lnet = lv.fit(*views(fit_idx), seed=seed + 13, steps=steps)
+    est, alb, mask = views(choose_idx)
+    sigma, errors = lv.choose_sigma(lnet, est, alb, mask)
+    ck = {"state": lnet.state_dict(), "sigma": sigma, "errors": errors, "step": step, "steps": steps,
+          "uncorrected": float((est - alb).abs()[mask].mean()), "hidden": lv.HIDDEN}
+    tmp = path.with_name(path.name + ".partial")
+    torch.save(ck, tmp)
+    tmp.replace(path)
+    _log(f"level model: sigma {sigma:.4f} of the view width, albedo error {errors[f'{sigma:.6f}']:.4f} on "
+         f"{len(choose_idx)} views it was not fitted on ({ck['uncorrected']:.4f} without it), "
+         f"{time.time() - t0:.0f} s")
+    return ck
+
+
+def save_level(folder: Path, ck: dict, command: str = "") -> None:
+    """Write stage 3's level model into an estimator folder: LEVEL_FILE and roompainter.json's "level" (with
+    the `command` that fitted it, where it was fitted alone)."""
+    from safetensors.torch import save_file
+
+    from ..intrinsics import level as lv
+    from ..intrinsics.estimators import LEVEL_FILE
+
+    save_file({k: v.contiguous() for k, v in ck["state"].items()}, str(folder / LEVEL_FILE))
+    meta = json.loads((folder / "roompainter.json").read_text())
+    meta["level"] = {"hidden": ck["hidden"], "sigma": ck["sigma"], "bins": lv.BINS, "range": lv.RANGE,
+                     "eps": lv.EPS, "sigma_errors": ck["errors"], "uncorrected_error": ck["uncorrected"],
+                     "steps": ck["steps"],
+                     **({"command": command} if command else {})}
+    atomic_write(folder / "roompainter.json", json.dumps(meta, indent=2))
+
+
 def train_mean(data: dict) -> dict:
     """The training views' mean roughness, metallic and albedo over their foreground pixels: the baseline the
     benchmark compares the estimator with."""
@@ -370,6 +437,9 @@ def build_parser() -> argparse.ArgumentParser:
     common_arguments(ap, 30.0, "estimator")
     for k in SETTINGS:
         ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
+    ap.add_argument("--level-only", action="store_true",
+                    help="fit the level model alone for the estimator in --model-dir (default OUT/model), on "
+                         "OUT's data, and add it there")
     ap.add_argument("--degrade", choices=tuple(DEGRADE), default="mild",
                     help="what the unlit views are made to look like: decoded paintings (mild: a slight blur and "
                          "colour drift, the shipped weights') or the demo model's paintings (painting)")
@@ -400,7 +470,12 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     try:
         data = build_data(out, a.seed, p["rooms"], p["res"], p["views_per_rig"])
         _log(f"data: {len(data['mask'])} views from {p['rooms']} rooms")
+        if a.level_only:
+            return _level_only(a, out, data)
         ema, step, stopped = train(out, data, a.seed, p, deadline)
+        # --minutes bounds the level stage's start too (it takes 2 to 3 minutes): a rerun fits it
+        stopped = stopped or time.time() > deadline
+        level = None if stopped else fit_level(out, data, ema, a.seed, step, p["level_steps"])
     except KeyboardInterrupt:
         print(f"interrupted: the last checkpoint in {out} is kept; the same command resumes it", file=sys.stderr)
         return 130
@@ -414,6 +489,24 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
               "minutes_this_session": minutes, "minutes_total": float(prev.get("minutes_total", 0.0)) + minutes,
               "torch": torch.__version__}
     folder = export(Path(a.model_dir) if a.model_dir else out / "model", ema, record, train_mean(data))
-    _log(f"saved {folder} (steps {step}, final loss {record['final_loss']})" + (
-        f"; stopped by --minutes {a.minutes:g} before step {p['steps']}: rerun to continue" if stopped else ""))
+    if level is not None:
+        save_level(folder, level)
+    before = f"step {p['steps']}" if step < p["steps"] else "the level model"
+    _log(f"saved {folder} (steps {step}, final loss {record['final_loss']})"
+         + (f"; stopped by --minutes {a.minutes:g} before {before}: rerun to continue" if stopped else ""))
+    return 0
+
+
+def _level_only(a: argparse.Namespace, out: Path, data: dict) -> int:
+    from ..errors import InputError
+    from ..intrinsics.estimators import load_demo
+
+    folder = Path(a.model_dir) if a.model_dir else out / "model"
+    if not (folder / "model.safetensors").is_file():
+        raise InputError(f"--level-only: no estimator in {folder} (model.safetensors): give it with --model-dir")
+    net = load_demo(torch.device("cpu"), folder=folder).net
+    record = _read_record(folder / "training.json")
+    save_level(folder, fit_level(out, data, net, a.seed, int(record.get("steps_done", 0)), a.level_steps),
+               "python -m roompainter.training pbr " + " ".join(sys.argv[2:]))
+    _log(f"saved the level model in {folder}")
     return 0
