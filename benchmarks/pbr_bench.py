@@ -384,7 +384,7 @@ def main() -> None:
     ap.add_argument("--marigold-size", choices=("full", "tiny"), default="full")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a config override for the paint part's runs (it enters their fingerprint, pbr.* keys "
-                         "too: give another --out)")
+                         "too but pbr.consensus: give another --out)")
     ap.add_argument("--no-write", action="store_true")
     a = ap.parse_args()
     out = Path(a.out)

@@ -194,6 +194,10 @@ class PbrConfig:
     # Whether the painted views have lighting in them, as SDXL paints (the paper's model); the demo model paints
     # unlit albedo, and its profile sets false. The demo estimator takes it as an input (intrinsics/net.py).
     shaded_input: bool = True
+    # "part": one roughness (the mean) and one metallic (the median) per part (a furniture piece whole; the room
+    # frame's floor, walls and ceiling apart: intrinsics/consensus.py), for painting models whose objects are one
+    # material; "none": per texel, as merged. The demo model's profile sets "part".
+    consensus: str = "none"
 
 
 @dataclass
@@ -412,6 +416,7 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("pbr.processing_res", lambda v: v >= 0 and v % 8 == 0, "0 (the estimator's default) or a multiple of 8"),
     ("pbr.batch", _at_least(1), "at least 1"),
     ("export.base_color", lambda v: v in ("albedo", "painted"), "'albedo' or 'painted'"),
+    ("pbr.consensus", lambda v: v in ("none", "part"), "'none' or 'part'"),
 ]
 
 

@@ -320,6 +320,7 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
     every instance, or None where the plan's estimator is none.
     """
     from .intrinsics.bake import CHANNELS, bake, surface_set
+    from .intrinsics.consensus import part_consensus
     from .intrinsics.estimators import load_estimator
     from .progress import Progress
     from .sampling.mvrs import instance_views
@@ -333,7 +334,8 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
     maps = base.clone().to(dev) if base is not None else TextureSet.zeros(sc.sizes, CHANNELS, dev)
     offs = maps.offsets
     t0, clock0, done_before = time.perf_counter(), CLOCK.snapshot(), 0.0
-    weights = resolved.weights()
+    # the pieces are the maps as the run exports them, so one merged per part is another piece (pbr.consensus)
+    weights = resolved.weights() + ("+part" if cfg.pbr.consensus == "part" else "")
     todo = []
     for k in ks:
         if not sc.sizes[k]:
@@ -366,6 +368,8 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
         run.progress("pbr", elapsed=time.perf_counter() - s.t_start,
                      latest=f"PBR maps of {scene.instances[group[0]].name}")
         baked = bake(views, tex, s.estimator, cfg, sc.valid, surface, scene.room_bounds)
+        if cfg.pbr.consensus == "part":
+            part_consensus(baked, sc.maps, scene, group)
         dt = (time.perf_counter() - ti) / len(group)
         for k in group:
             sl = slice(offs[k], offs[k + 1])
@@ -390,7 +394,7 @@ def pbr_summary(s: Session, maps: TextureSet) -> dict:
             part = maps.data[offs[k]:offs[k + 1]][sel]
             per[inst.name] = {"roughness": float(part[:, 3].mean()), "metallic": float(part[:, 4].mean())}
     return {"estimator": s.plan.pbr.name, "weights": s.plan.pbr.weights(), "why": s.plan.pbr.why,
-            "base_color": s.cfg.export.base_color,
+            "base_color": s.cfg.export.base_color, "consensus": s.cfg.pbr.consensus,
             "time_s": s.times.get("pbr", 0.0), "instances": per}
 
 

@@ -149,9 +149,13 @@ def _file_digest(path: str | None) -> str:
 
 def fingerprint(cfg: Config, scene: str | None, room: str | None, future_dir: str | None,
                 edit: dict | None = None) -> str:
-    """What makes two runs the same: every parameter, the scene's bytes, the room, and for an edit what it
-    repaints and how."""
-    key = {"config": cfg.to_dict(), "scene": _file_digest(scene), "room": room, "future_dir": future_dir}
+    """What makes two runs the same: every parameter (but pbr.consensus), the scene's bytes, the room, and for an
+    edit what it repaints and how."""
+    conf = cfg.to_dict()
+    # pbr.consensus changes only the PBR pieces, which carry it in their identity (pipeline.pbr_maps): a rerun
+    # that changes it makes those again and keeps the rest, and runs made before it existed keep their fingerprint
+    del conf["pbr"]["consensus"]
+    key = {"config": conf, "scene": _file_digest(scene), "room": room, "future_dir": future_dir}
     if edit is not None:
         key["edit"] = edit
     return hashlib.sha256(json.dumps(key, sort_keys=True).encode()).hexdigest()[:16]

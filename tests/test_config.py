@@ -63,7 +63,8 @@ def test_bad_file(tmp_path):
                                        ("rigs.furniture.fov_deg=180", "rigs.furniture.fov_deg"),
                                        ("sampler.mvrs.first_end=0.4", "phase boundaries"),
                                        ("rigs.far=0.01", "rigs.far"), ("atlas.max_size=64", "atlas.max_size"),
-                                       ("render.backend=vulkan", "render.backend")])
+                                       ("render.backend=vulkan", "render.backend"),
+                                       ("pbr.consensus=instance", "pbr.consensus")])
 def test_validate_names_the_bad_key(bad, says):
     assert Config().validate() is not None            # the paper's defaults are valid
     with pytest.raises(ConfigError, match=re.escape(says)) as e:

@@ -179,6 +179,76 @@ def test_an_edit_recomputes_the_maps_of_what_it_repaints(pbr_run, marigold_folde
     assert "PBR estimator" in (out / "log.txt").read_text()
 
 
+def test_part_consensus_gives_each_part_one_material():
+    """pbr.consensus "part": a piece's roughness becomes its mean and its metallic its median over its valid
+    texels, the room frame's floor, walls and ceiling (by texel normal) each their own; albedo and texels off the
+    charts are left as they were."""
+    from types import SimpleNamespace
+
+    from roompainter.intrinsics.consensus import part_consensus
+    from roompainter.render.texturing import TextureSet
+
+    gen = torch.Generator().manual_seed(0)
+    s = 8
+    normal = torch.zeros(s, s, 3)
+    normal[:3, :, 1], normal[3:6, :, 0], normal[6:, :, 1] = 1.0, 1.0, -1.0       # floor, wall and ceiling rows
+    valid = torch.ones(s, s, dtype=torch.bool)
+    valid[:, -1] = False
+    tmaps = [SimpleNamespace(valid=valid, normal=normal), SimpleNamespace(valid=valid, normal=normal)]
+    scene = SimpleNamespace(instances=[SimpleNamespace(is_room_frame=True), SimpleNamespace(is_room_frame=False)])
+    data = torch.rand(2 * s * s, 5, generator=gen)
+    data[s * s:, 4] = (torch.rand(s * s, generator=gen) < 0.7).float()       # the piece: mostly read as metal
+    maps = part_consensus(TextureSet([s, s], data.clone()), tmaps, scene, [0, 1])
+    out = maps.data.view(2, s, s, 5)
+    before = data.view(2, s, s, 5)
+    assert torch.equal(out[..., :3], before[..., :3])
+    assert torch.equal(out[:, ~valid], before[:, ~valid])
+    for k, rows in ((0, slice(0, 3)), (0, slice(3, 6)), (0, slice(6, 8)), (1, slice(0, 8))):
+        sel = valid.clone()
+        sel[:rows.start] = False
+        sel[rows.stop:] = False
+        n = int(sel.sum())
+        assert torch.allclose(out[k][sel][:, 3], before[k][sel][:, 3].mean().expand(n), atol=1e-6), (k, rows)
+        assert len(out[k][sel][:, 3].unique()) == 1
+        assert torch.equal(out[k][sel][:, 4], before[k][sel][:, 4].median().expand(n)), (k, rows)
+    assert float(out[1][valid][0, 4]) == 1.0                                     # the majority: metal
+    assert len(out[0][valid][:, 3].unique()) == 3                                # three parts in the frame
+
+
+def test_part_consensus_applies_to_a_finished_run_without_a_new_estimate(pbr_run, marigold_folder, tmp_path):
+    """Rerun with pbr.consensus=part, a finished run keeps its colour textures and makes its PBR pieces again
+    (the saved maps are the exported ones): one roughness and one metallic value per piece over its charts, the
+    mean and the median of the per-texel maps it made before; the albedo as it was."""
+    from roompainter.evaluate import load_run
+    from roompainter.render import make_rasterizer
+
+    out = tmp_path / "part"
+    shutil.copytree(pbr_run, out)
+    paint(out, *VIEWS, "--pbr", str(marigold_folder), "--set", "pbr.consensus=part")
+    assert all(np.array_equal(a, b) for a, b in zip(textures(out).values(), textures(pbr_run).values()))
+    runs = [load_run(pbr_run), load_run(out)]
+    rast = make_rasterizer(runs[0].scene, runs[0].cfg.render.backend, "cpu")
+    try:
+        tmaps = rast.texel_maps()
+    finally:
+        rast.release()
+    pieces = 0
+    for k, inst in enumerate(runs[0].scene.instances):
+        s = runs[0].pbr.sizes[k]
+        if inst.is_room_frame or not s:
+            continue
+        before, after = (r.pbr.data[r.pbr.offsets[k]:r.pbr.offsets[k + 1]].view(s, s, 5)[tmaps[k].valid.cpu()]
+                         for r in runs)
+        assert torch.equal(after[:, :3], before[:, :3]), inst.name
+        # the pieces are saved in 8 bits: the mean made from the floats is within one level of the saved texels'
+        assert float((after[:, 3] - before[:, 3].mean()).abs().max()) <= 1 / 255 + 1e-6, inst.name
+        assert torch.equal(after[:, 4], before[:, 4].median().expand(len(before))), inst.name
+        assert len(after[:, 3].unique()) == 1, inst.name
+        pieces += int(len(before[:, 3].unique()) > 1)
+    assert pieces >= 2                               # per texel they varied: the test sees the change
+    assert (metrics(out)["pbr"]["consensus"], metrics(pbr_run)["pbr"]["consensus"]) == ("part", "none")
+
+
 def test_estimator_names_and_missing_weights_are_one_line_errors(tmp_path, monkeypatch):
     from roompainter.errors import ModelError
     from roompainter.intrinsics.estimators import resolve_estimator

@@ -15,6 +15,8 @@ import math
 
 import torch
 
+from ..intrinsics.consensus import frame_parts
+
 STYLES = ("Chinese", "Japanese", "industrial", "Scandinavian")
 CLASSES = ("floor", "wall", "ceiling", "wood", "fabric", "metal")
 FRAME_CLASSES = ("floor", "wall", "ceiling")
@@ -63,12 +65,9 @@ def category_class(category: str) -> str:
 
 
 def frame_class(normal: torch.Tensor) -> torch.Tensor:
-    """(..., 3) unit normals (Y up) of room-frame texels -> (...) index into FRAME_CLASSES."""
-    ny = normal[..., 1]
-    out = torch.ones(ny.shape, dtype=torch.long, device=normal.device)      # wall
-    out[ny > 0.7] = 0                                                        # floor (faces up)
-    out[ny < -0.7] = 2                                                       # ceiling (faces down)
-    return out
+    """(..., 3) unit normals (Y up) of room-frame texels -> (...) index into FRAME_CLASSES (the PBR step's
+    split of the frame into parts, intrinsics/consensus.py)."""
+    return frame_parts(normal)
 
 
 # -- noise ---------------------------------------------------------------------------------------------------

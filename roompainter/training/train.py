@@ -55,10 +55,12 @@ PREDICTIONS = ("v_prediction", "epsilon")
 # - the border feather (8 px): the decoded images drift in colour at their borders;
 # - phase boundaries moved to the view size (reference 1024 px): a 256 px view's layout forms at smaller t.
 # One is not tuned but a fact: the model learnt unlit procedural albedo, so its views hold no lighting for the
-# demo PBR estimator to take out (pbr.shaded_input false).
+# demo PBR estimator to take out (pbr.shaded_input false). And its procedural world makes every piece, and each
+# of the room's floor, walls and ceiling, one material: one roughness and metallic per part (pbr.consensus,
+# measured in RESULTS "pbr_paint_*": parts missing a target 6 -> 4 of 44 held out, 23 -> 21 of 48 in the kitchen).
 RECOMMENDED_CONFIG = {"sampler.guidance_start": 5.0, "sampler.guidance_end": 3.5, "texture.detail_exponent": 32.0,
                       "texture.detail_sigma_px": 1.5, "texture.border_feather_px": 8.0,
-                      "sampler.phase_reference_res": 1024, "pbr.shaded_input": False}
+                      "sampler.phase_reference_res": 1024, "pbr.shaded_input": False, "pbr.consensus": "part"}
 
 
 def bar(total: int, desc: str, initial: int = 0):
