@@ -215,16 +215,21 @@ def test_part_consensus_gives_each_part_one_material():
     assert len(out[0][valid][:, 3].unique()) == 3                                # three parts in the frame
 
 
-def test_part_consensus_applies_to_a_finished_run_without_a_new_estimate(pbr_run, marigold_folder, tmp_path):
-    """Rerun with pbr.consensus=part, a finished run keeps its colour textures and makes its PBR pieces again
-    (the saved maps are the exported ones): one roughness and one metallic value per piece over its charts, the
-    mean and the median of the per-texel maps it made before; the albedo as it was."""
+def test_part_consensus_on_a_finished_run_makes_only_its_pbr_maps_again(pbr_run, marigold_folder, tmp_path):
+    """Rerun with pbr.consensus=part, a finished run is not refused, keeps its stage-2 pieces and colour textures,
+    and makes its PBR pieces again (the saved maps are the exported ones): one roughness and one metallic value
+    per piece over its charts, the mean and the median of the per-texel maps it made before; the albedo as it
+    was."""
     from roompainter.evaluate import load_run
     from roompainter.render import make_rasterizer
 
     out = tmp_path / "part"
     shutil.copytree(pbr_run, out)
+    stage2 = {p.name: p.read_bytes() for p in (out / "instances").glob("*.npz")}
+    pbr_pieces = {p.name: p.read_bytes() for p in (out / "pbr").glob("*.npz")}
     paint(out, *VIEWS, "--pbr", str(marigold_folder), "--set", "pbr.consensus=part")
+    assert stage2 and {p.name: p.read_bytes() for p in (out / "instances").glob("*.npz")} == stage2
+    assert all((out / "pbr" / n).read_bytes() != b for n, b in pbr_pieces.items())
     assert all(np.array_equal(a, b) for a, b in zip(textures(out).values(), textures(pbr_run).values()))
     runs = [load_run(pbr_run), load_run(out)]
     rast = make_rasterizer(runs[0].scene, runs[0].cfg.render.backend, "cpu")
