@@ -366,6 +366,56 @@ def test_the_level_model_sets_the_level_and_keeps_the_detail():
     assert torch.allclose(lv.features(y, mask)[0][mask], chroma_in, atol=0.05)       # the colour's hue kept
 
 
+def test_the_level_model_trusts_the_colours_by_their_spread():
+    """With a spread net, a pixel whose colour says little about the level (a wide spread) hardly moves the gain,
+    and a view of such pixels alone keeps the network's own level (the shrinkage); a narrow spread sets the
+    level as the model without one does. Where one colour is narrow and one wide, the narrow one sets the gain."""
+    from roompainter.intrinsics import level as lv
+
+    def constant(value):
+        net = lv.LevelNet(8)
+        with torch.no_grad():
+            for p in net.parameters():
+                p.zero_()
+            net.f[-1].bias.fill_(float(value))
+        return net
+
+    mean = constant(np.log(0.3))                                 # expected: mean linear channel 0.3
+    x = torch.full((1, 64, 64, 3), 0.2)
+    x[..., 0] = 0.4
+    mask = torch.zeros(1, 64, 64, dtype=torch.bool)
+    mask[:, 8:56, 8:56] = True
+
+    def level(model, y=None):
+        y = model.correct(x, mask) if y is None else y
+        return float(lv.srgb_to_linear(y[mask]).mean(-1).mean())
+
+    own = level(None, x)
+    assert abs(level(lv.LevelModel(mean, 1 / 16, constant(np.log(0.01)), tau=0.4)) - 0.3) < 0.02
+    assert abs(level(lv.LevelModel(mean, 1 / 16, constant(np.log(5.0)), tau=0.4)) / own - 1) < 0.02
+    untrusting = lv.LevelModel(mean, 1 / 16, constant(np.log(5.0)), tau=None)        # weighted, not shrunk
+    assert abs(level(untrusting) - 0.3) < 0.02
+    assert torch.equal(lv.LevelModel(mean, 1 / 16, constant(np.log(0.01)), 0.4).correct(x, mask)[~mask], x[~mask])
+
+    class Split(torch.nn.Module):                    # expectation and spread that differ between two colours
+        def __init__(self, left, right):
+            super().__init__()
+            self.left, self.right = float(left), float(right)
+
+        def forward(self, chroma, hist):
+            return torch.where(chroma[..., 0] > 0.3, torch.tensor(self.left), torch.tensor(self.right))
+
+    two = x.clone()
+    two[:, :, 32:, 0] = 0.2                                      # the right half grey, the left half red
+    red = lv.features(two, mask)[0][0, 30, 20, 0]
+    assert red > 0.3 and lv.features(two, mask)[0][0, 30, 40, 0].abs() < 0.05
+    # red expects 0.3 with a narrow spread; grey expects 0.05 with a wide one: the gain follows red
+    model = lv.LevelModel(Split(np.log(0.3), np.log(0.05)), 1 / 4, Split(np.log(0.01), np.log(5.0)), tau=None)
+    y = model.correct(two, mask)
+    left = lv.srgb_to_linear(y[0, 20:44, 12:28]).mean(-1).mean()
+    assert abs(float(left) - 0.3) < 0.05
+
+
 def test_the_painting_degradation_blurs_the_pattern_and_leaves_the_background():
     """`--degrade painting`: a patterned part comes out blurred (the demo model paints no procedural pattern),
     about its colour, and the same for the same generator; the background stays black bit for bit."""
@@ -432,12 +482,23 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     est = load_estimator(resolve_estimator(str(out / "model"), "tiny").name)
     y = est(torch.rand(2, 64, 64, 3), torch.rand(2, 64, 64, 5))
     assert y.shape == (2, 64, 64, 5) and float(y.min()) >= 0 and float(y.max()) <= 1
-    assert est.net.lit_input and est.takes_geometry and est.level is not None
+    assert est.net.lit_input and est.takes_geometry and est.level is not None and est.level.spread is not None
+    assert "tau" in json.loads((out / "model" / "roompainter.json").read_text())["level"]
+    # A level model saved before its spread net (no "spread" in roompainter.json) loads as one without it.
+    from safetensors.torch import load_file, save_file
+
+    prior = tmp_path / "prior"
+    shutil.copytree(out / "model", prior)
+    meta = json.loads((prior / "roompainter.json").read_text())
+    del meta["level"]["spread"], meta["level"]["tau"]
+    (prior / "roompainter.json").write_text(json.dumps(meta))
+    save_file({k: v for k, v in load_file(str(prior / "level.safetensors")).items() if not k.startswith("spread.")},
+              str(prior / "level.safetensors"))
+    lev = load_estimator(str(prior)).level
+    assert lev is not None and lev.spread is None and lev.tau is None
     with pytest.raises(ValueError, match="geometry planes"):
         est(torch.rand(1, 64, 64, 3))
     # Weights saved before the lit plane (no "lit_input" in roompainter.json) load as a three-plane network.
-    from safetensors.torch import save_file
-
     from roompainter.intrinsics.net import IntrinsicsNet
 
     old = tmp_path / "old"

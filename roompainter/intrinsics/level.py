@@ -1,6 +1,7 @@
 """The demo estimator's level model: how bright a shaded view's albedo is, learnt from the materials' colours.
 
     lev = LevelModel(net, sigma=1 / 32)            # net: a fitted LevelNet; sigma: the smoothing, a view width
+    lev = LevelModel(net, 1 / 64, spread, tau=0.4)  # with a fitted spread net and its shrinkage (below)
     albedo = lev.correct(albedo, mask)              # (N, H, W, 3) sRGB estimate, (N, H, W) bool -> (N, H, W, 3)
 
 Why: a view alone cannot tell a dark material under bright light from a light one under dim light, and the
@@ -12,6 +13,14 @@ mix of chromaticities in its view (which tells the style: a grey is concrete in 
 in another). Where the estimate is darker or brighter than that, the difference, smoothed over the view's
 foreground (the pattern's own brightness averages out; the lighting's error is smooth), is a gain on the
 estimate in linear light. So detail stays the network's; only its level follows the colours.
+
+Some chromaticities say little about the level: a near-white is the paper of a shoji wall in one room and a
+lighter ceiling in the next, and what the colours stand for there is a spread of levels, not one. Where the level
+model has a `spread` net beside it (fitted to how far the truth falls from its expectation, a Laplace scale b per
+pixel), each pixel's residual counts with the weight 1 / b^2 in the smoothing, and the smoothed gain is shrunk
+towards none (the network's own level) by tau^2 / (tau^2 + b_eff^2), b_eff^2 the weighted mean of b^2 around the
+pixel and tau how far the network's own level is trusted to be off (chosen on views it was not fitted on).
+Without a spread net (estimators fitted before it), every pixel counts alike and nothing is shrunk.
 
 Only shaded views are corrected: an unlit view's estimate is its own level already (the demo model paints
 albedo, config pbr.shaded_input false), and the level model never sees it.
@@ -31,6 +40,9 @@ HIDDEN = 64
 # Candidate smoothing of the gain field, as fractions of the view's width; training picks one on views it did
 # not fit on (training/pbr.py fit_level).
 SIGMAS = (1 / 128, 1 / 64, 1 / 32, 1 / 16, 1 / 8)
+# Candidate tau (the gain's shrinkage, in log brightness) where a spread net is fitted; None: no shrinkage.
+TAUS = (0.2, 0.3, 0.4, 0.5, 0.7, 1.0, None)
+SPREAD_PREFIX = "spread."  # the spread net's tensors in the level model's file, beside the LevelNet's
 
 
 def srgb_to_linear(x: torch.Tensor) -> torch.Tensor:
@@ -82,31 +94,71 @@ def _blur(x: torch.Tensor, sigma: float) -> torch.Tensor:
 
 
 class LevelModel:
-    """A fitted LevelNet and its smoothing (`sigma`, a fraction of the view's width)."""
+    """A fitted LevelNet and its smoothing (`sigma`, a fraction of the view's width); optionally its `spread` net
+    (a LevelNet giving log b, the Laplace scale of the truth about the expectation) and the shrinkage `tau`."""
 
-    def __init__(self, net: LevelNet, sigma: float):
+    def __init__(self, net: LevelNet, sigma: float, spread: LevelNet | None = None, tau: float | None = None):
         self.net, self.sigma = net.eval(), float(sigma)
+        self.spread, self.tau = (spread.eval() if spread is not None else None), tau
 
     @torch.no_grad()
-    def residual(self, albedo: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        """(N, H, W, 3) sRGB estimate, (N, H, W) bool -> (N, H, W): the expected log brightness less the
-        estimate's, per pixel (0 on the background)."""
+    def terms(self, albedo: torch.Tensor, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """(N, H, W, 3) sRGB estimate, (N, H, W) bool -> the residual (N, H, W): the expected log brightness less
+        the estimate's, per pixel (0 on the background); and each pixel's weight 1 / b^2 (N, H, W; 0 on the
+        background), None without a spread net."""
         chroma, hist, logb = features(albedo, mask)
-        expected = self.net(chroma, hist[:, None, None, :].to(chroma))
-        return (expected - logb) * mask.to(chroma)
+        h = hist[:, None, None, :].to(chroma)
+        m = mask.to(chroma)
+        res = (self.net(chroma, h) - logb) * m
+        if self.spread is None:
+            return res, None
+        return res, torch.exp(-2 * self.spread(chroma, h)) * m
 
-    def correct(self, albedo: torch.Tensor, mask: torch.Tensor, sigma: float | None = None,
-                residual: torch.Tensor | None = None) -> torch.Tensor:
+    def correct(self, albedo: torch.Tensor, mask: torch.Tensor,
+                terms: tuple[torch.Tensor, torch.Tensor | None] | None = None) -> torch.Tensor:
         """(N, H, W, 3) sRGB estimate of shaded views, (N, H, W) bool foreground -> (N, H, W, 3) sRGB, its level
         set by the colours (background unchanged): times the gain exp(g), g the residual averaged over the
-        foreground around each pixel (a Gaussian of sigma x the view's width). `residual`: `residual(albedo,
-        mask)` where the caller has it already."""
-        res = self.residual(albedo, mask) if residual is None else residual
+        foreground around each pixel (a Gaussian of sigma x the view's width; weighted and shrunk where there is
+        a spread net, as the module says). `terms`: `terms(albedo, mask)` where the caller has it already."""
+        res, w = self.terms(albedo, mask) if terms is None else terms
         m = mask.to(res)
-        px = (self.sigma if sigma is None else sigma) * albedo.shape[2]
-        g = _blur(res, px) / _blur(m, px).clamp_min(1e-3) * m
+        px = self.sigma * albedo.shape[2]
+        if w is None:
+            g = _blur(res, px) / _blur(m, px).clamp_min(1e-3) * m
+        else:
+            bw = _blur(w, px).clamp_min(1e-6)
+            g = _blur(w * res, px) / bw
+            if self.tau is not None:
+                g = g * self.tau ** 2 / (self.tau ** 2 + _blur(m, px).clamp_min(1e-6) / bw)
+            g = g * m
         out = linear_to_srgb(srgb_to_linear(albedo.float().clamp(0, 1)) * torch.exp(g)[..., None])
         return torch.where(mask[..., None], out, albedo)
+
+
+def _pixels(estimates: torch.Tensor, masks: torch.Tensor, truths: torch.Tensor):
+    """The foreground pixels' chromaticity (P, 2), their view's histogram (P, BINS * BINS) and their true log
+    brightness (P,)."""
+    chroma, hist, _ = features(estimates, masks)
+    target = torch.log(srgb_to_linear(truths.float()).mean(-1) + EPS)
+    view = torch.arange(len(masks))[:, None, None].expand_as(masks)[masks]
+    return chroma[masks], hist[view], target[masks]
+
+
+def _train(x: torch.Tensor, hist: torch.Tensor, loss_of, seed: int, steps: int, batch: int, hidden: int
+           ) -> LevelNet:
+    """A LevelNet trained on pixels (x, hist) to minimise loss_of(output, pixel index): Adam at 3e-3, `steps`
+    batches of `batch` pixels drawn with a generator seeded by `seed`."""
+    torch.manual_seed(seed)
+    net = LevelNet(hidden)
+    opt = torch.optim.Adam(net.parameters(), lr=3e-3)
+    gen = torch.Generator().manual_seed(seed + 1)
+    for _ in range(steps):
+        j = torch.randint(len(x), (batch,), generator=gen)
+        loss = loss_of(net(x[j], hist[j]), j)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+    return net.eval()
 
 
 def fit(estimates: torch.Tensor, truths: torch.Tensor, masks: torch.Tensor, seed: int, steps: int = 3000,
@@ -116,32 +168,37 @@ def fit(estimates: torch.Tensor, truths: torch.Tensor, masks: torch.Tensor, seed
     estimates, truths: (N, H, W, 3) sRGB in [0, 1] (the network's estimates of shaded views, and their albedo);
     masks: (N, H, W) bool. Adam at 3e-3, `steps` batches of `batch` pixels drawn with a generator seeded by `seed`.
     """
-    chroma, hist, _ = features(estimates, masks)
-    target = torch.log(srgb_to_linear(truths.float()).mean(-1) + EPS)
-    view = torch.arange(len(masks))[:, None, None].expand_as(masks)[masks]
-    x, t = chroma[masks], target[masks]
-    torch.manual_seed(seed)
-    net = LevelNet(hidden)
-    opt = torch.optim.Adam(net.parameters(), lr=3e-3)
-    gen = torch.Generator().manual_seed(seed + 1)
-    for _ in range(steps):
-        j = torch.randint(len(x), (batch,), generator=gen)
-        loss = (net(x[j], hist[view[j]]) - t[j]).abs().mean()
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        opt.step()
-    return net.eval()
+    x, hist, t = _pixels(estimates, masks, truths)
+    return _train(x, hist, lambda out, j: (out - t[j]).abs().mean(), seed, steps, batch, hidden)
 
 
-def choose_sigma(net: LevelNet, estimates: torch.Tensor, truths: torch.Tensor, masks: torch.Tensor
-                 ) -> tuple[float, dict[str, float]]:
-    """The SIGMAS entry with the least albedo error (mean absolute, sRGB, over the foreground) on these views
-    (N, H, W, 3 / N, H, W), and each candidate's error, keyed by its fraction as text."""
-    lev, errs = LevelModel(net, SIGMAS[0]), {}
+def fit_spread(net: LevelNet, estimates: torch.Tensor, truths: torch.Tensor, masks: torch.Tensor, seed: int,
+               steps: int = 3000, batch: int = 8192, hidden: int = HIDDEN) -> LevelNet:
+    """The spread net of a fitted `net`: log b per pixel, fitted by the Laplace likelihood (|t - mu| / b + log b)
+    of the true log brightness t about net's expectation mu, on the same pixels as `fit` (arguments as there)."""
+    x, hist, t = _pixels(estimates, masks, truths)
+    with torch.no_grad():
+        dev = torch.cat([(net(x[i:i + 65536], hist[i:i + 65536]) - t[i:i + 65536]).abs()
+                         for i in range(0, len(x), 65536)])
+    return _train(x, hist, lambda out, j: (dev[j] * torch.exp(-out) + out).mean(), seed, steps, batch, hidden)
+
+
+def choose(net: LevelNet, estimates: torch.Tensor, truths: torch.Tensor, masks: torch.Tensor,
+           spread: LevelNet | None = None) -> tuple[float, float | None, dict[str, float]]:
+    """The (sigma, tau) of SIGMAS x TAUS (tau None alone without a spread net) with the least albedo error (mean
+    absolute, sRGB, over the foreground) on these views (N, H, W, 3 / N, H, W), and each candidate's error, keyed
+    "sigma" as text (no spread net) or "sigma/tau"."""
+    taus = TAUS if spread is not None else (None,)
     chunks = [slice(i, i + 16) for i in range(0, len(masks), 16)]
-    res = [lev.residual(estimates[c], masks[c]) for c in chunks]          # the same for every sigma
+    probe = LevelModel(net, SIGMAS[0], spread)
+    terms = [probe.terms(estimates[c], masks[c]) for c in chunks]           # the same for every candidate
+    errs, best = {}, None
     for s in SIGMAS:
-        out = torch.cat([lev.correct(estimates[c], masks[c], s, r) for c, r in zip(chunks, res)])
-        errs[f"{s:.6f}"] = float((out - truths.float()).abs()[masks].mean())
-    best = min(SIGMAS, key=lambda s: errs[f"{s:.6f}"])
-    return best, errs
+        for tau in taus:
+            lev = LevelModel(net, s, spread, tau)
+            out = torch.cat([lev.correct(estimates[c], masks[c], t) for c, t in zip(chunks, terms)])
+            key = f"{s:.6f}" if spread is None else f"{s:.6f}/{'none' if tau is None else f'{tau:.2f}'}"
+            errs[key] = float((out - truths.float()).abs()[masks].mean())
+            if best is None or errs[key] < errs[best[2]]:
+                best = (s, tau, key)
+    return best[0], best[1], errs

@@ -17,7 +17,8 @@ Stages, each resumable from the output folder:
      and roughness, binary cross-entropy on metallic, foreground pixels only. Adam with a cosine schedule and
      an EMA of the weights (what is saved);
   3. the level model (intrinsics/level.py): fitted to the trained network's estimates of the shaded views (every
-     LEVEL["fit_every"]-th view), its smoothing chosen on views it was not fitted on; OUT/level.pt;
+     LEVEL["fit_every"]-th view), then its spread net on the same views, its smoothing and shrinkage chosen on
+     views it was not fitted on; OUT/level.pt;
   4. model/: model.safetensors, level.safetensors and roompainter.json (what the estimator loads), training.json
      the record.
 
@@ -344,14 +345,15 @@ def _estimates(net, data: dict, idx: np.ndarray, batch: int = 8) -> torch.Tensor
 
 def fit_level(out: Path, data: dict, net, seed: int, step: int, steps: int) -> dict:
     """Stage 3: the level model of `net` (trained `step` steps), fitted `steps` steps: {"state": LevelNet state,
-    "sigma", "errors" (the albedo error of each candidate smoothing on the views that choose it), "uncorrected"
+    "spread": its spread net's state, "sigma", "tau", "errors" (the albedo error of each candidate smoothing and
+    shrinkage on the views that choose them), "uncorrected"
     (theirs without it)}. Kept in OUT/level.pt for the same step and steps, so a rerun takes it back."""
     from ..intrinsics import level as lv
 
     path = out / "level.pt"
     if path.is_file():
         ck = torch.load(path, weights_only=True)
-        if ck.get("step") == step and ck.get("steps") == steps:
+        if ck.get("step") == step and ck.get("steps") == steps and "spread" in ck:
             return ck
     n = len(data["mask"])
     fit_idx = np.arange(0, n, LEVEL["fit_every"])
@@ -365,15 +367,18 @@ def fit_level(out: Path, data: dict, net, seed: int, step: int, steps: int) -> d
         return (_estimates(net, data, idx), torch.from_numpy(data["albedo"][idx]).float() / 255,
                 torch.from_numpy(data["mask"][idx]))
 
-    lnet = lv.fit(*views(fit_idx), seed=seed + 13, steps=steps)
+    fit_views = views(fit_idx)
+    lnet = lv.fit(*fit_views, seed=seed + 13, steps=steps)
+    spread = lv.fit_spread(lnet, *fit_views, seed=seed + 17, steps=steps)
+    del fit_views
     est, alb, mask = views(choose_idx)
-    sigma, errors = lv.choose_sigma(lnet, est, alb, mask)
-    ck = {"state": lnet.state_dict(), "sigma": sigma, "errors": errors, "step": step, "steps": steps,
-          "uncorrected": float((est - alb).abs()[mask].mean()), "hidden": lv.HIDDEN}
+    sigma, tau, errors = lv.choose(lnet, est, alb, mask, spread)
+    ck = {"state": lnet.state_dict(), "spread": spread.state_dict(), "sigma": sigma, "tau": tau, "errors": errors,
+          "step": step, "steps": steps, "uncorrected": float((est - alb).abs()[mask].mean()), "hidden": lv.HIDDEN}
     tmp = path.with_name(path.name + ".partial")
     torch.save(ck, tmp)
     tmp.replace(path)
-    _log(f"level model: sigma {sigma:.4f} of the view width, albedo error {errors[f'{sigma:.6f}']:.4f} on "
+    _log(f"level model: sigma {sigma:.4f} of the view width, tau {tau}, albedo error {min(errors.values()):.4f} on "
          f"{len(choose_idx)} views it was not fitted on ({ck['uncorrected']:.4f} without it), "
          f"{time.time() - t0:.0f} s")
     return ck
@@ -387,11 +392,12 @@ def save_level(folder: Path, ck: dict, command: str = "") -> None:
     from ..intrinsics import level as lv
     from ..intrinsics.estimators import LEVEL_FILE
 
-    save_file({k: v.contiguous() for k, v in ck["state"].items()}, str(folder / LEVEL_FILE))
+    tensors = {**ck["state"], **{lv.SPREAD_PREFIX + k: v for k, v in ck["spread"].items()}}
+    save_file({k: v.contiguous() for k, v in tensors.items()}, str(folder / LEVEL_FILE))
     meta = json.loads((folder / "roompainter.json").read_text())
-    meta["level"] = {"hidden": ck["hidden"], "sigma": ck["sigma"], "bins": lv.BINS, "range": lv.RANGE,
-                     "eps": lv.EPS, "sigma_errors": ck["errors"], "uncorrected_error": ck["uncorrected"],
-                     "steps": ck["steps"],
+    meta["level"] = {"hidden": ck["hidden"], "sigma": ck["sigma"], "spread": True, "tau": ck["tau"],
+                     "bins": lv.BINS, "range": lv.RANGE, "eps": lv.EPS, "sigma_tau_errors": ck["errors"],
+                     "uncorrected_error": ck["uncorrected"], "steps": ck["steps"],
                      **({"command": command} if command else {})}
     atomic_write(folder / "roompainter.json", json.dumps(meta, indent=2))
 
