@@ -155,7 +155,8 @@ def _shading(img: torch.Tensor, est: torch.Tensor, alb: torch.Tensor, mask: torc
 
 def merged_part() -> list[str]:
     """Shaded paintings of the held-out rooms through the PBR step's merge: the albedo error of the merged maps
-    against that of the merged shaded views (what the colour texture of a shaded painting would be)."""
+    against that of the merged shaded views (what the colour texture of a shaded painting would be), and that of
+    the same views' true albedo merged (the floor the views' resolution leaves any estimate)."""
     from roompainter.atlas import unwrap_scene
     from roompainter.config import Config
     from roompainter.diffusion.models import model_profile
@@ -189,7 +190,8 @@ def merged_part() -> list[str]:
             truth = true_surfaces(scene, maps, sizes, valid, style, room_params(seed), geo)
             for lights in ("per view", "one set"):
                 gen = torch.Generator().manual_seed(seed)
-                acc = torch.zeros(5, dtype=torch.float64)       # merged est., merged input, texels, views' est., input
+                # merged est., merged input, texels, views' est., views' input, merged true albedo
+                acc = torch.zeros(6, dtype=torch.float64)
                 npx = 0
                 for k, v in rigs:
                     img = v.projector.render(truth, background=(0.0,) * truth.channels)
@@ -205,6 +207,7 @@ def merged_part() -> list[str]:
                                                       scene.room_bounds))
                     m_est, seen = v.projector.merge(out[..., :3], cfg.texture.exp_end)
                     m_in, _ = v.projector.merge(shaded, cfg.texture.exp_end)
+                    m_true, _ = v.projector.merge(img[..., :3], cfg.texture.exp_end)
                     o = m_est.offsets
                     sel = torch.zeros_like(seen)
                     sel[o[k]:o[k + 1]] = True
@@ -215,18 +218,21 @@ def merged_part() -> list[str]:
                     acc[2] += int(sel.sum())
                     acc[3] += float((out[..., :3] - img[..., :3]).abs()[mask].mean(1).sum())
                     acc[4] += float((shaded - img[..., :3]).abs()[mask].mean(1).sum())
+                    acc[5] += float((m_true.data[sel] - t).abs().mean(1).sum())
                     npx += int(mask.sum())
                 rows.append({"room": seed, "style": style, "lights": lights, "texels": int(acc[2]),
                              "merged_err": float(acc[0] / acc[2]), "merged_in": float(acc[1] / acc[2]),
-                             "view_err": float(acc[3] / npx), "view_in": float(acc[4] / npx)})
+                             "view_err": float(acc[3] / npx), "view_in": float(acc[4] / npx),
+                             "merged_true": float(acc[5] / acc[2])})
                 r = rows[-1]
                 print(f"{seed} {style} {lights}: merged {r['merged_err']:.3f}/{r['merged_in']:.3f}, views "
                       f"{r['view_err']:.3f}/{r['view_in']:.3f}", file=sys.stderr, flush=True)
     lines = ["| room seed | style | lights | texels | merged maps: albedo error | merged shaded views: error | ratio "
-             "| per view: ratio |", "|---|---|---|---|---|---|---|---|"]
+             "| per view: ratio | merged true albedo views: error (the floor) |",
+             "|---|---|---|---|---|---|---|---|---|"]
     lines += [f"| {r['room']} | {r['style']} | {r['lights']} | {r['texels']} | {r['merged_err']:.3f} | "
-              f"{r['merged_in']:.3f} | {r['merged_err'] / r['merged_in']:.2f} | {r['view_err'] / r['view_in']:.2f} |"
-              for r in rows]
+              f"{r['merged_in']:.3f} | {r['merged_err'] / r['merged_in']:.2f} | {r['view_err'] / r['view_in']:.2f} | "
+              f"{r['merged_true']:.3f} |" for r in rows]
     for lights in ("per view", "one set"):
         sel = [r for r in rows if r["lights"] == lights]
         lines.append(f"\nLights {lights}: merged-map ratio {min(r['merged_err'] / r['merged_in'] for r in sel):.2f} "
