@@ -136,25 +136,26 @@ class LevelModel:
 
 
 def _pixels(estimates: torch.Tensor, masks: torch.Tensor, truths: torch.Tensor):
-    """The foreground pixels' chromaticity (P, 2), their view's histogram (P, BINS * BINS) and their true log
-    brightness (P,)."""
+    """The foreground pixels' chromaticity (P, 2), the views' histograms (N, BINS * BINS), each pixel's view (P,)
+    and its true log brightness (P,). A pixel's histogram is looked up per batch: (P, BINS * BINS) would take
+    gigabytes for the training views."""
     chroma, hist, _ = features(estimates, masks)
     target = torch.log(srgb_to_linear(truths.float()).mean(-1) + EPS)
     view = torch.arange(len(masks))[:, None, None].expand_as(masks)[masks]
-    return chroma[masks], hist[view], target[masks]
+    return chroma[masks], hist, view, target[masks]
 
 
-def _train(x: torch.Tensor, hist: torch.Tensor, loss_of, seed: int, steps: int, batch: int, hidden: int
-           ) -> LevelNet:
-    """A LevelNet trained on pixels (x, hist) to minimise loss_of(output, pixel index): Adam at 3e-3, `steps`
-    batches of `batch` pixels drawn with a generator seeded by `seed`."""
+def _train(x: torch.Tensor, hist: torch.Tensor, view: torch.Tensor, loss_of, seed: int, steps: int, batch: int,
+           hidden: int) -> LevelNet:
+    """A LevelNet trained on pixels (x, hist[view], as `_pixels` gives them) to minimise loss_of(output, pixel
+    index): Adam at 3e-3, `steps` batches of `batch` pixels drawn with a generator seeded by `seed`."""
     torch.manual_seed(seed)
     net = LevelNet(hidden)
     opt = torch.optim.Adam(net.parameters(), lr=3e-3)
     gen = torch.Generator().manual_seed(seed + 1)
     for _ in range(steps):
         j = torch.randint(len(x), (batch,), generator=gen)
-        loss = loss_of(net(x[j], hist[j]), j)
+        loss = loss_of(net(x[j], hist[view[j]]), j)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
@@ -168,19 +169,20 @@ def fit(estimates: torch.Tensor, truths: torch.Tensor, masks: torch.Tensor, seed
     estimates, truths: (N, H, W, 3) sRGB in [0, 1] (the network's estimates of shaded views, and their albedo);
     masks: (N, H, W) bool. Adam at 3e-3, `steps` batches of `batch` pixels drawn with a generator seeded by `seed`.
     """
-    x, hist, t = _pixels(estimates, masks, truths)
-    return _train(x, hist, lambda out, j: (out - t[j]).abs().mean(), seed, steps, batch, hidden)
+    x, hist, view, t = _pixels(estimates, masks, truths)
+    return _train(x, hist, view, lambda out, j: (out - t[j]).abs().mean(), seed, steps, batch, hidden)
 
 
 def fit_spread(net: LevelNet, estimates: torch.Tensor, truths: torch.Tensor, masks: torch.Tensor, seed: int,
                steps: int = 3000, batch: int = 8192, hidden: int = HIDDEN) -> LevelNet:
     """The spread net of a fitted `net`: log b per pixel, fitted by the Laplace likelihood (|t - mu| / b + log b)
     of the true log brightness t about net's expectation mu, on the same pixels as `fit` (arguments as there)."""
-    x, hist, t = _pixels(estimates, masks, truths)
+    x, hist, view, t = _pixels(estimates, masks, truths)
     with torch.no_grad():
-        dev = torch.cat([(net(x[i:i + 65536], hist[i:i + 65536]) - t[i:i + 65536]).abs()
+        dev = torch.cat([(net(x[i:i + 65536], hist[view[i:i + 65536]]) - t[i:i + 65536]).abs()
                          for i in range(0, len(x), 65536)])
-    return _train(x, hist, lambda out, j: (dev[j] * torch.exp(-out) + out).mean(), seed, steps, batch, hidden)
+    return _train(x, hist, view, lambda out, j: (dev[j] * torch.exp(-out) + out).mean(), seed, steps, batch,
+                  hidden)
 
 
 def choose(net: LevelNet, estimates: torch.Tensor, truths: torch.Tensor, masks: torch.Tensor,
