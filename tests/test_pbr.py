@@ -492,8 +492,10 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     meta = json.loads((prior / "roompainter.json").read_text())
     del meta["level"]["spread"], meta["level"]["tau"]
     (prior / "roompainter.json").write_text(json.dumps(meta))
-    save_file({k: v for k, v in load_file(str(prior / "level.safetensors")).items() if not k.startswith("spread.")},
-              str(prior / "level.safetensors"))
+    from roompainter.intrinsics.level import SPREAD_PREFIX
+
+    save_file({k: v for k, v in load_file(str(prior / "level.safetensors")).items()
+               if not k.startswith(SPREAD_PREFIX)}, str(prior / "level.safetensors"))
     lev = load_estimator(str(prior)).level
     assert lev is not None and lev.spread is None and lev.tau is None
     with pytest.raises(ValueError, match="geometry planes"):

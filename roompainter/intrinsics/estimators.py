@@ -258,15 +258,17 @@ def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER, 
             if got != {"bins": lv.BINS, "range": lv.RANGE, "eps": lv.EPS}:
                 raise ModelError(f"{folder}: its level model was fitted on other features ({got}); fit it again "
                                  f"with `python -m roompainter.training pbr --level-only`")
-            tensors = load_file(str(folder / LEVEL_FILE))
-            nets = [lv.LevelNet(int(d["level"]["hidden"])) for _ in range(2 if d["level"].get("spread") else 1)]
-            nets[0].load_state_dict({k: v for k, v in tensors.items() if not k.startswith(lv.SPREAD_PREFIX)})
-            if len(nets) > 1:
-                nets[1].load_state_dict({k[len(lv.SPREAD_PREFIX):]: v for k, v in tensors.items()
-                                         if k.startswith(lv.SPREAD_PREFIX)})
+            tensors, hidden = load_file(str(folder / LEVEL_FILE)), int(d["level"]["hidden"])
+            lnet, spread = lv.LevelNet(hidden), None
+            lnet.load_state_dict({k: v for k, v in tensors.items() if not k.startswith(lv.SPREAD_PREFIX)})
+            if d["level"].get("spread"):            # fitted with its spread net (files before it have none)
+                spread = lv.LevelNet(hidden)
+                spread.load_state_dict({k.removeprefix(lv.SPREAD_PREFIX): v for k, v in tensors.items()
+                                        if k.startswith(lv.SPREAD_PREFIX)})
+                spread = spread.to(device)
             tau = d["level"].get("tau")
-            level = lv.LevelModel(nets[0].to(device), float(d["level"]["sigma"]),
-                                  nets[1].to(device) if len(nets) > 1 else None, None if tau is None else float(tau))
+            level = lv.LevelModel(lnet.to(device), float(d["level"]["sigma"]), spread,
+                                  None if tau is None else float(tau))
     except (OSError, ValueError, KeyError, RuntimeError, TypeError) as e:
         raise ModelError(f"{folder}: damaged PBR estimator ({str(e).splitlines()[0][:200]})") from None
     return DemoEstimator(net, device, batch, shaded, level)

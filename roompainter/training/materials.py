@@ -64,10 +64,9 @@ def category_class(category: str) -> str:
     return "wood"
 
 
-def frame_class(normal: torch.Tensor) -> torch.Tensor:
-    """(..., 3) unit normals (Y up) of room-frame texels -> (...) index into FRAME_CLASSES (the PBR step's
-    split of the frame into parts, intrinsics/consensus.py)."""
-    return frame_parts(normal)
+# (..., 3) unit normals (Y up) of room-frame texels -> (...) index into FRAME_CLASSES: the PBR step's split of the
+# frame into parts (intrinsics/consensus.py), so the training data and the step's parts are one split
+frame_class = frame_parts
 
 
 # -- noise ---------------------------------------------------------------------------------------------------
