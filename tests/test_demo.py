@@ -2,6 +2,7 @@
 they paint. The paint tests use small settings; the full figures are in benchmarks/RESULTS.md."""
 import hashlib
 import json
+import re
 import subprocess
 import sys
 
@@ -53,6 +54,94 @@ def test_training_views_cover_both_stages_with_the_pipelines_prompts():
     assert len(room) == len(STYLES) * (6 + 12) and len(piece) == len(STYLES) * 9 * pieces
     assert all(v.prompts[i].endswith(" view") for i in piece.tolist())
     assert not any(v.prompts[i].endswith(" view") for i in room.tolist())
+    # The kitchen words (training/words.py) are no word of these prompts: a bedroom's results do not change.
+    from roompainter.training.words import WORDS
+
+    assert not set(WORDS) & {w for p in v.prompts for w in re.findall(r"[a-z]+", p.lower())}
+
+
+def test_random_kitchens_name_their_pieces_with_the_words_taught():
+    from roompainter.training.data import ROOM_WORDS
+    from roompainter.training.rooms import random_kitchen, random_room
+    from roompainter.training.words import WORDS
+
+    a, b = random_kitchen(5), random_kitchen(5)
+    assert [i.name for i in a.instances] == [i.name for i in b.instances]
+    assert all(np.array_equal(x.vertices, y.vertices) for x, y in zip(a.instances, b.instances))
+    kitchen = {i.category for s in range(30) for i in random_kitchen(s).instances if not i.is_room_frame}
+    assert {"sink", "refrigerator", "lower shelf", "counter", "cube", "chair"} <= kitchen
+    assert {w for c in kitchen for w in c.split()} <= set(WORDS) | {"chair"}
+    assert {category_class(c) for c in ("sink", "refrigerator", "fridge", "oven")} == {"metal"}
+    assert category_class("cube") == "wood" and category_class("lower shelf") == "wood"
+    for s in range(30):
+        k = random_kitchen(s)
+        lo, hi = k.room_frame.bbox
+        assert all((i.vertices >= lo - 1e-4).all() and (i.vertices <= hi + 1e-4).all() for i in k.instances), s
+    bedroom = {w for s in range(60) for i in random_room(s).instances for w in i.category.split()}
+    assert not set(WORDS) & (bedroom | {w for r in ROOM_WORDS for w in r.split()})
+
+
+def test_the_words_command_teaches_new_tokens_and_keeps_every_other_prompt(tmp_path):
+    """The words stage on a base made as the demo model was before it (its word tokenizer, 780 embedding
+    rows): each word becomes one token, every other text keeps its ids and its text embedding, every other
+    network's files stay byte for byte, and the command is seeded and resumable."""
+    import shutil
+
+    import torch
+    from transformers import CLIPTextModel, CLIPTextModelWithProjection
+
+    from roompainter.diffusion.configs import DEMO_WORDS
+    from roompainter.diffusion.models import load_models, word_tokenizer
+    from roompainter.training.words import WORDS
+
+    base = tmp_path / "base"
+    shutil.copytree(DEMO_FOLDER, base)
+    tok = word_tokenizer(DEMO_WORDS)
+    for sub, cls in (("text_encoder", CLIPTextModel), ("text_encoder_2", CLIPTextModelWithProjection)):
+        te = cls.from_pretrained(str(DEMO_FOLDER / sub), local_files_only=True)
+        te.resize_token_embeddings(len(tok), mean_resizing=False)
+        shutil.rmtree(base / sub)
+        te.save_pretrained(base / sub)
+    for sub in ("tokenizer", "tokenizer_2"):
+        shutil.rmtree(base / sub)
+        tok.save_pretrained(base / sub)
+    args = ["--base", str(base), "--rooms", "1", "--res", "64", "--steps", "2", "--batch", "2", "--ckpt-every", "1"]
+
+    def train(out, *more):
+        r = subprocess.run([sys.executable, "-m", "roompainter.training", "words", "--out", str(out), *args, *more],
+                           capture_output=True, text=True, timeout=900)
+        assert r.returncode == 0, r.stderr[-2000:]
+
+    def digest(folder, part):
+        return hashlib.sha256(next((folder / part).glob("*.safetensors")).read_bytes()).hexdigest()
+
+    train(tmp_path / "a")
+    train(tmp_path / "b")
+    a = tmp_path / "a" / "model"
+    assert digest(a, "text_encoder") == digest(tmp_path / "b" / "model", "text_encoder")     # seeded
+    for part in ("unet", "controlnet", "vae"):
+        assert digest(a, part) == digest(base, part)
+    train(tmp_path / "a")                                                  # resumes: nothing left to do
+    assert len((tmp_path / "a" / "loss.csv").read_text().splitlines()) == 2
+    old, new = load_models(str(base), device="cpu"), load_models(str(a), device="cpu")
+    rec = json.loads((a / "training.json").read_text())["words"]
+    assert rec["words"] == list(WORDS) and rec["steps_done"] == 2
+    for w in WORDS:
+        assert len(new.tokenizers[0](w).input_ids) == 3, w
+    texts = [" ".join(w for w in DEMO_WORDS if w not in WORDS),
+             "A Japanese style bedroom with double bed, wardrobe and table lamp.",
+             "A Chinese-style night table, front side view", "A Scandinavian style room, without furniture."]
+    for text in texts:
+        ids_old = old.tokenizers[0](text, return_tensors="pt").input_ids
+        assert torch.equal(ids_old, new.tokenizers[1](text, return_tensors="pt").input_ids), text
+        for te_old, te_new in zip(old.text_encoders, new.text_encoders):
+            with torch.no_grad():
+                h_old = te_old(ids_old, output_hidden_states=True).hidden_states[-2]
+                h_new = te_new(ids_old, output_hidden_states=True).hidden_states[-2]
+            assert torch.equal(h_old, h_new), text
+    # The kitchen's words now reach the UNet as their own trained rows.
+    sink = new.tokenizers[0]("sink").input_ids[1]
+    assert sink >= len(tok) and sink in rec["token_ids"]
 
 
 def test_word_tokenizer_keeps_prompt_words_whole():

@@ -2,7 +2,7 @@
 each style's materials (materials.py), rendered through the project's own rasterizer into the views of both
 stages, each with its depth control image and the prompt the pipeline would give it.
 
-    views = build_views(seed=0, rooms=16, res=256)        # TrainingViews, uint8 images
+    views = room_views(seed=0, res=256)                   # TrainingViews of one random bedroom, uint8 images
 
 Per room and style: the global rig's views of the whole room with the stage-1 view prompts ("A Japanese style
 bedroom with double bed and wardrobe."), the room rig's views of the room frame alone ("..., without
@@ -26,9 +26,11 @@ from ..sampling.views import depth_control
 from ..scene.model import Scene
 from ..texture.padding import pad_textures
 from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, shade
-from .rooms import random_room
+from .rooms import random_kitchen, random_room
 
 ROOM_WORDS = ("bedroom", "bedroom", "room", "living room", "study", "kitchen")
+# room type -> (the room generator, the words its holistic prompts draw from)
+KINDS = {"bedroom": (random_room, ROOM_WORDS), "kitchen": (random_kitchen, ("kitchen",))}
 
 
 @dataclass
@@ -79,10 +81,11 @@ def _to_u8(x: torch.Tensor) -> np.ndarray:
 
 
 def room_views(seed: int, res: int = 256, styles=STYLES, atlas: AtlasConfig | None = None,
-               rigs: RigsConfig | None = None) -> TrainingViews:
-    """All training views of random room `seed` in each style."""
+               rigs: RigsConfig | None = None, room_type: str = "bedroom") -> TrainingViews:
+    """All training views of random room `seed` of `room_type` (KINDS: bedroom or kitchen) in each style."""
+    make, words = KINDS[room_type]
     rng = np.random.default_rng(10_000 + seed)
-    scene = unwrap_scene(random_room(seed), atlas or AtlasConfig(cache=False))
+    scene = unwrap_scene(make(seed), atlas or AtlasConfig(cache=False))
     rigs = rigs or RigsConfig()
     rast = make_rasterizer(scene, "gl", "cpu")
     try:
@@ -100,7 +103,7 @@ def room_views(seed: int, res: int = 256, styles=STYLES, atlas: AtlasConfig | No
         imgs, ctrls, prompts, style_ix = [], [], [], []
         for si, style in enumerate(styles):
             tex = paint_scene(scene, maps, sizes, style, params)
-            holistic = f"A {style} style {ROOM_WORDS[int(rng.integers(len(ROOM_WORDS)))]}"
+            holistic = f"A {style} style {words[int(rng.integers(len(words)))]}"
             for kind, rig, k, gb in buffers:
                 if kind == "global":
                     ps = [view_prompt(holistic, scene, gb.instance[j], rigs_sigma()) for j in range(len(rig))]

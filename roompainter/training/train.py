@@ -327,8 +327,39 @@ def _room_and_piece_views(prompts: list[str]) -> tuple[torch.Tensor, torch.Tenso
     return torch.nonzero(~piece)[:, 0], torch.nonzero(piece)[:, 0]
 
 
-def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: dict, deadline: float):
+def sdxl_alphas_cumprod() -> torch.Tensor:
+    """(T,) float32 cumulative alphas of SDXL's schedule: scaled-linear betas over 1000 steps."""
     from ..diffusion.configs import SCHEDULER
+
+    T = SCHEDULER["num_train_timesteps"]
+    return alphas_cumprod(T, SCHEDULER["beta_start"], SCHEDULER["beta_end"]).float()
+
+
+def noised_batch(idx: torch.Tensor, lat: torch.Tensor, ctrl: np.ndarray, abar: torch.Tensor, gen: torch.Generator,
+                 v_prediction: bool):
+    """One training batch of views `idx`: each mirrored at random (its latent and control together), noised at a
+    random timestep. lat: (2N, 4, h, w) latents, the N views then their mirrors; ctrl: (N, H, W) uint8 depth
+    controls; abar: `sdxl_alphas_cumprod`. Returns x_t (B, 4, h, w), t (B,), the control (B, 3, H, W) in [0, 1]
+    and the target: v = sqrt(abar) eps - sqrt(1 - abar) x0, or eps."""
+    b, n = len(idx), len(ctrl)
+    flip = torch.rand(b, generator=gen) < 0.5
+    z0 = lat[idx + flip.long() * n]
+    c = torch.from_numpy(ctrl[idx.numpy()]).float() / 255
+    c = torch.where(flip[:, None, None], c.flip(-1), c)
+    c = c[:, None].expand(-1, 3, -1, -1)
+    t = torch.randint(len(abar), (b,), generator=gen)
+    eps = torch.randn(z0.shape, generator=gen)
+    a = abar[t][:, None, None, None]
+    xt = a.sqrt() * z0 + (1 - a).sqrt() * eps
+    return xt, t, c, (a.sqrt() * eps - (1 - a).sqrt() * z0 if v_prediction else eps)
+
+
+def cosine_lr(p: dict, step: int) -> float:
+    """p["lr"] warmed up linearly over p["warmup"] steps and decayed on a half cosine over p["steps"]."""
+    return p["lr"] * min(1.0, (step + 1) / p["warmup"]) * (0.5 + 0.5 * math.cos(math.pi * step / p["steps"]))
+
+
+def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: dict, deadline: float):
 
     tok, unet, cn, te1, te2 = build_networks(seed)
     nets = _Nets(unet, cn, te1, te2)
@@ -342,9 +373,7 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
                              f"{ckpt.get('prediction', 'epsilon')}, not {p['prediction']}; use another --out or the "
                              f"same --prediction")
 
-    # SDXL's schedule: scaled-linear betas over 1000 steps.
-    T = SCHEDULER["num_train_timesteps"]
-    abar = alphas_cumprod(T, SCHEDULER["beta_start"], SCHEDULER["beta_end"]).float()
+    abar = sdxl_alphas_cumprod()
     ids_all = tok(data["prompts"], padding="max_length", max_length=77, truncation=True,
                   return_tensors="pt").input_ids
     n = len(data["prompts"])
@@ -363,20 +392,11 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
                              piece_ix[torch.randint(len(piece_ix), (p["batch"] - n_room,), generator=gen)]])
         else:
             idx = torch.randint(n, (p["batch"],), generator=gen)
-        flip = torch.rand(p["batch"], generator=gen) < 0.5
-        z0 = lat[idx + flip.long() * n]
-        c = torch.from_numpy(ctrl[idx.numpy()]).float() / 255
-        c = torch.where(flip[:, None, None], c.flip(-1), c)
-        c = c[:, None].expand(-1, 3, -1, -1)
-        t = torch.randint(T, (p["batch"],), generator=gen)
-        eps = torch.randn(z0.shape, generator=gen)
-        a = abar[t][:, None, None, None]
-        xt = a.sqrt() * z0 + (1 - a).sqrt() * eps
+        xt, t, c, target = noised_batch(idx, lat, ctrl, abar, gen, p["prediction"] == "v_prediction")
         drop = torch.rand(p["batch"], generator=gen) < p["cfg_drop"]
         pred = nets(xt, t, ids_all[idx], drop, c, res)
-        target = eps if p["prediction"] == "epsilon" else a.sqrt() * eps - (1 - a).sqrt() * z0
         loss = F.mse_loss(pred, target)
-        lr = p["lr"] * min(1.0, (step + 1) / p["warmup"]) * (0.5 + 0.5 * math.cos(math.pi * step / p["steps"]))
+        lr = cosine_lr(p, step)
         for g in opt.param_groups:
             g["lr"] = lr
         opt.zero_grad(set_to_none=True)

@@ -1,0 +1,248 @@
+"""Teach a trained demo model new words (textual inversion): the kitchen's pieces, on procedural kitchens.
+
+    python -m roompainter.training words --out runs/demo-words --seed 0 [--base roompainter/weights/demo]
+                                         [--rooms 12] [--steps 800] [--minutes 30]
+
+The demo model learnt bedrooms: its tokenizer has one token per word of DEMO_WORDS, but only the words of its
+bedroom prompts were ever trained, so "sink" or "refrigerator" reach its UNet as untrained byte tokens and a
+kitchen's pieces come out in whatever class's colours those happen to evoke. This command gives every word of
+WORDS one token and trains, for those tokens alone, the input embedding row of both text encoders on views of
+random kitchens (rooms.py `random_kitchen`, made and rendered as the bedrooms are: data.py), with the UNet's own
+v-prediction loss. Every other weight is the base model's, untouched:
+- the new merges are appended after the base tokenizer's, so any text whose words the base tokenized whole
+  tokenizes to the same ids (BPE takes the lowest-ranked pair first, and a base merge always ranks first);
+- the embedding rows of the base's trained words do not change (their gradients are zero and Adam, with no
+  weight decay, leaves them exactly; `export` checks it), and neither does any other network.
+A prompt without any of WORDS therefore paints as it did with the base model, bit for bit.
+
+Stages, each resumable from --out: data/room_XXX.npz (the kitchens' views), latents.npz (the base VAE's), the
+embedding rows (words_ckpt.pt, loss.csv), then model/: the base folder with the new tokenizers and text encoders
+and a "words" record in training.json. Seeded like the other training commands: the same seed, base and step
+count give the same rows on the same machine and thread count.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from ..files import atomic_write
+from .train import _log, check_settings, common_arguments, encode_all, final_loss, fit_steps, room_files
+
+# The words the demo model learns on kitchens: what a kitchen's pieces are called (rooms.py random_kitchen, and
+# "cube", the name an unnamed modelled box keeps). None of them is a word of the bedroom training prompts
+# (tests/test_demo.py checks), which is what keeps every bedroom prompt's result as it was.
+WORDS = ("sink", "refrigerator", "fridge", "oven", "counter", "cabinet", "lower", "upper", "shelf", "stool", "cube")
+DEFAULTS = dict(rooms=12, res=256, steps=800, batch=16, lr=2e-3, warmup=50, ckpt_every=100)
+FIXED = ("seed", "rooms", "res", "batch", "base", "words")
+
+
+# -- the tokenizer -------------------------------------------------------------------------------------------
+def extend_tokenizer(src: Path, dst: Path, words) -> tuple[object, list[int]]:
+    """The tokenizer of folder `src` with one token for each of `words`, written to `dst` and loaded back;
+    returns it and each word's token id.
+
+    A word the base splits into pieces p1 ... pn gets the merges (p1 p2), (p1p2 p3), ... appended after every
+    merge the base has, so BPE reaches those pieces first, exactly as the base does, and then joins them.
+    Words that were already one token keep it."""
+    from tokenizers import Tokenizer
+    from transformers import CLIPTokenizer
+
+    spec = json.loads((src / "tokenizer.json").read_text())
+    vocab, merges = spec["model"]["vocab"], spec["model"]["merges"]
+    for w in dict.fromkeys(x.lower() for x in words):
+        bpe = Tokenizer.from_str(json.dumps(spec))
+        bpe.no_padding()
+        bpe.no_truncation()
+        pieces = bpe.encode(w, add_special_tokens=False).tokens
+        cur = pieces[0]
+        for nxt in pieces[1:]:
+            merges.append([cur, nxt])
+            cur = cur + nxt
+            vocab.setdefault(cur, len(vocab))
+    dst.mkdir(parents=True, exist_ok=True)
+    Tokenizer.from_str(json.dumps(spec)).save(str(dst / "tokenizer.json"), pretty=True)   # the base's layout
+    shutil.copyfile(src / "tokenizer_config.json", dst / "tokenizer_config.json")
+    tok = CLIPTokenizer.from_pretrained(str(dst), local_files_only=True)
+    ids = []
+    for w in words:
+        got = tok(w.lower()).input_ids[1:-1]
+        if len(got) != 1:
+            raise RuntimeError(f"word '{w}' is not one token after extending the tokenizer ({got})")
+        ids.append(got[0])
+    return tok, ids
+
+
+def extend_embeddings(te, n: int, rows: list[int], trained: list[int]) -> torch.nn.Embedding:
+    """Grow text encoder `te`'s input embedding to `n` rows: the base's rows as they are, and each row of `rows`
+    that is new set to the mean of the base's `trained` rows (a neutral start for every word). Returns it."""
+    old = te.get_input_embeddings()
+    emb = torch.nn.Embedding(n, old.weight.shape[1])
+    with torch.no_grad():
+        emb.weight.zero_()
+        emb.weight[:old.num_embeddings] = old.weight
+        mean = old.weight[trained].mean(0)
+        for r in rows:
+            if r >= old.num_embeddings:
+                emb.weight[r] = mean
+    te.set_input_embeddings(emb)
+    te.config.vocab_size = n
+    return emb
+
+
+# -- training ------------------------------------------------------------------------------------------------
+def train_words(out: Path, models, data: dict, latents: np.ndarray, rows: list[int], seed: int, p: dict,
+                deadline: float) -> tuple[int, bool]:
+    """Train embedding rows `rows` of both text encoders (models.text_encoders, already extended) on the
+    kitchens' views with the UNet's loss; every other weight frozen. Returns (steps done, stopped by time)."""
+    from .train import _Nets, cosine_lr, noised_batch, sdxl_alphas_cumprod
+
+    te1, te2 = models.text_encoders
+    nets = _Nets(models.unet, models.controlnet, te1, te2).requires_grad_(False)
+    embs = [te1.get_input_embeddings(), te2.get_input_embeddings()]
+    for e in embs:
+        e.weight.requires_grad_(True)
+    mask = torch.zeros(embs[0].num_embeddings, 1)
+    mask[rows] = 1.0
+    # Adam without weight decay: a row whose gradient is always zero keeps zero moments and never moves.
+    opt = torch.optim.Adam([e.weight for e in embs], lr=p["lr"])
+    gen = torch.Generator().manual_seed(seed + 11)
+    abar = sdxl_alphas_cumprod()
+    tok = models.tokenizers[0]
+    ids_all = tok(data["prompts"], padding="max_length", max_length=77, truncation=True,
+                  return_tensors="pt").input_ids
+    # Only the views whose prompt holds a trained word teach the rows anything.
+    useful = torch.nonzero(torch.isin(ids_all, torch.tensor(rows)).any(1))[:, 0]
+    lat = torch.from_numpy(latents)
+    ctrl = data["control"]
+    res = int(ctrl.shape[-1])
+    v_pred = models.prediction_type == "v_prediction"
+    no_drop = torch.zeros(p["batch"], dtype=torch.bool)
+
+    def one(step):
+        idx = useful[torch.randint(len(useful), (p["batch"],), generator=gen)]
+        xt, t, c, target = noised_batch(idx, lat, ctrl, abar, gen, v_pred)
+        loss = F.mse_loss(nets(xt, t, ids_all[idx], no_drop, c, res), target)
+        lr = cosine_lr(p, step)
+        for g in opt.param_groups:
+            g["lr"] = lr
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        for e in embs:
+            e.weight.grad.mul_(mask)
+        opt.step()
+        return loss.item(), lr
+
+    return fit_steps("words", out / "words_ckpt.pt", out / "loss.csv", p["steps"],
+                     {"emb1": embs[0], "emb2": embs[1], "opt": opt}, gen, one, p["ckpt_every"], deadline)
+
+
+def export(base: Path, folder: Path, models, tok_dir: Path, rows: list[int], record: dict) -> Path:
+    """model/: the base folder with the extended tokenizer (`tok_dir`, as `extend_tokenizer` wrote it) for both
+    tokenizers, the extended text encoders, and the record in training.json. Checks that every embedding row of
+    the base but `rows` came through unchanged."""
+    from transformers import CLIPTextModel
+
+    tmp = folder.with_name(folder.name + ".partial")
+    shutil.rmtree(tmp, ignore_errors=True)
+    shutil.copytree(base, tmp)
+    for sub, te in (("text_encoder", models.text_encoders[0]), ("text_encoder_2", models.text_encoders[1])):
+        was = CLIPTextModel.from_pretrained(str(base / sub), local_files_only=True).get_input_embeddings().weight
+        keep = torch.ones(len(was), dtype=torch.bool)
+        keep[[r for r in rows if r < len(was)]] = False
+        if not torch.equal(te.get_input_embeddings().weight[:len(was)][keep].detach(), was[keep]):
+            raise RuntimeError(f"{sub}: an embedding row of the base's other words changed while training the words")
+        shutil.rmtree(tmp / sub)
+        te.requires_grad_(False).save_pretrained(tmp / sub)
+    for sub in ("tokenizer", "tokenizer_2"):
+        shutil.rmtree(tmp / sub)
+        shutil.copytree(tok_dir, tmp / sub)
+    meta = json.loads((tmp / "training.json").read_text()) if (tmp / "training.json").exists() else {}
+    meta["words"] = record
+    atomic_write(tmp / "training.json", json.dumps(meta, indent=2))
+    shutil.rmtree(folder, ignore_errors=True)
+    tmp.replace(folder)
+    return folder
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from ..cli.common import Parser, positive_int
+
+    ap = Parser(prog="python -m roompainter.training words", description=__doc__.splitlines()[0])
+    common_arguments(ap, 30.0, "model with the new words")
+    ap.add_argument("--base", default=None, help="the trained model folder to extend (default: the shipped demo)")
+    for k in ("rooms", "steps", "batch", "res", "ckpt_every"):
+        ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    from ..cli.common import run_cli
+
+    a = build_parser().parse_args(argv)
+    return run_cli(lambda: _train(a, argv))
+
+
+def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
+    from ..diffusion.models import load_models
+    from ..errors import InputError
+    from ..files import writable_folder
+    from .data import room_views
+
+    from ..diffusion.models import DEMO_FOLDER
+
+    base = Path(a.base).resolve() if a.base else DEMO_FOLDER
+    if not (base / "tokenizer" / "tokenizer.json").is_file() or not (base / "text_encoder_2").is_dir():
+        raise InputError(f"--base {base}: not a trained demo model folder (no tokenizer/tokenizer.json or "
+                         f"text_encoder_2/)")
+    if a.res % 8 or a.res < 64:
+        raise InputError(f"--res {a.res}: must be a multiple of 8 of at least 64")
+    torch.set_num_threads(a.threads)
+    p = dict(DEFAULTS, rooms=a.rooms, steps=a.steps, batch=a.batch, res=a.res, ckpt_every=a.ckpt_every)
+    out = writable_folder(a.out)
+    check_settings(out, {"seed": a.seed, "rooms": p["rooms"], "res": p["res"], "batch": p["batch"], "base": str(base),
+                         "words": list(WORDS)}, FIXED, ("data", "words_ckpt.pt"))
+    t0 = time.time()
+    deadline = t0 + 60 * a.minutes
+    models = load_models(str(base), "cpu", "fp32")
+    models.vae.eval()
+
+    def make(r: int) -> dict:
+        v = room_views(a.seed * 1000 + r, p["res"], room_type="kitchen")
+        return dict(images=v.images, control=v.control, prompts=np.array(v.prompts), style=v.style, room=v.room)
+
+    try:
+        parts = room_files(out, p["rooms"], make, _log)
+        data = {"images": np.concatenate([q["images"] for q in parts]),
+                "control": np.concatenate([q["control"] for q in parts]),
+                "prompts": [str(s) for q in parts for s in q["prompts"]]}
+        _log(f"data: {len(data['prompts'])} views from {p['rooms']} kitchens")
+        latents, _scale = encode_all(out, models.vae, data)
+        tok, rows = extend_tokenizer(base / "tokenizer", out / "tokenizer", WORDS)
+        # The new rows start at the mean of the other words' rows in the kitchens' prompts ("a", "style",
+        # "chair", "front", ...: all words the base trained on bedrooms).
+        trained = sorted({i for ids in tok(data["prompts"]).input_ids for i in ids if i >= 514} - set(rows))
+        for te in models.text_encoders:
+            extend_embeddings(te, len(tok), rows, trained)
+        models.tokenizers = [tok, tok]
+        step, stopped = train_words(out, models, data, latents, rows, a.seed, p, deadline)
+    except KeyboardInterrupt:
+        print(f"interrupted: the last checkpoint in {out} is kept; the same command resumes it", file=sys.stderr)
+        return 130
+    record = {"command": "python -m roompainter.training words " + " ".join(argv if argv is not None else
+                                                                             sys.argv[2:]),
+              "seed": a.seed, "threads": a.threads, "params": p, "words": list(WORDS), "token_ids": rows,
+              "views": len(data["prompts"]), "steps_done": step, "final_loss": final_loss(out / "loss.csv"),
+              "stopped_by_minutes": stopped, "minutes_this_session": (time.time() - t0) / 60,
+              "torch": torch.__version__}
+    folder = export(base, Path(a.model_dir) if a.model_dir else out / "model", models, out / "tokenizer", rows, record)
+    _log(f"saved {folder} (steps {step}, final loss {record['final_loss']})" + (
+        f"; stopped by --minutes {a.minutes:g} before step {p['steps']}: rerun to continue" if stopped else ""))
+    return 0
