@@ -105,6 +105,9 @@ def test_the_words_command_teaches_new_tokens_and_keeps_every_other_prompt(tmp_p
     for sub in ("tokenizer", "tokenizer_2"):
         shutil.rmtree(base / sub)
         tok.save_pretrained(base / sub)
+    record = json.loads((base / "training.json").read_text())
+    record.pop("words", None)
+    (base / "training.json").write_text(json.dumps(record))
     args = ["--base", str(base), "--rooms", "1", "--res", "64", "--steps", "2", "--batch", "2", "--ckpt-every", "1"]
 
     def train(out, *more):
@@ -123,6 +126,11 @@ def test_the_words_command_teaches_new_tokens_and_keeps_every_other_prompt(tmp_p
         assert digest(a, part) == digest(base, part)
     train(tmp_path / "a")                                                  # resumes: nothing left to do
     assert len((tmp_path / "a" / "loss.csv").read_text().splitlines()) == 2
+    # A model that knows the words already is no base: the words would start from their trained rows.
+    r = subprocess.run([sys.executable, "-m", "roompainter.training", "words", "--out", str(tmp_path / "c"),
+                        "--base", str(tmp_path / "a" / "model"), "--rooms", "1", "--res", "64"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode != 0 and "taught the words already" in r.stderr and "Traceback" not in r.stderr
     old, new = load_models(str(base), device="cpu"), load_models(str(a), device="cpu")
     rec = json.loads((a / "training.json").read_text())["words"]
     assert rec["words"] == list(WORDS) and rec["steps_done"] == 2

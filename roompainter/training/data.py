@@ -30,7 +30,7 @@ from .rooms import random_kitchen, random_room
 
 ROOM_WORDS = ("bedroom", "bedroom", "room", "living room", "study", "kitchen")
 # room type -> (the room generator, the words its holistic prompts draw from)
-KINDS = {"bedroom": (random_room, ROOM_WORDS), "kitchen": (random_kitchen, ("kitchen",))}
+ROOM_TYPES = {"bedroom": (random_room, ROOM_WORDS), "kitchen": (random_kitchen, ("kitchen",))}
 
 
 @dataclass
@@ -82,8 +82,8 @@ def _to_u8(x: torch.Tensor) -> np.ndarray:
 
 def room_views(seed: int, res: int = 256, styles=STYLES, atlas: AtlasConfig | None = None,
                rigs: RigsConfig | None = None, room_type: str = "bedroom") -> TrainingViews:
-    """All training views of random room `seed` of `room_type` (KINDS: bedroom or kitchen) in each style."""
-    make, words = KINDS[room_type]
+    """All training views of random room `seed` of `room_type` (ROOM_TYPES: bedroom or kitchen) in each style."""
+    make, words = ROOM_TYPES[room_type]
     rng = np.random.default_rng(10_000 + seed)
     scene = unwrap_scene(make(seed), atlas or AtlasConfig(cache=False))
     rigs = rigs or RigsConfig()

@@ -360,7 +360,6 @@ def cosine_lr(p: dict, step: int) -> float:
 
 
 def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: dict, deadline: float):
-
     tok, unet, cn, te1, te2 = build_networks(seed)
     nets = _Nets(unet, cn, te1, te2)
     ema = copy.deepcopy(nets).requires_grad_(False)

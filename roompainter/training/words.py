@@ -1,7 +1,11 @@
 """Teach a trained demo model new words (textual inversion): the kitchen's pieces, on procedural kitchens.
 
-    python -m roompainter.training words --out runs/demo-words --seed 0 [--base roompainter/weights/demo]
+    python -m roompainter.training words --base runs/demo-train/model --out runs/demo-words --seed 0
                                          [--rooms 12] [--steps 800] [--minutes 30]
+
+--base is a model the demo training command made (`python -m roompainter.training`), not one that was taught
+the words already (its training.json has a "words" record; the command refuses it): the words start from that
+base's rows, so the shipped model is what this command makes from the bedroom-only model.
 
 The demo model learnt bedrooms: its tokenizer has one token per word of DEMO_WORDS, but only the words of its
 bedroom prompts were ever trained, so "sink" or "refrigerator" reach its UNet as untrained byte tokens and a
@@ -177,7 +181,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     ap = Parser(prog="python -m roompainter.training words", description=__doc__.splitlines()[0])
     common_arguments(ap, 30.0, "model with the new words")
-    ap.add_argument("--base", default=None, help="the trained model folder to extend (default: the shipped demo)")
+    ap.add_argument("--base", required=True,
+                    help="the trained model folder to extend (the demo training command's model/)")
     for k in ("rooms", "steps", "batch", "res", "ckpt_every"):
         ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
     return ap
@@ -196,12 +201,17 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     from ..files import writable_folder
     from .data import room_views
 
-    from ..diffusion.models import DEMO_FOLDER
-
-    base = Path(a.base).resolve() if a.base else DEMO_FOLDER
+    base = Path(a.base).resolve()
     if not (base / "tokenizer" / "tokenizer.json").is_file() or not (base / "text_encoder_2").is_dir():
         raise InputError(f"--base {base}: not a trained demo model folder (no tokenizer/tokenizer.json or "
                          f"text_encoder_2/)")
+    try:
+        taught = "words" in json.loads((base / "training.json").read_text())
+    except (OSError, UnicodeDecodeError, ValueError, TypeError):
+        taught = False
+    if taught:
+        raise InputError(f"--base {base}: was taught the words already (training.json has a 'words' record); give "
+                         f"the model the demo training command made")
     if a.res % 8 or a.res < 64:
         raise InputError(f"--res {a.res}: must be a multiple of 8 of at least 64")
     torch.set_num_threads(a.threads)
@@ -228,7 +238,8 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
         tok, rows = extend_tokenizer(base / "tokenizer", out / "tokenizer", WORDS)
         # The new rows start at the mean of the other words' rows in the kitchens' prompts ("a", "style",
         # "chair", "front", ...: all words the base trained on bedrooms).
-        trained = sorted({i for ids in tok(data["prompts"]).input_ids for i in ids if i >= 514} - set(rows))
+        first_word = tok.eos_token_id + 1          # byte symbols and the two special tokens come first
+        trained = sorted({i for ids in tok(data["prompts"]).input_ids for i in ids if i >= first_word} - set(rows))
         for te in models.text_encoders:
             extend_embeddings(te, len(tok), rows, trained)
         models.tokenizers = [tok, tok]
