@@ -5,9 +5,10 @@
 
 Each job is a normal run (`pipeline.run` of its plan) into `<out>/<job id>/`. With Ray, every job is a Ray task
 (`gpus_per_job` GPUs where the cluster has them, else `cpus_per_job` CPUs); without it the jobs run one after
-another here. A worker loads each model once. A failed job is retried `retries` times and reported without
-stopping the others; a rerun skips finished jobs and resumes the others, and does not rerun a job that failed
-on unchanged bad input unless `retry_failed`.
+another, in one worker process where a job has a time limit (killed at the limit), else in this process. A
+worker loads each model once. A failed job is retried `retries` times and reported without stopping the others;
+a rerun skips finished jobs and resumes the others, and does not rerun a job that failed on unchanged bad input
+unless `retry_failed`.
 
 Manifest: JSONL (one object per line) or CSV with a header; paths are relative to the manifest's folder.
 
@@ -379,9 +380,10 @@ def worker_models(cfg: Config, device: str):
     return m, True
 
 
-def run_job(job: Job, out: str | Path, base: Config, device: str = "auto", reraise: tuple = (), planned=None) -> dict:
-    """Run one job (resuming its folder). Never raises (but the `reraise` types): returns {"status": "done" |
-    "failed", ...}. `base` travels to a worker whole (pickled), so it keeps which keys its file gave.
+def run_job(job: Job, out: str | Path, base: Config, device: str = "auto", planned=None) -> dict:
+    """Run one job (resuming its folder). Never raises but BaseExceptions (KeyboardInterrupt): returns
+    {"status": "done" | "failed", ...}. `base` travels to a worker whole (pickled), so it keeps which keys its
+    file gave.
     `planned`: the job's plan made by the batch, used where it was made for this worker's device."""
     from .devices import resolve_device
     from .pipeline import run
@@ -400,8 +402,6 @@ def run_job(job: Job, out: str | Path, base: Config, device: str = "auto", rerai
         res.update(status="failed", kind="input", error=str(e))
     except RoomPainterError as e:
         res.update(status="failed", kind="error", error=str(e))
-    except reraise:
-        raise
     except Exception as e:  # noqa: BLE001 - a job's failure must not stop the batch
         res.update(status="failed", kind="error", error=f"{type(e).__name__}: {e}", traceback=traceback.format_exc())
     res["time_s"] = time.perf_counter() - t0
@@ -412,11 +412,6 @@ def run_job(job: Job, out: str | Path, base: Config, device: str = "auto", rerai
 # The tiny model paints the sample room in about 8 minutes on 2 CPU cores: a tiny job still running after an
 # hour is stuck. Real models have no default limit (a large room on a slow GPU may take many hours).
 TINY_JOB_TIMEOUT_S = 3600.0
-
-
-class JobTimeout(BaseException):
-    """Raised by the alarm in a job past its time limit; a BaseException, so that no `except Exception` on
-    the way (a loader's fallback, a worker's error report) can swallow it."""
 
 
 def job_timeout(job: Job, base: Config, opts: BatchOptions) -> float | None:
@@ -432,28 +427,109 @@ def _timed_out(job: Job, limit: float, t: float) -> dict:
             "error": f"timed out after {limit:g} s (--job-timeout); stopped"}
 
 
-def _run_with_alarm(job: Job, out: Path, base: Config, device: str, limit: float | None, planned=None) -> dict:
-    """run_job in this process, stopped by SIGALRM after `limit` seconds (the main thread only; a single
-    native call that never returns is stopped when it does)."""
-    import signal
-    import threading
+class _Worker:
+    """One spawned worker process that runs jobs one after another for the sequential runner, so that a job
+    past its time limit is stopped by killing the process, whatever it is doing (a native call, a lock held,
+    a pool of its own), as Ray stops a task. It keeps its models between jobs. It runs in a process group of
+    its own so that the kill reaches any process it started; a Ctrl-C here is passed on to it, and it gets
+    STOP_GRACE_S to save its run's state before it is killed."""
 
-    if not limit or threading.current_thread() is not threading.main_thread() or not hasattr(signal, "SIGALRM"):
-        return run_job(job, out, base, device, planned=planned)
+    STOP_GRACE_S = 60.0
+    START_S = 600.0         # the most a new worker may take to start (import torch and RoomPainter)
 
-    def alarm(signum, frame):
-        raise JobTimeout()
+    def __init__(self, target=run_job):
+        self.target = target            # what runs a job there: run_job, or a module-level stand-in in tests
+        self.proc = self.conn = None
 
-    old = signal.signal(signal.SIGALRM, alarm)
-    signal.setitimer(signal.ITIMER_REAL, limit)
-    t0 = time.perf_counter()
-    try:
-        return run_job(job, out, base, device, reraise=(JobTimeout,), planned=planned)
-    except JobTimeout:
+    def run(self, job: Job, out: Path, base: Config, device: str, limit: float, planned=None) -> dict:
+        import multiprocessing
+
+        t0 = time.perf_counter()
+        try:
+            if self.proc is None:
+                ctx = multiprocessing.get_context("spawn")      # not fork: this process may hold torch's threads
+                self.conn, child = ctx.Pipe()
+                self.proc = ctx.Process(target=_worker_loop, args=(child, self.target),
+                                        name="roompainter-batch-worker")
+                self.proc.start()
+                child.close()
+                # The limit is the job's: it counts once the worker has started, as it would in this process.
+                if not self.conn.poll(self.START_S):
+                    self._kill()
+                    return {"id": job.id, "status": "failed", "kind": "crash", "time_s": time.perf_counter() - t0,
+                            "error": f"the worker process did not start in {self.START_S:g} s"}
+                self.conn.recv()
+                t0 = time.perf_counter()
+            self.conn.send((job, str(out), base, device, planned))
+            if self.conn.poll(max(limit - (time.perf_counter() - t0), 0.0)):
+                return self.conn.recv()
+        except (EOFError, OSError, BrokenPipeError) as e:      # the worker died (out of memory, a crash)
+            self.proc.join(5.0)
+            code = self.proc.exitcode
+            self._kill()
+            return {"id": job.id, "status": "failed", "kind": "crash", "time_s": time.perf_counter() - t0,
+                    "error": f"the worker process died (exit code {code}): {type(e).__name__}"}
+        except BaseException:
+            self.stop()
+            raise
+        self._kill()
         return _timed_out(job, limit, time.perf_counter() - t0)
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
+
+    def _signal_group(self, sig) -> None:
+        try:
+            os.killpg(self.proc.pid, sig)
+        except (ProcessLookupError, PermissionError):     # not yet in its own group (just started), or gone
+            try:
+                os.kill(self.proc.pid, sig)
+            except ProcessLookupError:
+                pass
+
+    def _kill(self) -> None:
+        import signal
+
+        if self.proc is not None:
+            self._signal_group(signal.SIGKILL)
+            self.proc.join()
+            self.conn.close()
+        self.proc = self.conn = None
+
+    def stop(self) -> None:
+        """End the worker: between jobs it is told to leave; in a job (an interrupt here) it gets SIGINT and
+        STOP_GRACE_S to save its state, then it is killed."""
+        import signal
+
+        if self.proc is None:
+            return
+        try:
+            self.conn.send(None)
+        except OSError:
+            pass
+        try:
+            self.proc.join(1.0)
+            if self.proc.is_alive():
+                self._signal_group(signal.SIGINT)
+                self.proc.join(self.STOP_GRACE_S)
+        finally:                      # a second Ctrl-C while it saves: stop it now
+            self._kill()
+
+
+def _worker_loop(conn, target) -> None:
+    """The worker process: run the jobs it is sent (run_job's arguments, run by `target`) until it is sent
+    None."""
+    os.setpgrp()
+    try:
+        # What every job imports (torch, diffusers), imported before the worker says it is ready: a job's limit
+        # counts its own work, as it would in the batch's process.
+        from . import pipeline  # noqa: F401
+        conn.send("ready")
+        while True:
+            msg = conn.recv()
+            if msg is None:
+                return
+            job, out, base, device, planned = msg
+            conn.send(target(job, out, base, device, planned=planned))
+    except (KeyboardInterrupt, EOFError, BrokenPipeError):
+        return        # stopped by the batch (its state saved by the run), or the batch is gone
 
 
 class _Runner:
@@ -466,6 +542,7 @@ class _Runner:
         self.started: dict = {}           # Ray ref -> when it was submitted (its time limit counts from there)
         self.queue: list[Job] = []
         self.plans: dict = {}             # job id -> its plan, made once by the batch
+        self.worker = _Worker()           # sequential jobs with a time limit run in it
         if opts.use_ray:
             try:
                 import ray
@@ -504,8 +581,12 @@ class _Runner:
         while self.queue or self.pending:
             if self.ray is None:
                 job = self.queue.pop(0)
-                yield job, _run_with_alarm(job, self.out, self.base, self.opts.device,
-                                           job_timeout(job, self.base, self.opts), self.plans.get(job.id))
+                limit = job_timeout(job, self.base, self.opts)
+                if limit:
+                    yield job, self.worker.run(job, self.out, self.base, self.opts.device, limit,
+                                               self.plans.get(job.id))
+                else:
+                    yield job, run_job(job, self.out, self.base, self.opts.device, planned=self.plans.get(job.id))
                 continue
             ready, _ = self.ray.wait(list(self.pending), num_returns=1, timeout=1.0)
             now = time.perf_counter()
@@ -528,6 +609,7 @@ class _Runner:
             yield job, res
 
     def stop(self) -> None:
+        self.worker.stop()
         if self.ray is not None and self.ray.is_initialized():
             self.ray.shutdown()
 

@@ -131,7 +131,7 @@ def test_retries_errors_but_not_bad_input(tmp_path, monkeypatch):
 
     calls = {}
 
-    def fake_run_job(job, out, base, device="auto", reraise=(), planned=None):
+    def fake_run_job(job, out, base, device="auto", planned=None):
         calls[job.id] = calls.get(job.id, 0) + 1
         if job.id == "flaky" and calls[job.id] == 1:
             return {"id": job.id, "status": "failed", "kind": "error", "error": "worker hiccup"}
@@ -146,6 +146,82 @@ def test_retries_errors_but_not_bad_input(tmp_path, monkeypatch):
     assert calls == {"flaky": 2, "bad": 1}
     assert rows["flaky"]["status"] == "done" and rows["flaky"]["attempts"] == 2
     assert rows["bad"]["status"] == "failed" and rows["bad"]["attempts"] == 1
+
+
+# Stand-ins for run_job in the sequential runner's worker process (module level: the spawned worker imports
+# them by name).
+def _stuck_job(job, out, base, device="auto", planned=None):
+    """A job nothing in the process can interrupt: every signal blocked, a process of its own started, and a
+    wait that never ends. Only a kill of its process group stops it."""
+    import os
+    import signal
+    import time
+    from pathlib import Path
+
+    if job.id != "stuck":
+        return {"id": job.id, "status": "done", "metrics": {"model": "tiny"}, "pid": os.getpid()}
+    signal.pthread_sigmask(signal.SIG_BLOCK, set(signal.Signals) - {signal.SIGKILL, signal.SIGSTOP})
+    child = subprocess.Popen(["sleep", "600"])
+    (Path(out) / "pids").write_text(f"{os.getpid()} {child.pid}")
+    while True:
+        time.sleep(0.1)
+
+
+def _dying_job(job, out, base, device="auto", planned=None):
+    import os
+
+    if job.id == "dies":
+        os._exit(3)
+    return {"id": job.id, "status": "done", "metrics": {"model": "tiny"}, "pid": os.getpid()}
+
+
+def _alive(pid: int) -> bool:
+    import os
+
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    try:                                      # a zombie (killed, not yet reaped by its parent) counts as gone
+        return open(f"/proc/{pid}/stat").read().split(")")[-1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def test_a_job_past_its_limit_is_killed_with_what_it_started(tmp_path):
+    """The sequential runner stops a job at its limit whatever it does (here: all signals blocked and a process
+    of its own), and the next job runs in a fresh worker."""
+    import roompainter.batch as b
+    from roompainter.config import Config
+
+    w = b._Worker(target=_stuck_job)
+    try:
+        warm = w.run(b.PaintJob(id="warm", scene=None), tmp_path, Config(), "cpu", limit=120.0)   # started
+        res = w.run(b.PaintJob(id="stuck", scene=None), tmp_path, Config(), "cpu", limit=5.0)
+        assert res["status"] == "failed" and res["kind"] == "timeout", res
+        assert "timed out after 5 s" in res["error"]
+        worker, child = map(int, (tmp_path / "pids").read_text().split())
+        assert worker == warm["pid"] and not _alive(worker) and not _alive(child)
+        nxt = w.run(b.PaintJob(id="next", scene=None), tmp_path, Config(), "cpu", limit=60.0)
+        assert nxt["status"] == "done" and nxt["pid"] != worker
+    finally:
+        w.stop()
+
+
+def test_a_worker_that_dies_fails_its_job_and_the_next_gets_a_new_one(tmp_path):
+    import roompainter.batch as b
+    from roompainter.config import Config
+
+    w = b._Worker(target=_dying_job)
+    try:
+        first = w.run(b.PaintJob(id="first", scene=None), tmp_path, Config(), "cpu", limit=60.0)
+        res = w.run(b.PaintJob(id="dies", scene=None), tmp_path, Config(), "cpu", limit=60.0)
+        assert res["status"] == "failed" and res["kind"] == "crash" and "exit code 3" in res["error"], res
+        nxt = w.run(b.PaintJob(id="next", scene=None), tmp_path, Config(), "cpu", limit=60.0)
+        assert nxt["status"] == "done" and nxt["pid"] != first["pid"]
+    finally:
+        w.stop()
+    assert w.proc is None and not _alive(nxt["pid"])
 
 
 def test_one_batch_per_folder(tmp_path):
