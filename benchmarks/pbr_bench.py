@@ -58,12 +58,18 @@ ROOT = Path(__file__).resolve().parents[1]
 HELD_OUT = (910_001, 910_002, 910_003)      # random-room seeds no training of the demo model or estimator used
 
 
+# The estimator measured: "demo" (the shipped one) or the folder of another (`--estimator`, a training run's
+# OUT/model), so that new weights are measured before they replace the shipped ones.
+ESTIMATOR = "demo"
+
+
 def train_mean() -> dict:
-    return json.loads((DEMO_FOLDER / "roompainter.json").read_text())["train_mean"]
+    folder = DEMO_FOLDER if ESTIMATOR == "demo" else Path(ESTIMATOR)
+    return json.loads((folder / "roompainter.json").read_text())["train_mean"]
 
 
 def views_part() -> list[str]:
-    est = load_estimator("demo")
+    est = load_estimator(ESTIMATOR)
     mean = train_mean()
     rows, by_style = [], {s: torch.zeros(7, dtype=torch.float64) for s in STYLES}
     for seed in HELD_OUT:
@@ -172,7 +178,7 @@ def merged_part() -> list[str]:
     prof = model_profile("demo", "cpu")
     cfg.apply_profile(prof.recommends)
     res = cfg.render.res or prof.native_res
-    est = load_estimator("demo")
+    est = load_estimator(ESTIMATOR)
     est.shaded = True
     rows = []
     for seed in HELD_OUT:
@@ -301,7 +307,7 @@ def paint_part(a, out: Path, room: str) -> list[str]:
     detail = []
     for style in STYLES:
         run_dir = out / f"{slug(name)}_{slug(style)}"
-        paint_variant(f"A {style} style {word}", "demo", 0, a.steps, ["pbr.estimator=demo", *a.set], str(scene),
+        paint_variant(f"A {style} style {word}", "demo", 0, a.steps, [f"pbr.estimator={ESTIMATOR}", *a.set], str(scene),
                       run_dir, a.device, f"{name}: {style}")
         rows = _paint_rows(run_dir, style)
         seen = [r for r in rows if r["rough_mae"] is not None]
@@ -321,7 +327,7 @@ def paint_part(a, out: Path, room: str) -> list[str]:
 
 
 def time_part(a, out: Path) -> list[str]:
-    m = paint_variant("A Chinese style bedroom", "demo", 0, a.time_steps, ["pbr.estimator=demo"], None,
+    m = paint_variant("A Chinese style bedroom", "demo", 0, a.time_steps, [f"pbr.estimator={ESTIMATOR}"], None,
                       out / f"time_sample_{a.time_steps}", a.device, "sample room, timed")
     t, pbr = m["time_s"]["total"], m["time_s"].get("pbr", 0.0)
     return [f"Sample room, demo model, {a.time_steps} steps, demo estimator: paint {t:.1f} s in all, of which the "
@@ -392,7 +398,11 @@ def main() -> None:
                     help="a config override for the paint part's runs (it enters their fingerprint, pbr.* keys "
                          "too but pbr.consensus: give another --out)")
     ap.add_argument("--no-write", action="store_true")
+    ap.add_argument("--estimator", default="demo",
+                    help="the estimator of the views, merged and paint parts: demo (shipped) or a folder of one")
     a = ap.parse_args()
+    global ESTIMATOR
+    ESTIMATOR = a.estimator if a.estimator == "demo" else str(Path(a.estimator).resolve())
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(2)
@@ -415,6 +425,7 @@ def main() -> None:
                 f"Machine: {describe()}. Command `python benchmarks/pbr_bench.py --parts {part}"
                 + (f" --steps {a.steps} --rooms {room}" if part == "paint" else "")
                 + (f" --time-steps {a.time_steps}" if part == "time" else "")
+                + (f" --estimator {a.estimator}" if a.estimator != "demo" else "")
                 + (f" --marigold-res {a.marigold_res}" if part.startswith("marigold") and a.marigold_res else "")
                 + "`." + (f" Baseline: the training mean everywhere (roughness {mean['roughness']:.3f}, metallic "
                           f"{mean['metallic']:.3f}: never metal)." if part in ("views", "paint") else "") + "\n",

@@ -144,3 +144,27 @@ def read_png(path: Path) -> np.ndarray:
         raise DamagedFileError(f"{path}: missing") from None
     except (OSError, ValueError, UnidentifiedImageError, SyntaxError) as e:
         raise DamagedFileError(f"{path}: truncated or damaged image ({type(e).__name__})") from None
+
+
+def folder_digest(folder: Path, pattern: str = "*", whole_below: int = 256 << 20, skip: tuple[str, ...] = ()) -> str:
+    """16 hex digits that change when the files of `folder` matching `pattern` (recursively; but the relative
+    paths in `skip`) change: their names, sizes and bytes where they hold less than `whole_below` bytes in all
+    (a demo model's weights), else their names, sizes and modification times (reading gigabytes of SDXL-sized
+    weights at every plan would take minutes). The identity of a model's weights in a run's fingerprint."""
+    import hashlib
+
+    files = sorted(f for f in folder.rglob(pattern)
+                   if f.is_file() and f.relative_to(folder).as_posix() not in skip)
+    stats = tuple((f.relative_to(folder).as_posix(), f.stat().st_size, f.stat().st_mtime_ns) for f in files)
+    key = (str(folder.resolve()), stats)
+    if key not in _DIGESTS:           # a batch plans many runs of one model: its files are read once
+        h = hashlib.sha256()
+        whole = sum(size for _, size, _ in stats) < whole_below
+        for f, (rel, size, mtime) in zip(files, stats):
+            h.update(f"{rel}:{size}".encode())
+            h.update(f.read_bytes() if whole else str(mtime).encode())
+        _DIGESTS[key] = h.hexdigest()[:16]
+    return _DIGESTS[key]
+
+
+_DIGESTS: dict[tuple, str] = {}

@@ -78,7 +78,7 @@ class Plan:
     applied: dict                    # {dotted key: value} that the profile set
     out: Path
     fingerprint: str
-    meta: dict                       # scene, room, future_dir (absolute paths)
+    meta: dict                       # scene, room, future_dir (absolute paths), weights (weights_identity)
     scene: object                    # the loaded Scene (not yet unwrapped)
     res: int                         # view size, pixels
     views: dict                      # "stage 1" and each repainted instance -> its number of views
@@ -114,6 +114,7 @@ class Plan:
         return {"kind": self.kind, "model": self.resolved_model, "model_as_given": self.model,
                 "profile": {"source": self.profile_source, "applied": self.applied},
                 "device": str(self.device), "out": str(self.out), "fingerprint": self.fingerprint,
+                "weights": self.meta.get("weights"),
                 "res": self.res, "config": self.cfg.to_dict(), "differs_from_paper": self.differs_from_paper(),
                 "fixes": FIXES, "views": self.views, "nfe": self.nfe, "estimate": est,
                 "pbr": {"estimator": self.pbr.name, "why": self.pbr.why, "shaded_input": not self.pbr.unlit}}
@@ -148,14 +149,16 @@ def _file_digest(path: str | None) -> str:
 
 
 def fingerprint(cfg: Config, scene: str | None, room: str | None, future_dir: str | None,
-                edit: dict | None = None) -> str:
-    """What makes two runs the same: every parameter (but pbr.consensus), the scene's bytes, the room, and for an
-    edit what it repaints and how."""
+                edit: dict | None = None, weights: str = "") -> str:
+    """What makes two runs the same: every parameter (but pbr.consensus), the scene's bytes, the room, the
+    painting model's weights (`weights`: diffusion/models.py weights_identity), and for an edit what it
+    repaints and how."""
     conf = cfg.to_dict()
     # pbr.consensus changes only the PBR pieces, which carry it in their identity (pipeline.pbr_maps): a rerun
     # that changes it makes those again and keeps the rest, and runs made before it existed keep their fingerprint
     del conf["pbr"]["consensus"]
-    key = {"config": conf, "scene": _file_digest(scene), "room": room, "future_dir": future_dir}
+    key = {"config": conf, "scene": _file_digest(scene), "room": room, "future_dir": future_dir,
+           "weights": weights}
     if edit is not None:
         key["edit"] = edit
     return hashlib.sha256(json.dumps(key, sort_keys=True).encode()).hexdigest()[:16]
@@ -291,6 +294,7 @@ def _profile(cfg: Config, device: torch.device):
 
 def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     from .cameras import global_rig
+    from .diffusion.models import weights_identity
     from .runs import RunFolder
     from .scene import load_scene
     from .scene.load import check_scene_path
@@ -307,8 +311,9 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
         if not any(f"'{k}'" in str(e) for k in applied):
             raise
         raise ModelError(f"model {cfg.model.name}: its profile ({prof.source}) is not usable ({e})") from None
-    fp = fingerprint(cfg, o.scene, o.room, o.future_dir)
-    meta = {"scene": _absolute(o.scene), "room": o.room, "future_dir": _absolute(o.future_dir)}
+    weights = weights_identity(prof.resolved)
+    fp = fingerprint(cfg, o.scene, o.room, o.future_dir, weights=weights)
+    meta = {"scene": _absolute(o.scene), "room": o.room, "future_dir": _absolute(o.future_dir), "weights": weights}
     RunFolder(o.out, fp, meta, cfg, force=o.force).check()     # a bad --out is told before anything loads
     scene = load_scene(o.scene, cfg.scene, room=o.room, future_dir=o.future_dir)
     for w in scene.warnings:
@@ -365,15 +370,18 @@ def _plan_edit(o: EditOptions, models) -> Plan:
     if meta.get("scene"):
         check_scene_path(meta["scene"])
     device = _device(o, models)
-    from .diffusion.models import model_profile
+    from .diffusion.models import model_profile, weights_identity
     prof = model_profile(cfg.model.name, device)
-    fp = fingerprint(cfg, meta.get("scene"), meta.get("room"), meta.get("future_dir"), edit_fingerprint_key(src, o))
+    weights = weights_identity(prof.resolved)
+    fp = fingerprint(cfg, meta.get("scene"), meta.get("room"), meta.get("future_dir"), edit_fingerprint_key(src, o),
+                     weights=weights)
     out = Path(o.out) if o.out else _default_edit_out(src / EDITS, fp)
     inside = out.resolve().is_relative_to(src.resolve())
     if inside and out.resolve().parent != (src / EDITS).resolve():
         raise InputError(f"--out {out}: lies inside the run being edited (an edit never modifies its source; "
                                f"edits of it go to {src / EDITS}/<name>/ or outside it)")
-    run_meta = {"scene": meta.get("scene"), "room": meta.get("room"), "future_dir": meta.get("future_dir")}
+    run_meta = {"scene": meta.get("scene"), "room": meta.get("room"), "future_dir": meta.get("future_dir"),
+                "weights": weights}
     RunFolder(out, fp, run_meta, cfg, force=o.force).check()
     scene = load_scene(meta.get("scene"), cfg.scene, room=meta.get("room"), future_dir=meta.get("future_dir"))
     check_instance_names(scene, o.instances, "--instance")

@@ -258,7 +258,8 @@ class RunFolder:
                                    f"folder is touched (not even with --force); use another --out")
         old_fp = old.get("fingerprint") if old is not None else None
         if old_fp is not None and old_fp != self.fp and self._has_work() and not self.force:
-            raise RoomPainterError(f"{self.root}: holds a run made with different settings or scene; use another "
+            raise RoomPainterError(f"{self.root}: holds a run made with different settings, scene or model "
+                                   f"weights; use another "
                                    f"--out, or --force to discard it")
 
     def open(self) -> None:

@@ -441,6 +441,22 @@ def test_the_painting_degradation_blurs_the_pattern_and_leaves_the_background():
     assert abs(float(y[fg].mean()) - float(x[fg].mean())) < 0.1
 
 
+def test_the_pbr_training_data_takes_kitchens_after_the_bedrooms(tmp_path):
+    """--kitchens adds random kitchens' views after the bedrooms' (their own seeds): the metal a bedroom has in
+    its lamps alone is a kitchen's refrigerator, sink and oven too."""
+    from roompainter.training.pbr import build_data, training_room
+
+    data = build_data(tmp_path, 0, 1, 64, 1, kitchens=1)
+    bedroom, kitchen = (np.load(tmp_path / "data" / f"room_{r:03d}.npz") for r in (0, 1))
+    assert len(data["mask"]) == len(bedroom["mask"]) + len(kitchen["mask"])
+    assert training_room(0, 0, "kitchen") != training_room(0, 0)
+
+    def metal_share(d):
+        return float((d["metallic"][d["mask"]] > 127).mean())
+
+    assert metal_share(kitchen) > 2 * metal_share(bedroom) and metal_share(kitchen) > 0.05
+
+
 def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_path):
     from roompainter.intrinsics.estimators import load_estimator, resolve_estimator
 

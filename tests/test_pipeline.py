@@ -318,6 +318,34 @@ def test_progress_lines_without_a_terminal(tmp_path):
     assert all("elapsed" in ln and "ETA" in ln for ln in stage2) and stage2[-1].endswith("ETA -")
 
 
+def test_a_run_resumes_only_with_the_weights_that_painted_it(tmp_path):
+    """The model's weights are part of a run's fingerprint: the same command with a model folder whose weights
+    changed is refused (no stale piece is kept), --force paints again with the new weights; the built-in
+    random builds are their name."""
+    from safetensors.torch import load_file, save_file
+
+    from roompainter.diffusion.models import build_tiny, save_models, weights_identity
+
+    folder = save_models(build_tiny(), tmp_path / "tiny-pipe")
+    assert weights_identity("tiny") == "tiny"
+    before = weights_identity(str(folder))
+    out = tmp_path / "run"
+    paint(out, "--stage1-only", "--model", str(folder))
+    first = np.load(out / "stage1" / "painted.npz")["texels"]
+    assert json.loads((out / "run.json").read_text())["weights"] == before
+    unet = folder / "unet" / "diffusion_pytorch_model.safetensors"
+    w = load_file(str(unet))
+    name = next(k for k in w if k.endswith("conv_out.weight"))
+    w[name] = w[name] * 1.5
+    save_file(w, str(unet))
+    assert weights_identity(str(folder)) != before
+    r = paint(out, "--stage1-only", "--model", str(folder), check=False)
+    assert r.returncode != 0 and "Traceback" not in r.stderr
+    assert "different settings, scene or model weights" in r.stderr.strip().splitlines()[-1]
+    paint(out, "--stage1-only", "--model", str(folder), "--force")
+    assert not np.array_equal(np.load(out / "stage1" / "painted.npz")["texels"], first)
+
+
 def test_the_models_recommended_guidance_is_used_unless_the_user_sets_it(tmp_path):
     """A model folder that recommends its guidance (as the demo model's does) paints with it; --set wins; the
     run's config.json, log and metrics say which was used, and the fingerprint follows it."""

@@ -410,6 +410,27 @@ def demo_trained(name: str) -> bool:
         return False
 
 
+def weights_identity(name: str) -> str:
+    """The identity of the weights model `name` (resolved: not "auto") paints with, for a run's fingerprint, read
+    without loading them: a resumed run must not keep pieces that other weights painted. The built-in random
+    builds (tiny, sdxl-random, sd15-random) are their name (their weights are made from a fixed seed in code);
+    the demo model and a local folder are "<name>@<folder_digest of every file>" (weights, tokenizers,
+    profile); a registry model is its hub ids with the cached snapshot of each ("not cached" where absent)."""
+    from huggingface_hub import try_to_load_from_cache
+
+    from ..files import folder_digest
+
+    if name in REGISTRY:
+        ids = (REGISTRY[name]["base"], REGISTRY[name]["controlnet"])
+        snaps = [try_to_load_from_cache(i, f) for i, f in zip(ids, ("model_index.json", "config.json"))]
+        return ";".join(f"{i}@{Path(s).parent.name if isinstance(s, str) else 'not cached'}"
+                        for i, s in zip(ids, snaps))
+    if name in NATIVE_RES and name != "demo":
+        return name
+    folder = DEMO_FOLDER if name == "demo" else Path(name)
+    return f"{name}@{folder_digest(folder)}"
+
+
 def weights_note(m: Models) -> str:
     """What a picture made by this model is, for titles: "" for real weights."""
     if m.real_weights:

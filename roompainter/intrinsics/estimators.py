@@ -21,6 +21,7 @@ from pathlib import Path
 import torch
 
 from ..errors import ModelError
+from ..files import folder_digest
 
 ESTIMATORS = ("auto", "marigold", "demo", "none", "marigold-random", "marigold-tiny")
 MARIGOLD_ID = "prs-eth/marigold-iid-appearance-v1-1"
@@ -79,22 +80,9 @@ class Resolved:
 
             index = try_to_load_from_cache(MARIGOLD_ID, "model_index.json")
             return f"{MARIGOLD_ID}@{Path(index).parent.name}" if isinstance(index, str) else MARIGOLD_ID
-        digest = _files_digest(DEMO_FOLDER if self.name == "demo" else Path(self.name),
+        digest = folder_digest(DEMO_FOLDER if self.name == "demo" else Path(self.name), "*.safetensors",
                                skip=(LEVEL_FILE,) if self.unlit else ())
         return f"{self.name}@{digest}" + ("+unlit" if self.unlit else "")
-
-
-def _files_digest(folder: Path, whole_below: int = 256 << 20, skip: tuple[str, ...] = ()) -> str:
-    import hashlib
-
-    files = sorted(f for f in folder.rglob("*.safetensors") if f.relative_to(folder).as_posix() not in skip)
-    h = hashlib.sha256()
-    whole = sum(f.stat().st_size for f in files) < whole_below
-    for f in files:
-        st = f.stat()
-        h.update(f"{f.relative_to(folder)}:{st.st_size}".encode())
-        h.update(f.read_bytes() if whole else str(st.st_mtime_ns).encode())
-    return h.hexdigest()[:16]
 
 
 def marigold_cached() -> bool:

@@ -1,15 +1,15 @@
 """Train the demo PBR estimator on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
-    python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--steps 4000] [--minutes 30]
-                                       [--degrade mild|painting]
+    python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--kitchens 0] [--steps 4000]
+                                       [--minutes 30] [--degrade mild|painting]
 
 Stages, each resumable from the output folder:
-  1. data/room_XXX.npz: views of random rooms (rooms.py) in each style, from the rigs of both stages (a share of
-     each rig's views), each rendered twice: unlit (the procedural albedo, what the demo diffusion model was
-     trained on and paints) and shaded (`shade_views`: two or three point lights and an ambient term, Lambert
-     plus a GGX specular lobe with the material's roughness, metals tinted by their albedo), with the
-     per-pixel albedo, roughness and metallic of STYLE_SURFACES, and the views' geometry planes (normal and
-     height: intrinsics/net.py `geometry_planes`);
+  1. data/room_XXX.npz: views of random bedrooms, then of `--kitchens` random kitchens (rooms.py), in each style,
+     from the rigs of both stages (a share of each rig's views), each rendered twice: unlit (the procedural albedo,
+     what the demo diffusion model was trained on and paints) and shaded (`shade_views`: two or three point lights
+     and an ambient term, Lambert plus a GGX specular lobe with the material's roughness, metals tinted by their
+     albedo), with the per-pixel albedo, roughness and metallic of STYLE_SURFACES, and the views' geometry planes
+     (normal and height: intrinsics/net.py `geometry_planes`);
   2. the network (intrinsics/net.py) on random crops: half of each batch shaded, half unlit and degraded
      (`--degrade`: mild, the slight blur, noise and colour drift of a decoded painting; or painting, the lost
      patterns, blotches and colour drift of the demo model's), each with its `lit` plane (1 shaded, 0 unlit) and its
@@ -46,11 +46,11 @@ from ..files import atomic_write
 from ..intrinsics.level import linear_to_srgb, srgb_to_linear
 from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
 
-DEFAULTS = dict(rooms=10, res=256, views_per_rig=3, steps=4000, batch=8, crop=112, lr=2e-3, warmup=100,
+DEFAULTS = dict(rooms=10, kitchens=0, res=256, views_per_rig=3, steps=4000, batch=8, crop=112, lr=2e-3, warmup=100,
                 ema=0.998, ckpt_every=100, level_steps=3000)
 # the level model's stage: which views it is fitted on and which choose its smoothing (its steps: --level-steps)
 LEVEL = dict(fit_every=2, choose_every=6, choose_from=1)
-FIXED = ("seed", "rooms", "res", "views_per_rig", "batch", "crop", "degrade")
+FIXED = ("seed", "rooms", "kitchens", "res", "views_per_rig", "batch", "crop", "degrade")
 # given on the command line
 SETTINGS = ("rooms", "res", "views_per_rig", "steps", "batch", "crop", "ckpt_every", "level_steps")
 
@@ -102,8 +102,10 @@ def shade_views(albedo: torch.Tensor, rough: torch.Tensor, metal: torch.Tensor, 
     return torch.stack(out)
 
 
-def room_views(seed: int, res: int, views_per_rig: int, atlas=None) -> dict[str, np.ndarray]:
-    """Training views of random room `seed` in every style: up to `views_per_rig` views of each rig (the global
+def room_views(seed: int, res: int, views_per_rig: int, atlas=None, room_type: str = "bedroom"
+               ) -> dict[str, np.ndarray]:
+    """Training views of random room `seed` of `room_type` (data.py ROOM_TYPES: bedroom or kitchen) in every
+    style: up to `views_per_rig` views of each rig (the global
     rig, the room rig with the frame alone, each piece's rig with the piece alone), unlit and shaded.
     `atlas`: the AtlasConfig to unwrap with (default the config's, uncached).
 
@@ -117,10 +119,10 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None) -> dict[str,
     from ..intrinsics.net import geometry_planes
     from ..render import make_rasterizer
     from ..render.texturing import render
-    from .rooms import random_room
+    from .data import ROOM_TYPES
 
     gen = torch.Generator().manual_seed(20_000 + seed)
-    scene = unwrap_scene(random_room(seed), atlas or AtlasConfig(cache=False))
+    scene = unwrap_scene(ROOM_TYPES[room_type][0](seed), atlas or AtlasConfig(cache=False))
     rigs = RigsConfig()
     rast = make_rasterizer(scene, "gl", "cpu")
     try:
@@ -194,16 +196,24 @@ def _u8(x: torch.Tensor) -> np.ndarray:
     return (x.clamp(0, 1) * 255 + 0.5).to(torch.uint8).cpu().numpy()
 
 
-def build_data(out: Path, seed: int, rooms: int, res: int, views_per_rig: int) -> dict[str, np.ndarray]:
+def build_data(out: Path, seed: int, rooms: int, res: int, views_per_rig: int, kitchens: int = 0
+               ) -> dict[str, np.ndarray]:
+    """The views of `rooms` bedrooms (data/room_000 on), then of `kitchens` kitchens (the files after them)."""
     from .train import room_files
 
-    parts = room_files(out, rooms, lambda r: room_views(training_room(seed, r), res, views_per_rig), _log)
+    def make(r: int) -> dict:
+        if r < rooms:
+            return room_views(training_room(seed, r), res, views_per_rig)
+        return room_views(training_room(seed, r - rooms, "kitchen"), res, views_per_rig, room_type="kitchen")
+
+    parts = room_files(out, rooms + kitchens, make, _log)
     return {k: np.concatenate([p[k] for p in parts]) for k in parts[0].files}
 
 
-def training_room(seed: int, r: int) -> int:
-    """The random-room seed of training room r (held-out rooms for the benchmark use seeds beyond these)."""
-    return 50_000 + seed * 1000 + r
+def training_room(seed: int, r: int, room_type: str = "bedroom") -> int:
+    """The random-room seed of training room r of `room_type` (the benchmark's held-out rooms use seeds beyond
+    these; the demo model's words were taught on kitchens 0 on)."""
+    return (50_000 if room_type == "bedroom" else 60_000) + seed * 1000 + r
 
 
 # -- 2. training -----------------------------------------------------------------------------------------------
@@ -436,13 +446,16 @@ def _read_record(path: Path) -> dict:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from ..cli.common import Parser, positive_int
+    from ..cli.common import Parser, nonnegative_int, positive_int
     from .train import common_arguments
 
     ap = Parser(prog="python -m roompainter.training pbr", description=__doc__.splitlines()[0])
     common_arguments(ap, 30.0, "estimator")
     for k in SETTINGS:
         ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
+    ap.add_argument("--kitchens", type=nonnegative_int, default=DEFAULTS["kitchens"],
+                    help="random kitchens to train on besides the --rooms bedrooms (their refrigerators, sinks "
+                         "and ovens are the metal that bedrooms lack)")
     ap.add_argument("--level-only", action="store_true",
                     help="fit the level model alone for the estimator in --model-dir (default OUT/model), on "
                          "OUT's data, and add it there")
@@ -467,15 +480,15 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     if a.res % 8 or a.res < 64 or a.crop % 8:
         raise InputError(f"--res {a.res} and --crop {a.crop}: must be multiples of 8, --res at least 64")
     torch.set_num_threads(a.threads)
-    p = dict(DEFAULTS, **{k: getattr(a, k) for k in SETTINGS}, degrade=a.degrade)
+    p = dict(DEFAULTS, **{k: getattr(a, k) for k in SETTINGS}, kitchens=a.kitchens, degrade=a.degrade)
     out = writable_folder(a.out)
     check_settings(out, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
                    ("data", "pbr_ckpt.pt"))
     t0 = time.time()
     deadline = t0 + 60 * a.minutes
     try:
-        data = build_data(out, a.seed, p["rooms"], p["res"], p["views_per_rig"])
-        _log(f"data: {len(data['mask'])} views from {p['rooms']} rooms")
+        data = build_data(out, a.seed, p["rooms"], p["res"], p["views_per_rig"], p["kitchens"])
+        _log(f"data: {len(data['mask'])} views from {p['rooms']} bedrooms and {p['kitchens']} kitchens")
         if a.level_only:
             return _level_only(a, out, data)
         ema, step, stopped = train(out, data, a.seed, p, deadline)
@@ -490,7 +503,10 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     record = {"command": "python -m roompainter.training pbr " + " ".join(argv if argv is not None
                                                                           else sys.argv[2:]),
               "seed": a.seed, "threads": a.threads, "params": p, "views": int(len(data["mask"])),
-              "rooms": [training_room(a.seed, r) for r in range(p["rooms"])], "steps_done": step,
+              "rooms": [training_room(a.seed, r) for r in range(p["rooms"])],
+              **({"kitchens": [training_room(a.seed, r, "kitchen") for r in range(p["kitchens"])]}
+                 if p["kitchens"] else {}),
+              "steps_done": step,
               "final_loss": final_loss(out / "loss.csv"), "stopped_by_minutes": stopped,
               "minutes_this_session": minutes, "minutes_total": float(prev.get("minutes_total", 0.0)) + minutes,
               "torch": torch.__version__}
