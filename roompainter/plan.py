@@ -150,13 +150,13 @@ def _file_digest(path: str | None) -> str:
 
 def fingerprint(cfg: Config, scene: str | None, room: str | None, future_dir: str | None,
                 edit: dict | None = None, weights: str = "") -> str:
-    """What makes two runs the same: every parameter (but pbr.consensus), the scene's bytes, the room, the
-    painting model's weights (`weights`: diffusion/models.py weights_identity), and for an edit what it
-    repaints and how."""
+    """What makes two runs the same: every parameter (but pbr.consensus and pbr.estimator), the scene's bytes,
+    the room, the painting model's weights (`weights`: diffusion/models.py weights_identity), and for an edit
+    what it repaints and how."""
     conf = cfg.to_dict()
-    # pbr.consensus changes only the PBR pieces, which carry it in their identity (pipeline.pbr_maps): a rerun
-    # that changes it makes those again and keeps the rest, and runs made before it existed keep their fingerprint
-    del conf["pbr"]["consensus"]
+    # pbr.consensus and pbr.estimator change only the PBR pieces, which carry both in their identity (the
+    # estimator's weights: pipeline.pbr_maps): a rerun that changes them makes those again and keeps the rest
+    del conf["pbr"]["consensus"], conf["pbr"]["estimator"]
     key = {"config": conf, "scene": _file_digest(scene), "room": room, "future_dir": future_dir,
            "weights": weights}
     if edit is not None:

@@ -254,6 +254,21 @@ def test_part_consensus_on_a_finished_run_makes_only_its_pbr_maps_again(pbr_run,
     assert (metrics(out)["pbr"]["consensus"], metrics(pbr_run)["pbr"]["consensus"]) == ("part", "none")
 
 
+def test_another_estimator_on_a_finished_run_makes_only_its_pbr_maps_again(pbr_run, tmp_path):
+    """--pbr is not part of the fingerprint (the PBR pieces carry the estimator's weights): a finished run
+    rerun with another estimator is not refused, keeps its stage-2 pieces and colour textures, and makes its
+    PBR pieces again with the new one."""
+    out = tmp_path / "demo-pbr"
+    shutil.copytree(pbr_run, out)
+    stage2 = {p.name: p.read_bytes() for p in (out / "instances").glob("*.npz")}
+    pbr_pieces = {p.name: p.read_bytes() for p in (out / "pbr").glob("*.npz")}
+    paint(out, *VIEWS, "--pbr", "demo")
+    assert stage2 and {p.name: p.read_bytes() for p in (out / "instances").glob("*.npz")} == stage2
+    assert pbr_pieces and all((out / "pbr" / n).read_bytes() != b for n, b in pbr_pieces.items())
+    assert all(np.array_equal(a, b) for a, b in zip(textures(out).values(), textures(pbr_run).values()))
+    assert metrics(out)["pbr"]["estimator"] == "demo" and metrics(out)["fingerprint"] == metrics(pbr_run)["fingerprint"]
+
+
 def test_estimator_names_and_missing_weights_are_one_line_errors(tmp_path, monkeypatch):
     from roompainter.errors import ModelError
     from roompainter.intrinsics.estimators import resolve_estimator
