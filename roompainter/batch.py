@@ -463,7 +463,7 @@ class _Worker:
             self.conn.send((job, str(out), base, device, planned))
             if self.conn.poll(max(limit - (time.perf_counter() - t0), 0.0)):
                 return self.conn.recv()
-        except (EOFError, OSError, BrokenPipeError) as e:      # the worker died (out of memory, a crash)
+        except (EOFError, OSError) as e:      # the worker died (out of memory, a crash)
             self.proc.join(5.0)
             code = self.proc.exitcode
             self._kill()
