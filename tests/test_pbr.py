@@ -431,6 +431,28 @@ def test_the_level_model_trusts_the_colours_by_their_spread():
     assert abs(float(left) - 0.3) < 0.05
 
 
+def test_choosing_the_smoothing_scores_each_candidate_as_correct_does():
+    """`choose` smooths once per sigma and tries each tau on that: every candidate's error is the one the level
+    model of that sigma and tau gives through `correct`, bit for bit, and the least of them is chosen."""
+    from roompainter.intrinsics import level as lv
+
+    torch.manual_seed(0)
+    net, spread = lv.LevelNet(8), lv.LevelNet(8)
+    x = torch.rand(3, 32, 32, 3)
+    truth = torch.rand(3, 32, 32, 3)
+    mask = torch.rand(3, 32, 32) > 0.3
+    for sp in (spread, None):
+        sigma, tau, errs = lv.choose(net, x, truth, mask, sp)
+        for s in lv.SIGMAS:
+            for t in (lv.TAUS if sp is not None else (None,)):
+                key = f"{s:.6f}" if sp is None else f"{s:.6f}/{'none' if t is None else f'{t:.2f}'}"
+                y = lv.LevelModel(net, s, sp, t).correct(x, mask)
+                assert errs[key] == float((y - truth).abs()[mask].mean()), key
+        assert len(errs) == len(lv.SIGMAS) * (len(lv.TAUS) if sp is not None else 1)
+        best = f"{sigma:.6f}" if sp is None else f"{sigma:.6f}/{'none' if tau is None else f'{tau:.2f}'}"
+        assert errs[best] == min(errs.values())
+
+
 def test_the_painting_degradation_blurs_the_pattern_and_leaves_the_background():
     """`--degrade painting`: a patterned part comes out blurred (the demo model paints no procedural pattern),
     about its colour, and the same for the same generator; the background stays black bit for bit."""
@@ -472,13 +494,38 @@ def test_the_pbr_training_data_takes_kitchens_after_the_bedrooms(tmp_path):
     assert metal_share(kitchen) > 2 * metal_share(bedroom) and metal_share(kitchen) > 0.05
 
 
+def test_the_pbr_training_views_need_one_ring_of_padding(monkeypatch):
+    """The training views read the true atlases only through bilinear lookups at points on the charts: padded one
+    ring deep (PAD_REACH), they are what the whole padding gives, bit for bit; the texels beyond are left."""
+    from roompainter.config import AtlasConfig
+    from roompainter.render.texturing import TextureSet
+    from roompainter.texture.padding import pad_textures
+    from roompainter.training import pbr as tp
+
+    atlas = AtlasConfig(cache=False, texels_per_metre=64)
+    ring = tp.room_views(tp.training_room(0, 0), 64, 1, atlas)
+    monkeypatch.setattr(tp, "PAD_REACH", None)
+    whole = tp.room_views(tp.training_room(0, 0), 64, 1, atlas)
+    assert tp.PAD_REACH is None and ring.keys() == whole.keys()
+    for k in ring:
+        assert np.array_equal(ring[k], whole[k]), k
+    valid = torch.zeros(16, 16, dtype=torch.bool)
+    valid[4:8, 4:8] = True
+    tex = TextureSet([16], torch.rand(256, 2))
+    one, full = (pad_textures(tex, valid.view(-1), valid.view(-1), 0, reach=r).view(0) for r in (1, None))
+    near = torch.zeros(16, 16, dtype=torch.bool)
+    near[3:9, 3:9] = True
+    assert torch.equal(one[near], full[near]) and torch.equal(one[~near], tex.view(0)[~near])
+    assert not torch.equal(full[~near], tex.view(0)[~near])
+
+
 def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_path):
     from roompainter.intrinsics.estimators import load_estimator, resolve_estimator
 
     out = tmp_path / "train"
-    args = [sys.executable, "-m", "roompainter.training", "pbr", "--out", str(out), "--rooms", "1", "--res", "64",
-            "--views-per-rig", "1", "--steps", "3", "--batch", "2", "--crop", "32", "--degrade", "painting",
-            "--ckpt-every", "2", "--level-steps", "4"]
+    args = [sys.executable, "-m", "roompainter.training", "pbr", "--out", str(out), "--rooms", "1", "--kitchens", "0",
+            "--res", "64", "--views-per-rig", "1", "--steps", "3", "--batch", "2", "--crop", "32",
+            "--degrade", "painting", "--ckpt-every", "2", "--level-steps", "4"]
     r = subprocess.run(args, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr[-2000:]
     rec = json.loads((out / "model" / "training.json").read_text())

@@ -22,13 +22,15 @@ from .net import geometry_planes
 CHANNELS = 5            # albedo RGB (sRGB), roughness, metallic; all in [0, 1]
 
 
-def surface_set(texel_maps: list[TexelMap], sizes: list[int], valid: torch.Tensor, device) -> TextureSet:
+def surface_set(texel_maps: list[TexelMap], sizes: list[int], valid: torch.Tensor, device,
+                reach: int | None = None) -> TextureSet:
     """The atlases' geometry as a 6-channel TextureSet: each texel's world position (metres) and normal, for
     rendering the views' geometry (estimate_views). Seam-padded from the `valid` (sum T^2,) texels, so that
-    bilinear taps at a chart's border read the chart's own geometry, as the estimator's training views did."""
+    bilinear taps at a chart's border read the chart's own geometry, as the estimator's training views did
+    (`reach`: pad_textures')."""
     geo = TextureSet(sizes, torch.cat([torch.cat([m.position.reshape(-1, 3), m.normal.reshape(-1, 3)], 1)
                                        for m in texel_maps]).float().to(device))
-    return pad_textures(geo, valid.to(device), valid.to(device), radius=0)
+    return pad_textures(geo, valid.to(device), valid.to(device), radius=0, reach=reach)
 
 
 def estimate_views(views: RigViews, textures: TextureSet, estimator, surface: TextureSet | None = None,

@@ -120,17 +120,29 @@ class LevelModel:
         set by the colours (background unchanged): times the gain exp(g), g the residual averaged over the
         foreground around each pixel (a Gaussian of sigma x the view's width; weighted and shrunk where there is
         a spread net, as the module says). `terms`: `terms(albedo, mask)` where the caller has it already."""
-        res, w = self.terms(albedo, mask) if terms is None else terms
+        return self.apply(albedo, mask, self.smooth(self.terms(albedo, mask) if terms is None else terms, mask,
+                                                    albedo.shape[2]))
+
+    def smooth(self, terms: tuple[torch.Tensor, torch.Tensor | None], mask: torch.Tensor, width: int
+               ) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """`terms` of (N, H, W) views `width` px wide -> the residual smoothed at sigma (N, H, W; weighted where
+        there is a spread net) and b_eff^2 (N, H, W), None without a spread net. Neither depends on tau, so
+        `choose` smooths once per sigma and tries every tau on it."""
+        res, w = terms
         m = mask.to(res)
-        px = self.sigma * albedo.shape[2]
+        px = self.sigma * width
         if w is None:
-            g = _blur(res, px) / _blur(m, px).clamp_min(1e-3) * m
-        else:
-            bw = _blur(w, px).clamp_min(1e-6)
-            g = _blur(w * res, px) / bw
-            if self.tau is not None:
-                g = g * self.tau ** 2 / (self.tau ** 2 + _blur(m, px).clamp_min(1e-6) / bw)
-            g = g * m
+            return _blur(res, px) / _blur(m, px).clamp_min(1e-3), None
+        bw = _blur(w, px).clamp_min(1e-6)
+        return _blur(w * res, px) / bw, _blur(m, px).clamp_min(1e-6) / bw
+
+    def apply(self, albedo: torch.Tensor, mask: torch.Tensor, smoothed: tuple[torch.Tensor, torch.Tensor | None]
+              ) -> torch.Tensor:
+        """`correct`'s gain from `smooth`'s output, shrunk by this model's tau, applied to the estimate."""
+        g, b2 = smoothed
+        if b2 is not None and self.tau is not None:
+            g = g * self.tau ** 2 / (self.tau ** 2 + b2)
+        g = g * mask.to(g)
         out = linear_to_srgb(srgb_to_linear(albedo.float().clamp(0, 1)) * torch.exp(g)[..., None])
         return torch.where(mask[..., None], out, albedo)
 
@@ -196,9 +208,10 @@ def choose(net: LevelNet, estimates: torch.Tensor, truths: torch.Tensor, masks: 
     terms = [probe.terms(estimates[c], masks[c]) for c in chunks]           # the same for every candidate
     errs, best = {}, None
     for s in SIGMAS:
+        smoothed = [LevelModel(net, s, spread).smooth(t, masks[c], estimates.shape[2]) for c, t in zip(chunks, terms)]
         for tau in taus:
             lev = LevelModel(net, s, spread, tau)
-            out = torch.cat([lev.correct(estimates[c], masks[c], t) for c, t in zip(chunks, terms)])
+            out = torch.cat([lev.apply(estimates[c], masks[c], g) for c, g in zip(chunks, smoothed)])
             key = f"{s:.6f}" if spread is None else f"{s:.6f}/{'none' if tau is None else f'{tau:.2f}'}"
             errs[key] = float((out - truths.float()).abs()[masks].mean())
             if best is None or errs[key] < errs[best[2]]:

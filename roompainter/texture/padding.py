@@ -61,7 +61,7 @@ def dilate(color: torch.Tensor, alpha: torch.Tensor, rings: int) -> tuple[torch.
 
 
 def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tensor, radius: int | None,
-                 instances: set[int] | None = None) -> TextureSet:
+                 instances: set[int] | None = None, reach: int | None = None) -> TextureSet:
     """Seam-pad every atlas.
 
     Texels outside charts (not `valid`) are all filled; valid texels that are not `painted` are filled only
@@ -71,6 +71,9 @@ def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tenso
     Args:
         textures: the textures; valid, painted: (sum T^2,) bool.
         instances: pad only these atlases (default all); the others are copied as they are.
+        reach: fill only the texels within `reach` rings of painted ones (dilation alone, no push-pull) and leave
+            the rest as they are: what bilinear lookups at points on the charts read, at about half the cost,
+            for data that is only ever rendered (training/pbr.py). None: fill as above.
     Returns:
         a new TextureSet; painted texels unchanged.
     """
@@ -84,7 +87,10 @@ def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tenso
         if not p.any():
             continue
         v = valid[sl].view(s, s)
-        filled = push_pull(*dilate(textures.view(k), p.float(), DILATE_RINGS))
+        if reach is None:
+            filled = push_pull(*dilate(textures.view(k), p.float(), DILATE_RINGS))
+        else:
+            filled = dilate(textures.view(k), p.float(), reach)[0]
         if radius is None:
             near = torch.ones_like(p)
         else:

@@ -67,13 +67,14 @@ def paint_instance(scene: Scene, k: int, m: TexelMap, style: str, params: dict) 
     return out
 
 
-def paint_scene(scene: Scene, maps: list[TexelMap], sizes: list[int], style: str, params: dict) -> TextureSet:
+def paint_scene(scene: Scene, maps: list[TexelMap], sizes: list[int], style: str, params: dict,
+                reach: int | None = None) -> TextureSet:
     """Every instance's procedural texture in `style`, seam-padded so bilinear lookups at chart borders stay
-    on the material."""
+    on the material (`reach`: pad_textures')."""
     parts = [paint_instance(scene, k, maps[k], style, params) for k in range(len(scene))]
     tex = TextureSet(sizes, torch.cat(parts))
     valid = torch.cat([m.valid.reshape(-1) for m in maps])
-    return pad_textures(tex, valid, valid, radius=0)
+    return pad_textures(tex, valid, valid, radius=0, reach=reach)
 
 
 def _to_u8(x: torch.Tensor) -> np.ndarray:

@@ -1,6 +1,6 @@
 """Train the demo PBR estimator on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
-    python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--kitchens 0] [--steps 4000]
+    python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--kitchens 3] [--steps 4000]
                                        [--minutes 30] [--degrade mild|painting]
 
 Stages, each resumable from the output folder:
@@ -46,10 +46,14 @@ from ..files import atomic_write
 from ..intrinsics.level import linear_to_srgb, srgb_to_linear
 from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
 
-DEFAULTS = dict(rooms=10, kitchens=0, res=256, views_per_rig=3, steps=4000, batch=8, crop=112, lr=2e-3, warmup=100,
+DEFAULTS = dict(rooms=10, kitchens=3, res=256, views_per_rig=3, steps=4000, batch=8, crop=112, lr=2e-3, warmup=100,
                 ema=0.998, ckpt_every=100, level_steps=3000)
 # the level model's stage: which views it is fitted on and which choose its smoothing (its steps: --level-steps)
-LEVEL = dict(fit_every=2, choose_every=6, choose_from=1)
+LEVEL = dict(fit_every=4, choose_every=12, choose_from=1)
+# The training views read the true atlases only through bilinear lookups at points on the charts, so their
+# padding fills one ring of texels (pad_textures `reach`): the data come out bit for bit as with the whole
+# padding (checked on the default command's 13 rooms), at about half of a room's data time.
+PAD_REACH = 1
 FIXED = ("seed", "rooms", "kitchens", "res", "views_per_rig", "batch", "crop", "degrade")
 # given on the command line
 SETTINGS = ("rooms", "res", "views_per_rig", "steps", "batch", "crop", "ckpt_every", "level_steps")
@@ -138,12 +142,12 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None, room_type: s
             cams = [rig.cameras[j] for j in pick]
             views.append((cams, rast.gbuffers(cams, None if k is None else [k])))
         valid = torch.cat([m.valid.reshape(-1) for m in maps])
-        geo = surface_set(maps, sizes, valid, "cpu")        # seam-padded: true_surfaces takes it as it is
+        geo = surface_set(maps, sizes, valid, "cpu", PAD_REACH)    # padded: true_surfaces takes it as it is
         params = room_params(seed)
         keys = ("albedo", "shaded", "roughness", "metallic", "geometry", "mask", "style")
         out: dict[str, list] = {k: [] for k in keys}
         for si, style in enumerate(STYLES):
-            full = true_surfaces(scene, maps, sizes, valid, style, params, geo)
+            full = true_surfaces(scene, maps, sizes, valid, style, params, geo, PAD_REACH)
             for cams, gb in views:
                 img = render(full, gb, background=(0.0,) * full.channels)
                 mask = gb.mask
@@ -164,11 +168,12 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None, room_type: s
     return {k: np.concatenate(v) for k, v in out.items()}
 
 
-def true_surfaces(scene, maps, sizes: list[int], valid: torch.Tensor, style: str, params: dict, geo):
+def true_surfaces(scene, maps, sizes: list[int], valid: torch.Tensor, style: str, params: dict, geo,
+                  reach: int | None = None):
     """The procedural truth of every instance's texels in `style` as one seam-padded 11-channel TextureSet:
     albedo RGB (sRGB), roughness, metallic, then the `geo` surface set's position (metres) and normal
     (intrinsics/bake.py surface_set, seam-padded from the same `valid`). maps: the texel maps; valid: (sum T^2,)
-    bool; params: room_params."""
+    bool; params: room_params; reach: the padding's (pad_textures; None pads every texel)."""
     from ..render.texturing import TextureSet
     from ..texture.padding import pad_textures
     from .data import paint_scene
@@ -177,8 +182,8 @@ def true_surfaces(scene, maps, sizes: list[int], valid: torch.Tensor, style: str
     # treats channels apart, so the albedo (paint_scene) and geo, padded already, would come out the same. The
     # padding is most of a training room's data time.
     rm = TextureSet(sizes, torch.cat([_surface_texels(scene, k, maps[k], style) for k in range(len(scene))]))
-    rm = pad_textures(rm, valid, valid, radius=0)
-    tex = paint_scene(scene, maps, sizes, style, params)
+    rm = pad_textures(rm, valid, valid, radius=0, reach=reach)
+    tex = paint_scene(scene, maps, sizes, style, params, reach)
     return TextureSet(sizes, torch.cat([tex.data, rm.data, geo.data], 1))
 
 
