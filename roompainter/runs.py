@@ -77,13 +77,14 @@ def _file(root: str | Path, rel: str, contained: bool = False) -> Path | None:
     return inside(Path(root), rel) if contained else Path(root) / rel
 
 
-def _json_dict(root: str | Path, rel: str, contained: bool = False) -> dict | None:
+def _json_dict(root: str | Path, rel: str, contained: bool = False, kind: type = dict):
+    """root/rel's JSON when it is a `kind` (dict or list), else None (missing, damaged or of another shape)."""
     path = _file(root, rel, contained)
     try:
         d = json.loads(path.read_text()) if path is not None else None
     except (OSError, UnicodeDecodeError, ValueError):
         return None
-    return d if isinstance(d, dict) else None
+    return d if isinstance(d, kind) else None
 
 
 def read_meta(root: str | Path, contained: bool = False) -> dict | None:
@@ -107,12 +108,7 @@ def read_config(root: str | Path, contained: bool = False) -> Config:
 
 def read_cameras(root: str | Path, contained: bool = False) -> list:
     """previews/cameras.json (export.camera_dict per preview), or [] when missing or damaged."""
-    path = _file(root, CAMERAS, contained)
-    try:
-        d = json.loads(path.read_text()) if path is not None else []
-    except (OSError, UnicodeDecodeError, ValueError):
-        return []
-    return [c for c in d if isinstance(c, dict)] if isinstance(d, list) else []
+    return [c for c in _json_dict(root, CAMERAS, contained, list) or [] if isinstance(c, dict)]
 
 
 def is_run_folder(path: str | Path) -> bool:

@@ -194,10 +194,11 @@ def test_the_training_command_is_seeded_resumable_and_loadable(tmp_path):
     assert m.real_weights is False and m.native_res == 64 and m.controlnet is not None
     assert m.prediction_type == "v_prediction" and rec["params"]["prediction"] == "v_prediction"
     assert m.extra["config"] == RECOMMENDED_CONFIG                # the model's profile, written by the command
-    # A checkpoint is never resumed with the other target.
+    # A training folder is never resumed with other fixed settings (a folder of the removed --prediction epsilon
+    # or --room-share is refused the same way).
     r = subprocess.run([sys.executable, "-m", "roompainter.training", "--out", str(tmp_path / "a"), *args,
-                        "--steps", "3", "--prediction", "epsilon"], capture_output=True, text=True, timeout=900)
-    assert r.returncode != 0 and "--prediction v_prediction, not epsilon" in r.stderr and "Traceback" not in r.stderr
+                        "--steps", "3", "--batch", "3"], capture_output=True, text=True, timeout=900)
+    assert r.returncode != 0 and "--batch 2, not 3" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_the_trained_decoder_adds_detail_and_keeps_the_block_colour_encoder(tmp_path):

@@ -10,7 +10,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-import torch.nn.functional as F
 from PIL import Image
 
 from test_pipeline import metrics, paint, textures
@@ -453,31 +452,6 @@ def test_choosing_the_smoothing_scores_each_candidate_as_correct_does():
         assert errs[best] == min(errs.values())
 
 
-def test_the_painting_degradation_blurs_the_pattern_and_leaves_the_background():
-    """`--degrade painting`: a patterned part comes out blurred (the demo model paints no procedural pattern),
-    about its colour, and the same for the same generator; the background stays black bit for bit."""
-    from roompainter.training.pbr import DEGRADE
-
-    yy, xx = torch.meshgrid(torch.arange(96), torch.arange(96), indexing="ij")
-    mask = ((yy > 16) & (yy < 80) & (xx > 16) & (xx < 80)).float()[None, None].expand(4, 1, 96, 96)
-    check = (((yy // 3) + (xx // 3)) % 2).float()
-    colour = torch.tensor([0.6, 0.3, 0.2])[:, None, None]
-    x = (colour * (0.7 + 0.3 * check))[None].expand(4, 3, 96, 96) * mask
-    y = DEGRADE["painting"](x, torch.Generator().manual_seed(3), mask)
-    assert torch.equal(y, DEGRADE["painting"](x, torch.Generator().manual_seed(3), mask))
-    assert torch.equal(y[mask.expand_as(y) == 0], x[mask.expand_as(x) == 0])
-    assert float(y.min()) >= 0 and float(y.max()) <= 1
-    inner = mask[:, :, 20:76, 20:76] > 0
-
-    def pattern(z):       # high-frequency energy inside the part
-        lap = z[:, :, 20:76, 20:76] - F.avg_pool2d(z, 3, 1, 1)[:, :, 20:76, 20:76]
-        return float(lap.abs()[inner.expand_as(lap)].mean())
-
-    assert pattern(y) < 0.5 * pattern(x)
-    fg = mask.expand_as(x) > 0
-    assert abs(float(y[fg].mean()) - float(x[fg].mean())) < 0.1
-
-
 def test_the_pbr_training_data_takes_kitchens_after_the_bedrooms(tmp_path):
     """--kitchens adds random kitchens' views after the bedrooms' (their own seeds): the metal a bedroom has in
     its lamps alone is a kitchen's refrigerator, sink and oven too."""
@@ -525,7 +499,7 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     out = tmp_path / "train"
     args = [sys.executable, "-m", "roompainter.training", "pbr", "--out", str(out), "--rooms", "1", "--kitchens", "0",
             "--res", "64", "--views-per-rig", "1", "--steps", "3", "--batch", "2", "--crop", "32",
-            "--degrade", "painting", "--ckpt-every", "2", "--level-steps", "4"]
+            "--ckpt-every", "2", "--level-steps", "4"]
     r = subprocess.run(args, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr[-2000:]
     rec = json.loads((out / "model" / "training.json").read_text())
@@ -553,10 +527,9 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     r = subprocess.run(args + ["--level-only", "--model-dir", str(tmp_path / "none")], capture_output=True,
                        text=True, timeout=600)
     assert r.returncode != 0 and "no estimator in" in r.stderr and "Traceback" not in r.stderr
-    other = [a for a in args[:-2] if a not in ("--degrade", "painting")] + ["--crop", "40"]
+    other = args[:-2] + ["--crop", "40"]
     r = subprocess.run(other, capture_output=True, text=True, timeout=600)
     assert r.returncode != 0 and "--crop 32, not 40" in r.stderr and "Traceback" not in r.stderr
-    assert "--degrade painting, not mild" in r.stderr
     est = load_estimator(resolve_estimator(str(out / "model"), "tiny").name)
     y = est(torch.rand(2, 64, 64, 3), torch.rand(2, 64, 64, 5))
     assert y.shape == (2, 64, 64, 5) and float(y.min()) >= 0 and float(y.max()) <= 1

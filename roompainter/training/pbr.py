@@ -1,7 +1,7 @@
 """Train the demo PBR estimator on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
     python -m roompainter.training pbr --out runs/pbr-train --seed 0 [--rooms 10] [--kitchens 3] [--steps 4000]
-                                       [--minutes 30] [--degrade mild|painting]
+                                       [--minutes 30]
 
 Stages, each resumable from the output folder:
   1. data/room_XXX.npz: views of random bedrooms, then of `--kitchens` random kitchens (rooms.py), in each style,
@@ -10,9 +10,8 @@ Stages, each resumable from the output folder:
      and an ambient term, Lambert plus a GGX specular lobe with the material's roughness, metals tinted by their
      albedo), with the per-pixel albedo, roughness and metallic of STYLE_SURFACES, and the views' geometry planes
      (normal and height: intrinsics/net.py `geometry_planes`);
-  2. the network (intrinsics/net.py) on random crops: half of each batch shaded, half unlit and degraded
-     (`--degrade`: mild, the slight blur, noise and colour drift of a decoded painting; or painting, the lost
-     patterns, blotches and colour drift of the demo model's), each with its `lit` plane (1 shaded, 0 unlit) and its
+  2. the network (intrinsics/net.py) on random crops: half of each batch shaded, half unlit and degraded (the
+     slight blur, noise and colour drift of a decoded painting), each with its `lit` plane (1 shaded, 0 unlit) and its
      geometry planes (mirrored with the crop where it is flipped); L1 on albedo
      and roughness, binary cross-entropy on metallic, foreground pixels only. Adam with a cosine schedule and
      an EMA of the weights (what is saved);
@@ -46,8 +45,10 @@ from ..files import atomic_write
 from ..intrinsics.level import linear_to_srgb, srgb_to_linear
 from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
 
+# degrade: what the unlit views are made to look like, now always "mild" (CHANGELOG 0.4: "painting" was removed);
+# a fixed setting, so a folder trained with "painting" is refused
 DEFAULTS = dict(rooms=10, kitchens=3, res=256, views_per_rig=3, steps=4000, batch=8, crop=112, lr=2e-3, warmup=100,
-                ema=0.998, ckpt_every=100, level_steps=3000)
+                ema=0.998, ckpt_every=100, level_steps=3000, degrade="mild")
 # the level model's stage: which views it is fitted on and which choose its smoothing (its steps: --level-steps)
 LEVEL = dict(fit_every=4, choose_every=12, choose_from=1)
 # The training views read the true atlases only through bilinear lookups at points on the charts, so their
@@ -222,9 +223,9 @@ def training_room(seed: int, r: int, room_type: str = "bedroom") -> int:
 
 
 # -- 2. training -----------------------------------------------------------------------------------------------
-def _degrade(x: torch.Tensor, gen: torch.Generator, mask: torch.Tensor | None = None) -> torch.Tensor:
+def _degrade(x: torch.Tensor, gen: torch.Generator) -> torch.Tensor:
     """(B, 3, H, W) unlit views made to look like decoded paintings: a slight blur, per-image colour gain and
-    offset, and noise, over the whole view (`mask` unused: `--degrade mild`, the shipped weights')."""
+    offset, and noise, over the whole view."""
     b = x.shape[0]
     s = torch.rand(b, 1, 1, 1, generator=gen)
     blur = F.avg_pool2d(F.pad(x, (1, 1, 1, 1), mode="replicate"), 3, stride=1)
@@ -235,45 +236,7 @@ def _degrade(x: torch.Tensor, gen: torch.Generator, mask: torch.Tensor | None = 
     return (x * gain + off + noise).clamp(0, 1)
 
 
-def _degrade_painting(x: torch.Tensor, gen: torch.Generator, mask: torch.Tensor) -> torch.Tensor:
-    """(B, 3, H, W) unlit views made to look like the demo model's paintings (`--degrade painting`); mask
-    (B, 1, H, W) their foreground, which alone is changed (a painting's silhouette is the rasterizer's).
-
-    The demo model keeps a part's colour but not its procedural pattern: panel grooves, dots and planks come out
-    as blur and streaks, with darker blotches a few tens of pixels across, and the colours drift in level and
-    saturation. So: a Gaussian blur of 0.5 to 3 px within the foreground, a smooth random gain field (up to
-    +-20%, about 16 px cells), saturation x 0.7 to 1.4, per-channel gain +-12% and offset +-3%, and noise.
-    """
-    b, _, h, w = x.shape
-    sigma = 0.5 + 2.5 * torch.rand(b, generator=gen)
-    t = torch.arange(-7, 8, dtype=x.dtype)
-    k = torch.exp(-0.5 * (t[None] / sigma[:, None]) ** 2)
-    k = k / k.sum(1, keepdim=True)                                            # (B, 15): one kernel per image
-
-    def blur(z: torch.Tensor) -> torch.Tensor:
-        c = z.shape[1]
-        kk = k.repeat_interleave(c, 0)
-        z = F.pad(z.reshape(1, b * c, h, w), (7, 7, 7, 7))
-        z = F.conv2d(F.conv2d(z, kk[:, None, None, :], groups=b * c), kk[:, None, :, None], groups=b * c)
-        return z.reshape(b, c, h, w)
-
-    y = blur(x * mask) / blur(mask).clamp_min(1e-3)            # the background's black does not bleed in
-    amp = 0.2 * torch.rand(b, 1, 1, 1, generator=gen)
-    cells = torch.randn(b, 1, h // 16 + 2, w // 16 + 2, generator=gen)
-    field = F.interpolate(cells, size=(h, w), mode="bicubic", align_corners=False)
-    y = y * (1 + amp * field.clamp(-2, 2) / 2)
-    grey = y.mean(1, keepdim=True)
-    y = grey + (y - grey) * (0.7 + 0.7 * torch.rand(b, 1, 1, 1, generator=gen))
-    gain = 1 + 0.12 * (torch.rand(b, 3, 1, 1, generator=gen) * 2 - 1)
-    off = 0.03 * (torch.rand(b, 3, 1, 1, generator=gen) * 2 - 1)
-    noise = 0.015 * torch.rand(b, 1, 1, 1, generator=gen) * torch.randn(y.shape, generator=gen)
-    return torch.where(mask > 0, (y * gain + off + noise).clamp(0, 1), x)
-
-
-DEGRADE = {"mild": _degrade, "painting": _degrade_painting}
-
-
-def _batch(data: dict, idx: torch.Tensor, crop: int, gen: torch.Generator, degrade: str = "mild"):
+def _batch(data: dict, idx: torch.Tensor, crop: int, gen: torch.Generator):
     n, h, w = data["mask"].shape
     c = min(crop, h, w)
     oy = torch.randint(0, h - c + 1, (len(idx),), generator=gen)
@@ -291,7 +254,7 @@ def _batch(data: dict, idx: torch.Tensor, crop: int, gen: torch.Generator, degra
     mask = cut("mask")[:, None].float()
     geo = cut("geometry").permute(0, 3, 1, 2).float() / 255
     lit = torch.arange(len(idx)) % 2 == 0
-    x = torch.where(lit[:, None, None, None], shaded, DEGRADE[degrade](alb, gen, mask))
+    x = torch.where(lit[:, None, None, None], shaded, _degrade(alb, gen))
     flip = torch.rand(len(idx), generator=gen) < 0.5
     f = flip[:, None, None, None]
     # A mirrored view mirrors its camera's right axis: the normal's right component changes sign (on the
@@ -329,7 +292,7 @@ def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
 
     def one(step):
         idx = usable[torch.randint(len(usable), (p["batch"],), generator=gen)]
-        x, alb, rough, metal, mask, lit, geo = _batch(data, idx, p["crop"], gen, p["degrade"])
+        x, alb, rough, metal, mask, lit, geo = _batch(data, idx, p["crop"], gen)
         loss = loss_of(net.raw(x, lit, geo), x, alb, rough, metal, mask)
         lr = p["lr"] * min(1.0, (step + 1) / p["warmup"]) * (0.5 + 0.5 * math.cos(math.pi * step / p["steps"]))
         for g in opt.param_groups:
@@ -451,11 +414,10 @@ def _read_record(path: Path) -> dict:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from ..cli.common import Parser, nonnegative_int, positive_int
-    from .train import common_arguments
+    from ..cli.common import nonnegative_int, positive_int
+    from .train import command_parser
 
-    ap = Parser(prog="python -m roompainter.training pbr", description=__doc__.splitlines()[0])
-    common_arguments(ap, 30.0, "estimator")
+    ap = command_parser("pbr", __doc__, 30.0, "estimator")
     for k in SETTINGS:
         ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
     ap.add_argument("--kitchens", type=nonnegative_int, default=DEFAULTS["kitchens"],
@@ -464,17 +426,13 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--level-only", action="store_true",
                     help="fit the level model alone for the estimator in --model-dir (default OUT/model), on "
                          "OUT's data, and add it there")
-    ap.add_argument("--degrade", choices=tuple(DEGRADE), default="mild",
-                    help="what the unlit views are made to look like: decoded paintings (mild: a slight blur and "
-                         "colour drift, the shipped weights') or the demo model's paintings (painting)")
     return ap
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cli.common import run_cli
+    from .train import run_command
 
-    a = build_parser().parse_args(argv)
-    return run_cli(lambda: _train(a, argv))
+    return run_command(build_parser(), _train, argv)
 
 
 def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
@@ -485,7 +443,7 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     if a.res % 8 or a.res < 64 or a.crop % 8:
         raise InputError(f"--res {a.res} and --crop {a.crop}: must be multiples of 8, --res at least 64")
     torch.set_num_threads(a.threads)
-    p = dict(DEFAULTS, **{k: getattr(a, k) for k in SETTINGS}, kitchens=a.kitchens, degrade=a.degrade)
+    p = dict(DEFAULTS, **{k: getattr(a, k) for k in SETTINGS}, kitchens=a.kitchens)
     out = writable_folder(a.out)
     check_settings(out, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
                    ("data", "pbr_ckpt.pt"))

@@ -1,7 +1,7 @@
 """Train the demo model on procedural rooms: seeded, resumable, with a progress bar and a loss log.
 
     python -m roompainter.training --out runs/demo-train --seed 0 [--rooms 24] [--decoder-steps 3000]
-                                   [--steps 2500] [--room-share 0.5] [--minutes 90]
+                                   [--steps 2500] [--minutes 90]
 
 Stages, each resumable from the output folder (a rerun continues where the last one stopped):
   1. data/room_XXX.npz: the training views of each random room (data.py);
@@ -13,10 +13,9 @@ Stages, each resumable from the output folder (a rerun continues where the last 
      1, so the sampler sees what the networks were trained on; their spread is recorded);
   3. UNet + ControlNet + both text encoders together on SDXL's noise schedule, 10% of the captions dropped to
      the zero embedding the sampler uses for an empty negative prompt, an EMA of the weights (the EMA is what
-     is saved). The target is v = sqrt(abar) eps - sqrt(1 - abar) x0 by default (`--prediction epsilon` for
-     SDXL's own target): an epsilon model this small never learned x0 at the noisiest steps, where the
-     room's colours are decided (its x0 error there was above that of predicting the data mean; RESULTS.md).
-     --room-share of every batch comes from the whole-room and room-frame views (0: uniform over all views);
+     is saved), batches drawn uniformly over all views. The target is v = sqrt(abar) eps - sqrt(1 - abar) x0,
+     not SDXL's epsilon: an epsilon model this small never learned x0 at the noisiest steps, where the room's
+     colours are decided (its x0 error there was above that of predicting the data mean; RESULTS.md);
   4. model/: the components in diffusers' folder layout (safetensors) with roompainter.json, loadable by
      `load_models(folder)`; loss.csv (and decoder_loss.csv) hold the loss logs and training.json the record.
 
@@ -43,10 +42,11 @@ from ..diffusion.ddpm import alphas_cumprod
 from ..files import atomic_npz, atomic_write
 from .materials import STYLES
 
+# prediction and room_share are fixed now (CHANGELOG 0.4: --prediction and --room-share, tried and not shipped,
+# were removed); they stay fixed settings, so a folder trained with other values is refused
 DEFAULTS = dict(rooms=24, res=256, vae_batch=8, vae_crop=128, decoder_steps=3000,
                 decoder_lr=5e-4, detail_weight=2.0, steps=2500, batch=16, room_share=0.0,
                 lr=5e-4, warmup=200, ema=0.999, cfg_drop=0.1, ckpt_every=200, prediction="v_prediction")
-PREDICTIONS = ("v_prediction", "epsilon")
 # The trained model's profile: the config values it recommends for itself, written to its roompainter.json
 # ("config"); a run takes them where the user gave nothing (Config.apply_profile). All were tuned on this model
 # at 256 px and are measured against the paper's values in benchmarks/RESULTS.md ("demo"):
@@ -80,16 +80,27 @@ def ema_step(ema: torch.nn.Module, net: torch.nn.Module, step: int, decay: float
         pe.mul_(d).add_(pm.detach(), alpha=1 - d)
 
 
-def common_arguments(ap: argparse.ArgumentParser, minutes: float, what: str) -> None:
-    """The options every training command has: --out, --seed, --minutes, --threads and --model-dir."""
-    from ..cli.common import positive_float, positive_int
+def command_parser(name: str, doc: str, minutes: float, what: str) -> argparse.ArgumentParser:
+    """The parser of training command `name` ("" for the demo model's, "pbr", "words"; `doc` its module
+    docstring) with the options every one has: --out, --seed, --minutes, --threads and --model-dir."""
+    from ..cli.common import Parser, positive_float, positive_int
 
+    ap = Parser(prog=f"python -m roompainter.training {name}".strip(), description=doc.splitlines()[0])
     ap.add_argument("--out", required=True, help="training folder (resumable)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--minutes", type=positive_float, default=minutes, help="safety stop for the whole run")
     ap.add_argument("--threads", type=positive_int, default=2,
                     help="torch CPU threads (recorded; rounding depends on it)")
     ap.add_argument("--model-dir", default=None, help=f"where the {what} goes (default OUT/model)")
+    return ap
+
+
+def run_command(ap: argparse.ArgumentParser, train, argv: list[str] | None) -> int:
+    """A training command: `train(args, argv)` on `argv` parsed by `ap`, with the CLIs' one-line errors."""
+    from ..cli.common import run_cli
+
+    a = ap.parse_args(argv)
+    return run_cli(lambda: train(a, argv))
 
 
 def _log(msg: str) -> None:
@@ -103,17 +114,15 @@ def _torch_save(obj, path: Path) -> None:
 
 
 def fit_steps(name: str, ck: Path, logf: Path, steps: int, state: dict, gen: torch.Generator, step_fn,
-              every: int, deadline: float, extra: dict | None = None, check=None) -> tuple[int, bool]:
-    """The loop every training stage shares, resumable: load checkpoint `ck` where there is one (`check(it)`
-    first, then each of `state`'s modules and optimisers under its key, the generator and the step), then
+              every: int, deadline: float, extra: dict | None = None) -> tuple[int, bool]:
+    """The loop every training stage shares, resumable: load checkpoint `ck` where there is one (each of
+    `state`'s modules and optimisers under its key, the generator and the step), then
     `step_fn(step) -> (loss, lr or None)` up to `steps`, with a line "step,loss[,lr]" per step in `logf`, a
     progress bar `name`, and a checkpoint (plus `extra`) every `every` steps, at the end and at `deadline`
     (time.time()). Returns (steps done, whether the deadline stopped it before `steps`)."""
     step = 0
     if ck.exists():
         s = torch.load(ck, weights_only=False)
-        if check is not None:
-            check(s)
         for k, v in state.items():
             v.load_state_dict(s[k])
         gen.set_state(s["gen"])
@@ -321,12 +330,6 @@ class _Nets(torch.nn.Module):
                          return_dict=False)[0]
 
 
-def _room_and_piece_views(prompts: list[str]) -> tuple[torch.Tensor, torch.Tensor]:
-    """Indices of the whole-room and room-frame views, and of the single-piece views ("..., front view")."""
-    piece = torch.tensor([q.endswith(" view") for q in prompts], dtype=torch.bool)
-    return torch.nonzero(~piece)[:, 0], torch.nonzero(piece)[:, 0]
-
-
 def sdxl_alphas_cumprod() -> torch.Tensor:
     """(T,) float32 cumulative alphas of SDXL's schedule: scaled-linear betas over 1000 steps."""
     from ..diffusion.configs import SCHEDULER
@@ -366,31 +369,16 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
     opt = torch.optim.AdamW(nets.parameters(), lr=p["lr"], weight_decay=0.01)
     gen = torch.Generator().manual_seed(seed + 3)
 
-    def same_target(ckpt):
-        if ckpt.get("prediction", "epsilon") != p["prediction"]:
-            raise SystemExit(f"{out / 'diffusion_ckpt.pt'}: a checkpoint trained for "
-                             f"{ckpt.get('prediction', 'epsilon')}, not {p['prediction']}; use another --out or the "
-                             f"same --prediction")
-
     abar = sdxl_alphas_cumprod()
     ids_all = tok(data["prompts"], padding="max_length", max_length=77, truncation=True,
                   return_tensors="pt").input_ids
     n = len(data["prompts"])
-    # Whole-room and room-frame views are a tenth of the views (every piece has its own rig) but are what
-    # stage 1 paints and the hardest to get right (many depth edges): `room_share` of every batch is drawn from
-    # them, the rest from the piece views.
-    room_ix, piece_ix = _room_and_piece_views(data["prompts"])
-    n_room = int(round(p["batch"] * p["room_share"])) if len(room_ix) and len(piece_ix) else 0
     lat = torch.from_numpy(latents)
     ctrl = data["control"]
     res = int(ctrl.shape[-1])
 
     def one(step):
-        if n_room:
-            idx = torch.cat([room_ix[torch.randint(len(room_ix), (n_room,), generator=gen)],
-                             piece_ix[torch.randint(len(piece_ix), (p["batch"] - n_room,), generator=gen)]])
-        else:
-            idx = torch.randint(n, (p["batch"],), generator=gen)
+        idx = torch.randint(n, (p["batch"],), generator=gen)
         xt, t, c, target = noised_batch(idx, lat, ctrl, abar, gen, p["prediction"] == "v_prediction")
         drop = torch.rand(p["batch"], generator=gen) < p["cfg_drop"]
         pred = nets(xt, t, ids_all[idx], drop, c, res)
@@ -408,7 +396,7 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
     nets.train()
     step, stopped = fit_steps("unet+controlnet", out / "diffusion_ckpt.pt", out / "loss.csv", p["steps"],
                               {"model": nets, "ema": ema, "opt": opt}, gen, one, p["ckpt_every"], deadline,
-                              extra={"prediction": p["prediction"]}, check=same_target)
+                              extra={"prediction": p["prediction"]})
     return tok, ema.eval(), step, stopped
 
 
@@ -466,25 +454,17 @@ def check_settings(out: Path, want: dict, fixed: tuple[str, ...], markers: tuple
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from ..cli.common import Parser, positive_int
+    from ..cli.common import positive_int
 
-    ap = Parser(prog="python -m roompainter.training", description=__doc__.splitlines()[0])
-    common_arguments(ap, 90.0, "model")
+    ap = command_parser("", __doc__, 90.0, "model")
     for k in ("rooms", "decoder_steps", "steps", "batch", "res", "ckpt_every"):
         ap.add_argument("--" + k.replace("_", "-"), type=int if k in ("decoder_steps", "steps") else positive_int,
                         default=DEFAULTS[k])
-    ap.add_argument("--prediction", choices=PREDICTIONS, default=DEFAULTS["prediction"],
-                    help="the UNet's target (default v_prediction; epsilon is SDXL's)")
-    ap.add_argument("--room-share", type=float, default=DEFAULTS["room_share"],
-                    help="share of each batch drawn from whole-room and room-frame views (0: uniform over views)")
     return ap
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cli.common import run_cli
-
-    a = build_parser().parse_args(argv)
-    return run_cli(lambda: _train(a, argv))
+    return run_command(build_parser(), _train, argv)
 
 
 def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
@@ -495,11 +475,9 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
         raise InputError("--steps must be at least 1 and --decoder-steps at least 0")
     if a.res % 8 or a.res < 64:
         raise InputError(f"--res {a.res}: must be a multiple of 8 of at least 64")
-    if not 0.0 <= a.room_share <= 1.0:
-        raise InputError(f"--room-share {a.room_share}: must be in [0, 1]")
     torch.set_num_threads(a.threads)
     p = dict(DEFAULTS, rooms=a.rooms, decoder_steps=a.decoder_steps, steps=a.steps,
-             batch=a.batch, res=a.res, ckpt_every=a.ckpt_every, prediction=a.prediction, room_share=a.room_share)
+             batch=a.batch, res=a.res, ckpt_every=a.ckpt_every)
     out = writable_folder(a.out)
     check_settings(out, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
                    ("data", "diffusion_ckpt.pt"))

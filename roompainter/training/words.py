@@ -38,7 +38,7 @@ import torch
 import torch.nn.functional as F
 
 from ..files import atomic_write
-from .train import _log, check_settings, common_arguments, encode_all, final_loss, fit_steps, room_files
+from .train import _log, check_settings, command_parser, encode_all, final_loss, fit_steps, room_files, run_command
 
 # The words the demo model learns on kitchens: what a kitchen's pieces are called (rooms.py random_kitchen, and
 # "cube", the name an unnamed modelled box keeps). None of them is a word of the bedroom training prompts
@@ -177,10 +177,9 @@ def export(base: Path, folder: Path, models, tok_dir: Path, rows: list[int], rec
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from ..cli.common import Parser, positive_int
+    from ..cli.common import positive_int
 
-    ap = Parser(prog="python -m roompainter.training words", description=__doc__.splitlines()[0])
-    common_arguments(ap, 30.0, "model with the new words")
+    ap = command_parser("words", __doc__, 30.0, "model with the new words")
     ap.add_argument("--base", required=True,
                     help="the trained model folder to extend (the demo training command's model/)")
     for k in ("rooms", "steps", "batch", "res", "ckpt_every"):
@@ -189,10 +188,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from ..cli.common import run_cli
-
-    a = build_parser().parse_args(argv)
-    return run_cli(lambda: _train(a, argv))
+    return run_command(build_parser(), _train, argv)
 
 
 def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
