@@ -81,6 +81,15 @@ def _to_u8(x: torch.Tensor) -> np.ndarray:
     return (x.clamp(0, 1) * 255 + 0.5).to(torch.uint8).cpu().numpy()
 
 
+def training_rigs(scene: Scene, rigs: RigsConfig, res: int) -> list[tuple[str, object, int | None]]:
+    """The rigs a training room is seen from, as (kind, Rig, instance shown alone or None): ("global", stage 1's
+    rig, None), ("frame", the room frame's, its index), then ("piece", each furniture piece's, its index)."""
+    frame = next(k for k, i in enumerate(scene.instances) if i.is_room_frame)
+    return [("global", global_rig(scene, rigs, res), None), ("frame", room_rig(scene, rigs, res), frame)] + [
+        ("piece", furniture_rig(scene, inst, rigs, res), k) for k, inst in enumerate(scene.instances)
+        if not inst.is_room_frame]
+
+
 def room_views(seed: int, res: int = 256, styles=STYLES, atlas: AtlasConfig | None = None,
                rigs: RigsConfig | None = None, room_type: str = "bedroom") -> TrainingViews:
     """All training views of random room `seed` of `room_type` (ROOM_TYPES: bedroom or kitchen) in each style."""
@@ -92,14 +101,8 @@ def room_views(seed: int, res: int = 256, styles=STYLES, atlas: AtlasConfig | No
     try:
         maps = rast.texel_maps()
         sizes = [int(i.texture_size or 0) for i in scene.instances]
-        frame = next(k for k, i in enumerate(scene.instances) if i.is_room_frame)
-        rigs_views = [("global", global_rig(scene, rigs, res), None)]
-        rigs_views.append(("frame", room_rig(scene, rigs, res), frame))
-        for k, inst in enumerate(scene.instances):
-            if not inst.is_room_frame:
-                rigs_views.append(("piece", furniture_rig(scene, inst, rigs, res), k))
         buffers = [(kind, rig, k, rast.gbuffers(rig.cameras, None if k is None else [k]))
-                   for kind, rig, k in rigs_views]
+                   for kind, rig, k in training_rigs(scene, rigs, res)]
         params = room_params(seed)
         imgs, ctrls, prompts, style_ix = [], [], [], []
         for si, style in enumerate(styles):

@@ -118,27 +118,21 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None, room_type: s
     (V, H, W, 5) x 255 (intrinsics/net.py geometry_planes); mask (V, H, W) bool; style (V,) index into STYLES.
     """
     from ..atlas import unwrap_scene
-    from ..cameras import furniture_rig, global_rig, room_rig
     from ..config import AtlasConfig, RigsConfig
     from ..intrinsics.bake import surface_set
     from ..intrinsics.net import geometry_planes
     from ..render import make_rasterizer
     from ..render.texturing import render
-    from .data import ROOM_TYPES
+    from .data import ROOM_TYPES, training_rigs
 
     gen = torch.Generator().manual_seed(20_000 + seed)
     scene = unwrap_scene(ROOM_TYPES[room_type][0](seed), atlas or AtlasConfig(cache=False))
-    rigs = RigsConfig()
     rast = make_rasterizer(scene, "gl", "cpu")
     try:
         maps = rast.texel_maps()
         sizes = [int(i.texture_size or 0) for i in scene.instances]
-        frame = next(k for k, i in enumerate(scene.instances) if i.is_room_frame)
-        chosen = [(global_rig(scene, rigs, res), None), (room_rig(scene, rigs, res), frame)]
-        chosen += [(furniture_rig(scene, inst, rigs, res), k) for k, inst in enumerate(scene.instances)
-                   if not inst.is_room_frame]
         views = []
-        for rig, k in chosen:
+        for _, rig, k in training_rigs(scene, RigsConfig(), res):
             pick = torch.randperm(len(rig.cameras), generator=gen)[:views_per_rig].sort().values.tolist()
             cams = [rig.cameras[j] for j in pick]
             views.append((cams, rast.gbuffers(cams, None if k is None else [k])))
