@@ -46,13 +46,22 @@ def nonnegative_int(text: str) -> int:
 
 
 def positive_float(text: str) -> float:
-    """argparse type: a number above 0."""
+    """argparse type: a finite number above 0."""
+    return _float(text, lambda v: v > 0, "above 0")
+
+
+def nonnegative_float(text: str) -> float:
+    """argparse type: a finite number of at least 0."""
+    return _float(text, lambda v: v >= 0, "of at least 0")
+
+
+def _float(text: str, ok, what: str) -> float:
     try:
         v = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
-    if not (v > 0 and math.isfinite(v)):
-        raise argparse.ArgumentTypeError(f"must be a finite number above 0 (got {text})")
+    if not (ok(v) and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"must be a finite number {what} (got {text})")
     return v
 
 
@@ -66,17 +75,6 @@ def image_side(text: str) -> int:
     v = _int_at_least(text, 8)
     if v > MAX_SIDE:
         raise argparse.ArgumentTypeError(f"must be at most {MAX_SIDE} (got {v})")
-    return v
-
-
-def nonnegative_float(text: str) -> float:
-    """argparse type: a finite number of at least 0."""
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
-    if not (v >= 0 and math.isfinite(v)):
-        raise argparse.ArgumentTypeError(f"must be a finite number of at least 0 (got {text})")
     return v
 
 
