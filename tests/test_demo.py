@@ -47,13 +47,10 @@ def test_training_views_cover_both_stages_with_the_pipelines_prompts():
     per = len(v) // len(STYLES)
     assert np.array_equal(v.control[:per], v.control[per:2 * per])
     assert np.abs(v.images[:per].astype(float) - v.images[per:2 * per]).mean() > 20
-    # Training batches draw their room share from the whole-room and room-frame views (6 + 12 per style).
-    from roompainter.training.train import _room_and_piece_views
-
-    room, piece = _room_and_piece_views(v.prompts)
-    assert len(room) == len(STYLES) * (6 + 12) and len(piece) == len(STYLES) * 9 * pieces
-    assert all(v.prompts[i].endswith(" view") for i in piece.tolist())
-    assert not any(v.prompts[i].endswith(" view") for i in room.tolist())
+    # Per style: the 6 stage-1 and 12 room-frame views (training_rigs), then each piece's 9 ("..., front view").
+    for k in range(len(STYLES)):
+        ps = v.prompts[k * per:(k + 1) * per]
+        assert not any(p.endswith(" view") for p in ps[:18]) and all(p.endswith(" view") for p in ps[18:])
     # The kitchen words (training/words.py) are no word of these prompts: a bedroom's results do not change.
     from roompainter.training.words import WORDS
 
