@@ -191,11 +191,18 @@ def test_the_training_command_is_seeded_resumable_and_loadable(tmp_path):
     assert m.real_weights is False and m.native_res == 64 and m.controlnet is not None
     assert m.prediction_type == "v_prediction" and rec["params"]["prediction"] == "v_prediction"
     assert m.extra["config"] == RECOMMENDED_CONFIG                # the model's profile, written by the command
-    # A training folder is never resumed with other fixed settings (a folder of the removed --prediction epsilon
-    # or --room-share is refused the same way).
+    # A training folder is never resumed with other fixed settings, nor one made with the removed --room-share
+    # or --prediction epsilon.
     r = subprocess.run([sys.executable, "-m", "roompainter.training", "--out", str(tmp_path / "a"), *args,
                         "--steps", "3", "--batch", "3"], capture_output=True, text=True, timeout=900)
     assert r.returncode != 0 and "--batch 2, not 3" in r.stderr and "Traceback" not in r.stderr
+    for key, old in (("room_share", 0.5), ("prediction", "epsilon")):
+        (tmp_path / key).mkdir()
+        (tmp_path / key / "settings.json").write_text(json.dumps({key: old}))
+        r = subprocess.run([sys.executable, "-m", "roompainter.training", "--out", str(tmp_path / key), *args],
+                           capture_output=True, text=True, timeout=900)
+        assert r.returncode != 0 and "Traceback" not in r.stderr, r.stderr[-2000:]
+        assert f"--{key.replace('_', '-')} {old}, not " in r.stderr and not (tmp_path / key / "data").exists()
 
 
 def test_the_trained_decoder_adds_detail_and_keeps_the_block_colour_encoder(tmp_path):

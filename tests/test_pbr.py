@@ -530,6 +530,11 @@ def test_the_pbr_training_command_resumes_and_exports_a_loadable_estimator(tmp_p
     other = args[:-2] + ["--crop", "40"]
     r = subprocess.run(other, capture_output=True, text=True, timeout=600)
     assert r.returncode != 0 and "--crop 32, not 40" in r.stderr and "Traceback" not in r.stderr
+    painting = tmp_path / "painting"            # a folder of the removed --degrade painting
+    painting.mkdir()
+    (painting / "settings.json").write_text(json.dumps({"degrade": "painting"}))
+    r = subprocess.run([*args[:5], str(painting), *args[6:]], capture_output=True, text=True, timeout=600)
+    assert r.returncode != 0 and "--degrade painting, not mild" in r.stderr and "Traceback" not in r.stderr
     est = load_estimator(resolve_estimator(str(out / "model"), "tiny").name)
     y = est(torch.rand(2, 64, 64, 3), torch.rand(2, 64, 64, 5))
     assert y.shape == (2, 64, 64, 5) and float(y.min()) >= 0 and float(y.max()) <= 1
