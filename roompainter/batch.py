@@ -36,7 +36,7 @@ import traceback
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from .config import Config, flatten
+from .config import Config, flatten, override_text
 from .errors import InputError, RoomPainterError, SceneError
 from .files import atomic_write, slug
 
@@ -151,8 +151,7 @@ def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
     if ov is not None:
         items = ov if isinstance(ov, list) else str(ov).split(";")
         overrides += [str(i).strip() for i in items if str(i).strip()]
-    overrides += [f"{k}={str(v).lower() if isinstance(v, bool) else v}" for k, v in row.items()
-                  if "." in k and opt(k) is not None]
+    overrides += [f"{k}={override_text(v)}" for k, v in row.items() if "." in k and opt(k) is not None]
     seed = opt("seed")
     if seed is not None:
         try:
@@ -300,7 +299,7 @@ def job_plan(base: Config, job: Job, out: Path, device: str = "auto", models=Non
     if isinstance(job, EditJob):
         # The batch's own config keys (its file, --set) and the row's go on top of the edited run's config.
         flat = flatten(base.to_dict())
-        given = [f"{k}={_text(v)}" for k, v in flat.items() if base.given(k)
+        given = [f"{k}={override_text(v)}" for k, v in flat.items() if base.given(k)
                  and k not in ("instance_prompts", "prompt", "seed", "model.name")]
         return plan(None, EditOptions(source=job.edit, instances=list(job.instances), prompt=job.prompt,
                                       seed=job.seed, strength=job.strength, out=str(out / job.id), quiet=True,
@@ -313,13 +312,6 @@ def job_plan(base: Config, job: Job, out: Path, device: str = "auto", models=Non
     cfg.instance_prompts.update(job.instance_prompts)
     return plan(cfg, RunOptions(scene=job.scene, room=job.room, future_dir=job.future_dir, out=str(out / job.id),
                                 quiet=True, device=device), models)
-
-
-def _text(v) -> str:
-    """A config value as an override's text (what Config.override reads back to the same value)."""
-    if isinstance(v, bool):
-        return str(v).lower()
-    return json.dumps(list(v)) if isinstance(v, (list, tuple)) else str(v)
 
 
 def _input_key(job: Job, base: Config) -> str:
@@ -631,6 +623,8 @@ def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions
 def _run_batch(jobs: list[Job], out: Path, base: Config, opts: BatchOptions) -> list[dict]:
     from tqdm import tqdm
 
+    from .progress import eta
+
     rows: dict[str, dict] = {}
     plans: dict = {}
     todo = []
@@ -696,10 +690,9 @@ def _run_batch(jobs: list[Job], out: Path, base: Config, opts: BatchOptions) -> 
             if not progress and not opts.quiet:
                 # Without a terminal for the bar, one status line per finished job.
                 left = len(todo) - finished
-                eta = (time.perf_counter() - t0) / finished * left    # at the rate jobs have finished so far
                 log.info("jobs: %d done, %d running, %d failed, %d waiting; ETA %s",
                          sum(r["status"] == "done" for r in rows.values()), runner.running, failed,
-                         max(left - runner.running, 0), f"{eta / 60:.1f} min" if left else "-")
+                         max(left - runner.running, 0), eta(time.perf_counter() - t0, finished, left))
             _write_summary(out, jobs, rows)
     finally:
         bar.close()

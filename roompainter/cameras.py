@@ -85,10 +85,6 @@ class Camera:
         """(4, 4) world -> clip."""
         return self.projection_matrix() @ self.view_matrix()
 
-    def with_size(self, width: int, height: int | None = None) -> "Camera":
-        """The same camera rendering width x height pixels (height defaults to width)."""
-        return Camera(self.eye, self.target, self.fov_y, width, height or width, self.up, self.near, self.far)
-
     def azimuth_elevation(self, center: np.ndarray, front: np.ndarray | None = None) -> tuple[float, float]:
         """Azimuth (radians, 0 = in front of `front`, positive counter-clockwise seen from above) and
         elevation (radians above the horizontal) of this camera as seen from `center`."""

@@ -482,6 +482,13 @@ def flatten(d: dict, prefix: str = "", keep: tuple[str, ...] = ("instance_prompt
     return out
 
 
+def override_text(v: Any) -> str:
+    """A value as an override's text, which Config.override reads back to the same value."""
+    if isinstance(v, bool):
+        return str(v).lower()
+    return json.dumps(list(v)) if isinstance(v, (list, tuple)) else str(v)
+
+
 def _field_types(cls: type) -> dict[str, Any]:
     return typing.get_type_hints(cls)
 

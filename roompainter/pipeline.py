@@ -85,13 +85,10 @@ def sampling_context(scene: Scene, cfg: Config, models) -> SamplingContext:
     """The sampling context of an unwrapped scene on the models' device."""
     from .diffusion.ddpm import DDPMSchedule
     from .diffusion.denoiser import Denoiser
-    from .errors import RoomPainterError
     from .texture.projector import valid_texels
 
     dev = models.device
     res = cfg.render.res or models.native_res
-    if res % 8:
-        raise RoomPainterError(f"view resolution {res} is not a multiple of 8")
     rast = make_rasterizer(scene, cfg.render.backend, dev)
     maps = rast.texel_maps()
     sizes = [int(i.texture_size or 0) for i in scene.instances]
@@ -139,10 +136,10 @@ def open_session(p: Plan, models=None, scene: Scene | None = None) -> Session:
         # The model the plan resolved ("auto" is "demo" where SDXL cannot load, with the demo's profile),
         # loaded before the run folder is touched: a model that cannot load leaves nothing behind.
         models = load_models(p.resolved_model, p.device, cfg.model.dtype, cfg.model.fp16_fix_vae)
-    run = RunFolder(p.out, p.fingerprint, p.meta, cfg, force=p.force)
+    run = RunFolder(p.out, p.fingerprint, p.meta, cfg, force=p.options.force)
     run.open()
     try:
-        if banner(models) and not (p.quiet and p.kind == "edit"):
+        if banner(models) and not (p.options.quiet and p.kind == "edit"):
             print(banner(models), file=sys.stderr)
         scene = unwrap_scene(p.scene, cfg.atlas) if scene is None else scene
         sc = sampling_context(scene, cfg, models)
@@ -229,7 +226,7 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
 
     from .imaging import save_png, views_sheet
     from .metrics import coverage
-    from .progress import Progress
+    from .progress import Progress, eta_s
     from .sampling.mvrs import instance_views, mvrs
 
     run, cfg, sc, scene = s.run, s.cfg, s.sc, s.scene
@@ -239,7 +236,7 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
     rows = []
     t_stage, clock0 = time.perf_counter(), CLOCK.snapshot()
     done_before = 0.0
-    prog = Progress(len(ks), desc, "inst", s.plan.quiet)
+    prog = Progress(len(ks), desc, "inst", s.plan.options.quiet)
     for i, k in enumerate(ks):
         inst = scene.instances[k]
         sl = slice(offs[k], offs[k + 1])
@@ -254,7 +251,7 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
             what = f"{inst.name} done before (skipped)"
         else:
             run.progress("stage 2", i, len(ks), time.perf_counter() - s.t_start,
-                         _eta(t_stage, prog.worked, len(ks) - i), f"repainting {inst.name}")
+                         eta_s(time.perf_counter() - t_stage, prog.worked, len(ks) - i), f"repainting {inst.name}")
             t0, nfe0 = time.perf_counter(), denoiser.nfe
             views = instance_views(scene, k, cfg, sc.res, sc.rast, sc.maps, sc.sizes)
             n_views = len(views.rig)
@@ -279,7 +276,7 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
             run.log(f"instance {inst.name}: repainted in {t_inst:.1f} s ({n_views} views)")
             what = f"{inst.name} repainted in {t_inst:.1f} s ({n_views} views)"
         run.progress("stage 2", i + 1, len(ks), time.perf_counter() - s.t_start,
-                     _eta(t_stage, prog.worked + (z is None), len(ks) - i - 1), what)
+                     eta_s(time.perf_counter() - t_stage, prog.worked + (z is None), len(ks) - i - 1), what)
         seam = _seam(tex, painted, painted1, sc.valid, k, sl) if z is not None else seam
         rows.append({"name": inst.name, "category": inst.category, "kind": inst.kind,
                      "coverage_stage1": coverage(scene, sc.maps, painted1, {k}),
@@ -303,10 +300,6 @@ def _seam(tex: TextureSet, painted: torch.Tensor, painted1: torch.Tensor, valid:
 
 def integrated_t(steps) -> list[int]:
     return [int(st.t) for st in steps or [] if st.integrate]
-
-
-def _eta(t0: float, worked: int, left: int) -> float | None:
-    return (time.perf_counter() - t0) / worked * left if worked and left > 0 else None
 
 
 # -- the PBR step ------------------------------------------------------------------------------------------
@@ -360,7 +353,7 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
                                  [], paint_instances=set(todo)))]
     else:
         groups = [([k], None) for k in todo]
-    prog = Progress(len(todo), "PBR maps", "inst", s.plan.quiet)
+    prog = Progress(len(todo), "PBR maps", "inst", s.plan.options.quiet)
     for group, views in groups:
         ti = time.perf_counter()
         if views is None:

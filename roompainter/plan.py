@@ -92,14 +92,6 @@ class Plan:
     def stage1_only(self) -> bool:
         return self.kind == "paint" and (self.options.stage1_only or not self.cfg.sampler.use_mvrs)
 
-    @property
-    def force(self) -> bool:
-        return self.options.force
-
-    @property
-    def quiet(self) -> bool:
-        return self.options.quiet
-
     def differs_from_paper(self) -> dict:
         """{dotted key: {value, paper, source}} for every method parameter that differs from the paper's
         value (the config's default); the documented fixes (FIXES) are defaults and so never listed."""
@@ -282,12 +274,15 @@ def _device(options, models) -> torch.device:
 
 
 def _profile(cfg: Config, device: torch.device):
-    """(the model's profile, what it set in cfg)."""
+    """(the model's profile, what it set in cfg). `cfg` is valid before it, so a config the profile leaves
+    invalid is the profile's fault, told as such."""
     from .diffusion.models import model_profile
 
     prof = model_profile(cfg.model.name, device)
     try:
-        return prof, cfg.apply_profile(prof.recommends)
+        applied = cfg.apply_profile(prof.recommends)
+        cfg.validate()
+        return prof, applied
     except ConfigError as e:
         raise ModelError(f"model {cfg.model.name}: its profile ({prof.source}) is not usable ({e})") from None
 
@@ -305,12 +300,6 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     device = _device(o, models)
     check_memory(cfg, device)
     prof, applied = _profile(cfg, device)
-    try:
-        cfg.validate()
-    except ConfigError as e:
-        if not any(f"'{k}'" in str(e) for k in applied):
-            raise
-        raise ModelError(f"model {cfg.model.name}: its profile ({prof.source}) is not usable ({e})") from None
     weights = weights_identity(prof.resolved)
     fp = fingerprint(cfg, o.scene, o.room, o.future_dir, weights=weights)
     meta = {"scene": _absolute(o.scene), "room": o.room, "future_dir": _absolute(o.future_dir), "weights": weights}
@@ -319,9 +308,7 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     for w in scene.warnings:
         log.warning("%s", w)
     check_instance_names(scene, cfg.instance_prompts, "--instance-prompt")
-    res = cfg.render.res or prof.native_res
-    if res % 8:
-        raise InputError(f"view resolution {res} is not a multiple of 8")
+    res = cfg.render.res or prof.native_res       # both multiples of 8 (Config.validate, models.read_meta)
     views = {"stage 1": len(global_rig(scene, cfg.rigs, res))}
     stage1_only = o.stage1_only or not cfg.sampler.use_mvrs
     if not stage1_only:

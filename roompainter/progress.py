@@ -19,13 +19,16 @@ def minutes(seconds: float) -> str:
     return f"{seconds:.0f} s" if seconds < 90 else f"{seconds / 60:.1f} min"
 
 
+def eta_s(elapsed: float, done: int, left: int) -> float | None:
+    """Seconds left for `left` parts at the rate `done` parts took `elapsed` seconds; None when nothing is left
+    or nothing was measured."""
+    return elapsed / done * left if done > 0 and left > 0 else None
+
+
 def eta(elapsed: float, done: int, left: int) -> str:
-    """Time left at the rate `done` parts took `elapsed` seconds; '-' when nothing is left or known."""
-    if left <= 0:
-        return "-"
-    if done <= 0:
-        return "unknown"
-    return minutes(elapsed / done * left)
+    """`eta_s` as text: '-' when nothing is left, 'unknown' when nothing was measured."""
+    s = eta_s(elapsed, done, left)
+    return "-" if left <= 0 else "unknown" if s is None else minutes(s)
 
 
 class Progress:

@@ -222,9 +222,6 @@ class RunFolder:
         """A finished run with these settings."""
         return is_finished(self.root, fingerprint=self.fp)
 
-    def _has_work(self) -> bool:
-        return (self.root / STAGE1_DONE).exists() or any((self.root / INSTANCES).glob("*.npz"))
-
     def _clear(self) -> None:
         """Remove what a run writes (RUN_OUTPUTS), never anything else, then the run's folders left empty."""
         for pattern in RUN_OUTPUTS:
@@ -253,7 +250,8 @@ class RunFolder:
             raise RoomPainterError(f"{self.root}: its {RUN} was not written by RoomPainter; nothing in this "
                                    f"folder is touched (not even with --force); use another --out")
         old_fp = old.get("fingerprint") if old is not None else None
-        if old_fp is not None and old_fp != self.fp and self._has_work() and not self.force:
+        has_work = (self.root / STAGE1_DONE).exists() or any((self.root / INSTANCES).glob("*.npz"))
+        if old_fp is not None and old_fp != self.fp and has_work and not self.force:
             raise RoomPainterError(f"{self.root}: holds a run made with different settings, scene or model "
                                    f"weights; use another "
                                    f"--out, or --force to discard it")

@@ -8,7 +8,7 @@ import os
 import sys
 from collections.abc import Callable
 
-from ..config import Config
+from ..config import Config, override_text
 from ..errors import RoomPainterError
 
 log = logging.getLogger("roompainter")
@@ -99,8 +99,7 @@ def apply_flags(cfg: Config, flags) -> Config:
     "--flag")], None leaving the key as it is."""
     for key, value, flag in flags:
         if value is not None:
-            text = ("true" if value else "false") if isinstance(value, bool) else str(value)
-            cfg.override([f"{key}={text}"], source=flag)
+            cfg.override([f"{key}={override_text(value)}"], source=flag)
     return cfg
 
 

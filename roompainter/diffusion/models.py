@@ -111,9 +111,7 @@ def offline_tokenizer(folder: str | Path | None = None):
     """A byte-level CLIPTokenizer built without any download: the 256 byte symbols, the same with "</w>",
     and the two special tokens (514 entries), with no merges. Written to `folder` (a temp folder by default)
     and loaded back with from_pretrained, which is what makes transformers build it properly."""
-    folder = Path(folder or tempfile.mkdtemp(prefix="rp-tok-"))
-    folder.mkdir(parents=True, exist_ok=True)
-    return _write_tokenizer(folder, [])
+    return word_tokenizer([], folder)
 
 
 def _write_tokenizer(folder: Path, words: list[str]):

@@ -274,7 +274,7 @@ def loss_of(raw: torch.Tensor, x: torch.Tensor, alb, rough, metal, mask) -> torc
 
 def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
     from ..intrinsics.net import IntrinsicsNet
-    from .train import ema_step, fit_steps
+    from .train import cosine_lr, ema_step, fit_steps
 
     torch.manual_seed(seed + 11)
     net = IntrinsicsNet()
@@ -288,7 +288,7 @@ def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
         idx = usable[torch.randint(len(usable), (p["batch"],), generator=gen)]
         x, alb, rough, metal, mask, lit, geo = _batch(data, idx, p["crop"], gen)
         loss = loss_of(net.raw(x, lit, geo), x, alb, rough, metal, mask)
-        lr = p["lr"] * min(1.0, (step + 1) / p["warmup"]) * (0.5 + 0.5 * math.cos(math.pi * step / p["steps"]))
+        lr = cosine_lr(p, step)
         for g in opt.param_groups:
             g["lr"] = lr
         opt.zero_grad(set_to_none=True)
@@ -321,6 +321,7 @@ def fit_level(out: Path, data: dict, net, seed: int, step: int, steps: int) -> d
     shrinkage on the views that choose them), "uncorrected"
     (theirs without it)}. Kept in OUT/level.pt for the same step and steps, so a rerun takes it back."""
     from ..intrinsics import level as lv
+    from .train import save_checkpoint
 
     path = out / "level.pt"
     if path.is_file():
@@ -347,9 +348,7 @@ def fit_level(out: Path, data: dict, net, seed: int, step: int, steps: int) -> d
     sigma, tau, errors = lv.choose(lnet, est, alb, mask, spread)
     ck = {"state": lnet.state_dict(), "spread": spread.state_dict(), "sigma": sigma, "tau": tau, "errors": errors,
           "step": step, "steps": steps, "uncorrected": float((est - alb).abs()[mask].mean()), "hidden": lv.HIDDEN}
-    tmp = path.with_name(path.name + ".partial")
-    torch.save(ck, tmp)
-    tmp.replace(path)
+    save_checkpoint(ck, path)
     _log(f"level model: sigma {sigma:.4f} of the view width, tau {tau}, albedo error {min(errors.values()):.4f} on "
          f"{len(choose_idx)} views it was not fitted on ({ck['uncorrected']:.4f} without it), "
          f"{time.time() - t0:.0f} s")
@@ -431,48 +430,31 @@ def main(argv: list[str] | None = None) -> int:
 
 def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     from ..errors import InputError
-    from ..files import writable_folder
-    from .train import check_settings, final_loss
+    from .train import record, say_saved, training_folder
 
     if a.res % 8 or a.res < 64 or a.crop % 8:
         raise InputError(f"--res {a.res} and --crop {a.crop}: must be multiples of 8, --res at least 64")
-    torch.set_num_threads(a.threads)
     p = dict(DEFAULTS, **{k: getattr(a, k) for k in SETTINGS}, kitchens=a.kitchens)
-    out = writable_folder(a.out)
-    check_settings(out, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
-                   ("data", "pbr_ckpt.pt"))
-    t0 = time.time()
-    deadline = t0 + 60 * a.minutes
-    try:
-        data = build_data(out, a.seed, p["rooms"], p["res"], p["views_per_rig"], p["kitchens"])
-        _log(f"data: {len(data['mask'])} views from {p['rooms']} bedrooms and {p['kitchens']} kitchens")
-        if a.level_only:
-            return _level_only(a, out, data)
-        ema, step, stopped = train(out, data, a.seed, p, deadline)
-        # --minutes bounds the level stage's start too (it takes 2 to 3 minutes): a rerun fits it
-        stopped = stopped or time.time() > deadline
-        level = None if stopped else fit_level(out, data, ema, a.seed, step, p["level_steps"])
-    except KeyboardInterrupt:
-        print(f"interrupted: the last checkpoint in {out} is kept; the same command resumes it", file=sys.stderr)
-        return 130
+    out, t0, deadline = training_folder(a, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
+                                        ("data", "pbr_ckpt.pt"))
+    data = build_data(out, a.seed, p["rooms"], p["res"], p["views_per_rig"], p["kitchens"])
+    _log(f"data: {len(data['mask'])} views from {p['rooms']} bedrooms and {p['kitchens']} kitchens")
+    if a.level_only:
+        return _level_only(a, out, data)
+    ema, step, stopped = train(out, data, a.seed, p, deadline)
+    # --minutes bounds the level stage's start too (it takes 2 to 3 minutes): a rerun fits it
+    stopped = stopped or time.time() > deadline
+    level = None if stopped else fit_level(out, data, ema, a.seed, step, p["level_steps"])
     prev = _read_record(out / "model" / "training.json") if not a.model_dir else {}
-    minutes = (time.time() - t0) / 60
-    record = {"command": "python -m roompainter.training pbr " + " ".join(argv if argv is not None
-                                                                          else sys.argv[2:]),
-              "seed": a.seed, "threads": a.threads, "params": p, "views": int(len(data["mask"])),
-              "rooms": [training_room(a.seed, r) for r in range(p["rooms"])],
-              **({"kitchens": [training_room(a.seed, r, "kitchen") for r in range(p["kitchens"])]}
-                 if p["kitchens"] else {}),
-              "steps_done": step,
-              "final_loss": final_loss(out / "loss.csv"), "stopped_by_minutes": stopped,
-              "minutes_this_session": minutes, "minutes_total": float(prev.get("minutes_total", 0.0)) + minutes,
-              "torch": torch.__version__}
-    folder = export(Path(a.model_dir) if a.model_dir else out / "model", ema, record, train_mean(data))
+    rec = record("pbr", a, argv, out, p, t0, int(len(data["mask"])), step, stopped,
+                 rooms=[training_room(a.seed, r) for r in range(p["rooms"])],
+                 **({"kitchens": [training_room(a.seed, r, "kitchen") for r in range(p["kitchens"])]}
+                    if p["kitchens"] else {}))
+    rec["minutes_total"] = float(prev.get("minutes_total", 0.0)) + rec["minutes_this_session"]
+    folder = export(Path(a.model_dir) if a.model_dir else out / "model", ema, rec, train_mean(data))
     if level is not None:
         save_level(folder, level)
-    before = f"step {p['steps']}" if step < p["steps"] else "the level model"
-    _log(f"saved {folder} (steps {step}, final loss {record['final_loss']})"
-         + (f"; stopped by --minutes {a.minutes:g} before {before}: rerun to continue" if stopped else ""))
+    say_saved(folder, rec, a, f"step {p['steps']}" if step < p["steps"] else "the level model", _log)
     return 0
 
 

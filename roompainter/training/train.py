@@ -96,29 +96,72 @@ def command_parser(name: str, doc: str, minutes: float, what: str) -> argparse.A
 
 
 def run_command(ap: argparse.ArgumentParser, train, argv: list[str] | None) -> int:
-    """A training command: `train(args, argv)` on `argv` parsed by `ap`, with the CLIs' one-line errors."""
+    """A training command: `train(args, argv)` on `argv` parsed by `ap`, with the CLIs' one-line errors; an
+    interrupt keeps the last checkpoint, which the same command resumes."""
     from ..cli.common import run_cli
 
     a = ap.parse_args(argv)
-    return run_cli(lambda: train(a, argv))
+
+    def body() -> int:
+        try:
+            return train(a, argv)
+        except KeyboardInterrupt:
+            print(f"interrupted: the last checkpoint in {Path(a.out)} is kept; the same command resumes it",
+                  file=sys.stderr)
+            return 130
+
+    return run_cli(body)
+
+
+def training_folder(a: argparse.Namespace, want: dict, fixed: tuple[str, ...], markers: tuple[str, ...]
+                    ) -> tuple[Path, float, float]:
+    """A training command's start: torch on --threads, --out made and its settings checked (`check_settings`);
+    returns (the folder, the start time, the --minutes deadline), times as time.time()."""
+    from ..files import writable_folder
+
+    torch.set_num_threads(a.threads)
+    out = writable_folder(a.out)
+    check_settings(out, want, fixed, markers)
+    t0 = time.time()
+    return out, t0, t0 + 60 * a.minutes
+
+
+def record(name: str, a: argparse.Namespace, argv: list[str] | None, out: Path, p: dict, t0: float, views: int,
+           step: int, stopped: bool, **extra) -> dict:
+    """training.json's record of command `name` ("" for the demo model's): the command line, seed, threads,
+    settings, views, `extra`, steps done, final loss (OUT/loss.csv), whether --minutes stopped it, minutes, torch."""
+    args = argv if argv is not None else sys.argv[1 + bool(name):]
+    return {"command": " ".join(["python -m roompainter.training", *([name] if name else []), *args]),
+            "seed": a.seed, "threads": a.threads, "params": p, "views": views, **extra, "steps_done": step,
+            "final_loss": final_loss(out / "loss.csv"), "stopped_by_minutes": stopped,
+            "minutes_this_session": (time.time() - t0) / 60, "torch": torch.__version__}
+
+
+def say_saved(folder: Path, rec: dict, a: argparse.Namespace, before: str, log=None) -> None:
+    """The command's last line: where the model went, and, where --minutes stopped it `before` something, that a
+    rerun continues."""
+    (log or _log)(f"saved {folder} (steps {rec['steps_done']}, final loss {rec['final_loss']})" + (
+        f"; stopped by --minutes {a.minutes:g} before {before}: rerun to continue" if rec["stopped_by_minutes"]
+        else ""))
 
 
 def _log(msg: str) -> None:
     print(f"[train {time.strftime('%H:%M:%S')}] {msg}", file=sys.stderr, flush=True)
 
 
-def _torch_save(obj, path: Path) -> None:
+def save_checkpoint(obj, path: Path) -> None:
+    """torch.save through a temporary file and a rename: a killed run leaves the last whole checkpoint."""
     tmp = path.with_name(path.name + ".partial")
     torch.save(obj, tmp)
     tmp.replace(path)
 
 
 def fit_steps(name: str, ck: Path, logf: Path, steps: int, state: dict, gen: torch.Generator, step_fn,
-              every: int, deadline: float, extra: dict | None = None) -> tuple[int, bool]:
+              every: int, deadline: float) -> tuple[int, bool]:
     """The loop every training stage shares, resumable: load checkpoint `ck` where there is one (each of
     `state`'s modules and optimisers under its key, the generator and the step), then
     `step_fn(step) -> (loss, lr or None)` up to `steps`, with a line "step,loss[,lr]" per step in `logf`, a
-    progress bar `name`, and a checkpoint (plus `extra`) every `every` steps, at the end and at `deadline`
+    progress bar `name`, and a checkpoint every `every` steps, at the end and at `deadline`
     (time.time()). Returns (steps done, whether the deadline stopped it before `steps`)."""
     step = 0
     if ck.exists():
@@ -139,8 +182,7 @@ def fit_steps(name: str, ck: Path, logf: Path, steps: int, state: dict, gen: tor
         pb.set_postfix(loss=f"{loss:.4f}", refresh=False)
         pb.update(1)
         if step % every == 0 or step == steps or time.time() > deadline:
-            _torch_save({**{k: v.state_dict() for k, v in state.items()}, "gen": gen.get_state(), "step": step,
-                         **(extra or {})}, ck)
+            save_checkpoint({**{k: v.state_dict() for k, v in state.items()}, "gen": gen.get_state(), "step": step}, ck)
             log.flush()
             if time.time() > deadline and step < steps:
                 stopped = True
@@ -169,11 +211,12 @@ def room_files(out: Path, rooms: int, make, log) -> list:
     return [np.load(d / f"room_{r:03d}.npz") for r in range(rooms)]
 
 
-def build_data(out: Path, seed: int, rooms: int, res: int) -> dict:
+def build_data(out: Path, seed: int, rooms: int, res: int, room_type: str = "bedroom") -> dict:
+    """The views of `rooms` random rooms of `room_type` (data.py room_views), made or read back (room_files)."""
     from .data import room_views
 
     def make(r: int) -> dict:
-        v = room_views(seed * 1000 + r, res)
+        v = room_views(seed * 1000 + r, res, room_type=room_type)
         return dict(images=v.images, control=v.control, prompts=np.array(v.prompts), style=v.style, room=v.room)
 
     parts = room_files(out, rooms, make, _log)
@@ -202,29 +245,6 @@ def _detail(t: torch.Tensor, block: int = 8) -> torch.Tensor:
     return F.avg_pool2d(dx + dy, block)
 
 
-def _fit(vae, params: list, name: str, steps: int, lr_at, loss_of, out: Path, data: dict, gen: torch.Generator,
-         p: dict, deadline: float):
-    """The loop both VAE stages share: `steps` Adam steps on `params` over random crops of the views, with
-    loss `loss_of(x)` and learning rate `lr_at(step)`, a loss log OUT/{name}_loss.csv and a resumable
-    checkpoint OUT/{name}_ckpt.pt (model, optimiser and crop generator)."""
-    opt = torch.optim.Adam(params, lr=lr_at(0))
-
-    def one(step):
-        x = _crops(data["images"], p["vae_batch"], p["vae_crop"], gen)
-        for g in opt.param_groups:
-            g["lr"] = lr_at(step)
-        loss = loss_of(x)
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        opt.step()
-        return loss.item(), None
-
-    vae.train()
-    fit_steps(name, out / f"{name}_ckpt.pt", out / f"{name}_loss.csv", steps, {"model": vae, "opt": opt}, gen, one,
-              p["ckpt_every"], deadline)
-    return vae.eval()
-
-
 def train_decoder(out: Path, vae, data: dict, seed: int, p: dict, deadline: float):
     """Train the decoder (and post_quant_conv) of the constructed VAE; its encoder stays the exact block mean.
 
@@ -232,7 +252,9 @@ def train_decoder(out: Path, vae, data: dict, seed: int, p: dict, deadline: floa
     trained on pixels alone learns their blur. The loss therefore adds the L1 distance between the per-block
     mean |gradient| of the reconstruction and of the image (`_detail`, which does not depend on where inside a
     block a line falls), weighted by `detail_weight`, and the L1 distance of the 8 x 8 block means (so that
-    encode(decode(z)) stays z, which MVIS's decode -> merge -> encode round trips rely on).
+    encode(decode(z)) stays z, which MVIS's decode -> merge -> encode round trips rely on). Adam over random
+    crops of the views, resumable from OUT/decoder_ckpt.pt (model, optimiser and crop generator), the loss in
+    OUT/decoder_loss.csv.
     """
     if p["decoder_steps"] <= 0:
         return vae
@@ -245,16 +267,27 @@ def train_decoder(out: Path, vae, data: dict, seed: int, p: dict, deadline: floa
         # full-size first steps throw the output far off.
         return p["decoder_lr"] * min(1.0, (step + 1) / p["warmup"]) * 0.5 * (1 + math.cos(math.pi * step / n))
 
-    def loss_of(x):
+    opt = torch.optim.Adam(list(vae.decoder.parameters()) + list(vae.post_quant_conv.parameters()), lr=lr_at(0))
+    gen = torch.Generator().manual_seed(seed + 5)
+
+    def one(step):
+        x = _crops(data["images"], p["vae_batch"], p["vae_crop"], gen)
+        for g in opt.param_groups:
+            g["lr"] = lr_at(step)
         with torch.no_grad():
             z = vae.encode(x).latent_dist.mean
         rec = vae.decode(z).sample
-        return ((rec - x).abs().mean() + p["detail_weight"] * (_detail(rec) - _detail(x)).abs().mean()
+        loss = ((rec - x).abs().mean() + p["detail_weight"] * (_detail(rec) - _detail(x)).abs().mean()
                 + (F.avg_pool2d(rec, 8) - F.avg_pool2d(x, 8)).abs().mean())
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        return loss.item(), None
 
-    params = list(vae.decoder.parameters()) + list(vae.post_quant_conv.parameters())
-    return _fit(vae, params, "decoder", n, lr_at, loss_of, out, data, torch.Generator().manual_seed(seed + 5), p,
-                deadline)
+    vae.train()
+    fit_steps("decoder", out / "decoder_ckpt.pt", out / "decoder_loss.csv", n, {"model": vae, "opt": opt}, gen, one,
+              p["ckpt_every"], deadline)
+    return vae.eval()
 
 
 def train_vae(out: Path, data: dict, seed: int, p: dict, deadline: float):
@@ -395,8 +428,7 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
 
     nets.train()
     step, stopped = fit_steps("unet+controlnet", out / "diffusion_ckpt.pt", out / "loss.csv", p["steps"],
-                              {"model": nets, "ema": ema, "opt": opt}, gen, one, p["ckpt_every"], deadline,
-                              extra={"prediction": p["prediction"]})
+                              {"model": nets, "ema": ema, "opt": opt}, gen, one, p["ckpt_every"], deadline)
     return tok, ema.eval(), step, stopped
 
 
@@ -469,36 +501,23 @@ def main(argv: list[str] | None = None) -> int:
 
 def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     from ..errors import InputError
-    from ..files import writable_folder
 
     if a.steps < 1 or a.decoder_steps < 0:
         raise InputError("--steps must be at least 1 and --decoder-steps at least 0")
     if a.res % 8 or a.res < 64:
         raise InputError(f"--res {a.res}: must be a multiple of 8 of at least 64")
-    torch.set_num_threads(a.threads)
     p = dict(DEFAULTS, rooms=a.rooms, decoder_steps=a.decoder_steps, steps=a.steps,
              batch=a.batch, res=a.res, ckpt_every=a.ckpt_every)
-    out = writable_folder(a.out)
-    check_settings(out, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
-                   ("data", "diffusion_ckpt.pt"))
-    t0 = time.time()
-    deadline = t0 + 60 * a.minutes
-    try:
-        data = build_data(out, a.seed, p["rooms"], p["res"])
-        _log(f"data: {len(data['prompts'])} views from {p['rooms']} rooms")
-        vae = train_vae(out, data, a.seed, p, deadline)
-        latents, scale = encode_all(out, vae, data)
-        _log(f"vae: latent scale {scale:.4f}")
-        tok, ema, step, stopped = train_diffusion(out, data, latents, a.seed, p, deadline)
-    except KeyboardInterrupt:
-        print(f"interrupted: the last checkpoint in {out} is kept; the same command resumes it", file=sys.stderr)
-        return 130
-    record = {"command": "python -m roompainter.training " + " ".join(argv if argv is not None else sys.argv[1:]),
-              "seed": a.seed, "threads": a.threads, "params": p, "views": len(data["prompts"]),
-              "decoder_final_loss": final_loss(out / "decoder_loss.csv"), "steps_done": step,
-              "final_loss": final_loss(out / "loss.csv"), "stopped_by_minutes": stopped,
-              "minutes_this_session": (time.time() - t0) / 60, "torch": torch.__version__}
-    folder = export(out, Path(a.model_dir) if a.model_dir else out / "model", tok, ema, vae, scale, record)
-    _log(f"saved {folder} (steps {step}, final loss {record['final_loss']})" + (
-        f"; stopped by --minutes {a.minutes:g} before step {p['steps']}: rerun to continue" if stopped else ""))
+    out, t0, deadline = training_folder(a, {"seed": a.seed, **{k: p[k] for k in FIXED if k != "seed"}}, FIXED,
+                                        ("data", "diffusion_ckpt.pt"))
+    data = build_data(out, a.seed, p["rooms"], p["res"])
+    _log(f"data: {len(data['prompts'])} views from {p['rooms']} rooms")
+    vae = train_vae(out, data, a.seed, p, deadline)
+    latents, scale = encode_all(out, vae, data)
+    _log(f"vae: latent scale {scale:.4f}")
+    tok, ema, step, stopped = train_diffusion(out, data, latents, a.seed, p, deadline)
+    rec = record("", a, argv, out, p, t0, len(data["prompts"]), step, stopped,
+                 decoder_final_loss=final_loss(out / "decoder_loss.csv"))
+    folder = export(out, Path(a.model_dir) if a.model_dir else out / "model", tok, ema, vae, scale, rec)
+    say_saved(folder, rec, a, f"step {p['steps']}")
     return 0

@@ -29,8 +29,6 @@ from __future__ import annotations
 import argparse
 import json
 import shutil
-import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -38,7 +36,8 @@ import torch
 import torch.nn.functional as F
 
 from ..files import atomic_write
-from .train import _log, check_settings, command_parser, encode_all, final_loss, fit_steps, room_files, run_command
+from .train import (_log, build_data, command_parser, encode_all, fit_steps, record, run_command, say_saved,
+                    training_folder)
 
 # The words the demo model learns on kitchens: what a kitchen's pieces are called (rooms.py random_kitchen, and
 # "cube", the name an unnamed modelled box keeps). None of them is a word of the bedroom training prompts
@@ -194,8 +193,6 @@ def main(argv: list[str] | None = None) -> int:
 def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     from ..diffusion.models import load_models
     from ..errors import InputError
-    from ..files import writable_folder
-    from .data import room_views
 
     base = Path(a.base).resolve()
     if not (base / "tokenizer" / "tokenizer.json").is_file() or not (base / "text_encoder_2").is_dir():
@@ -210,46 +207,24 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
                          f"the model the demo training command made")
     if a.res % 8 or a.res < 64:
         raise InputError(f"--res {a.res}: must be a multiple of 8 of at least 64")
-    torch.set_num_threads(a.threads)
     p = dict(DEFAULTS, rooms=a.rooms, steps=a.steps, batch=a.batch, res=a.res, ckpt_every=a.ckpt_every)
-    out = writable_folder(a.out)
-    check_settings(out, {"seed": a.seed, "rooms": p["rooms"], "res": p["res"], "batch": p["batch"], "base": str(base),
-                         "words": list(WORDS)}, FIXED, ("data", "words_ckpt.pt"))
-    t0 = time.time()
-    deadline = t0 + 60 * a.minutes
+    out, t0, deadline = training_folder(a, {"seed": a.seed, "rooms": p["rooms"], "res": p["res"], "batch": p["batch"],
+                                            "base": str(base), "words": list(WORDS)}, FIXED, ("data", "words_ckpt.pt"))
     models = load_models(str(base), "cpu", "fp32")
     models.vae.eval()
-
-    def make(r: int) -> dict:
-        v = room_views(a.seed * 1000 + r, p["res"], room_type="kitchen")
-        return dict(images=v.images, control=v.control, prompts=np.array(v.prompts), style=v.style, room=v.room)
-
-    try:
-        parts = room_files(out, p["rooms"], make, _log)
-        data = {"images": np.concatenate([q["images"] for q in parts]),
-                "control": np.concatenate([q["control"] for q in parts]),
-                "prompts": [str(s) for q in parts for s in q["prompts"]]}
-        _log(f"data: {len(data['prompts'])} views from {p['rooms']} kitchens")
-        latents, _scale = encode_all(out, models.vae, data)
-        tok, rows = extend_tokenizer(base / "tokenizer", out / "tokenizer", WORDS)
-        # The new rows start at the mean of the other words' rows in the kitchens' prompts ("a", "style",
-        # "chair", "front", ...: all words the base trained on bedrooms).
-        first_word = tok.eos_token_id + 1          # byte symbols and the two special tokens come first
-        trained = sorted({i for ids in tok(data["prompts"]).input_ids for i in ids if i >= first_word} - set(rows))
-        for te in models.text_encoders:
-            extend_embeddings(te, len(tok), rows, trained)
-        models.tokenizers = [tok, tok]
-        step, stopped = train_words(out, models, data, latents, rows, a.seed, p, deadline)
-    except KeyboardInterrupt:
-        print(f"interrupted: the last checkpoint in {out} is kept; the same command resumes it", file=sys.stderr)
-        return 130
-    record = {"command": "python -m roompainter.training words " + " ".join(argv if argv is not None else
-                                                                             sys.argv[2:]),
-              "seed": a.seed, "threads": a.threads, "params": p, "words": list(WORDS), "token_ids": rows,
-              "views": len(data["prompts"]), "steps_done": step, "final_loss": final_loss(out / "loss.csv"),
-              "stopped_by_minutes": stopped, "minutes_this_session": (time.time() - t0) / 60,
-              "torch": torch.__version__}
-    folder = export(base, Path(a.model_dir) if a.model_dir else out / "model", models, out / "tokenizer", rows, record)
-    _log(f"saved {folder} (steps {step}, final loss {record['final_loss']})" + (
-        f"; stopped by --minutes {a.minutes:g} before step {p['steps']}: rerun to continue" if stopped else ""))
+    data = build_data(out, a.seed, p["rooms"], p["res"], room_type="kitchen")
+    _log(f"data: {len(data['prompts'])} views from {p['rooms']} kitchens")
+    latents, _scale = encode_all(out, models.vae, data)
+    tok, rows = extend_tokenizer(base / "tokenizer", out / "tokenizer", WORDS)
+    # The new rows start at the mean of the other words' rows in the kitchens' prompts ("a", "style",
+    # "chair", "front", ...: all words the base trained on bedrooms).
+    first_word = tok.eos_token_id + 1          # byte symbols and the two special tokens come first
+    trained = sorted({i for ids in tok(data["prompts"]).input_ids for i in ids if i >= first_word} - set(rows))
+    for te in models.text_encoders:
+        extend_embeddings(te, len(tok), rows, trained)
+    models.tokenizers = [tok, tok]
+    step, stopped = train_words(out, models, data, latents, rows, a.seed, p, deadline)
+    rec = record("words", a, argv, out, p, t0, len(data["prompts"]), step, stopped, words=list(WORDS), token_ids=rows)
+    folder = export(base, Path(a.model_dir) if a.model_dir else out / "model", models, out / "tokenizer", rows, rec)
+    say_saved(folder, rec, a, f"step {p['steps']}")
     return 0

@@ -31,6 +31,7 @@ import numpy as np
 
 from .. import runs as run_files
 from ..files import inside
+from ..progress import minutes
 from ..runs import is_finished, is_run_folder, read_progress, result_stamp
 
 STATIC = Path(__file__).resolve().parent / "static"
@@ -59,9 +60,6 @@ def find_runs(paths: list[Path]) -> list[Path]:
         runs += inner
     return runs
 
-
-# Every file any endpoint reads goes through `inside` (files.py): its real path must lie in the run folder.
-safe_file = inside
 
 
 def textures(root: Path, sub: str = run_files.TEXTURES) -> list[tuple[int, str, str]]:
@@ -101,7 +99,7 @@ def run_status(root: Path) -> dict:
                "pbr": "PBR maps: albedo, roughness and metallic of the final views",
                "exports": "writing the exports and previews"}[stage]
         if eta is not None:
-            msg += f", ETA {eta / 60:.1f} min" if eta >= 90 else f", ETA {eta:.0f} s"
+            msg += f", ETA {minutes(eta)}"
     latest = str(prog.get("latest", "")) if live else ""
     return {"complete": bool(complete), "stage": stage, "instances_done": n, "instances": total, "eta_s": eta,
             "message": msg + (f" (latest: {latest})" if latest and not complete else ""), "latest": latest,
@@ -287,7 +285,7 @@ class Handler(BaseHTTPRequestHandler):
                 return self._send(HTTPStatus.FOUND, b"", "text/plain", {"Location": f"/run/0/{query}"})
             return self._send(HTTPStatus.OK, index_html(self.runs).encode(), "text/html; charset=utf-8")
         if path.startswith("/static/"):
-            return self._file(safe_file(STATIC, path[len("/static/"):]))
+            return self._file(inside(STATIC, path[len("/static/"):]))
         m = re.match(r"^/run/(\d{1,9})(/.*)?$", path)
         if not m or int(m.group(1)) >= len(self.runs):
             return self._not_found()
@@ -305,7 +303,7 @@ class Handler(BaseHTTPRequestHandler):
             body = mask_png(root, int(mm.group(1)))
             return self._not_found() if body is None else self._send(HTTPStatus.OK, body, "image/png")
         if rest.startswith("/files/"):
-            return self._file(safe_file(root, rest[len("/files/"):]))
+            return self._file(inside(root, rest[len("/files/"):]))
         return self._not_found()
 
 
