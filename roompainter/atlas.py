@@ -32,10 +32,7 @@ def texture_size_for(area: float, cfg: AtlasConfig) -> int:
     Charts fill roughly 70% of an xatlas atlas, so the side is sqrt(area / 0.7) x texels_per_metre,
     rounded up to `size_multiple` and clamped to [min_size, max_size].
     """
-    side = np.sqrt(max(area, 0.0) / 0.7) * cfg.texels_per_metre
-    m = max(1, cfg.size_multiple)
-    side = int(np.ceil(side / m) * m)
-    return int(min(max(side, cfg.min_size), cfg.max_size))
+    return _round_size(np.sqrt(max(area, 0.0) / 0.7) * cfg.texels_per_metre, cfg)
 
 
 def cache_dir(cfg: AtlasConfig) -> Path:
@@ -119,6 +116,7 @@ def _overlap(uv: np.ndarray, faces: np.ndarray, size: int, cfg: AtlasConfig) -> 
 
 
 def _round_size(side: float, cfg: AtlasConfig) -> int:
+    """A texture side: `side` texels rounded up to atlas.size_multiple and clamped to [min_size, max_size]."""
     m = max(1, cfg.size_multiple)
     return int(min(max(int(np.ceil(side / m) * m), cfg.min_size), cfg.max_size))
 

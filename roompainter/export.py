@@ -18,7 +18,7 @@ import torch
 from .cameras import Camera
 from .config import Config
 from .errors import DamagedFileError
-from .files import atomic_write, read_png, slug, text_safe
+from .files import atomic_write, read_png, slug, text_safe, texture_name
 from .imaging import contact_sheet, save_png, to_uint8
 from .render.texturing import TextureSet, render
 from .scene.model import Scene
@@ -111,7 +111,7 @@ def export_glb(path: Path, scene: Scene, tex: TextureSet, pbr: TextureSet | None
         v, f, n, uv = _shading_arrays(inst)
         vis = trimesh.visual.TextureVisuals(uv=uv.astype(np.float64), material=mat)
         mesh = trimesh.Trimesh(v, f, vertex_normals=n, visual=vis, process=False)
-        out.add_geometry(mesh, node_name=inst.name, geom_name=f"{k:03d}_{slug(inst.name)}")
+        out.add_geometry(mesh, node_name=inst.name, geom_name=texture_name(k, inst.name))
     data = out.export(file_type="glb", include_normals=True, tree_postprocessor=_set_buffer_targets)
     atomic_write(path, data)
 
@@ -137,7 +137,7 @@ def export_obj(path: Path, scene: Scene, tex: TextureSet, pbr: TextureSet | None
     for k, inst in enumerate(scene.instances):
         if not tex.sizes[k]:
             continue
-        name = f"{k:03d}_{slug(inst.name)}"
+        name = texture_name(k, inst.name)
         mtl.write(f"newmtl {name}\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd textures/{name}.png\n")
         if pbr is not None:
             rm = pbr.view(k)[..., 3:5].reshape(-1, 2).mean(0).tolist()
@@ -160,7 +160,7 @@ def export_front3d(path: Path, scene: Scene) -> bool:
     pos/rot/scale in the house frame, where it is a furniture model), the instance it became and that
     instance's texture, so the house can be rebuilt with the painted models. False (nothing written) for
     other inputs."""
-    models = [{**r, "instance": inst.name, "texture": f"textures/{k:03d}_{slug(inst.name)}.png"}
+    models = [{**r, "instance": inst.name, "texture": f"textures/{texture_name(k, inst.name)}.png"}
               for k, inst in enumerate(scene.instances) for r in inst.records or []]
     if not models:
         return False
@@ -196,7 +196,7 @@ def export_vertex_maps(path: Path, scene: Scene) -> bool:
     int64 index of the loaded vertex each exported vertex is a copy of (textured.obj's vertices, in order, map
     back to the input's through it; a room frame's index runs over its parts in the order of scene-info).
     False (nothing written) where every atlas is the meshes' own UVs."""
-    maps = {f"{k:03d}_{slug(i.name)}": i.vertex_map for k, i in enumerate(scene.instances) if i.vertex_map is not None}
+    maps = {texture_name(k, i.name): i.vertex_map for k, i in enumerate(scene.instances) if i.vertex_map is not None}
     if not maps:
         return False
     buf = io.BytesIO()
@@ -300,7 +300,7 @@ def load_textures(folder: Path, scene: Scene) -> TextureSet:
     for k, inst in enumerate(scene.instances):
         if not sizes[k]:
             continue
-        p = folder / f"{k:03d}_{slug(inst.name)}.png"
+        p = folder / f"{texture_name(k, inst.name)}.png"
         img = read_png(p)
         if img.shape[:2] != (sizes[k], sizes[k]):
             raise DamagedFileError(f"{p}: {img.shape[1]}x{img.shape[0]} texels, but the run's atlas is "

@@ -25,6 +25,11 @@ def slug(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("_") or "instance"
 
 
+def texture_name(k: int, name: str) -> str:
+    """The file stem of instance k's texture, stage-2 and PBR files, GLB mesh and vertex map: 003_double_bed."""
+    return f"{k:03d}_{slug(name)}"
+
+
 def text_safe(name: str) -> str:
     """A name as it may appear on one line of a text format (OBJ `o`, MTL `newmtl`): control characters and
     line breaks become spaces, so a name can never start a directive of its own."""

@@ -27,8 +27,8 @@ import torch
 
 from .config import Config
 from .errors import DamagedFileError, InputError, RoomPainterError
-from .files import (PARTIAL_SUFFIX, atomic_npz, atomic_write, check_writable, inside, read_json, read_npz, slug,
-                    writable_folder)
+from .files import (PARTIAL_SUFFIX, atomic_npz, atomic_write, check_writable, inside, read_json, read_npz,
+                    texture_name, writable_folder)
 
 CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT = ("config.json", "run.json", "metrics.json", "log.txt",
                                                 "progress.json", "contact.png")
@@ -55,11 +55,6 @@ INSTANCE_KEYS = ("texels", "painted", "time_s", "consistency_rmse", "nfe", "view
 # The arrays of an instance's PBR file (pbr/<k>_<name>.npz): maps (T * T, 5) uint8 (albedo RGB, roughness,
 # metallic, x 255), the seconds it took and the views it came from.
 PBR_KEYS = ("maps", "time_s", "views", "fingerprint", "estimator")
-
-
-def texture_name(k: int, name: str) -> str:
-    """The file stem of instance k's texture and stage-2 files: 003_double_bed."""
-    return f"{k:03d}_{slug(name)}"
 
 
 def instance_file(root: str | Path, k: int, name: str) -> Path:

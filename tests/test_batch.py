@@ -40,6 +40,13 @@ def test_manifest_and_shorthand_rows(tmp_path):
     assert a.scene is None and a.seed == 4 and a.overrides == ["sampler.steps=7"] and a.id == "001_sample"
     assert b.scene == str(tmp_path / "rooms" / "a.glb") and b.room == "Bedroom-1"
     assert b.overrides == ["sampler.guidance_start=8"]
+    # A list value reads back as the same list (config.override_text), strings and all.
+    from roompainter.config import Config
+
+    m.write_text('{"scene": "sample", "scene.room_frame_names": ["^shell", "Wall"], "render.res": 64}\n')
+    (j,) = read_manifest(m)
+    cfg = Config().override(j.overrides)
+    assert cfg.scene.room_frame_names == ["^shell", "Wall"] and cfg.render.res == 64
     c = tmp_path / "m.csv"
     c.write_text("scene,prompt,seed,overrides\nsample,A room,2,sampler.steps=3;render.res=64\n")
     (j,) = read_manifest(c)
