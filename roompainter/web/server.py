@@ -61,7 +61,6 @@ def find_runs(paths: list[Path]) -> list[Path]:
     return runs
 
 
-
 def textures(root: Path, sub: str = run_files.TEXTURES) -> list[tuple[int, str, str]]:
     """(k, slug, relative path) of the PNG textures in root/sub that really lie in the run, by instance index."""
     d = root / sub
