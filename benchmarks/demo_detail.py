@@ -4,7 +4,8 @@
 
 For the sample bedroom in each style, the procedural training textures are rendered into exactly the views a
 paint uses (stage 1's global rig, then every instance alone from its stage-2 rig) and merged back by the
-pipeline's own code (`mvis.finish`, stage 2 over stage 1 as `pipeline.repaint_instances` does), with no diffusion model:
+pipeline's own code (`mvis.merge_views`, stage 2 over stage 1 as `stages.repaint_instances` does), with no
+diffusion model:
   - "views": the rendered views as they are, so what is lost is the views' pixel density and the merge;
   - one row per model: the views through that model's VAE (encode, decode), what its latents can carry.
 Each row gives `style_report`'s gradient ratio per instance texture and per part (painted texture / training
@@ -27,7 +28,7 @@ from roompainter.cameras import global_rig  # noqa: E402
 from roompainter.config import Config  # noqa: E402
 from roompainter.render import make_rasterizer  # noqa: E402
 from roompainter.render.texturing import render  # noqa: E402
-from roompainter.sampling.mvis import finish  # noqa: E402
+from roompainter.sampling.mvis import merge_views as finish  # noqa: E402
 from roompainter.sampling.mvrs import instance_views  # noqa: E402
 from roompainter.sampling.views import prepare  # noqa: E402
 from roompainter.scene import load_scene  # noqa: E402

@@ -21,6 +21,11 @@ import numpy as np
 from .config import AtlasConfig
 from .errors import SceneError
 from .scene.model import Instance, Scene
+import xatlas
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+from tqdm import tqdm
+from .files import atomic_write
 
 log = logging.getLogger("roompainter")
 _CACHE_VERSION = "1"
@@ -110,7 +115,6 @@ def _overlap(uv: np.ndarray, faces: np.ndarray, size: int, cfg: AtlasConfig) -> 
     cov = uv_coverage(uv, faces, size)
     overlap = float((cov >= 2).sum() / max((cov >= 1).sum(), 1))
     if cfg.cache:
-        from .files import atomic_write
         atomic_write(path, repr(overlap))
     return overlap
 
@@ -242,12 +246,8 @@ def unwrap_scene(scene: Scene, cfg: AtlasConfig | None = None, progress: bool = 
     jobs = [(scene.instances[k], size, cfg) for k, _, size, _ in todo]
     bar = None
     if progress and todo:
-        from tqdm import tqdm
         bar = tqdm(total=len(todo), desc="unwrap", unit="inst", leave=False)
     if workers > 1 and tris >= POOL_MIN_TRIANGLES:
-        import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor
-
         # spawn: the parent may hold torch's threads, which a forked child would inherit locked.
         with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
             results = list(_counted(pool.map(_xatlas_job, jobs), bar))
@@ -273,8 +273,6 @@ def _xatlas_job(job: tuple) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def _xatlas(inst: Instance, size: int, cfg: AtlasConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    import xatlas
-
     atlas = xatlas.Atlas()
     normals = None if inst.normals is None else np.ascontiguousarray(inst.normals, dtype=np.float32)
     atlas.add_mesh(np.ascontiguousarray(inst.vertices, dtype=np.float32),

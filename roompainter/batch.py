@@ -3,7 +3,7 @@
     jobs = read_manifest("rooms.jsonl")                  # or shorthand_jobs(scenes, template, styles)
     rows = run_batch(jobs, "runs/batch", Config(), BatchOptions(address="auto"))
 
-Each job is a normal run (`pipeline.run` of its plan) into `<out>/<job id>/`. With Ray, every job is a Ray task
+Each job is a normal run (`recipes.run` of its plan) into `<out>/<job id>/`. With Ray, every job is a Ray task
 (`gpus_per_job` GPUs where the cluster has them, else `cpus_per_job` CPUs); without it the jobs run one after
 another, in one worker process where a job has a time limit (killed at the limit), else in this process. A
 worker loads each model once. A failed job is retried `retries` times and reported without stopping the others;
@@ -38,7 +38,18 @@ from pathlib import Path
 
 from .config import Config, flatten, override_text
 from .errors import InputError, RoomPainterError, SceneError
-from .files import atomic_write, slug
+from .files import atomic_write, slug, writable_folder
+import signal
+import multiprocessing
+import trimesh
+from tqdm import tqdm
+from .devices import resolve_device
+from .diffusion.models import load_models
+from .recipes import run
+from .plan import EditOptions, RunOptions, plan
+from .progress import eta
+from .runs import GLB, METRICS, FolderLock, RunFiles
+from .scene.front3d import room_ids
 
 log = logging.getLogger("roompainter")
 
@@ -239,8 +250,6 @@ def shorthand_jobs(scenes: str, template: str, styles: list[str], overrides: lis
 def house_jobs(house: str, future_dir: str | None = None) -> list[PaintJob]:
     """One job per room of a 3D-FRONT house that holds anything (`roompainter paint house.json --room all`);
     the job ids are the rooms' ids as folder names."""
-    from .scene.front3d import room_ids
-
     path = Path(house).resolve()
     ids = room_ids(path)
     if not ids:
@@ -258,10 +267,6 @@ def house_jobs(house: str, future_dir: str | None = None) -> list[PaintJob]:
 def write_house_glb(path: Path, out: Path, jobs: list[PaintJob], rows: list[dict]) -> int:
     """house.glb: every painted room's textured.glb under a node named for its room (the rooms share the
     house's frame, so they stand where the house has them). Returns how many rooms it holds."""
-    import trimesh
-
-    from .runs import GLB
-
     house = trimesh.Scene()
     done = {r["job"] for r in rows if r["status"] == "done"}
     n = 0
@@ -294,8 +299,6 @@ def _check_ids(jobs: list[Job]) -> None:
 def job_plan(base: Config, job: Job, out: Path, device: str = "auto", models=None):
     """The job's plan (plan.plan): a paint job's config is the batch's with the row's keys; an edit job's is
     the edited run's, with the edit."""
-    from .plan import EditOptions, RunOptions, plan
-
     if isinstance(job, EditJob):
         # The batch's own config keys (its file, --set) and the row's go on top of the edited run's config.
         flat = flatten(base.to_dict())
@@ -317,8 +320,6 @@ def job_plan(base: Config, job: Job, out: Path, device: str = "auto", models=Non
 def _input_key(job: Job, base: Config) -> str:
     """What a failure on bad input depends on: the job's row, the batch's config and the state of the job's
     input file (the scene, or the edited run's metrics file), so that fixing any of them reruns the job."""
-    from .runs import METRICS
-
     path = job.scene if isinstance(job, PaintJob) else str(Path(job.edit) / METRICS)
     st = None
     if path:
@@ -338,14 +339,12 @@ def _failure_path(out: Path, job: Job) -> Path:
 def job_state(job: Job, out: Path, base: Config, device: str = "auto"):
     """('done', metrics, plan) | ('failed', failure record: bad input, unchanged since, plan or None) |
     ('pending', None, plan or None)."""
-    from .runs import is_finished, read_metrics
-
     try:
         p = job_plan(base, job, out, device)
     except RoomPainterError:
         p = None
-    if p is not None and is_finished(p.out, fingerprint=p.fingerprint):
-        return "done", read_metrics(p.out), p
+    if p is not None and RunFiles(p.out).finished(fingerprint=p.fingerprint):
+        return "done", RunFiles(p.out).metrics(), p
     f = _failure_path(out, job)
     if f.exists():
         try:
@@ -363,7 +362,6 @@ _MODELS: dict[tuple, object] = {}
 
 def worker_models(cfg: Config, device: str):
     """The worker's models for this config, loaded on first use and kept (a worker serves many jobs)."""
-    from .diffusion.models import load_models
     key = (cfg.model.name, device, cfg.model.dtype, cfg.model.fp16_fix_vae)
     if key in _MODELS:
         return _MODELS[key], False
@@ -377,9 +375,6 @@ def run_job(job: Job, out: str | Path, base: Config, device: str = "auto", plann
     {"status": "done" | "failed", ...}. `base` travels to a worker whole (pickled), so it keeps which keys its
     file gave.
     `planned`: the job's plan made by the batch, used where it was made for this worker's device."""
-    from .devices import resolve_device
-    from .pipeline import run
-
     out = Path(out)
     t0 = time.perf_counter()
     res = {"id": job.id, "pid": os.getpid(), "models_loaded": False}
@@ -434,8 +429,6 @@ class _Worker:
         self.proc = self.conn = None
 
     def run(self, job: Job, out: Path, base: Config, device: str, limit: float, planned=None) -> dict:
-        import multiprocessing
-
         t0 = time.perf_counter()
         try:
             if self.proc is None:
@@ -477,8 +470,6 @@ class _Worker:
                 pass
 
     def _kill(self) -> None:
-        import signal
-
         if self.proc is not None:
             self._signal_group(signal.SIGKILL)
             self.proc.join()
@@ -488,8 +479,6 @@ class _Worker:
     def stop(self) -> None:
         """End the worker: between jobs it is told to leave; in a job (an interrupt here) it gets SIGINT and
         STOP_GRACE_S to save its state, then it is killed."""
-        import signal
-
         if self.proc is None:
             return
         try:
@@ -512,7 +501,6 @@ def _worker_loop(conn, target) -> None:
     try:
         # What every job imports (torch, diffusers), imported before the worker says it is ready: a job's limit
         # counts its own work, as it would in the batch's process.
-        from . import pipeline  # noqa: F401
         conn.send("ready")
         while True:
             msg = conn.recv()
@@ -537,6 +525,7 @@ class _Runner:
         self.worker = _Worker()           # sequential jobs with a time limit run in it
         if opts.use_ray:
             try:
+                # optional (the batch extra): only where a batch runs on Ray
                 import ray
                 self.ray = ray
             except ImportError:
@@ -608,9 +597,6 @@ class _Runner:
 
 def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions | None = None) -> list[dict]:
     """Run every job not yet finished; returns one summary row per job (also written to summary.csv/.md)."""
-    from .files import writable_folder
-    from .runs import FolderLock
-
     opts = opts or BatchOptions()
     out = writable_folder(Path(out).resolve())
     lock = FolderLock(out, "batch folder").acquire()      # one batch per folder (each job locks its own run)
@@ -621,10 +607,6 @@ def run_batch(jobs: list[Job], out: str | Path, base: Config, opts: BatchOptions
 
 
 def _run_batch(jobs: list[Job], out: Path, base: Config, opts: BatchOptions) -> list[dict]:
-    from tqdm import tqdm
-
-    from .progress import eta
-
     rows: dict[str, dict] = {}
     plans: dict = {}
     todo = []

@@ -16,6 +16,13 @@ import torch
 
 from .files import read_png
 from .runs import STAGE1_VIEWS, Run, load_run
+from PIL import Image
+from .cameras import global_rig
+from .export import render_previews
+from .metrics import coverage, seam_score
+from .render import make_rasterizer
+from .render.texturing import render
+from .sampling.mvis import consistency_rmse
 
 CLIP_MODEL, CLIP_PRETRAINED = "ViT-B-32", "laion2b_s34b_b79k"
 AESTHETIC_CLIP = ("ViT-L-14", "openai")
@@ -24,13 +31,6 @@ AESTHETIC_FILE = "sa_0_4_vit_l_14_linear.pth"     # LAION-AI/aesthetic-predictor
 
 def model_free_metrics(run: Run, rast=None) -> tuple[dict, torch.Tensor]:
     """The recomputed metrics and the (10, H, W, 3) novel-view renders they were measured on."""
-    from .cameras import global_rig
-    from .export import render_previews
-    from .metrics import coverage, seam_score
-    from .render import make_rasterizer
-    from .render.texturing import render
-    from .sampling.mvis import consistency_rmse
-
     scene, cfg = run.scene, run.cfg
     dev = run.painted.device
     rast = rast or make_rasterizer(scene, cfg.render.backend, dev)
@@ -57,6 +57,7 @@ def model_free_metrics(run: Run, rast=None) -> tuple[dict, torch.Tensor]:
 def _offline_clip(name: str, pretrained: str, device):
     """open_clip model + preprocess from local files only; (None, reason) when that is impossible."""
     try:
+        # optional (the eval extra): only where its weights are local
         import open_clip
     except ImportError:
         return None, "open_clip is not installed (pip install open_clip_torch)"
@@ -100,7 +101,6 @@ class LearnedScores:
 
     @staticmethod
     def _embed(bundle, images: np.ndarray, device) -> torch.Tensor:
-        from PIL import Image
         model, pre, _ = bundle
         x = torch.stack([pre(Image.fromarray((np.clip(i, 0, 1) * 255).astype(np.uint8))) for i in images]).to(device)
         e = model.encode_image(x).float()

@@ -14,13 +14,17 @@ from pathlib import Path
 
 import numpy as np
 import torch
+import trimesh
+from PIL import Image
 
+from . import runs
 from .cameras import Camera
 from .config import Config
-from .errors import DamagedFileError
-from .files import atomic_write, read_png, slug, text_safe, texture_name
+from .export_gltf import export_like_source
+from .files import atomic_write, slug, text_safe, texture_name
 from .imaging import contact_sheet, save_png, to_uint8
 from .render.texturing import TextureSet, render
+from .scene.gltf import ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER
 from .scene.model import Scene
 
 
@@ -64,19 +68,15 @@ def _shading_arrays(inst) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarra
             np.repeat(inst.face_normals, 3, axis=0), inst.uv[f].reshape(-1, 2))
 
 
-# glTF bufferView targets: vertex attributes and indices (images have none).
-_ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
-
-
 def _set_buffer_targets(tree: dict) -> None:
     """Give every bufferView that holds vertex attributes or indices its `target` (the validator's hint)."""
     views = tree.get("bufferViews", [])
     accessors = tree.get("accessors", [])
     for mesh in tree.get("meshes", []):
         for prim in mesh.get("primitives", []):
-            uses = [(a, _ARRAY_BUFFER) for a in prim.get("attributes", {}).values()]
+            uses = [(a, ARRAY_BUFFER) for a in prim.get("attributes", {}).values()]
             if "indices" in prim:
-                uses.append((prim["indices"], _ELEMENT_ARRAY_BUFFER))
+                uses.append((prim["indices"], ELEMENT_ARRAY_BUFFER))
             for acc, target in uses:
                 bv = accessors[acc].get("bufferView")
                 if bv is not None:
@@ -90,11 +90,6 @@ def export_glb(path: Path, scene: Scene, tex: TextureSet, pbr: TextureSet | None
     instance's name (glTF names are JSON strings, so any text is safe there). With `pbr` (the PBR step's maps)
     each material is pbrMetallicRoughness with a metallicRoughnessTexture and factors 1 (`materials`); without,
     a matte dielectric (metallic 0, roughness 1) as before."""
-    import trimesh
-    from PIL import Image
-
-    from .export_gltf import export_like_source
-
     mats = materials(scene, tex, pbr, base_color)
     if export_like_source(path, scene, mats):
         return
@@ -129,8 +124,6 @@ def export_obj(path: Path, scene: Scene, tex: TextureSet, pbr: TextureSet | None
     textures/ beside them (written by the pipeline). With `pbr` each material also gets the PBR extension's
     Pr/Pm (the instance's mean roughness and metallic) and map_Pr/map_Pm (textures/roughness/, metallic/);
     map_Kd stays the painted texture."""
-    from . import runs
-
     obj, mtl = io.StringIO(), io.StringIO()
     obj.write(f"# RoomPainter export: {len(scene)} instances\nmtllib {path.with_suffix('.mtl').name}\n")
     off = 1
@@ -138,11 +131,11 @@ def export_obj(path: Path, scene: Scene, tex: TextureSet, pbr: TextureSet | None
         if not tex.sizes[k]:
             continue
         name = texture_name(k, inst.name)
-        mtl.write(f"newmtl {name}\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd textures/{name}.png\n")
+        png = {folder: runs.instance_file(k, inst.name, folder, ".png") for folder in (runs.TEXTURES, *runs.PBR_MAPS)}
+        mtl.write(f"newmtl {name}\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd {png[runs.TEXTURES]}\n")
         if pbr is not None:
             rm = pbr.view(k)[..., 3:5].reshape(-1, 2).mean(0).tolist()
-            mtl.write(f"Pr {rm[0]:.4f}\nPm {rm[1]:.4f}\nmap_Pr {runs.ROUGHNESS}/{name}.png\n"
-                      f"map_Pm {runs.METALLIC}/{name}.png\n")
+            mtl.write(f"Pr {rm[0]:.4f}\nPm {rm[1]:.4f}\nmap_Pr {png[runs.ROUGHNESS]}\nmap_Pm {png[runs.METALLIC]}\n")
         mtl.write("\n")
         # The name goes on one line of its own: control characters and line breaks could start directives.
         obj.write(f"o {text_safe(inst.name)}\nusemtl {name}\n")
@@ -160,7 +153,7 @@ def export_front3d(path: Path, scene: Scene) -> bool:
     pos/rot/scale in the house frame, where it is a furniture model), the instance it became and that
     instance's texture, so the house can be rebuilt with the painted models. False (nothing written) for
     other inputs."""
-    models = [{**r, "instance": inst.name, "texture": f"textures/{texture_name(k, inst.name)}.png"}
+    models = [{**r, "instance": inst.name, "texture": runs.instance_file(k, inst.name, runs.TEXTURES, ".png")}
               for k, inst in enumerate(scene.instances) for r in inst.records or []]
     if not models:
         return False
@@ -263,8 +256,6 @@ def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor,
     """Write textured.glb, textured.obj/.mtl (and front3d.json for a 3D-FRONT room) and previews/; returns the
     preview metrics. `title_note` ends the contact sheet's title (what model made it, where it has no real
     weights); `pbr`: the PBR step's maps (5 channels), for the materials."""
-    from . import runs      # the run folder's layout is runs.py's
-
     export_glb(root / runs.GLB, scene, tex, pbr, cfg.export.base_color)
     export_obj(root / runs.OBJ, scene, tex, pbr)
     export_front3d(root / runs.FRONT3D, scene)
@@ -276,7 +267,7 @@ def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor,
     atomic_write(root / runs.CAMERAS,
                  json.dumps([{**camera_dict(c), "instances_seen": n} for c, n in zip(cams, seen)], indent=1))
     for i, im in enumerate(arr):
-        save_png(root / runs.PREVIEWS / f"preview{i:02d}.png", im)
+        save_png(root / runs.preview_file(i), im)
     rows = [list(arr[i:i + 5]) for i in range(0, len(arr), 5)]
     labels = [[f"novel view {i + j} ({seen[i + j]} instances)" for j in range(len(r))]
               for i, r in zip(range(0, len(arr), 5), rows)]
@@ -284,26 +275,3 @@ def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor,
              contact_sheet(rows, [""] * len(rows), [], title=f"{cfg.prompt}: {len(arr)} novel views{title_note}",
                            cell=256, cell_labels=labels))
     return {"novel_view_unpainted": unpainted, "previews": len(arr), "preview_instances_seen": seen}
-
-
-def load_textures(folder: Path, scene: Scene) -> TextureSet:
-    """Read a run's textures/ back into a TextureSet for `scene` (unwrapped with the run's config).
-
-    Raises:
-        DamagedFileError: naming the folder or PNG that is missing, truncated or of the wrong size.
-    """
-    folder = Path(folder)
-    if not folder.is_dir():
-        raise DamagedFileError(f"{folder}: missing (the run's final textures)")
-    sizes = [int(i.texture_size or 0) for i in scene.instances]
-    tex = TextureSet.zeros(sizes, 3)
-    for k, inst in enumerate(scene.instances):
-        if not sizes[k]:
-            continue
-        p = folder / f"{texture_name(k, inst.name)}.png"
-        img = read_png(p)
-        if img.shape[:2] != (sizes[k], sizes[k]):
-            raise DamagedFileError(f"{p}: {img.shape[1]}x{img.shape[0]} texels, but the run's atlas is "
-                                   f"{sizes[k]}x{sizes[k]}")
-        tex.view(k)[:] = torch.from_numpy(img.astype(np.float32) / 255.0)
-    return tex

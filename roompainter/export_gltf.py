@@ -26,13 +26,11 @@ from pathlib import Path
 import numpy as np
 
 from .files import atomic_write, slug
-from .scene.gltf import GltfFile, accessor, read_gltf
-from .scene.model import Scene
+from PIL import Image
 
-_ARRAY, _ELEMENTS = 34962, 34963
-_CTYPE = {np.dtype(np.int8): 5120, np.dtype(np.uint8): 5121, np.dtype(np.int16): 5122,
-          np.dtype(np.uint16): 5123, np.dtype(np.uint32): 5125, np.dtype(np.float32): 5126}
-_KIND = {1: "SCALAR", 2: "VEC2", 3: "VEC3", 4: "VEC4", 16: "MAT4"}
+from .scene.gltf import (ARRAY_BUFFER, COMPONENT_TYPES, ELEMENT_ARRAY_BUFFER, TYPES, GltfFile, accessor, flip_v,
+                         read_gltf, uri_bytes)
+from .scene.model import Scene
 # Linear filtering with mipmaps, clamped at the edges (an atlas must not wrap into its opposite border).
 _SAMPLER = {"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 33071}
 
@@ -61,15 +59,9 @@ class _Writer:
             uri = im.pop("uri", None)
             if uri is None:
                 continue
-            if uri.startswith("data:"):
-                import base64
-                head, data = uri.split(",", 1)
-                im["mimeType"] = im.get("mimeType") or head[5:].split(";")[0]
-                im["bufferView"] = self.view(base64.b64decode(data))
-            else:
-                from urllib.parse import unquote
-                im["mimeType"] = im.get("mimeType") or mimetypes.guess_type(uri)[0] or "image/png"
-                im["bufferView"] = self.view((g.path.parent / unquote(uri)).read_bytes())
+            data, mime = uri_bytes(g.path.parent, uri)
+            im["mimeType"] = im.get("mimeType") or mime or mimetypes.guess_type(uri)[0] or "image/png"
+            im["bufferView"] = self.view(data)
 
     def _align(self) -> None:
         self.blob += b"\0" * (-len(self.blob) % 4)
@@ -89,8 +81,8 @@ class _Writer:
     def accessor(self, arr: np.ndarray, target: int, normalized: bool = False, bounds: bool = False) -> int:
         arr = np.ascontiguousarray(arr)
         comps = 1 if arr.ndim == 1 else arr.shape[1]
-        acc = {"bufferView": self.view(arr.tobytes(), target), "componentType": _CTYPE[arr.dtype],
-               "count": int(len(arr)), "type": _KIND[comps]}
+        acc = {"bufferView": self.view(arr.tobytes(), target), "componentType": COMPONENT_TYPES[arr.dtype],
+               "count": int(len(arr)), "type": TYPES[comps]}
         if normalized:
             acc["normalized"] = True
         if bounds:
@@ -113,8 +105,6 @@ class _Writer:
 
 
 def _png(img: np.ndarray) -> bytes:
-    from PIL import Image
-
     buf = io.BytesIO()
     Image.fromarray(img).save(buf, format="PNG")
     return buf.getvalue()
@@ -147,7 +137,7 @@ def export_like_source(path: Path, scene: Scene, mats: list) -> bool:
             prim = meshes[mi]["primitives"][r.primitive]
             uv = inst.uv[r.vertex_start:r.vertex_start + r.vertex_count] if inst.vertex_map is None else None
             if uv is not None:                  # the mesh's own UVs: its vertices and indices stay
-                gl_uv = np.stack([uv[:, 0], 1.0 - uv[:, 1]], 1).astype(np.float32)
+                gl_uv = flip_v(uv).astype(np.float32)
                 own = prim["attributes"].get("TEXCOORD_0")
                 same = own is not None and np.allclose(accessor(g, own)[:, :2], gl_uv, atol=1e-6)
                 uv_set = 0 if same else _add_uv(w, prim, gl_uv)
@@ -163,7 +153,7 @@ def export_like_source(path: Path, scene: Scene, mats: list) -> bool:
 
 def _add_uv(w: _Writer, prim: dict, gl_uv: np.ndarray) -> int:
     n = next(i for i in range(8) if f"TEXCOORD_{i}" not in prim["attributes"])
-    prim["attributes"][f"TEXCOORD_{n}"] = w.accessor(gl_uv.astype(np.float32), _ARRAY)
+    prim["attributes"][f"TEXCOORD_{n}"] = w.accessor(gl_uv.astype(np.float32), ARRAY_BUFFER)
     return n
 
 
@@ -178,7 +168,7 @@ def _rewrite(w: _Writer, g: GltfFile, prim: dict, inst, r) -> int:
 
     def gathered(acc_index: int, bounds: bool) -> int:
         normalized = bool(g.tree["accessors"][acc_index].get("normalized"))
-        return w.accessor(accessor(g, acc_index, as_float=False)[orig], _ARRAY, normalized, bounds)
+        return w.accessor(accessor(g, acc_index, as_float=False)[orig], ARRAY_BUFFER, normalized, bounds)
 
     attrs = prim["attributes"]
     for name in list(attrs):
@@ -189,11 +179,11 @@ def _rewrite(w: _Writer, g: GltfFile, prim: dict, inst, r) -> int:
     tri = local.reshape(-1, 3).astype(np.uint32)
     if r.flipped:                               # the instance's winding was reversed for a mirroring node
         tri = tri[:, [0, 2, 1]]
-    prim["indices"] = w.accessor(tri.reshape(-1), _ELEMENTS)
+    prim["indices"] = w.accessor(tri.reshape(-1), ELEMENT_ARRAY_BUFFER)
     prim["mode"] = 4
     prim.pop("extensions", None)
     uv = inst.uv[new]
-    return _add_uv(w, prim, np.stack([uv[:, 0], 1.0 - uv[:, 1]], 1))
+    return _add_uv(w, prim, flip_v(uv))
 
 
 def _material(w: _Writer, g: GltfFile, index: int | None, k: int, name: str, tex_index: int, uv_set: int,

@@ -14,6 +14,10 @@ from pathlib import Path
 import numpy as np
 
 from .errors import DamagedFileError, InputError
+import hashlib
+import zipfile
+import json
+from PIL import Image, UnidentifiedImageError
 
 # What a run writes while a file is on its way: `atomic_*` name their temporary files `.<random><suffix>`.
 PARTIAL_SUFFIX = ".partial"
@@ -112,8 +116,6 @@ def atomic_npz(path: Path, **arrays) -> None:
 
 def read_json(path: Path) -> object:
     """A JSON file RoomPainter wrote; DamagedFileError naming it when it is missing, unreadable or garbage."""
-    import json
-
     try:
         return json.loads(Path(path).read_text())
     except FileNotFoundError:
@@ -125,8 +127,6 @@ def read_json(path: Path) -> object:
 def read_npz(path: Path, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
     """The named arrays of an .npz RoomPainter wrote, read whole; DamagedFileError naming the file when it is
     missing, truncated or lacks one of them."""
-    import zipfile
-
     try:
         with np.load(path, allow_pickle=False) as z:
             return {k: z[k] for k in keys}
@@ -140,8 +140,6 @@ def read_npz(path: Path, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
 
 def read_png(path: Path) -> np.ndarray:
     """(H, W, 3) uint8 of a PNG RoomPainter wrote; DamagedFileError naming it when missing or truncated."""
-    from PIL import Image, UnidentifiedImageError
-
     try:
         with Image.open(path) as im:
             return np.asarray(im.convert("RGB"))
@@ -156,8 +154,6 @@ def folder_digest(folder: Path, pattern: str = "*", whole_below: int = 256 << 20
     paths in `skip`) change: their names, sizes and bytes where they hold less than `whole_below` bytes in all
     (a demo model's weights), else their names, sizes and modification times (reading gigabytes of SDXL-sized
     weights at every plan would take minutes). The identity of a model's weights in a run's fingerprint."""
-    import hashlib
-
     files = sorted(f for f in folder.rglob(pattern)
                    if f.is_file() and f.relative_to(folder).as_posix() not in skip)
     stats = tuple((f.relative_to(folder).as_posix(), f.stat().st_size, f.stat().st_mtime_ns) for f in files)

@@ -6,6 +6,9 @@ from pathlib import Path
 
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
+import textwrap
+import io
+from .files import atomic_write
 
 
 def to_uint8(img: np.ndarray) -> np.ndarray:
@@ -15,10 +18,6 @@ def to_uint8(img: np.ndarray) -> np.ndarray:
 
 def save_png(path: str | Path, img: np.ndarray) -> None:
     """Write (H, W), (H, W, 3) or (H, W, 4), float in [0, 1] or uint8, atomically."""
-    import io
-
-    from .files import atomic_write
-
     a = np.asarray(img)
     if a.dtype != np.uint8:
         a = to_uint8(a)
@@ -57,8 +56,6 @@ def uv_picture(uv: np.ndarray, mask: np.ndarray) -> np.ndarray:
 
 
 def _wrap(text: str, width_px: int, char_px: int = 6) -> list[str]:
-    import textwrap
-
     return textwrap.wrap(text, max(8, width_px // char_px)) or [""]
 
 

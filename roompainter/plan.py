@@ -23,6 +23,15 @@ import torch
 
 from .config import Config
 from .errors import ConfigError, InputError, ModelError, SceneError
+from .cameras import global_rig
+from .devices import resolve_device
+from .diffusion.ddpm import DDPMSchedule
+from .diffusion.models import demo_trained, model_profile, parameter_count, resolve_dtype, weights_identity
+from .intrinsics.estimators import Resolved, resolve_estimator
+from .runs import EDITS, RunFiles, RunFolder, check_finished
+from .sampling.mvrs import instance_rig
+from .scene import load_scene
+from .scene.load import check_scene_path
 
 log = logging.getLogger("roompainter")
 
@@ -89,7 +98,9 @@ class Plan:
     pbr: object = None               # the PBR estimator it runs (intrinsics.estimators.Resolved)
 
     @property
-    def stage1_only(self) -> bool:
+    def skips_stage2(self) -> bool:
+        """A paint without stage 2: --stage1-only (which also makes no PBR maps and no exports), or --no-mvrs
+        (exported like a full run)."""
         return self.kind == "paint" and (self.options.stage1_only or not self.cfg.sampler.use_mvrs)
 
     def differs_from_paper(self) -> dict:
@@ -147,7 +158,7 @@ def fingerprint(cfg: Config, scene: str | None, room: str | None, future_dir: st
     what it repaints and how."""
     conf = cfg.to_dict()
     # pbr.consensus and pbr.estimator change only the PBR pieces, which carry both in their identity (the
-    # estimator's weights: pipeline.pbr_maps): a rerun that changes them makes those again and keeps the rest
+    # estimator's weights: stages.pbr_maps): a rerun that changes them makes those again and keeps the rest
     del conf["pbr"]["consensus"], conf["pbr"]["estimator"]
     key = {"config": conf, "scene": _file_digest(scene), "room": room, "future_dir": future_dir,
            "weights": weights}
@@ -204,8 +215,6 @@ def estimate(model: str, device: torch.device, cfg: Config, res: int, nfe: int, 
     """A rough estimate of a run's peak memory (weights in the run's dtype plus the views' buffers) and time
     (NFE x seconds per NFE, scaled by the view area from the nearest figure in SECONDS_PER_NFE); None where
     nothing was measured."""
-    from .diffusion.models import parameter_count, resolve_dtype
-
     try:
         dtype = resolve_dtype(cfg.model.dtype, device)
         params = parameter_count(model)
@@ -234,14 +243,12 @@ def check_instance_names(scene, names, what: str) -> None:
 
 # -- rigs and NFE ---------------------------------------------------------------------------------------------
 def _instance_views(scene, cfg: Config, res: int, ks) -> dict[str, int]:
-    from .sampling.mvrs import instance_rig
     return {scene.instances[k].name: len(instance_rig(scene, k, cfg, res)) for k in ks}
 
 
 def _steps_run(cfg: Config, strength: float = 1.0) -> int:
     """How many sampling steps a stage runs (an edit of strength S < 1 starts at the first step at or below
     S x T)."""
-    from .diffusion.ddpm import DDPMSchedule
     ts = [int(t) for t in DDPMSchedule.make(cfg.sampler.steps, cfg.sampler.train_timesteps).timesteps]
     if strength >= 1.0:
         return len(ts)
@@ -250,9 +257,6 @@ def _steps_run(cfg: Config, strength: float = 1.0) -> int:
 
 def _pbr(cfg: Config, model: str, exports: bool = True):
     """The PBR estimator the run uses (`pbr.estimator` resolved; a run without exports makes no maps)."""
-    from .diffusion.models import demo_trained
-    from .intrinsics.estimators import Resolved, resolve_estimator
-
     if not exports:
         return Resolved("none", "stage 1 only: no exports, so no PBR maps")
     return replace(resolve_estimator(cfg.pbr.estimator, model, demo_trained(model)), unlit=not cfg.pbr.shaded_input)
@@ -269,15 +273,12 @@ def plan(cfg: Config | None, options: RunOptions | EditOptions, models=None) -> 
 
 
 def _device(options, models) -> torch.device:
-    from .devices import resolve_device
     return models.device if models is not None else resolve_device(options.device)
 
 
 def _profile(cfg: Config, device: torch.device):
     """(the model's profile, what it set in cfg). `cfg` is valid before it, so a config the profile leaves
     invalid is the profile's fault, told as such."""
-    from .diffusion.models import model_profile
-
     prof = model_profile(cfg.model.name, device)
     try:
         applied = cfg.apply_profile(prof.recommends)
@@ -288,12 +289,6 @@ def _profile(cfg: Config, device: torch.device):
 
 
 def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
-    from .cameras import global_rig
-    from .diffusion.models import weights_identity
-    from .runs import RunFolder
-    from .scene import load_scene
-    from .scene.load import check_scene_path
-
     cfg.validate()
     if o.scene is not None:
         check_scene_path(o.scene)
@@ -325,18 +320,14 @@ def edit_fingerprint_key(src: Path, o: EditOptions) -> dict:
 
 
 def _plan_edit(o: EditOptions, models) -> Plan:
-    from .runs import EDITS, RunFolder, check_finished, read_config, read_meta
-    from .scene import load_scene
-    from .scene.load import check_scene_path
-
     src = Path(o.source)
     src_metrics = check_finished(src)
     if not o.instances:
         raise InputError("edit: name at least one --instance")
     if not 0.0 < o.strength <= 1.0:
         raise InputError(f"--strength must be in (0, 1] (got {o.strength})")
-    src_cfg = read_config(src)
-    meta = read_meta(src) or {}
+    src_cfg = RunFiles(src).config()
+    meta = RunFiles(src).meta() or {}
     # The source's config, whole (every key counts as given, so no profile applies again).
     cfg = Config.from_dict(src_cfg.to_dict())
     cfg.seed = o.seed if o.seed is not None else src_cfg.seed + 1
@@ -357,7 +348,6 @@ def _plan_edit(o: EditOptions, models) -> Plan:
     if meta.get("scene"):
         check_scene_path(meta["scene"])
     device = _device(o, models)
-    from .diffusion.models import model_profile, weights_identity
     prof = model_profile(cfg.model.name, device)
     weights = weights_identity(prof.resolved)
     fp = fingerprint(cfg, meta.get("scene"), meta.get("room"), meta.get("future_dir"), edit_fingerprint_key(src, o),
@@ -386,13 +376,11 @@ def _plan_edit(o: EditOptions, models) -> Plan:
 def _default_edit_out(root: Path, fp: str) -> Path:
     """RUN_DIR/edits/<n>: the folder of this same edit when one exists (to resume or reuse), else the next n
     (claimed when the edit runs: claim_edit_out)."""
-    from .runs import read_meta
-
     taken = []
     for d in sorted(root.iterdir()) if root.is_dir() else []:
         if d.is_dir() and d.name.isdigit() and len(d.name) < 12:
             taken.append(int(d.name))
-            if (read_meta(d) or {}).get("fingerprint") == fp:
+            if (RunFiles(d).meta() or {}).get("fingerprint") == fp:
                 return d
     return root / str(max(taken, default=0) + 1)
 
@@ -401,9 +389,7 @@ def claim_edit_out(p: Plan) -> None:
     """An edit going to a new RUN_DIR/edits/<n>: take the first n from the planned one whose folder this process
     creates itself (mkdir is atomic), so that edits started together never share a folder. A folder of the same
     edit (to resume) is kept."""
-    from .runs import read_meta
-
-    if p.options.out or (read_meta(p.out) or {}).get("fingerprint") == p.fingerprint:
+    if p.options.out or (RunFiles(p.out).meta() or {}).get("fingerprint") == p.fingerprint:
         return
     p.out.parent.mkdir(parents=True, exist_ok=True)
     n = int(p.out.name)

@@ -16,8 +16,11 @@ so a run is finished exactly when its metrics.json carries its run.json's finger
 """
 from __future__ import annotations
 
+import fcntl
 import json
 import os
+import re
+import shutil
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,10 +28,14 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from .atlas import unwrap_scene
 from .config import Config
 from .errors import DamagedFileError, InputError, RoomPainterError
 from .files import (PARTIAL_SUFFIX, atomic_npz, atomic_write, check_writable, inside, read_json, read_npz,
-                    texture_name, writable_folder)
+                    read_png, texture_name, writable_folder)
+from .imaging import save_png
+from .render.texturing import TextureSet
+from .scene import load_scene
 
 CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT = ("config.json", "run.json", "metrics.json", "log.txt",
                                                 "progress.json", "contact.png")
@@ -38,17 +45,23 @@ STAGE1_DONE, STAGE1_PAINTED, STAGE1_TEXTURES, STAGE1_VIEWS = ("stage1/done.json"
 INSTANCES, TEXTURES, PREVIEWS, EDITS = "instances", "textures", "previews", "edits"
 GLB, OBJ, MTL, FRONT3D, VERTEX_MAP = "textured.glb", "textured.obj", "textured.mtl", "front3d.json", "vertex_map.npz"
 CAMERAS = "previews/cameras.json"
+PREVIEW_SHEET, STAGE1_SHEET = f"{PREVIEWS}/{CONTACT}", f"{STAGE1}/{CONTACT}"
 PBR = "pbr"
 ALBEDO, ROUGHNESS, METALLIC = "textures/albedo", "textures/roughness", "textures/metallic"
 PBR_MAPS = (ALBEDO, ROUGHNESS, METALLIC)
 LOCK = ".lock"          # held (flock) by the one process that writes the run; the kernel lets go when it dies
 TOOL = "roompainter"    # run.json's "tool": this folder's run.json was written by RoomPainter
 
+# The files of one instance, (folder, extension) beside its texture name (files.texture_name, `003_double_bed`):
+# its final texture, its stage-2 piece and contact sheet, its PBR piece and maps. An edit copies them for the
+# instances it keeps, --force removes them, and reading a run back finds them here.
+INSTANCE_FILES = ((TEXTURES, ".png"), (INSTANCES, ".npz"), (INSTANCES, ".png"), (PBR, ".npz"),
+                  *((m, ".png") for m in PBR_MAPS))
 # What a run writes into its folder, relative paths with glob patterns: --force removes these and nothing else.
 RUN_OUTPUTS = (CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT, GLB, OBJ, MTL, FRONT3D, VERTEX_MAP,
-               STAGE1_DONE, STAGE1_PAINTED, "stage1/contact.png", "stage1/textures/*.png", "stage1/views/view*.png",
-               "instances/*.npz", "instances/*.png", "textures/*.png", "previews/preview*.png",
-               "previews/contact.png", CAMERAS, "pbr/*.npz", *(f"{m}/*.png" for m in PBR_MAPS))
+               STAGE1_DONE, STAGE1_PAINTED, STAGE1_SHEET, f"{STAGE1_TEXTURES}/*.png", f"{STAGE1_VIEWS}/view*.png",
+               f"{PREVIEWS}/preview*.png", PREVIEW_SHEET, CAMERAS,
+               *dict.fromkeys(f"{folder}/*{ext}" for folder, ext in INSTANCE_FILES))
 RUN_FOLDERS = ("", STAGE1, STAGE1_TEXTURES, STAGE1_VIEWS, INSTANCES, TEXTURES, PREVIEWS, PBR, *PBR_MAPS)
 # The arrays of an instance's stage-2 file (instances/<k>_<name>.npz).
 INSTANCE_KEYS = ("texels", "painted", "time_s", "consistency_rmse", "nfe", "views", "fingerprint")
@@ -57,53 +70,118 @@ INSTANCE_KEYS = ("texels", "painted", "time_s", "consistency_rmse", "nfe", "view
 PBR_KEYS = ("maps", "time_s", "views", "fingerprint", "estimator")
 
 
-def instance_file(root: str | Path, k: int, name: str) -> Path:
-    """Where a run folder keeps instance k's stage-2 result (texels, painted, timings)."""
-    return Path(root) / INSTANCES / f"{texture_name(k, name)}.npz"
+def instance_file(k: int, name: str, folder: str = INSTANCES, ext: str = ".npz") -> str:
+    """The relative path of one of instance k's files (INSTANCE_FILES): by default its stage-2 piece;
+    `instance_file(k, name, TEXTURES, ".png")` is its final texture, as the OBJ's material names it."""
+    return f"{folder}/{texture_name(k, name)}{ext}"
 
 
-def pbr_file(root: str | Path, k: int, name: str) -> Path:
-    """Where a run folder keeps instance k's PBR maps (PBR_KEYS)."""
-    return Path(root) / PBR / f"{texture_name(k, name)}.npz"
+# An instance's file name (files.texture_name and an extension): (its index, its slug).
+_TEXTURE_NAME = re.compile(r"^(\d{3})_(.+)\.png$")
 
 
-def _file(root: str | Path, rel: str, contained: bool = False) -> Path | None:
-    """root/rel; `contained` (what serve reads with): only where its real path lies inside the folder."""
-    return inside(Path(root), rel) if contained else Path(root) / rel
+def view_file(k: int) -> str:
+    """Stage 1's final image of global view k."""
+    return f"{STAGE1_VIEWS}/view{k:02d}.png"
 
 
-def _json_dict(root: str | Path, rel: str, contained: bool = False, kind: type = dict):
-    """root/rel's JSON when it is a `kind` (dict or list), else None (missing, damaged or of another shape)."""
-    path = _file(root, rel, contained)
-    try:
-        d = json.loads(path.read_text()) if path is not None else None
-    except (OSError, UnicodeDecodeError, ValueError):
-        return None
-    return d if isinstance(d, kind) else None
+def preview_file(i: int) -> str:
+    """Novel view i of the exports."""
+    return f"{PREVIEWS}/preview{i:02d}.png"
 
 
-def read_meta(root: str | Path, contained: bool = False) -> dict | None:
-    """run.json as a dict, or None when missing or damaged. `contained`: read only a file that really lies
-    inside the folder (symlinks out of it count as missing), as `roompainter serve` does for every file."""
-    return _json_dict(root, RUN, contained)
+class RunFiles:
+    """A run folder as it is read (never written): its bookkeeping files, each None or [] when missing or
+    damaged.
 
+    `contained`: read only files whose real path lies inside the folder (symlinks out of it count as
+    missing), as `roompainter serve` does for every file it shows.
+    """
 
-def read_metrics(root: str | Path, contained: bool = False) -> dict | None:
-    """metrics.json as a dict, or None when missing, damaged or of the wrong shape."""
-    return _json_dict(root, METRICS, contained)
+    def __init__(self, root: str | Path, contained: bool = False):
+        self.root, self.contained = Path(root), contained
 
+    def file(self, rel: str) -> Path | None:
+        """root/rel; when contained, only where its real path lies inside the folder."""
+        return inside(self.root, rel) if self.contained else self.root / rel
 
-def read_config(root: str | Path, contained: bool = False) -> Config:
-    """The config a run was made with (keys a later version removed are passed over)."""
-    path = _file(root, CONFIG, contained)
-    if path is None:
-        raise InputError(f"{root}: no readable {CONFIG}")
-    return Config.load(path, saved=True)
+    def _json(self, rel: str, kind: type = dict):
+        """rel's JSON when it is a `kind` (dict or list), else None (missing, damaged or of another shape)."""
+        path = self.file(rel)
+        try:
+            d = json.loads(path.read_text()) if path is not None else None
+        except (OSError, UnicodeDecodeError, ValueError):
+            return None
+        return d if isinstance(d, kind) else None
 
+    def meta(self) -> dict | None:
+        """run.json."""
+        return self._json(RUN)
 
-def read_cameras(root: str | Path, contained: bool = False) -> list:
-    """previews/cameras.json (export.camera_dict per preview), or [] when missing or damaged."""
-    return [c for c in _json_dict(root, CAMERAS, contained, list) or [] if isinstance(c, dict)]
+    def metrics(self) -> dict | None:
+        """metrics.json."""
+        return self._json(METRICS)
+
+    def progress(self) -> dict | None:
+        """progress.json."""
+        return self._json(PROGRESS)
+
+    def config(self) -> Config:
+        """The config the run was made with (keys a later version removed are passed over)."""
+        path = self.file(CONFIG)
+        if path is None:
+            raise InputError(f"{self.root}: no readable {CONFIG}")
+        return Config.load(path, saved=True)
+
+    def cameras(self) -> list:
+        """previews/cameras.json (export.camera_dict per preview), or []."""
+        return [c for c in self._json(CAMERAS, list) or [] if isinstance(c, dict)]
+
+    def finished(self, kind: str = "run", fingerprint: str | None = None) -> bool:
+        """Whether the run finished.
+
+        kind "run": its metrics.json carries its run.json's fingerprint (or `fingerprint`, when given: finished
+        with those settings). "full": also its exports and stage 1's texels are there (a run that can be edited
+        or viewed; a stage-1-only run is finished but not full).
+        """
+        meta, metrics = self.meta(), self.metrics()
+        if meta is None or metrics is None:
+            return False
+        want = fingerprint or meta.get("fingerprint")
+        if want is None or metrics.get("fingerprint") != want or meta.get("fingerprint") != want:
+            return False
+        if kind == "full":
+            return self.file(GLB) is not None and self.file(STAGE1_PAINTED) is not None \
+                and (self.root / TEXTURES).is_dir()
+        return True
+
+    def textures(self, folder: str = TEXTURES) -> list[tuple[int, str, str]]:
+        """(k, slug, relative path) of the instances' PNGs in `folder` (TEXTURES, STAGE1_TEXTURES or one of
+        PBR_MAPS), by instance index."""
+        d = self.root / folder
+        out = []
+        for p in sorted(d.glob("*.png")) if d.is_dir() else []:
+            m = _TEXTURE_NAME.match(p.name)
+            if m and self.file(f"{folder}/{p.name}") is not None:
+                out.append((int(m.group(1)), m.group(2), f"{folder}/{p.name}"))
+        return out
+
+    def previews(self) -> list[str]:
+        """The relative paths of the novel views the exports rendered, in order."""
+        d = self.root / PREVIEWS
+        names = sorted(f"{PREVIEWS}/{p.name}" for p in d.glob("preview*.png")) if d.is_dir() else []
+        return [n for n in names if self.file(n) is not None]
+
+    def finished_instances(self) -> list[str]:
+        """The relative paths of the instances' stage-2 files in the run (instances/<k>_<name>.npz)."""
+        d = self.root / INSTANCES
+        names = sorted(f"{INSTANCES}/{p.name}" for p in d.glob("*.npz")) if d.is_dir() else []
+        return [n for n in names if self.file(n) is not None]
+
+    def result_stamp(self) -> float:
+        """A number that changes whenever the run writes a result (a viewer reloads on it)."""
+        files = [self.file(rel) for rel in (METRICS, GLB, *self.finished_instances())]
+        return max([p.stat().st_mtime for p in files if p is not None and p.exists()] or [0.0])
 
 
 def is_run_folder(path: str | Path) -> bool:
@@ -128,8 +206,6 @@ class FolderLock:
         self.folder, self.what, self.fd = Path(folder), what, None
 
     def acquire(self) -> "FolderLock":
-        import fcntl
-
         path = self.folder / LOCK
         fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
         try:
@@ -146,31 +222,9 @@ class FolderLock:
 
     def release(self) -> None:
         if self.fd is not None:
-            import fcntl
             fcntl.flock(self.fd, fcntl.LOCK_UN)
             os.close(self.fd)
             self.fd = None
-
-
-def is_finished(root: str | Path, kind: str = "run", fingerprint: str | None = None,
-                contained: bool = False) -> bool:
-    """Whether the run in `root` finished.
-
-    kind "run": its metrics.json carries its run.json's fingerprint (or `fingerprint`, when given: finished
-    with those settings). "full": also its exports and stage 1's texels are there (a run that can be edited
-    or viewed; a stage-1-only run is finished but not full). `contained`: see read_meta.
-    """
-    root = Path(root)
-    meta, metrics = read_meta(root, contained), read_metrics(root, contained)
-    if meta is None or metrics is None:
-        return False
-    want = fingerprint or meta.get("fingerprint")
-    if want is None or metrics.get("fingerprint") != want or meta.get("fingerprint") != want:
-        return False
-    if kind == "full":
-        return _file(root, GLB, contained) is not None and _file(root, STAGE1_PAINTED, contained) is not None \
-            and (root / TEXTURES).is_dir()
-    return True
 
 
 def check_finished(src: Path) -> dict:
@@ -183,9 +237,10 @@ def check_finished(src: Path) -> dict:
             what = "a stage-1-only run (nothing to edit)" if f == GLB and (src / METRICS).exists() \
                 else "not a finished RoomPainter run"
             raise InputError(f"{src}: {what} (no {f})")
-    if not is_finished(src):
+    files = RunFiles(src)
+    if not files.finished():
         raise InputError(f"{src}: not a finished RoomPainter run ({METRICS} is not from its {RUN})")
-    return read_metrics(src)
+    return files.metrics()
 
 
 class RunFolder:
@@ -215,7 +270,11 @@ class RunFolder:
     @property
     def complete(self) -> bool:
         """A finished run with these settings."""
-        return is_finished(self.root, fingerprint=self.fp)
+        return self.files.finished(fingerprint=self.fp)
+
+    @property
+    def files(self) -> RunFiles:
+        return RunFiles(self.root)
 
     def _clear(self) -> None:
         """Remove what a run writes (RUN_OUTPUTS), never anything else, then the run's folders left empty."""
@@ -240,7 +299,7 @@ class RunFolder:
                 raise RoomPainterError(f"{self.root}: folder exists, is not empty and holds no RoomPainter run "
                                        f"(no {RUN}); --force only replaces run folders; use another --out")
             return
-        old = read_meta(self.root)
+        old = self.files.meta()
         if old is not None and not _ours(old):
             raise RoomPainterError(f"{self.root}: its {RUN} was not written by RoomPainter; nothing in this "
                                    f"folder is touched (not even with --force); use another --out")
@@ -270,7 +329,7 @@ class RunFolder:
     def _open(self, meta: Path) -> None:
         self.check()                  # again: another process may have written the folder since the plan
         if meta.exists():
-            old = read_meta(self.root)
+            old = self.files.meta()
             old_fp = old.get("fingerprint") if old is not None else None
             if old is None:
                 self._notes.append(f"{RUN} was unreadable: rewritten; finished pieces are checked one by one")
@@ -330,67 +389,162 @@ class RunFolder:
         atomic_npz(self.root / STAGE1_PAINTED, texels=texels, painted=painted)
         atomic_write(self.root / STAGE1_DONE, json.dumps({**done, "fingerprint": self.fp}))
 
-    # -- stage 2 -------------------------------------------------------------------------------------------
-    def instance_path(self, k: int, name: str) -> Path:
-        return instance_file(self.root, k, name)
+    def save_views(self, images: np.ndarray) -> None:
+        """Stage 1's final images, (N, H, W, 3) in [0, 1], one PNG per global view."""
+        for k, img in enumerate(images):
+            save_png(self.root / view_file(k), img)
 
-    def _load_piece(self, path: Path, keys: tuple[str, ...], what: str, shape: tuple | None = None,
-                    estimator: str | None = None) -> dict | None:
-        """A finished piece's arrays when whole, made with these settings (and, with `shape`, its "maps" of that
-        shape; with `estimator`, by those weights), else None with the reason in log.txt (`what` names the piece
-        there)."""
+    def save_stage1_sheet(self, sheet: np.ndarray) -> None:
+        """Stage 1's contact sheet, in stage1/ and, until the exports replace it, as the run's contact.png (a
+        stage-1-only run is complete with it)."""
+        save_png(self.root / STAGE1 / CONTACT, sheet)
+        save_png(self.root / CONTACT, sheet)
+
+    # -- the pieces: one per repainted instance (stage 2) and per instance's PBR maps -------------------------
+    def _piece(self, kind: str, k: int, name: str) -> Path:
+        return self.root / instance_file(k, name, PIECES[kind][0])
+
+    def load_piece(self, kind: str, k: int, name: str, texels: int | None = None,
+                   estimator: str | None = None) -> dict | None:
+        """A finished piece's arrays (kind "instance": INSTANCE_KEYS; "pbr": PBR_KEYS) when whole and made with
+        these settings (and, with `texels`, its "maps" of that many texels; with `estimator`, by those weights,
+        Resolved.weights), else None with the reason in log.txt."""
+        folder, keys, what = PIECES[kind]
+        path = self._piece(kind, k, name)
         if not path.exists():
             return None
         try:
             z = read_npz(path, keys)
-            if str(z["fingerprint"]) != self.fp or (shape is not None and z["maps"].shape != shape):
+            if str(z["fingerprint"]) != self.fp or (texels is not None and z["maps"].shape != (texels, 5)):
                 raise DamagedFileError(f"{path}: made with other settings")
             if estimator is not None and str(z["estimator"]) != estimator:
                 raise DamagedFileError(f"{path}: made by other estimator weights ({z['estimator']})")
         except DamagedFileError as e:
-            self.log(f"{what}: recomputed: {e}")
+            self.log(f"instance {name}{what}: recomputed: {e}")
             return None
         return z
 
-    def load_instance(self, k: int, name: str) -> dict | None:
-        """Instance k's saved stage-2 result when whole and made with these settings, else None (logged)."""
-        return self._load_piece(self.instance_path(k, name), INSTANCE_KEYS, f"instance {name}")
+    def save_piece(self, kind: str, k: int, name: str, **arrays) -> None:
+        """A finished piece, with the run's fingerprint."""
+        atomic_npz(self._piece(kind, k, name), **arrays, fingerprint=np.array(self.fp))
 
-    def save_instance(self, k: int, name: str, **arrays) -> None:
-        atomic_npz(self.instance_path(k, name), **arrays, fingerprint=np.array(self.fp))
+    def save_instance_sheet(self, k: int, name: str, sheet: np.ndarray) -> None:
+        """Instance k's stage-2 contact sheet, beside its piece."""
+        save_png(self.root / instance_file(k, name, INSTANCES, ".png"), sheet)
 
-    # -- the PBR step --------------------------------------------------------------------------------------
-    def load_pbr(self, k: int, name: str, texels: int, estimator: str) -> dict | None:
-        """Instance k's saved PBR maps when whole, of `texels` texels and made with these settings by the
-        `estimator` weights (Resolved.weights), else None."""
-        return self._load_piece(pbr_file(self.root, k, name), PBR_KEYS, f"instance {name}: PBR maps", (texels, 5),
-                                estimator)
+    # -- the final textures ----------------------------------------------------------------------------------
+    def save_textures(self, scene, tex, ks=None, folder: str = TEXTURES) -> None:
+        """One PNG per instance in `ks` (default all) into `folder` (TEXTURES, STAGE1_TEXTURES or one of
+        PBR_MAPS); row 0 = top of the texture = v 1, as glTF expects with v' = 1 - v: RGB for 3 channels, grey
+        for 1."""
+        for k, inst in enumerate(scene.instances):
+            if tex.sizes[k] and (ks is None or k in ks):
+                img = tex.view(k).cpu().numpy()
+                save_png(self.root / instance_file(k, inst.name, folder, ".png"),
+                         img[..., 0] if img.shape[-1] == 1 else img)
 
-    def save_pbr(self, k: int, name: str, estimator: str, **arrays) -> None:
-        atomic_npz(pbr_file(self.root, k, name), **arrays, fingerprint=np.array(self.fp),
-                   estimator=np.array(estimator))
+    def save_pbr_maps(self, scene, maps, ks=None) -> None:
+        """textures/albedo/, roughness/ and metallic/ of the instances in `ks` (default all), from 5-channel maps."""
+        for folder, chans in zip(PBR_MAPS, (slice(0, 3), slice(3, 4), slice(4, 5))):
+            self.save_textures(scene, TextureSet(maps.sizes, maps.data[:, chans]), ks, folder)
 
-    def write_metrics(self, metrics: dict) -> None:
-        """metrics.json, the run's last file: it marks the run finished."""
+    # -- an edit's copies ------------------------------------------------------------------------------------
+    def copy_stage1(self, src: Path) -> dict:
+        """Stage 1 of the run in `src`, copied byte for byte (its done marker with this run's fingerprint, and the
+        source's contact sheet where this run has none yet). Returns the source's done.json."""
+        st_src, done_name = src / STAGE1, Path(STAGE1_DONE).name
+        for p in sorted(st_src.rglob("*")):
+            if p.is_file() and p.name != done_name and not p.name.endswith(PARTIAL_SUFFIX):
+                d = self.root / STAGE1 / p.relative_to(st_src)
+                if not d.exists():
+                    _copy(p, d)
+        done = read_json(src / STAGE1_DONE) if (src / STAGE1_DONE).exists() else {}
+        done = done if isinstance(done, dict) else {}
+        atomic_write(self.root / STAGE1_DONE, json.dumps({**done, "fingerprint": self.fp,
+                                                          "copied_from": str(src.resolve())}))
+        if (src / CONTACT).exists() and not (self.root / CONTACT).exists():
+            _copy(src / CONTACT, self.root / CONTACT)
+        return done
+
+    def copy_instance(self, src: Path, k: int, name: str) -> None:
+        """Instance k's files (INSTANCE_FILES) from the run in `src`, byte for byte, where it has them."""
+        for folder, ext in INSTANCE_FILES:
+            rel = instance_file(k, name, folder, ext)
+            if (src / rel).exists():
+                _copy(src / rel, self.root / rel)
+
+    def write_record(self, record: "RunRecord") -> dict:
+        """metrics.json from `record`, the run's last file: it marks the run finished. Returns the metrics."""
+        metrics = record.metrics()
         atomic_write(self.root / METRICS, json.dumps(metrics, indent=2))
+        self.progress("done", elapsed=record.time_s["total"], latest="finished")
+        return metrics
 
 
-def read_progress(root: str | Path, contained: bool = False) -> dict | None:
-    """progress.json as a dict, or None."""
-    return _json_dict(root, PROGRESS, contained)
+# What each kind of piece is: its folder, its arrays, and what log.txt calls it after the instance's name.
+PIECES = {"instance": (INSTANCES, INSTANCE_KEYS, ""), "pbr": (PBR, PBR_KEYS, ": PBR maps")}
 
 
-def finished_instances(root: str | Path, contained: bool = False) -> list[str]:
-    """The relative paths of the instances' stage-2 files in the run (instances/<k>_<name>.npz)."""
-    d = Path(root) / INSTANCES
-    names = sorted(f"{INSTANCES}/{p.name}" for p in d.glob("*.npz")) if d.is_dir() else []
-    return [n for n in names if _file(root, n, contained) is not None]
+def _copy(src: Path, dst: Path) -> None:
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    tmp = dst.with_name(f".{dst.name}{PARTIAL_SUFFIX}")
+    shutil.copyfile(src, tmp)
+    tmp.replace(dst)
 
 
-def result_stamp(root: str | Path, contained: bool = False) -> float:
-    """A number that changes whenever the run writes a result (a viewer reloads on it)."""
-    files = [_file(root, rel, contained) for rel in (METRICS, GLB, *finished_instances(root, contained))]
-    return max([p.stat().st_mtime for p in files if p is not None and p.exists()] or [0.0])
+@dataclass
+class RunRecord:
+    """metrics.json of a finished run, put together from what its stages returned (stages.py's results), so that
+    no stage edits a shared dict.
+
+    Attributes:
+        header: stages.run_header (what ran, with which model and settings).
+        parts: the stages' own keys, in order (Stage1.metrics, Stage2.metrics, an edit's history, ...).
+        finish: stages.Finish.metrics (NFE, coverage, PBR, previews, memory).
+        breakdown: stage -> timing.breakdown of this process's work ("stage1", "stage2", "pbr", "finish").
+        integrated: "mvis"/"mvrs" -> the timesteps at which the sampler integrated the views (stage 1, and the
+            first instance this process repainted): they lie inside phase_boundaries.
+        time_s: {"total", "stage1", "stage2", "instances", "pbr" (where the PBR step ran)}.
+    """
+
+    header: dict
+    parts: list[dict]
+    finish: dict
+    breakdown: dict
+    integrated: dict
+    time_s: dict
+
+    def metrics(self) -> dict:
+        out = dict(self.header)
+        for part in self.parts:
+            out.update(part)
+        out.update(self.finish)
+        out.update(time_breakdown=self.breakdown, integrated_t=self.integrated, time_s=self.time_s)
+        return out
+
+
+def load_textures(root: Path, scene) -> TextureSet:
+    """Read a run's final textures (textures/) back into a TextureSet for `scene` (unwrapped with the run's
+    config).
+
+    Raises:
+        DamagedFileError: naming the folder or PNG that is missing, truncated or of the wrong size.
+    """
+    folder = Path(root) / TEXTURES
+    if not folder.is_dir():
+        raise DamagedFileError(f"{folder}: missing (the run's final textures)")
+    sizes = [int(i.texture_size or 0) for i in scene.instances]
+    tex = TextureSet.zeros(sizes, 3)
+    for k, inst in enumerate(scene.instances):
+        if not sizes[k]:
+            continue
+        p = Path(root) / instance_file(k, inst.name, TEXTURES, ".png")
+        img = read_png(p)
+        if img.shape[:2] != (sizes[k], sizes[k]):
+            raise DamagedFileError(f"{p}: {img.shape[1]}x{img.shape[0]} texels, but the run's atlas is "
+                                   f"{sizes[k]}x{sizes[k]}")
+        tex.view(k)[:] = torch.from_numpy(img.astype(np.float32) / 255.0)
+    return tex
 
 
 # -- reading a run back ------------------------------------------------------------------------------------
@@ -413,16 +567,11 @@ def load_run(root: str | Path, device: str = "cpu", scene=None) -> Run:
     """Read a finished run folder back: its config, scene (unwrapped as in the run), final textures and painted
     masks. `scene`: the run's scene, already loaded (not unwrapped). One-line RoomPainterError for a folder
     that is no finished run; DamagedFileError for a damaged one."""
-    from .atlas import unwrap_scene
-    from .export import load_textures
-    from .render.texturing import TextureSet
-    from .scene import load_scene
-
     root = Path(root)
     for f in (CONFIG, RUN, METRICS):
         if not (root / f).exists():
             raise RoomPainterError(f"{root}: not a finished RoomPainter run (no {f})")
-    cfg = read_config(root)
+    cfg = RunFiles(root).config()
     meta, metrics = read_json(root / RUN), read_json(root / METRICS)
     for name, d in ((RUN, meta), (METRICS, metrics)):
         if not isinstance(d, dict):
@@ -430,7 +579,7 @@ def load_run(root: str | Path, device: str = "cpu", scene=None) -> Run:
     if scene is None:
         scene = load_scene(meta.get("scene"), cfg.scene, room=meta.get("room"), future_dir=meta.get("future_dir"))
     scene = unwrap_scene(scene, cfg.atlas)
-    tex = load_textures(root / TEXTURES, scene)
+    tex = load_textures(root, scene)
     z = read_npz(root / STAGE1_PAINTED, ("painted", "texels"))
     if len(z["painted"]) != tex.data.shape[0] or z["texels"].shape != tuple(tex.data.shape):
         raise DamagedFileError(f"{root / STAGE1_PAINTED}: its texels do not match the run's atlases")
@@ -439,7 +588,7 @@ def load_run(root: str | Path, device: str = "cpu", scene=None) -> Run:
     painted = painted1.clone()
     offs = tex.offsets
     for k, inst in enumerate(scene.instances):
-        p = instance_file(root, k, inst.name)
+        p = root / instance_file(k, inst.name)
         if p.exists():
             part = read_npz(p, ("painted",))["painted"]
             if len(part) != offs[k + 1] - offs[k]:
@@ -454,12 +603,10 @@ def load_run(root: str | Path, device: str = "cpu", scene=None) -> Run:
 def read_pbr(root: str | Path, scene, sizes: list[int]):
     """A finished run's PBR maps (pbr/*.npz) as one 5-channel TextureSet (zeros where an instance has none) and
     the set of instances it has them for; (None, set()) where it has none."""
-    from .render.texturing import TextureSet
-
     maps = TextureSet.zeros(sizes, 5)
     offs, have = maps.offsets, set()
     for k, inst in enumerate(scene.instances):
-        p = pbr_file(root, k, inst.name)
+        p = Path(root) / instance_file(k, inst.name, PBR)
         if sizes[k] and p.exists():
             z = read_npz(p, ("maps",))["maps"]
             if z.shape != (offs[k + 1] - offs[k], 5):

@@ -13,16 +13,19 @@ from pathlib import Path
 import numpy as np
 
 from .errors import RoomPainterError
+from PIL import Image
+from .atlas import unwrap_scene
+from .cameras import Camera, global_rig
+from .config import Config
+from .imaging import depth_picture, instance_picture, normal_picture, save_png, uv_picture
+from .render import make_rasterizer, render
+from .runs import is_run_folder, load_run
+from .scene import load_scene
 
 MODES = ["depth", "normal", "similarity", "instance", "uv", "mask", "texels", "textured"]
 
 
 def _load(target: str | None):
-    from .atlas import unwrap_scene
-    from .config import Config
-    from .runs import is_run_folder, load_run
-    from .scene import load_scene
-
     if target and Path(target).is_dir():
         if not is_run_folder(target):
             raise RoomPainterError(f"{target}: not a run folder")
@@ -37,14 +40,12 @@ def run_viewer(args) -> int:
         raise RoomPainterError("no display: roompainter-gl view needs a screen (DISPLAY is not set); "
                                "use render-buffers to write the buffers to PNG instead")
     try:
+        # optional (the viewer extra): needs a display
         import glfw
     except ImportError:
         raise RoomPainterError("glfw is not installed: pip install 'roompainter[viewer]'") from None
+    # the GL context is made on first use (EGL or OSMesa)
     import moderngl
-
-    from .cameras import Camera, global_rig
-    from .imaging import depth_picture, instance_picture, normal_picture, save_png, uv_picture
-    from .render import make_rasterizer, render
 
     res = args.res
     if not glfw.init():
@@ -122,7 +123,6 @@ def run_viewer(args) -> int:
                 maps = maps or rast.texel_maps()
                 m = maps[state["atlas"] % len(maps)]
                 pic = np.where(m.valid.numpy()[..., None], m.normal.numpy() * 0.5 + 0.5, 0.0)
-                from PIL import Image
                 pic = np.asarray(Image.fromarray((pic * 255).astype(np.uint8)).resize((res, res)))
             else:
                 cam = Camera(state["eye"], state["target"], cam0.fov_y, res, res)

@@ -196,10 +196,10 @@ def test_missing_weights_fail_fast_with_a_useful_message(tmp_path):
 
 def test_guidance_and_phase_plan():
     from roompainter.config import Config
-    from roompainter.sampling.schedule import plan
+    from roompainter.sampling.schedule import step_plan
     c = Config()
     s = DDPMSchedule.make(50)
-    p = plan(s.timesteps, c.sampler, c.texture, "mvis")
+    p = step_plan(s.timesteps, c.sampler, c.texture, "mvis")
     assert p[0].guidance == 10.0 and abs(p[-1].guidance - 7.0) < 1e-9
     assert p[0].exponent == 1.0 and p[-1].exponent == 6.0
     integ = [st.t for st in p if st.integrate]
@@ -207,18 +207,18 @@ def test_guidance_and_phase_plan():
     assert all(st.integrate for st in p if 500 < st.t <= 900)
     alt = [st.integrate for st in p if 300 < st.t <= 500]
     assert any(alt) and not all(alt)
-    r = plan(s.timesteps, c.sampler, c.texture, "mvrs")
+    r = step_plan(s.timesteps, c.sampler, c.texture, "mvrs")
     assert all(st.repaint and not st.integrate for st in r if st.t > 800)
     assert all(st.repaint and st.integrate for st in r if 500 < st.t <= 800)
     assert not any(st.repaint for st in r if st.t <= 500)
-    assert not any(st.integrate for st in plan(s.timesteps, c.sampler, c.texture, "mvis", use_integration=False))
+    assert not any(st.integrate for st in step_plan(s.timesteps, c.sampler, c.texture, "mvis", use_integration=False))
 
 
 def test_phase_boundaries_move_with_the_view_size():
     import math
 
     from roompainter.config import Config
-    from roompainter.sampling.schedule import phases_at, plan
+    from roompainter.sampling.schedule import phases_at, step_plan
     c = Config()
     c.sampler.phase_reference_res = 1024            # the demo model's profile (the paper's default is 0)
     s = DDPMSchedule.make(20)
@@ -240,12 +240,12 @@ def test_phase_boundaries_move_with_the_view_size():
             assert 1.0 >= moved.first_end >= moved.integrate_end >= moved.alternate_end >= 0.0
     # A 256 px plan integrates at smaller t than the fractions as written: every step from 551 to 151, then 101
     # (of the alternating 101 and 51).
-    p = plan(s.timesteps, c.sampler, c.texture, "mvis", res=256, alphas_cumprod=ac)
+    p = step_plan(s.timesteps, c.sampler, c.texture, "mvis", res=256, alphas_cumprod=ac)
     assert [st.t for st in p if st.integrate] == [551, 501, 451, 401, 351, 301, 251, 201, 151, 101]
-    assert [st.t for st in plan(s.timesteps, c.sampler, c.texture, "mvis") if st.integrate] == [
+    assert [st.t for st in step_plan(s.timesteps, c.sampler, c.texture, "mvis") if st.integrate] == [
         851, 801, 751, 701, 651, 601, 551, 501, 451, 351]
     c.sampler.phase_reference_res = 0
-    assert plan(s.timesteps, c.sampler, c.texture, "mvis", res=256, alphas_cumprod=ac) == plan(
+    assert step_plan(s.timesteps, c.sampler, c.texture, "mvis", res=256, alphas_cumprod=ac) == step_plan(
         s.timesteps, c.sampler, c.texture, "mvis")
 
 

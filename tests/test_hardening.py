@@ -584,7 +584,7 @@ def test_an_edit_never_writes_inside_its_source(tmp_path, finished_run):
 
 
 def test_four_concurrent_edits_of_one_run_each_get_a_whole_folder(tmp_path, finished_run):
-    from roompainter.runs import is_finished, read_config, read_metrics
+    from roompainter.runs import RunFiles
 
     src = tmp_path / "src"
     shutil.copytree(finished_run, src)
@@ -598,17 +598,17 @@ def test_four_concurrent_edits_of_one_run_each_get_a_whole_folder(tmp_path, fini
         assert "Traceback" not in err, err[-2000:]
         assert rc == 0 or len([ln for ln in err.splitlines() if ln.strip()]) == 1, err
     folders = sorted(d for d in (src / "edits").iterdir() if d.is_dir())
-    done = [d for d in folders if is_finished(d, "full")]
+    done = [d for d in folders if RunFiles(d).finished("full")]
     assert len(done) == sum(rc == 0 for rc, _ in results) >= 1
     seen = set()
     for d in done:
-        m, cfg = read_metrics(d), read_config(d)
+        m, cfg = RunFiles(d).metrics(), RunFiles(d).config()
         assert m["fingerprint"] == json.loads((d / "run.json").read_text())["fingerprint"]
         prompt = cfg.instance_prompts["double_bed"]
         assert prompt in prompts and prompt not in seen and m["edits"][-1]["prompt"] == prompt
         seen.add(prompt)
     # The source stays as it was: a full run, with no nested run in its stage 1.
-    assert is_finished(src, "full") and not list((src / "stage1").rglob("run.json"))
+    assert RunFiles(src).finished("full") and not list((src / "stage1").rglob("run.json"))
 
 
 # -- batch manifests ----------------------------------------------------------------------------------------

@@ -10,6 +10,7 @@ from collections.abc import Callable
 
 from ..config import Config, override_text
 from ..errors import RoomPainterError
+from ..scene import load_scene
 
 log = logging.getLogger("roompainter")
 
@@ -114,8 +115,6 @@ def build_config(args: argparse.Namespace) -> Config:
 
 
 def load_scene_from_args(args: argparse.Namespace, cfg: Config):
-    from ..scene import load_scene
-
     scene = load_scene(args.scene, cfg.scene, room=getattr(args, "room", None),
                        future_dir=getattr(args, "future_dir", None))
     for w in scene.warnings:

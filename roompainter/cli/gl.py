@@ -8,13 +8,22 @@ from pathlib import Path
 
 from .common import (Parser, add_config_args, add_scene_args, build_config, cli_main, image_side, load_scene_from_args,
                      nonnegative_int, positive_int, setup_logging)
+import numpy as np
+import torch
+from ..atlas import unwrap_scene
+from ..cameras import furniture_rig, global_rig, room_rig
+from ..errors import RoomPainterError
+from ..files import writable_folder
+from ..imaging import contact_sheet, depth_picture, instance_picture, normal_picture, save_png, uv_picture
+from ..render import make_rasterizer
+from ..texture.roundtrip import roundtrip
 
 
 def _info(args) -> int:
+    # the GL context is made on first use (EGL or OSMesa)
     from ..render.context import context_info, get_context
 
     setup_logging()
-    import torch
 
     dev = "cuda" if torch.cuda.is_available() else "cpu"
     info = context_info(get_context(dev, args.gl))
@@ -28,9 +37,6 @@ def _info(args) -> int:
 
 
 def _rig(scene, cfg, args):
-    from ..cameras import furniture_rig, global_rig, room_rig
-    from ..errors import RoomPainterError
-
     res = args.res
     kind = args.rig or ("furniture" if args.instance else "global")
     if args.instance and kind != "furniture":
@@ -61,14 +67,6 @@ def _rig(scene, cfg, args):
 
 
 def _render_buffers(args) -> int:
-    import numpy as np
-
-    from ..atlas import unwrap_scene
-    from ..files import writable_folder
-    from ..imaging import (contact_sheet, depth_picture, instance_picture, normal_picture, save_png,
-                           uv_picture)
-    from ..render import make_rasterizer
-
     setup_logging(args.quiet)
     cfg = build_config(args)
     out = writable_folder(args.out)
@@ -104,8 +102,6 @@ def _render_buffers(args) -> int:
 
 
 def _roundtrip(args) -> int:
-    from ..texture.roundtrip import roundtrip
-
     setup_logging(args.quiet or args.json)
     cfg = build_config(args)
     scene = load_scene_from_args(args, cfg)
@@ -122,6 +118,7 @@ def _roundtrip(args) -> int:
 
 
 def _view(args) -> int:
+    # the window viewer loads glfw (the viewer extra, a display)
     from ..viewer import run_viewer
 
     setup_logging()

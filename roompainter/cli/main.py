@@ -9,11 +9,19 @@ import sys
 from .common import (Parser, add_config_args, add_scene_args, apply_flags, build_config, cli_main,
                      load_scene_from_args,
                      nonnegative_float, nonnegative_int, positive_float, positive_int, setup_logging)
+import math
+from pathlib import Path
+from ..atlas import uv_choice
+from ..batch import (BatchOptions, PaintJob, house_jobs, job_plan, read_manifest, run_batch, shorthand_jobs,
+                     write_house_glb)
+from ..errors import RoomPainterError
+from ..evaluate import evaluate, markdown_table
+from ..recipes import run
+from ..plan import EditOptions, RunOptions, plan
+from ..web.server import serve
 
 
 def _scene_info(args: argparse.Namespace) -> int:
-    from ..atlas import uv_choice
-
     setup_logging()  # warnings go to stderr; --json output on stdout stays one object
     cfg = build_config(args)
     scene = load_scene_from_args(args, cfg)
@@ -53,9 +61,6 @@ PAINT_SWITCHES = (("no_attn", "sampler.attention", "--no-attn"), ("no_mvis", "sa
 
 
 def _paint(args: argparse.Namespace) -> int:
-    from ..pipeline import run
-    from ..plan import RunOptions, plan
-
     setup_logging(args.quiet or (args.dry_run and args.json))
     cfg = build_config(args)
     apply_flags(cfg, [(key, getattr(args, dest), flag) for dest, key, flag in PAINT_FLAGS]
@@ -80,11 +85,6 @@ def _paint(args: argparse.Namespace) -> int:
 
 def _paint_house(args: argparse.Namespace, cfg) -> int:
     """`paint house.json --room all`: every room of the house as its own run (a batch), then house.glb."""
-    from pathlib import Path
-
-    from ..batch import BatchOptions, house_jobs, job_plan, run_batch, write_house_glb
-    from ..errors import RoomPainterError
-
     if not args.scene or not args.scene.lower().endswith(".json"):
         raise RoomPainterError("--room all paints every room of a 3D-FRONT house: give the house's .json")
     if args.stage1_only:
@@ -133,9 +133,6 @@ def dry_run_text(p) -> str:
 
 
 def _edit(args: argparse.Namespace) -> int:
-    from ..pipeline import run
-    from ..plan import EditOptions, plan
-
     setup_logging(args.quiet)
     opts = EditOptions(source=args.run_dir, instances=args.instance, prompt=args.prompt, seed=args.seed,
                        strength=args.strength, out=args.out, quiet=args.quiet, device=args.device, force=args.force)
@@ -184,16 +181,12 @@ class _Pairs(argparse.Action):
 
 
 def _serve(args: argparse.Namespace) -> int:
-    from ..web.server import serve
-
     setup_logging(True)
     serve(args.runs, args.host, args.port)
     return 0
 
 
 def _eval(args: argparse.Namespace) -> int:
-    from ..evaluate import evaluate, markdown_table
-
     setup_logging(True)
     device = args.device if args.device != "auto" else "cpu"
     result = evaluate(args.runs, device)
@@ -206,8 +199,6 @@ def _eval(args: argparse.Namespace) -> int:
 
 def _finite(v):
     """NaN and infinity (a metric of an empty set) as JSON null: `eval --json` prints strict JSON."""
-    import math
-
     if isinstance(v, float) and not math.isfinite(v):
         return None
     if isinstance(v, dict):
@@ -216,9 +207,6 @@ def _finite(v):
 
 
 def _batch(args: argparse.Namespace) -> int:
-    from ..batch import BatchOptions, PaintJob, read_manifest, run_batch, shorthand_jobs
-    from ..errors import RoomPainterError
-
     setup_logging(args.quiet)
     cfg = build_config(args)
     if args.scenes:

@@ -99,6 +99,7 @@ class RelatedViewAttnProcessor:
 def install(model, processor: RelatedViewAttnProcessor | None) -> int:
     """Give every attn1 layer of a UNet/ControlNet `processor` (None: the stock processor everywhere, so a
     model shared between denoisers never keeps an old one); returns how many layers got it."""
+    # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers.models.attention_processor import AttnProcessor2_0
 
     procs = {}

@@ -24,6 +24,8 @@ from ..devices import resolve_device
 from ..errors import ModelError
 from . import configs
 from .tiny_vae import build_tiny_vae
+from .configs import SCHEDULER
+from ..files import folder_digest
 
 log = logging.getLogger("roompainter")
 logging.getLogger("diffusers").setLevel(logging.ERROR)
@@ -115,6 +117,7 @@ def offline_tokenizer(folder: str | Path | None = None):
 
 
 def _write_tokenizer(folder: Path, words: list[str]):
+    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTokenizer
 
     chars = list(_bytes_to_unicode().values())
@@ -168,7 +171,9 @@ def build_tiny(device="cpu", seed: int = 0) -> Models:
     fixed seed, so every build is the same model), and a constructed x8 VAE that round-trips images
     (see tiny_vae.py for why it is not random).
     """
+    # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import ControlNetModel, UNet2DConditionModel
+    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextConfig, CLIPTextModel, CLIPTextModelWithProjection
 
     gen_state = torch.random.get_rng_state()
@@ -198,7 +203,9 @@ def build_random(family: str = "sdxl", device="cpu", dtype: torch.dtype = torch.
     the offline byte-level tokenizer, which is enough for timing. The VAE is built in float32 where fp16 would
     overflow (as to_device keeps it).
     """
+    # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import AutoencoderKL, ControlNetModel, UNet2DConditionModel
+    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextConfig, CLIPTextModel, CLIPTextModelWithProjection
 
     dev = torch.device(device)
@@ -259,6 +266,7 @@ def _hub_reachable(timeout: float = 3.0) -> bool:
 def weights_reachable(name: str) -> bool:
     """Whether registry model `name`'s weights can load here: both repositories in the local cache, or the hub
     reachable (to download them)."""
+    # optional (the diffusion extra): only to find or fetch weights
     from huggingface_hub import try_to_load_from_cache
 
     entry = REGISTRY[name]
@@ -268,6 +276,7 @@ def weights_reachable(name: str) -> bool:
 
 
 def _missing_weights(model_id: str) -> ModelError:
+    # optional (the diffusion extra): only to find or fetch weights
     from huggingface_hub import constants
 
     return ModelError(
@@ -291,7 +300,9 @@ def _from_pretrained(cls, model_id: str, **kw):
 
 def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fix_vae: bool = False) -> Models:
     """Load a registry entry or a local folder (a diffusers SDXL/SD1.5 pipeline folder or a `save_models` folder)."""
+    # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import AutoencoderKL, ControlNetModel, UNet2DConditionModel
+    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextModel, CLIPTextModelWithProjection, CLIPTokenizer
 
     if name in REGISTRY:
@@ -332,7 +343,9 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
 
 def _quiet_loaders() -> None:
     """No loading bars or notices from diffusers and transformers: a run prints its own progress."""
+    # heavy, optional (the diffusion extra): loaded only with a model
     import diffusers.utils.logging as dlog
+    # heavy, optional (the diffusion extra): loaded only with a model
     import transformers.utils.logging as tlog
 
     for lib in (dlog, tlog):
@@ -373,7 +386,6 @@ def save_models(m: Models, folder: str | Path) -> Path:
     default_eps = float(getattr(m.vae.config, "norm_eps", 1e-6) or 1e-6)
     eps = {name: float(mod.eps) for name, mod in m.vae.named_modules()
            if isinstance(mod, torch.nn.GroupNorm) and float(mod.eps) != default_eps}
-    from .configs import SCHEDULER
 
     (folder / "scheduler").mkdir(exist_ok=True)
     (folder / "scheduler" / "scheduler_config.json").write_text(json.dumps(
@@ -414,9 +426,8 @@ def weights_identity(name: str) -> str:
     builds (tiny, sdxl-random, sd15-random) are their name (their weights are made from a fixed seed in code);
     the demo model and a local folder are "<name>@<folder_digest of every file>" (weights, tokenizers,
     profile); a registry model is its hub ids with the cached snapshot of each ("not cached" where absent)."""
+    # optional (the diffusion extra): only to find or fetch weights
     from huggingface_hub import try_to_load_from_cache
-
-    from ..files import folder_digest
 
     if name in REGISTRY:
         ids = (REGISTRY[name]["base"], REGISTRY[name]["controlnet"])
@@ -543,6 +554,7 @@ def parameter_count(name: str) -> int | None:
     files = sorted(folder.glob("*/*.safetensors")) if folder.is_dir() else []
     if not files:
         return None
+    # optional (the diffusion extra): only to read or write weights
     from safetensors import safe_open
 
     n = 0

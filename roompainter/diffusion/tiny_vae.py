@@ -93,6 +93,7 @@ def _identity_mid(mid_block) -> None:
 
 def build_tiny_vae(config: dict):
     """AutoencoderKL(**config) with the constructed weights (config's norm groups must hold a (c, -c) pair)."""
+    # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import AutoencoderKL
 
     vae = AutoencoderKL(**{**config, "scaling_factor": LATENT_SCALE})

@@ -22,6 +22,9 @@ import torch
 
 from ..errors import ModelError
 from ..files import folder_digest
+from . import level as lv
+from .net import IntrinsicsNet
+from ..diffusion.models import _quiet_loaders, offline_tokenizer
 
 ESTIMATORS = ("auto", "marigold", "demo", "none", "marigold-random", "marigold-tiny")
 MARIGOLD_ID = "prs-eth/marigold-iid-appearance-v1-1"
@@ -76,6 +79,7 @@ class Resolved:
         if self.name == "none" or self.name.startswith("marigold-"):
             return self.name
         if self.name == "marigold":
+            # optional (the diffusion extra): only to find or fetch weights
             from huggingface_hub import try_to_load_from_cache
 
             index = try_to_load_from_cache(MARIGOLD_ID, "model_index.json")
@@ -87,6 +91,7 @@ class Resolved:
 
 def marigold_cached() -> bool:
     """Whether Marigold's appearance weights are in the local Hugging Face cache (no network is asked)."""
+    # optional (the diffusion extra): only to find or fetch weights
     from huggingface_hub import try_to_load_from_cache
 
     return isinstance(try_to_load_from_cache(MARIGOLD_ID, "model_index.json"), str)
@@ -118,6 +123,7 @@ def resolve_estimator(name: str, painting_model: str, demo_source: bool = False)
 
 
 def _missing_marigold(source: str) -> ModelError:
+    # optional (the diffusion extra): only to find or fetch weights
     from huggingface_hub import constants
 
     return ModelError(f"Marigold's weights ('{source}') are not in the local cache ({constants.HF_HUB_CACHE}); "
@@ -180,10 +186,10 @@ def build_marigold(size: str = "full", device="cpu", dtype: torch.dtype = torch.
     """A MarigoldIntrinsicsPipeline with Marigold's architecture (`size` "full": SD 2's UNet with 12 input and 8
     output channels, its VAE and 23-layer text encoder; "tiny": the same blocks, narrow) and random weights from
     `seed`. Nothing is downloaded: the tokenizer is the offline byte-level one."""
+    # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import AutoencoderKL, DDIMScheduler, MarigoldIntrinsicsPipeline, UNet2DConditionModel
+    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextConfig, CLIPTextModel
-
-    from ..diffusion.models import _quiet_loaders, offline_tokenizer
 
     _quiet_loaders()
     cfg = {"unet": MARIGOLD_UNET, "text": MARIGOLD_TEXT, "vae": MARIGOLD_VAE} if size == "full" else TINY
@@ -206,9 +212,8 @@ def build_marigold(size: str = "full", device="cpu", dtype: torch.dtype = torch.
 
 
 def _load_marigold(source: str, device, dtype: torch.dtype):
+    # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import MarigoldIntrinsicsPipeline
-
-    from ..diffusion.models import _quiet_loaders
 
     _quiet_loaders()
     try:
@@ -223,9 +228,8 @@ def _load_marigold(source: str, device, dtype: torch.dtype):
 
 
 def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER, shaded: bool = True) -> DemoEstimator:
+    # optional (the diffusion extra): only to read or write weights
     from safetensors.torch import load_file
-
-    from .net import IntrinsicsNet
 
     meta = folder / "roompainter.json"
     if not meta.is_file():
@@ -240,8 +244,6 @@ def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER, 
         net.load_state_dict(load_file(str(folder / "model.safetensors")))
         level = None
         if "level" in d:
-            from . import level as lv
-
             got = {k: d["level"].get(k) for k in ("bins", "range", "eps")}
             if got != {"bins": lv.BINS, "range": lv.RANGE, "eps": lv.EPS}:
                 raise ModelError(f"{folder}: its level model was fitted on other features ({got}); fit it again "

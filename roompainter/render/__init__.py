@@ -14,6 +14,7 @@ from ..errors import RenderError
 from ..scene.model import Scene
 from .buffers import GBuffers, PackedGeometry, TexelMap
 from .texturing import TextureSet, render
+from .torch_ref import TorchRasterizer
 
 BACKENDS = ("gl", "torch")
 
@@ -22,10 +23,10 @@ def make_rasterizer(scene: Scene, backend: str = "gl", device: str | torch.devic
     """A GLRasterizer or TorchRasterizer for `scene`, returning buffers on `device`."""
     dev = resolve_device(device if not isinstance(device, torch.device) else str(device))
     if backend == "gl":
+        # the GL rasterizer loads moderngl, whose context is made on first use
         from .gl import GLRasterizer
         return GLRasterizer(scene, dev)
     if backend == "torch":
-        from .torch_ref import TorchRasterizer
         return TorchRasterizer(scene, dev)
     raise RenderError(f"unknown render backend '{backend}' (expected gl or torch)")
 

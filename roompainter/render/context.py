@@ -185,6 +185,7 @@ def _osmesa_context():
 
 def _moderngl():
     try:
+        # the GL context is made on first use (EGL or OSMesa)
         import moderngl
     except ImportError as e:
         raise RenderError(f"moderngl is not installed ({e}); pip install moderngl, or use --backend torch") from None

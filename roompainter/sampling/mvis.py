@@ -16,7 +16,7 @@ from ..diffusion.denoiser import Denoiser
 from ..render.texturing import TextureSet
 from ..texture.padding import pad_textures
 from ..timing import CLOCK
-from .schedule import plan
+from .schedule import step_plan
 from .views import RigViews
 
 
@@ -39,7 +39,7 @@ def consistency_rmse(images: torch.Tensor, rendered: torch.Tensor, mask: torch.T
     return float(d.pow(2).mean().sqrt())
 
 
-def finish(views: RigViews, images: torch.Tensor, valid: torch.Tensor, cfg: Config,
+def merge_views(views: RigViews, images: torch.Tensor, valid: torch.Tensor, cfg: Config,
            base: tuple[TextureSet, torch.Tensor] | None = None, instances: set[int] | None = None) -> StageResult:
     """Merge the final images, seam-pad, and measure how well the texture explains each view.
 
@@ -95,9 +95,9 @@ def mvis(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
          phases: PhaseConfig | None = None) -> StageResult:
     """Sample the rig's views with multi-view integrated sampling; returns the merged texture. `phases`: the
     stage's boundaries (schedule.stage_phases; default: resolved here for the views' size)."""
-    steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvis", use_integration=cfg.sampler.use_mvis,
+    steps = step_plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvis", use_integration=cfg.sampler.use_mvis,
                  res=views.gb.shape[-1], alphas_cumprod=schedule.alphas_cumprod, phases=phases)
     x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc)
-    r = finish(views, denoiser.decode(x), valid, cfg)
+    r = merge_views(views, denoiser.decode(x), valid, cfg)
     r.steps = steps
     return r

@@ -18,8 +18,8 @@ from ..diffusion.ddpm import DDPMSchedule
 from ..diffusion.denoiser import Denoiser
 from ..diffusion.prompts import direction_word, furniture_prompt, room_frame_prompt
 from ..render.texturing import TextureSet
-from .mvis import StageResult, finish, sample
-from .schedule import plan
+from .mvis import StageResult, merge_views, sample
+from .schedule import step_plan
 from .views import RigViews, prepare
 
 
@@ -55,7 +55,7 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
         known = schedule.add_noise(x_known, noise, schedule.prev(st.t))
         return p_lat * known + (1 - p_lat) * x
 
-    steps = plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvrs", use_integration=cfg.sampler.use_mvis,
+    steps = step_plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvrs", use_integration=cfg.sampler.use_mvis,
                  res=views.gb.shape[-1], alphas_cumprod=schedule.alphas_cumprod, phases=phases)
     x_init = None
     if init is not None and strength < 1.0:
@@ -65,7 +65,7 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
         x_init = schedule.add_noise(z_old, noise, steps[0].t)
     x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc, after_step=repaint,
                x_init=x_init)
-    r = finish(views, denoiser.decode(x), valid, cfg, base=base, instances=views.projector.paint_instances)
+    r = merge_views(views, denoiser.decode(x), valid, cfg, base=base, instances=views.projector.paint_instances)
     r.known, r.steps = cov, steps
     return r
 

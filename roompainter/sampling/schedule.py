@@ -81,7 +81,7 @@ def boundaries_record(phases: dict[str, PhaseConfig]) -> dict:
             for stage, ph in phases.items()}
 
 
-def plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use_integration: bool = True,
+def step_plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use_integration: bool = True,
          res: int = 0, alphas_cumprod: torch.Tensor | None = None, phases: PhaseConfig | None = None) -> list[Step]:
     """The per-step plan of a stage ("mvis" or "mvrs") over the given descending timesteps.
 

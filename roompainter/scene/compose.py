@@ -15,6 +15,9 @@ from pathlib import Path
 import numpy as np
 
 from .model import Scene
+import trimesh
+from .load import load_scene
+from ..config import SceneConfig
 
 
 def _yaw(deg: float) -> np.ndarray:
@@ -55,8 +58,6 @@ def save_glb(scene: Scene, path) -> None:
     """Write the scene's geometry and UVs (no textures) as a GLB with one node per instance, named as the
     instances. Y up, metres: reading it back gives the same instances (the room frame as one node "room_frame").
     """
-    import trimesh
-
     out = trimesh.Scene()
     for inst in scene.instances:
         vis = None if inst.uv is None else trimesh.visual.TextureVisuals(uv=inst.uv.astype(np.float64))
@@ -69,9 +70,6 @@ def save_glb(scene: Scene, path) -> None:
 def fixture_room(fixtures: str | Path) -> Scene:
     """The shared test meshes assembled into a kitchen: simple_room.glb with chair.glb, kitchen_counter.glb
     and fridge_body.glb (Z up) standing on its floor. Used by the tests and the benchmarks."""
-    from ..config import SceneConfig
-    from .load import load_scene
-
     d = Path(fixtures)
     room = load_scene(d / "simple_room.glb")
     floor = float(room.room_frame.bbox[1, 1])

@@ -15,8 +15,9 @@ import numpy as np
 from ..config import SceneConfig
 from ..errors import SceneError
 from .categories import parse_name
-from .load import build_scene
+from .build import Part, build_scene, quat_matrix
 from .model import Scene
+import trimesh
 
 log = logging.getLogger("roompainter")
 
@@ -26,20 +27,14 @@ class RoomListError(SceneError):
 
 
 def _quat_to_matrix(q) -> np.ndarray:
+    """(3, 3) the rotation of a 3D-FRONT `rot` (x, y, z, w), normalised first (the files' are not always unit)."""
     x, y, z, w = (float(c) for c in q)
     n = np.sqrt(x * x + y * y + z * z + w * w) or 1.0
-    x, y, z, w = x / n, y / n, z / n, w / n
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])
+    return quat_matrix(x / n, y / n, z / n, w / n)
 
 
 def _box(size) -> tuple[np.ndarray, np.ndarray]:
     """An axis-aligned box of `size` (x, y, z metres) standing on y = 0, centred in x and z, outward faces."""
-    import trimesh
-
     sx, sy, sz = (max(float(s), 1e-3) for s in size)
     b = trimesh.creation.box(extents=(sx, sy, sz))
     v = np.asarray(b.vertices) + [0.0, sy / 2, 0.0]
@@ -74,8 +69,6 @@ def _model_categories(future_dir: Path | None) -> dict[str, str]:
 def _read_obj(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
     """(vertices, faces, UVs or None) of a 3D-FUTURE raw_model.obj; its UVs are an atlas of its own, which
     atlas.uvs = "auto" keeps where usable."""
-    import trimesh
-
     try:
         m = trimesh.load(str(path), file_type="obj", force="mesh", process=False)
         v, f = np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int64).reshape(-1, 3)
@@ -174,7 +167,7 @@ def _build(path: Path, room: str, rm: dict, house: dict, fdir: Path | None, cfg:
             mtype = str(m.get("type", "Mesh"))
             name = f"{mtype}_{ref}/{k}"
             v = (v * scale) @ rot.T + pos
-            parts.append((name, v, f, None, None))
+            parts.append(Part(name, v, f))
             records[name] = {"uid": str(ref), "type": mtype}
             cat, is_frame = parse_name(mtype)
             frame_flags[name] = is_frame
@@ -197,7 +190,7 @@ def _build(path: Path, room: str, rm: dict, house: dict, fdir: Path | None, cfg:
                 v, f = _box(size)
                 replaced.append(cat)
             v = (v * scale) @ rot.T + pos
-            parts.append((name, v, f, None, uv))
+            parts.append(Part(name, v, f, None, uv))
             # What rebuilds the house with the painted model (export's front3d.json).
             records[name] = {"uid": str(ref), "jid": jid, "instanceid": child.get("instanceid"),
                              "pos": pos.tolist(), "rot": [float(x) for x in child.get("rot", [0, 0, 0, 1])],

@@ -1,12 +1,12 @@
 """glTF 2.0 (.glb / .gltf) read directly: the node tree, its transforms and every primitive's arrays, with a
 record of where each part of the scene came from, so that the export can give the user's file back
-(export.export_gltf_like).
+(export_gltf.export_like_source).
 
     g = read_gltf(Path("room.glb"))
     parts, origins = gltf_parts(g, "room.glb")
 
 A part is one node with a mesh: its primitives' triangles, in world space (node transforms applied), as
-load.build_scene takes them. `origins[i]` lists, per primitive of part i, a `SourceRef` with its node, mesh
+build.build_scene takes them. `origins[i]` lists, per primitive of part i, a `SourceRef` with its node, mesh
 and primitive indices and its ranges in the part's arrays. UVs are returned in RoomPainter's convention
 (v = 0 at the bottom of the texture): glTF's v runs down, so v' = 1 - v.
 """
@@ -20,10 +20,18 @@ from pathlib import Path
 
 import numpy as np
 
+from urllib.parse import unquote
+
 from ..errors import SceneError
+from .build import Part, quat_matrix
 
 COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
 DTYPES = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
+# The inverse maps, for writing: numpy dtype -> componentType, components -> accessor type.
+COMPONENT_TYPES = {np.dtype(t): code for code, t in DTYPES.items()}
+TYPES = {1: "SCALAR", 2: "VEC2", 3: "VEC3", 4: "VEC4", 16: "MAT4"}
+# bufferView targets: vertex attributes and indices (images have none).
+ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
 # Extensions that change how mesh data is stored: without a decoder the arrays cannot be read.
 COMPRESSED = ("KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization")
 
@@ -88,6 +96,22 @@ def gltf_json(path: Path) -> tuple[dict, bytes]:
     return tree, bin_chunk
 
 
+def flip_v(uv: np.ndarray) -> np.ndarray:
+    """(N, 2) UVs between glTF's convention (v runs down the image) and RoomPainter's (v = 0 at the bottom):
+    v' = 1 - v, either way."""
+    return np.stack([uv[:, 0], 1.0 - uv[:, 1]], 1)
+
+
+def uri_bytes(folder: Path, uri: str) -> tuple[bytes, str | None]:
+    """(the bytes, the media type a data: URI names, else None) of a buffer's or image's URI: a data: URI
+    decoded, else the file beside the glTF (a relative, percent-encoded path; check_gltf_uris has refused
+    anything outside the folder)."""
+    if uri.startswith("data:"):
+        head, data = uri.split(",", 1)
+        return base64.b64decode(data), head[5:].split(";")[0]
+    return (folder / unquote(uri)).read_bytes(), None
+
+
 def read_gltf(path: Path) -> GltfFile:
     """Parse a .glb or .gltf (buffers embedded, in data: URIs or beside the file). One-line SceneError for
     anything malformed."""
@@ -98,11 +122,8 @@ def read_gltf(path: Path) -> GltfFile:
             uri = b.get("uri") if isinstance(b, dict) else None
             if uri is None:
                 buffers.append(bin_chunk)
-            elif uri.startswith("data:"):
-                buffers.append(base64.b64decode(uri.split(",", 1)[1]))
             else:
-                from urllib.parse import unquote
-                buffers.append((path.parent / unquote(uri)).read_bytes())
+                buffers.append(uri_bytes(path.parent, uri)[0])
     except (OSError, ValueError, KeyError, IndexError, TypeError, AttributeError) as e:
         raise _cannot(path, e) from None
     used = set(tree.get("extensionsRequired", [])) | set(tree.get("extensionsUsed", []))
@@ -147,10 +168,7 @@ def local_matrix(node: dict) -> np.ndarray:
     """(4, 4) a node's local transform: `matrix` (column-major), or translation x rotation x scale."""
     if "matrix" in node:
         return np.asarray(node["matrix"], np.float64).reshape(4, 4).T
-    x, y, z, w = node.get("rotation", (0.0, 0.0, 0.0, 1.0))
-    r = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                  [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                  [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    r = quat_matrix(*node.get("rotation", (0.0, 0.0, 0.0, 1.0)))
     m = np.eye(4)
     m[:3, :3] = r * np.asarray(node.get("scale", (1.0, 1.0, 1.0)), np.float64)[None, :]
     m[:3, 3] = node.get("translation", (0.0, 0.0, 0.0))
@@ -189,9 +207,9 @@ def _triangles(mode: int, idx: np.ndarray) -> np.ndarray:
     return np.stack([np.full(len(k), idx[0]), idx[k + 1], idx[k + 2]], 1)
 
 
-def gltf_parts(g: GltfFile, source: str) -> tuple[list, list[list[SourceRef]]]:
-    """(parts, origins): one part per node with a triangle mesh (load.Part: name, world vertices (V, 3),
-    faces (F, 3), world normals or None, UVs or None) and, per part, a SourceRef per primitive."""
+def gltf_parts(g: GltfFile, source: str) -> tuple[list[Part], list[list[SourceRef]]]:
+    """(parts, origins): one Part per node with a triangle mesh (world space) and, per part, a SourceRef per
+    primitive."""
     tree = g.tree
     try:
         mats = world_matrices(tree)
@@ -221,16 +239,16 @@ def gltf_parts(g: GltfFile, source: str) -> tuple[list, list[list[SourceRef]]]:
                 n = accessor(g, attrs["NORMAL"])[:, :3] if "NORMAL" in attrs else None
                 ns.append(None if n is None else n @ np.linalg.inv(m[:3, :3]))
                 uv = accessor(g, attrs["TEXCOORD_0"])[:, :2] if "TEXCOORD_0" in attrs else None
-                uvs.append(None if uv is None else np.stack([uv[:, 0], 1.0 - uv[:, 1]], 1))
+                uvs.append(None if uv is None else flip_v(uv))
                 fs.append(f + nv)
                 refs.append(SourceRef(ni, mi, pi, nv, len(v), nf, np.arange(len(f)), flipped))
                 nv, nf = nv + len(v), nf + len(f)
             if not vs:
                 continue
             name = node.get("name") or mesh.get("name") or f"node{ni}"
-            parts.append((str(name), np.concatenate(vs), np.concatenate(fs),
-                          None if any(n is None for n in ns) else np.concatenate(ns),
-                          None if any(u is None for u in uvs) else np.concatenate(uvs)))
+            parts.append(Part(str(name), np.concatenate(vs), np.concatenate(fs),
+                              None if any(n is None for n in ns) else np.concatenate(ns),
+                              None if any(u is None for u in uvs) else np.concatenate(uvs)))
             origins.append(refs)
     except (KeyError, IndexError, TypeError, ValueError, AttributeError, np.linalg.LinAlgError) as e:
         raise SceneError(f"{source}: cannot read {Path(source).suffix[1:].upper()} file "

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from .model import Instance, Scene
+import trimesh
 
 W, D, H = 4.0, 4.5, 2.8          # room width (x), depth (z), height (y)
 CELL = 0.25                      # room-frame grid cell along the floor, metres
@@ -210,8 +211,6 @@ def dense_room(max_edge: float = 0.05) -> Scene:
 
     For benchmarks: 0.05 gives about 250,000 triangles, 0.025 about 1,000,000.
     """
-    import trimesh
-
     base = sample_room()
     insts = []
     for inst in base.instances:

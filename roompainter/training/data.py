@@ -17,7 +17,7 @@ import torch
 
 from ..atlas import unwrap_scene
 from ..cameras import furniture_rig, global_rig, room_rig
-from ..config import AtlasConfig, RigsConfig
+from ..config import AtlasConfig, RigsConfig, SamplerConfig
 from ..diffusion.prompts import direction_word, furniture_prompt, room_frame_prompt, view_prompt
 from ..render import make_rasterizer
 from ..render.buffers import TexelMap
@@ -129,7 +129,6 @@ def room_views(seed: int, res: int = 256, styles=STYLES, atlas: AtlasConfig | No
 
 
 def rigs_sigma() -> float:
-    from ..config import SamplerConfig
     return SamplerConfig().sigma
 
 

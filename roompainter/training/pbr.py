@@ -44,6 +44,20 @@ import torch.nn.functional as F
 from ..files import atomic_write
 from ..intrinsics.level import linear_to_srgb, srgb_to_linear
 from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
+from .data import ROOM_TYPES, paint_scene, training_rigs
+from .train import (command_parser, cosine_lr, ema_step, fit_steps, record, room_files, run_command, save_checkpoint,
+                    say_saved, training_folder)
+from ..atlas import unwrap_scene
+from ..cli.common import nonnegative_int, positive_int
+from ..config import AtlasConfig, RigsConfig
+from ..errors import InputError
+from ..intrinsics import level as lv
+from ..intrinsics.bake import surface_set
+from ..intrinsics.estimators import LEVEL_FILE, load_demo
+from ..intrinsics.net import CHANNELS, IntrinsicsNet, geometry_planes
+from ..render import make_rasterizer
+from ..render.texturing import TextureSet, render
+from ..texture.padding import pad_textures
 
 # degrade: what the unlit views are made to look like, now always "mild" (CHANGELOG 0.4: "painting" was removed);
 # a fixed setting, so a folder trained with "painting" is refused
@@ -117,14 +131,6 @@ def room_views(seed: int, res: int, views_per_rig: int, atlas=None, room_type: s
     Returns uint8 arrays: albedo, shaded (V, H, W, 3) sRGB; roughness, metallic (V, H, W) x 255; geometry
     (V, H, W, 5) x 255 (intrinsics/net.py geometry_planes); mask (V, H, W) bool; style (V,) index into STYLES.
     """
-    from ..atlas import unwrap_scene
-    from ..config import AtlasConfig, RigsConfig
-    from ..intrinsics.bake import surface_set
-    from ..intrinsics.net import geometry_planes
-    from ..render import make_rasterizer
-    from ..render.texturing import render
-    from .data import ROOM_TYPES, training_rigs
-
     gen = torch.Generator().manual_seed(20_000 + seed)
     scene = unwrap_scene(ROOM_TYPES[room_type][0](seed), atlas or AtlasConfig(cache=False))
     rast = make_rasterizer(scene, "gl", "cpu")
@@ -169,10 +175,6 @@ def true_surfaces(scene, maps, sizes: list[int], valid: torch.Tensor, style: str
     albedo RGB (sRGB), roughness, metallic, then the `geo` surface set's position (metres) and normal
     (intrinsics/bake.py surface_set, seam-padded from the same `valid`). maps: the texel maps; valid: (sum T^2,)
     bool; params: room_params; reach: the padding's (pad_textures; None pads every texel)."""
-    from ..render.texturing import TextureSet
-    from ..texture.padding import pad_textures
-    from .data import paint_scene
-
     # Only roughness and metallic need padding here: the padding fills a texel from valid texels alone, and
     # treats channels apart, so the albedo (paint_scene) and geo, padded already, would come out the same. The
     # padding is most of a training room's data time.
@@ -199,8 +201,6 @@ def _u8(x: torch.Tensor) -> np.ndarray:
 def build_data(out: Path, seed: int, rooms: int, res: int, views_per_rig: int, kitchens: int = 0
                ) -> dict[str, np.ndarray]:
     """The views of `rooms` bedrooms (data/room_000 on), then of `kitchens` kitchens (the files after them)."""
-    from .train import room_files
-
     def make(r: int) -> dict:
         if r < rooms:
             return room_views(training_room(seed, r), res, views_per_rig)
@@ -260,8 +260,6 @@ def _batch(data: dict, idx: torch.Tensor, crop: int, gen: torch.Generator):
 
 def loss_of(raw: torch.Tensor, x: torch.Tensor, alb, rough, metal, mask) -> torch.Tensor:
     """L1 on albedo and roughness, binary cross-entropy on the metallic logit, over the foreground `mask`."""
-    from ..intrinsics.net import IntrinsicsNet
-
     m = mask.expand_as(alb)
     pa = IntrinsicsNet.decode(raw, x)[:, :3]
     pr = torch.sigmoid(raw[:, 3:4])
@@ -273,9 +271,6 @@ def loss_of(raw: torch.Tensor, x: torch.Tensor, alb, rough, metal, mask) -> torc
 
 
 def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
-    from ..intrinsics.net import IntrinsicsNet
-    from .train import cosine_lr, ema_step, fit_steps
-
     torch.manual_seed(seed + 11)
     net = IntrinsicsNet()
     ema = copy.deepcopy(net).requires_grad_(False)
@@ -320,9 +315,6 @@ def fit_level(out: Path, data: dict, net, seed: int, step: int, steps: int) -> d
     "spread": its spread net's state, "sigma", "tau", "errors" (the albedo error of each candidate smoothing and
     shrinkage on the views that choose them), "uncorrected"
     (theirs without it)}. Kept in OUT/level.pt for the same step and steps, so a rerun takes it back."""
-    from ..intrinsics import level as lv
-    from .train import save_checkpoint
-
     path = out / "level.pt"
     if path.is_file():
         ck = torch.load(path, weights_only=True)
@@ -358,10 +350,8 @@ def fit_level(out: Path, data: dict, net, seed: int, step: int, steps: int) -> d
 def save_level(folder: Path, ck: dict, command: str = "") -> None:
     """Write stage 3's level model into an estimator folder: LEVEL_FILE and roompainter.json's "level" (with
     the `command` that fitted it, where it was fitted alone)."""
+    # optional (the diffusion extra): only to read or write weights
     from safetensors.torch import save_file
-
-    from ..intrinsics import level as lv
-    from ..intrinsics.estimators import LEVEL_FILE
 
     tensors = {**ck["state"], **{lv.SPREAD_PREFIX + k: v for k, v in ck["spread"].items()}}
     save_file({k: v.contiguous() for k, v in tensors.items()}, str(folder / LEVEL_FILE))
@@ -382,9 +372,8 @@ def train_mean(data: dict) -> dict:
 
 
 def export(folder: Path, ema, record: dict, mean: dict) -> Path:
+    # optional (the diffusion extra): only to read or write weights
     from safetensors.torch import save_file
-
-    from ..intrinsics.net import CHANNELS
 
     folder.mkdir(parents=True, exist_ok=True)
     save_file({k: v.contiguous() for k, v in ema.state_dict().items()}, str(folder / "model.safetensors"))
@@ -407,9 +396,6 @@ def _read_record(path: Path) -> dict:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from ..cli.common import nonnegative_int, positive_int
-    from .train import command_parser
-
     ap = command_parser("pbr", __doc__, 30.0, "estimator")
     for k in SETTINGS:
         ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
@@ -423,15 +409,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from .train import run_command
-
     return run_command(build_parser(), _train, argv)
 
 
 def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
-    from ..errors import InputError
-    from .train import record, say_saved, training_folder
-
     if a.res % 8 or a.res < 64 or a.crop % 8:
         raise InputError(f"--res {a.res} and --crop {a.crop}: must be multiples of 8, --res at least 64")
     p = dict(DEFAULTS, **{k: getattr(a, k) for k in SETTINGS}, kitchens=a.kitchens)
@@ -459,9 +440,6 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
 
 
 def _level_only(a: argparse.Namespace, out: Path, data: dict) -> int:
-    from ..errors import InputError
-    from ..intrinsics.estimators import load_demo
-
     folder = Path(a.model_dir) if a.model_dir else out / "model"
     if not (folder / "model.safetensors").is_file():
         raise InputError(f"--level-only: no estimator in {folder} (model.safetensors): give it with --model-dir")

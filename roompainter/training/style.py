@@ -22,6 +22,8 @@ from functools import lru_cache
 import torch
 
 from .materials import CLASSES, FRAME_CLASSES, STYLES, category_class, frame_class, room_params, shade
+from .data import paint_instance
+from ..render import make_rasterizer
 
 
 @lru_cache(maxsize=1)
@@ -83,9 +85,6 @@ def style_report(run, style: str, rast=None) -> dict:
     """Per-part rows and the shares over parts: style_accuracy, material_accuracy, and detail (the smallest
     gradient ratio), with per-instance detail rows (`instances`, `min_instance_gradient_ratio`).
     `run`: a roompainter.evaluate.Run (the final textures of a finished run)."""
-    from ..render import make_rasterizer
-    from .data import paint_instance
-
     scene = run.scene
     rast = rast or make_rasterizer(scene, run.cfg.render.backend, run.painted.device)
     maps = rast.texel_maps()

@@ -39,8 +39,16 @@ import torch
 import torch.nn.functional as F
 
 from ..diffusion.ddpm import alphas_cumprod
-from ..files import atomic_npz, atomic_write
+from ..files import atomic_npz, atomic_write, writable_folder
 from .materials import STYLES
+from tqdm import tqdm
+from .data import room_views
+from ..cli.common import Parser, positive_float, positive_int, run_cli
+from ..diffusion import configs
+from ..diffusion.configs import SCHEDULER
+from ..diffusion.models import Models, save_models, word_tokenizer
+from ..diffusion.tiny_vae import build_tiny_vae
+from ..errors import InputError
 
 # prediction and room_share are fixed now (CHANGELOG 0.4: --prediction and --room-share, tried and not shipped,
 # were removed); they stay fixed settings, so a folder trained with other values is refused
@@ -65,8 +73,6 @@ RECOMMENDED_CONFIG = {"sampler.guidance_start": 5.0, "sampler.guidance_end": 3.5
 
 def bar(total: int, desc: str, initial: int = 0):
     """A tqdm bar; without a terminal it prints a line every 30 s (a log file stays readable)."""
-    from tqdm import tqdm
-
     tty = sys.stderr.isatty()
     return tqdm(total=total, desc=desc, initial=initial, unit="step", mininterval=0.5 if tty else 30.0,
                 ascii=not tty, dynamic_ncols=tty)
@@ -83,8 +89,6 @@ def ema_step(ema: torch.nn.Module, net: torch.nn.Module, step: int, decay: float
 def command_parser(name: str, doc: str, minutes: float, what: str) -> argparse.ArgumentParser:
     """The parser of training command `name` ("" for the demo model's, "pbr", "words"; `doc` its module
     docstring) with the options every one has: --out, --seed, --minutes, --threads and --model-dir."""
-    from ..cli.common import Parser, positive_float, positive_int
-
     ap = Parser(prog=f"python -m roompainter.training {name}".strip(), description=doc.splitlines()[0])
     ap.add_argument("--out", required=True, help="training folder (resumable)")
     ap.add_argument("--seed", type=int, default=0)
@@ -98,8 +102,6 @@ def command_parser(name: str, doc: str, minutes: float, what: str) -> argparse.A
 def run_command(ap: argparse.ArgumentParser, train, argv: list[str] | None) -> int:
     """A training command: `train(args, argv)` on `argv` parsed by `ap`, with the CLIs' one-line errors; an
     interrupt keeps the last checkpoint, which the same command resumes."""
-    from ..cli.common import run_cli
-
     a = ap.parse_args(argv)
 
     def body() -> int:
@@ -117,8 +119,6 @@ def training_folder(a: argparse.Namespace, want: dict, fixed: tuple[str, ...], m
                     ) -> tuple[Path, float, float]:
     """A training command's start: torch on --threads, --out made and its settings checked (`check_settings`);
     returns (the folder, the start time, the --minutes deadline), times as time.time()."""
-    from ..files import writable_folder
-
     torch.set_num_threads(a.threads)
     out = writable_folder(a.out)
     check_settings(out, want, fixed, markers)
@@ -213,8 +213,6 @@ def room_files(out: Path, rooms: int, make, log) -> list:
 
 def build_data(out: Path, seed: int, rooms: int, res: int, room_type: str = "bedroom") -> dict:
     """The views of `rooms` random rooms of `room_type` (data.py room_views), made or read back (room_files)."""
-    from .data import room_views
-
     def make(r: int) -> dict:
         v = room_views(seed * 1000 + r, res, room_type=room_type)
         return dict(images=v.images, control=v.control, prompts=np.array(v.prompts), style=v.style, room=v.room)
@@ -292,9 +290,6 @@ def train_decoder(out: Path, vae, data: dict, seed: int, p: dict, deadline: floa
 
 def train_vae(out: Path, data: dict, seed: int, p: dict, deadline: float):
     """The constructed x8 VAE (tiny_vae.py) with its decoder trained on top of it (train_decoder)."""
-    from ..diffusion import configs
-    from ..diffusion.tiny_vae import build_tiny_vae
-
     # The constructed VAE leaves its mid-block attention's q, k, v at their random initialisation (its output
     # projection is zero, so they do not matter to it), but the decoder trains from them: seeded.
     torch.manual_seed(seed + 4)
@@ -323,11 +318,10 @@ def encode_all(out: Path, vae, data: dict) -> tuple[np.ndarray, float]:
 
 # -- 3. UNet + ControlNet + text encoders ----------------------------------------------------------------------
 def build_networks(seed: int):
+    # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import ControlNetModel, UNet2DConditionModel
+    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextConfig, CLIPTextModel, CLIPTextModelWithProjection
-
-    from ..diffusion import configs
-    from ..diffusion.models import word_tokenizer
 
     torch.manual_seed(seed + 2)
     tok = word_tokenizer(configs.DEMO_WORDS)
@@ -365,8 +359,6 @@ class _Nets(torch.nn.Module):
 
 def sdxl_alphas_cumprod() -> torch.Tensor:
     """(T,) float32 cumulative alphas of SDXL's schedule: scaled-linear betas over 1000 steps."""
-    from ..diffusion.configs import SCHEDULER
-
     T = SCHEDULER["num_train_timesteps"]
     return alphas_cumprod(T, SCHEDULER["beta_start"], SCHEDULER["beta_end"]).float()
 
@@ -441,8 +433,6 @@ def final_loss(path: Path, last: int = 200) -> float | None:
 
 
 def export(out: Path, folder: Path, tok, ema: _Nets, vae, scale: float, record: dict) -> Path:
-    from ..diffusion.models import Models, save_models
-
     # The networks were trained on the VAE's latents as they come (latents.npz, unscaled), so the sampler must
     # see them the same way: scaling factor 1. `scale` (1 / their spread) is recorded, not applied.
     vae.register_to_config(scaling_factor=1.0)
@@ -466,8 +456,6 @@ FIXED = ("seed", "rooms", "res", "decoder_steps", "batch", "prediction", "room_s
 def check_settings(out: Path, want: dict, fixed: tuple[str, ...], markers: tuple[str, ...]) -> None:
     """Record a training folder's `fixed` settings (`want`) on its first run; refuse a rerun that changes any of
     them, and a folder that holds training files (`markers`) but no record of their settings."""
-    from ..errors import InputError
-
     f = out / "settings.json"
     if f.exists():
         try:
@@ -486,8 +474,6 @@ def check_settings(out: Path, want: dict, fixed: tuple[str, ...], markers: tuple
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from ..cli.common import positive_int
-
     ap = command_parser("", __doc__, 90.0, "model")
     for k in ("rooms", "decoder_steps", "steps", "batch", "res", "ckpt_every"):
         ap.add_argument("--" + k.replace("_", "-"), type=int if k in ("decoder_steps", "steps") else positive_int,
@@ -500,8 +486,6 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
-    from ..errors import InputError
-
     if a.steps < 1 or a.decoder_steps < 0:
         raise InputError("--steps must be at least 1 and --decoder-steps at least 0")
     if a.res % 8 or a.res < 64:

@@ -36,8 +36,11 @@ import torch
 import torch.nn.functional as F
 
 from ..files import atomic_write
-from .train import (_log, build_data, command_parser, encode_all, fit_steps, record, run_command, say_saved,
-                    training_folder)
+from .train import (_Nets, _log, build_data, command_parser, cosine_lr, encode_all, fit_steps, noised_batch, record,
+                    run_command, say_saved, sdxl_alphas_cumprod, training_folder)
+from ..cli.common import positive_int
+from ..diffusion.models import load_models
+from ..errors import InputError
 
 # The words the demo model learns on kitchens: what a kitchen's pieces are called (rooms.py random_kitchen, and
 # "cube", the name an unnamed modelled box keeps). None of them is a word of the bedroom training prompts
@@ -55,7 +58,9 @@ def extend_tokenizer(src: Path, dst: Path, words) -> tuple[object, list[int]]:
     A word the base splits into pieces p1 ... pn gets the merges (p1 p2), (p1p2 p3), ... appended after every
     merge the base has, so BPE reaches those pieces first, exactly as the base does, and then joins them.
     Words that were already one token keep it."""
+    # optional (the diffusion extra): only to build a tokenizer
     from tokenizers import Tokenizer
+    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTokenizer
 
     spec = json.loads((src / "tokenizer.json").read_text())
@@ -105,8 +110,6 @@ def train_words(out: Path, models, data: dict, latents: np.ndarray, rows: list[i
                 deadline: float) -> tuple[int, bool]:
     """Train embedding rows `rows` of both text encoders (models.text_encoders, already extended) on the
     kitchens' views with the UNet's loss; every other weight frozen. Returns (steps done, stopped by time)."""
-    from .train import _Nets, cosine_lr, noised_batch, sdxl_alphas_cumprod
-
     te1, te2 = models.text_encoders
     nets = _Nets(models.unet, models.controlnet, te1, te2).requires_grad_(False)
     embs = [te1.get_input_embeddings(), te2.get_input_embeddings()]
@@ -151,6 +154,7 @@ def export(base: Path, folder: Path, models, tok_dir: Path, rows: list[int], rec
     """model/: the base folder with the extended tokenizer (`tok_dir`, as `extend_tokenizer` wrote it) for both
     tokenizers, the extended text encoders, and the record in training.json. Checks that every embedding row of
     the base but `rows` came through unchanged."""
+    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextModel
 
     tmp = folder.with_name(folder.name + ".partial")
@@ -176,8 +180,6 @@ def export(base: Path, folder: Path, models, tok_dir: Path, rows: list[int], rec
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from ..cli.common import positive_int
-
     ap = command_parser("words", __doc__, 30.0, "model with the new words")
     ap.add_argument("--base", required=True,
                     help="the trained model folder to extend (the demo training command's model/)")
@@ -191,9 +193,6 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
-    from ..diffusion.models import load_models
-    from ..errors import InputError
-
     base = Path(a.base).resolve()
     if not (base / "tokenizer" / "tokenizer.json").is_file() or not (base / "text_encoder_2").is_dir():
         raise InputError(f"--base {base}: not a trained demo model folder (no tokenizer/tokenizer.json or "

@@ -32,11 +32,13 @@ import numpy as np
 from .. import runs as run_files
 from ..files import inside
 from ..progress import minutes
-from ..runs import is_finished, is_run_folder, read_progress, result_stamp
+from ..runs import RunFiles, is_run_folder
+import sys
+from PIL import Image, UnidentifiedImageError
+from ..errors import RoomPainterError
 
 STATIC = Path(__file__).resolve().parent / "static"
 MAGENTA = (255, 0, 255)
-_TEX = re.compile(r"^(\d{3})_(.+)\.png$")
 mimetypes.add_type("text/javascript", ".js")
 mimetypes.add_type("model/gltf-binary", ".glb")
 # Seconds an idle connection may hold its thread (a client that opens many and sends nothing).
@@ -61,35 +63,25 @@ def find_runs(paths: list[Path]) -> list[Path]:
     return runs
 
 
-def textures(root: Path, sub: str = run_files.TEXTURES) -> list[tuple[int, str, str]]:
-    """(k, slug, relative path) of the PNG textures in root/sub that really lie in the run, by instance index."""
-    d = root / sub
-    out = []
-    for p in sorted(d.glob("*.png")) if d.is_dir() else []:
-        m = _TEX.match(p.name)
-        if m and inside(root, f"{sub}/{p.name}") is not None:
-            out.append((int(m.group(1)), m.group(2), f"{sub}/{p.name}"))
-    return out
-
-
 def run_status(root: Path) -> dict:
     """Where a run stands, from its folder (progress.json, which the pipeline writes, and the finished files):
     {"complete", "stage", "instances_done", "instances", "eta_s", "message", "latest", "stamp"}. `stamp`
     changes whenever the run writes a result (the page reloads on it)."""
-    complete = is_finished(root, "full", contained=True)
-    prog = read_progress(root, contained=True) or {}
+    files = RunFiles(root, contained=True)
+    complete = files.finished("full")
+    prog = files.progress() or {}
     live = prog.get("stage") in ("stage 1", "stage 2", "pbr", "exports")
     total = prog.get("instances") if isinstance(prog.get("instances"), int) else None
     if live and isinstance(prog.get("instances_done"), int):
         n = prog["instances_done"]
     else:       # no progress, or it says done while the run's files say otherwise: count the finished instances
-        n = len(run_files.finished_instances(root, contained=True))
+        n = len(files.finished_instances())
     if complete:
         stage, msg = "done", "finished"
     elif live:
         stage = prog["stage"]
     else:
-        stage = "stage 2" if inside(root, run_files.STAGE1_DONE) is not None else "stage 1"
+        stage = "stage 2" if files.file(run_files.STAGE1_DONE) is not None else "stage 1"
     eta = prog.get("eta_s") if live and stage == "stage 2" and isinstance(prog.get("eta_s"), (int, float)) \
         else None
     if not complete:
@@ -102,20 +94,19 @@ def run_status(root: Path) -> dict:
     latest = str(prog.get("latest", "")) if live else ""
     return {"complete": bool(complete), "stage": stage, "instances_done": n, "instances": total, "eta_s": eta,
             "message": msg + (f" (latest: {latest})" if latest and not complete else ""), "latest": latest,
-            "stamp": result_stamp(root, contained=True)}
+            "stamp": files.result_stamp()}
 
 
 def run_info(root: Path) -> dict:
     """What the page shows of a run (see the module docstring). A run whose files are damaged or of the wrong
     shape shows what can be read of it."""
-    from ..errors import RoomPainterError
-
+    files = RunFiles(root, contained=True)
     try:
-        cfg = run_files.read_config(root, contained=True)
+        cfg = files.config()
         prompt, model_cfg = cfg.prompt, cfg.model.name
     except RoomPainterError:
         prompt, model_cfg = "", ""
-    metrics = run_files.read_metrics(root, contained=True) or {}
+    metrics = files.metrics() or {}
     model = str(metrics.get("model", model_cfg))
     real = metrics.get("real_weights") if isinstance(metrics.get("real_weights"), bool) else None
     if real is False:
@@ -125,13 +116,13 @@ def run_info(root: Path) -> dict:
         note = ""
     rows_in = metrics.get("instances") if isinstance(metrics.get("instances"), list) else []
     rows = {r.get("name"): r for r in rows_in if isinstance(r, dict)}
-    st1 = {k: rel for k, _, rel in textures(root, run_files.STAGE1_TEXTURES)}
+    st1 = {k: rel for k, _, rel in files.textures(run_files.STAGE1_TEXTURES)}
     # The PBR maps, where the run made them (the lit mode shows the GLB's materials, which hold them).
-    maps = {name: {k: rel for k, _, rel in textures(root, folder)}
+    maps = {name: {k: rel for k, _, rel in files.textures(folder)}
             for name, folder in zip(("albedo", "roughness", "metallic"), run_files.PBR_MAPS)}
     insts = []
     names = list(rows)
-    for k, sl, rel in textures(root):
+    for k, sl, rel in files.textures():
         row = rows.get(names[k]) if k < len(names) else None
         insts.append({"index": k, "name": str(row["name"]) if row else sl,
                       "category": str(row.get("category", "")) if row else "",
@@ -144,16 +135,14 @@ def run_info(root: Path) -> dict:
     shown = {k: metrics[k] for k in keys if isinstance(metrics.get(k), (int, float, str))}
     if isinstance(metrics.get("time_s"), dict):
         shown["time_s"] = metrics["time_s"].get("total")
-    cams = run_files.read_cameras(root, contained=True)
-    sheets = {k: v for k, v in (("previews", f"{run_files.PREVIEWS}/{run_files.CONTACT}"),
-                                ("stage 1", f"{run_files.STAGE1}/{run_files.CONTACT}")) if inside(root, v)}
-    pdir = root / run_files.PREVIEWS
-    previews = sorted(f"{run_files.PREVIEWS}/{p.name}" for p in pdir.glob("preview*.png")
-                      if inside(root, f"{run_files.PREVIEWS}/{p.name}")) if pdir.is_dir() else []
+    cams = files.cameras()
+    sheets = {k: v for k, v in (("previews", run_files.PREVIEW_SHEET), ("stage 1", run_files.STAGE1_SHEET))
+              if files.file(v)}
+    previews = files.previews()
     edited = metrics.get("edited") if isinstance(metrics.get("edited"), list) else []
     return {"title": root.name, "prompt": prompt, "model": model, "real_weights": real, "note": note,
             "metrics": shown, "instances": insts, "cameras": cams, "previews": previews, "sheets": sheets,
-            "start_view": _start_view(cams), "glb": run_files.GLB if inside(root, run_files.GLB) else None,
+            "start_view": _start_view(cams), "glb": run_files.GLB if files.file(run_files.GLB) else None,
             "edited": [str(e) for e in edited], "status": run_status(root),
             "pbr": any(i["roughness"] for i in insts)}
 
@@ -168,16 +157,15 @@ def _start_view(cams: list) -> int:
 def mask_png(root: Path, k: int) -> bytes | None:
     """Instance k's final texture with its unpainted texels in magenta (PNG bytes), or None where the run's
     files cannot give it (missing, outside the run, not an image, of the wrong size)."""
-    from PIL import Image, UnidentifiedImageError
-
-    tex = {i: rel for i, _, rel in textures(root)}
+    files = RunFiles(root, contained=True)
+    tex = {i: rel for i, _, rel in files.textures()}
     if k not in tex:
         return None
     try:
         with Image.open(inside(root, tex[k])) as im:
             img = np.asarray(im.convert("RGB")).copy()
         side = img.shape[0]
-        inst = [rel for rel in run_files.finished_instances(root, contained=True)
+        inst = [rel for rel in files.finished_instances()
                 if Path(rel).name.startswith(f"{k:03d}_")]
         painted = None
         if inst:
@@ -187,7 +175,7 @@ def mask_png(root: Path, k: int) -> bytes | None:
             with np.load(inside(root, run_files.STAGE1_PAINTED), allow_pickle=False) as z:
                 all_p = z["painted"]
             sizes = []
-            for _, _, rel in textures(root):
+            for _, _, rel in files.textures():
                 with Image.open(inside(root, rel)) as im:
                     sizes.append(im.size[1])
             off = int(sum(s * s for s in sizes[:k]))
@@ -204,14 +192,13 @@ def mask_png(root: Path, k: int) -> bytes | None:
 
 
 def index_html(runs: list[Path]) -> str:
-    from ..errors import RoomPainterError
-
     rows = []
     for i, r in enumerate(runs):
         try:      # one damaged run must not take the whole index down
-            st, info = run_status(r)["message"], run_files.read_metrics(r, contained=True) or {}
+            files = RunFiles(r, contained=True)
+            st, info = run_status(r)["message"], files.metrics() or {}
             try:
-                prompt = run_files.read_config(r, contained=True).prompt
+                prompt = files.config().prompt
             except RoomPainterError:
                 prompt = ""
         except Exception as e:  # noqa: BLE001 - whatever is wrong with it, the page shows the others
@@ -316,10 +303,6 @@ def make_server(runs: list[Path], host: str = "127.0.0.1", port: int = 8000) -> 
 
 def serve(paths: list[str], host: str = "127.0.0.1", port: int = 8000, out=None) -> None:
     """Serve until interrupted, printing the URL (and a warning for a non-local bind)."""
-    import sys
-
-    from ..errors import RoomPainterError
-
     out = out or sys.stdout
     try:
         runs = find_runs([Path(p) for p in paths])
