@@ -2,7 +2,7 @@
 
 Data flow: scene -> atlas -> cameras -> G-buffers (render) -> texture space -> sampler (MVIS, MVRS) -> export.
 """
-__version__ = "0.3.0"
+__version__ = "0.4.0"
 
 from .config import Config  # noqa: E402
 from .errors import RoomPainterError  # noqa: E402

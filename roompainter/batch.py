@@ -265,7 +265,7 @@ def house_jobs(house: str, future_dir: str | None = None) -> list[PaintJob]:
 
 
 def write_house_glb(path: Path, out: Path, jobs: list[PaintJob], rows: list[dict]) -> int:
-    """house.glb: every painted room's textured.glb under a node named for its room (the rooms share the
+    """house.glb: every painted room's GLB (runs.GLB) under a node named for its room (the rooms share the
     house's frame, so they stand where the house has them). Returns how many rooms it holds."""
     house = trimesh.Scene()
     done = {r["job"] for r in rows if r["status"] == "done"}

@@ -77,7 +77,7 @@ def run_edit(p: Plan, models=None) -> dict:
         pbr = pbr_maps(s, r2.textures, redo, base=src_run.pbr)
         # 6. The finish, for the repainted instances' textures.
         done = finish(s, r2.textures, r2.painted, ks=set(p.edited), pbr=pbr)
-        # 7. metrics.json: the source's stage-1 figures, this edit's rows and the chain of edits.
+        # 7. The run's metrics: the source's stage-1 figures, this edit's rows and the chain of edits.
         history = [*src_metrics.get("edits", []), {"source": str(src.resolve()), "instances": list(o.instances),
                                                     "prompt": o.prompt or "", "seed": p.cfg.seed,
                                                     "strength": o.strength}]

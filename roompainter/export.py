@@ -85,8 +85,8 @@ def _set_buffer_targets(tree: dict) -> None:
 
 def export_glb(path: Path, scene: Scene, tex: TextureSet, pbr: TextureSet | None = None,
                base_color: str = "albedo") -> None:
-    """textured.glb: for a glTF input, the user's own file with the painted textures (export_gltf); for other
-    inputs, one node, mesh, material and embedded PNG texture per instance, with NORMAL, the node keeping the
+    """The run's GLB (runs.GLB): for a glTF input, the user's own file with the painted textures (export_gltf);
+    for other inputs, one node, mesh, material and embedded PNG texture per instance, with NORMAL, the node keeping the
     instance's name (glTF names are JSON strings, so any text is safe there). With `pbr` (the PBR step's maps)
     each material is pbrMetallicRoughness with a metallicRoughnessTexture and factors 1 (`materials`); without,
     a matte dielectric (metallic 0, roughness 1) as before."""
@@ -120,7 +120,7 @@ def to_source_frame(v: np.ndarray, scene: Scene) -> np.ndarray:
 
 
 def export_obj(path: Path, scene: Scene, tex: TextureSet, pbr: TextureSet | None = None) -> None:
-    """textured.obj + textured.mtl, in the input's own frame and units (to_source_frame); textures go to
+    """The run's OBJ and MTL (runs.OBJ, runs.MTL), in the input's own frame and units (to_source_frame); textures go to
     textures/ beside them (written by the pipeline). With `pbr` each material also gets the PBR extension's
     Pr/Pm (the instance's mean roughness and metallic) and map_Pr/map_Pm (textures/roughness/, metallic/);
     map_Kd stays the painted texture."""
@@ -149,8 +149,8 @@ def export_obj(path: Path, scene: Scene, tex: TextureSet, pbr: TextureSet | None
 
 
 def export_front3d(path: Path, scene: Scene) -> bool:
-    """front3d.json beside the exports of a 3D-FRONT room: per painted part, its uid (and jid, placement
-    pos/rot/scale in the house frame, where it is a furniture model), the instance it became and that
+    """The 3D-FRONT record (runs.FRONT3D) beside the exports of a 3D-FRONT room: per painted part, its uid (and
+    jid, placement pos/rot/scale in the house frame, where it is a furniture model), the instance it became and that
     instance's texture, so the house can be rebuilt with the painted models. False (nothing written) for
     other inputs."""
     models = [{**r, "instance": inst.name, "texture": runs.instance_file(k, inst.name, runs.TEXTURES, ".png")}
@@ -185,10 +185,10 @@ def _candidates(scene: Scene, cfg: Config, res: int, n: int, seed: int) -> list[
 
 
 def export_vertex_maps(path: Path, scene: Scene) -> bool:
-    """vertex_map.npz: per instance that xatlas unwrapped (key: its texture name, `003_double_bed`), the (V',)
-    int64 index of the loaded vertex each exported vertex is a copy of (textured.obj's vertices, in order, map
-    back to the input's through it; a room frame's index runs over its parts in the order of scene-info).
-    False (nothing written) where every atlas is the meshes' own UVs."""
+    """The vertex maps (runs.VERTEX_MAP): per instance that xatlas unwrapped (key: its texture name,
+    `003_double_bed`), the (V',) int64 index of the loaded vertex each exported vertex is a copy of (the OBJ's
+    vertices, in order, map back to the input's through it; a room frame's index runs over its parts in the order
+    of scene-info). False (nothing written) where every atlas is the meshes' own UVs."""
     maps = {texture_name(k, i.name): i.vertex_map for k, i in enumerate(scene.instances) if i.vertex_map is not None}
     if not maps:
         return False
@@ -253,7 +253,7 @@ def render_previews(scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: C
 
 def export_all(root: Path, scene: Scene, tex: TextureSet, painted: torch.Tensor, cfg: Config, rast,
                title_note: str = "", pbr: TextureSet | None = None) -> dict:
-    """Write textured.glb, textured.obj/.mtl (and front3d.json for a 3D-FRONT room) and previews/; returns the
+    """Write the GLB, the OBJ and MTL (and the 3D-FRONT record for a 3D-FRONT room) and previews/; returns the
     preview metrics. `title_note` ends the contact sheet's title (what model made it, where it has no real
     weights); `pbr`: the PBR step's maps (5 channels), for the materials."""
     export_glb(root / runs.GLB, scene, tex, pbr, cfg.export.base_color)

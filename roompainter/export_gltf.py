@@ -1,6 +1,6 @@
-"""The user's own glTF back, painted: textured.glb written from the input file's tree, not rebuilt.
+"""The user's own glTF back, painted: the run's GLB written from the input file's tree, not rebuilt.
 
-    export_like_source(Path("runs/x/textured.glb"), scene, export.materials(scene, textures))  # False: no glTF
+    export_like_source(Path("runs/x") / runs.GLB, scene, export.materials(scene, textures))  # False: no glTF
 
 Everything of the input is kept: node names, hierarchy and transforms (meshes stay in their local
 coordinates), cameras, lights, extras, and every material property but the base colour (normal, occlusion

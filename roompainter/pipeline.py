@@ -30,7 +30,7 @@ def paint(cfg: Config, opts: RunOptions, models=None) -> dict:
 
 
 def run(p: Plan, models=None) -> dict:
-    """Run a paint's plan; returns the run's metrics (metrics.json)."""
+    """Run a paint's plan; returns the run's metrics (what its metrics file holds)."""
     o = p.options
     bars = not o.quiet and sys.stderr.isatty()
     lines = not o.quiet and not bars         # no terminal for the bars: one log line per stage/instance
@@ -61,7 +61,7 @@ def run(p: Plan, models=None) -> dict:
             pbr = pbr_maps(s, tex, everything)
         # 5. The finish: textures, PBR maps, exports and previews.
         done = finish(s, tex, painted, exports=not o.stage1_only, lines=lines, pbr=pbr)
-        # 6. metrics.json, from the stages' results: it marks the run finished.
+        # 6. The metrics file, from the stages' results: it marks the run finished.
         breakdown = {"stage1": r1.breakdown, **({"stage2": r2.breakdown} if r2 else {}),
                      **({"pbr": pbr.breakdown} if pbr else {}), "finish": done.breakdown}
         integrated = {"mvis": r1.integrated_t}

@@ -6,7 +6,7 @@
     pbr = pbr_maps(s, r2.textures, ks)          # PbrMaps, or None without an estimator
     done = finish(s, r2.textures, r2.painted, pbr=pbr)          # Finish: exports, previews, their metrics
 
-Each stage resumes from the run folder (runs.py) and returns a result object; none writes metrics.json, which
+Each stage resumes from the run folder (runs.py) and returns a result object; none writes the metrics file, which
 the recipes (pipeline.py: a paint, editing.py: an edit) make from these results with runs.RunRecord. Every
 finished stage and instance is written atomically, with its own random stream (seeded from the seed, the stage
 and the instance), so a rerun skips finished work and ends with exactly the textures of an uninterrupted run.
@@ -152,7 +152,7 @@ def integrated_t(steps) -> list[int]:
 # -- stage 1 -----------------------------------------------------------------------------------------------
 @dataclass
 class Stage1:
-    """Stage 1's result: the room's textures from the global rig, and what metrics.json says of it."""
+    """Stage 1's result: the room's textures from the global rig, and what the run's metrics say of it."""
 
     textures: TextureSet
     painted: torch.Tensor        # (sum T^2,) bool
@@ -408,7 +408,7 @@ def pbr_summary(s: Session, pbr: PbrMaps) -> dict:
 # -- the finish --------------------------------------------------------------------------------------------
 @dataclass
 class Finish:
-    """The finish's result: what metrics.json says of the final textures and the exports."""
+    """The finish's result: what the run's metrics say of the final textures and the exports."""
 
     metrics: dict                # nfe, coverage_final, uvs, pbr, the previews' metrics, peak_mem_bytes
     breakdown: dict

@@ -191,7 +191,7 @@ def _build(path: Path, room: str, rm: dict, house: dict, fdir: Path | None, cfg:
                 replaced.append(cat)
             v = (v * scale) @ rot.T + pos
             parts.append(Part(name, v, f, None, uv))
-            # What rebuilds the house with the painted model (export's front3d.json).
+            # What rebuilds the house with the painted model (the exports' 3D-FRONT record, runs.FRONT3D).
             records[name] = {"uid": str(ref), "jid": jid, "instanceid": child.get("instanceid"),
                              "pos": pos.tolist(), "rot": [float(x) for x in child.get("rot", [0, 0, 0, 1])],
                              "scale": scale.tolist(),

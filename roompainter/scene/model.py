@@ -31,7 +31,7 @@ class Instance:
         sources: where its triangles came from in a glTF input (scene.gltf.SourceRef per primitive), so the
             export can write the user's own file back; None for other inputs.
         records: per source part, what a 3D-FRONT house says of it ({"part", "uid", "jid", "pos", "rot",
-            "scale", ...}), for the export's front3d.json; None for other inputs.
+            "scale", ...}), for the exports' 3D-FRONT record (runs.FRONT3D); None for other inputs.
     """
 
     name: str

@@ -9,7 +9,7 @@ Pages and data, all read from the run folders on every request (a run still pain
     /run/<i>/api/info         JSON: prompt, model (and what its weights are), metrics, instances, preview cameras
     /run/<i>/api/status       JSON: painting progress (stage, instances done, ETA) read from the run folder
     /run/<i>/api/mask/<k>.png instance k's final texture with unpainted texels in magenta
-    /run/<i>/files/<path>     a file of run i (textured.glb, textures/, stage1/, previews/)
+    /run/<i>/files/<path>     a file of run i (its GLB, textures/, stage1/, previews/)
     /static/<path>            the page's scripts (three.js and the viewer)
 
 Only files inside the given folders are served: a path with "..", an absolute path, a backslash, an encoded
@@ -64,7 +64,7 @@ def find_runs(paths: list[Path]) -> list[Path]:
 
 
 def run_status(root: Path) -> dict:
-    """Where a run stands, from its folder (progress.json, which the pipeline writes, and the finished files):
+    """Where a run stands, from its folder (its progress file, which the stages write, and the finished files):
     {"complete", "stage", "instances_done", "instances", "eta_s", "message", "latest", "stamp"}. `stamp`
     changes whenever the run writes a result (the page reloads on it)."""
     files = RunFiles(root, contained=True)
