@@ -33,7 +33,7 @@ from .export import export_all
 from .imaging import views_sheet
 from .intrinsics.bake import CHANNELS, bake, surface_set
 from .intrinsics.consensus import part_consensus
-from .intrinsics.estimators import load_estimator
+from .intrinsics import estimators
 from .metrics import coverage, peak_memory, reset_peak_memory, stage_seam
 from .plan import Plan
 from .progress import Progress, eta_s
@@ -358,8 +358,8 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
         done_before += float(z["time_s"])
     if todo and s.estimator is None:
         p = cfg.pbr
-        s.estimator = load_estimator(resolved.name, dev, s.models.dtype, p.steps, p.ensemble, p.processing_res,
-                                     p.batch, cfg.seed, shaded=not resolved.unlit)
+        s.estimator = estimators.load_estimator(resolved.name, dev, s.models.dtype, p.steps, p.ensemble,
+                                                p.processing_res, p.batch, cfg.seed, shaded=not resolved.unlit)
         run.log(f"PBR estimator {resolved.name}" + (f" ({resolved.why})" if resolved.why else ""))
     surface = surface_set(sc.maps, sc.sizes, sc.valid, dev) if getattr(s.estimator, "takes_geometry", False) \
         else None

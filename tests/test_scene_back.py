@@ -122,7 +122,7 @@ def nested_glb(path: Path) -> Path:
 def _world_triangles(path):
     """{node name: (F, 3, 3) world-space triangles} of a glTF file."""
     parts, _ = gltf_parts(read_gltf(Path(path)), str(path))
-    return {p[0]: p[1][p[2]] for p in parts}
+    return {p.name: p.vertices[p.faces] for p in parts}
 
 
 def _painted(tmp_path, path, **atlas):
