@@ -44,7 +44,7 @@ import multiprocessing
 import trimesh
 from tqdm import tqdm
 from .devices import resolve_device
-from .diffusion.models import load_models
+from .diffusion.models import MODELS, load_models
 from .recipes import run
 from .plan import EditOptions, RunOptions, plan
 from .progress import eta
@@ -105,7 +105,7 @@ class BatchOptions:
     retries: int = 2
     retry_failed: bool = False
     # Seconds a job may run before it is stopped and reported as timed out (never retried). None: the
-    # default, TINY_JOB_TIMEOUT_S for jobs of the tiny model and no limit for the others; 0: no limit.
+    # default, its model's in the model table (an hour for the tiny and demo models, else no limit); 0: no limit.
     job_timeout: float | None = None
     use_ray: bool = True
     device: str = "auto"
@@ -396,17 +396,12 @@ def run_job(job: Job, out: str | Path, base: Config, device: str = "auto", plann
 
 
 # -- the batch ----------------------------------------------------------------------------------------------
-# The tiny model paints the sample room in about 8 minutes on 2 CPU cores: a tiny job still running after an
-# hour is stuck. Real models have no default limit (a large room on a slow GPU may take many hours).
-TINY_JOB_TIMEOUT_S = 3600.0
-
-
 def job_timeout(job: Job, base: Config, opts: BatchOptions) -> float | None:
     """The time limit of `job` in seconds, or None for none (see BatchOptions.job_timeout)."""
     if opts.job_timeout is not None:
         return opts.job_timeout or None
     model = job.model or base.model.name
-    return TINY_JOB_TIMEOUT_S if model in ("tiny", "demo") else None
+    return MODELS[model].timeout_s if model in MODELS else None
 
 
 def _timed_out(job: Job, limit: float, t: float) -> dict:

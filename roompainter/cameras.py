@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .config import FurnitureRigConfig, GlobalRigConfig, RigsConfig, RoomRigConfig
+from .config import CircleRigConfig, FurnitureRigConfig, RigsConfig
 from .scene.model import Instance, Scene
 
 
@@ -235,7 +235,7 @@ def global_rig(scene: Scene, cfg: RigsConfig | None = None, res: int = 512) -> R
     Views go round counter-clockwise seen from above; related views are each view's neighbours.
     """
     cfg = cfg or RigsConfig()
-    g: GlobalRigConfig = cfg.global_
+    g: CircleRigConfig = cfg.global_
     cams = _circle_rig(scene, g.views, g.radius_fraction, g.fov_deg, g.height_fraction, cfg, res)
     return Rig("global", cams, _ring_related(g.views, g.neighbours))
 
@@ -247,7 +247,7 @@ def room_rig(scene: Scene, cfg: RigsConfig | None = None, res: int = 512) -> Rig
     only, not out of the furniture's boxes as stage 1's do.
     """
     cfg = cfg or RigsConfig()
-    r: RoomRigConfig = cfg.room
+    r: CircleRigConfig = cfg.room
     cams = _circle_rig(scene, r.views, r.radius_fraction, r.fov_deg, r.height_fraction, cfg, res, furniture=False)
     rf = scene.room_frame
     return Rig("room", cams, _all_related(r.views), instance=rf.name if rf is not None else None)

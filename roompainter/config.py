@@ -16,7 +16,7 @@ import tomllib
 import typing
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 from .errors import ConfigError
 
@@ -25,7 +25,7 @@ from .errors import ConfigError
 class SceneConfig:
     """How a scene file is read."""
 
-    up: str = "auto"              # "auto", "y" or "z": the source file's up axis
+    up: Literal["auto", "y", "z"] = "auto"   # the source file's up axis
     scale: float = 1.0            # multiplies every coordinate (e.g. 0.01 for centimetres)
     split_components: bool = False  # a single mesh with no nodes/groups is split into connected components
     # Extra regular expressions (matched case-insensitively against node names) that mark room-frame parts,
@@ -48,7 +48,7 @@ class AtlasConfig:
     # "auto": a mesh's own UVs are kept where they form a usable atlas (atlas.check_uvs: one unit tile, little
     # overlap and few degenerate faces, a texel density near the target), else xatlas unwraps it; "keep": kept
     # wherever they are usable at all (inside one tile, no overlap test); "unwrap": always xatlas.
-    uvs: str = "auto"
+    uvs: Literal["auto", "keep", "unwrap"] = "auto"
     max_overlap: float = 0.01         # "auto": at most this share of the UV area covered twice
     max_degenerate: float = 0.01      # "auto": at most this share of the faces with zero UV area
     max_density_ratio: float = 4.0    # "auto": texel density within this factor of texels_per_metre
@@ -59,24 +59,16 @@ class AtlasConfig:
 
 
 @dataclass
-class GlobalRigConfig:
-    """Stage 1 (MVIS): cameras on a circle around the room centre, looking at the centre."""
+class CircleRigConfig:
+    """Cameras on a circle around the room centre, looking at the centre: stage 1 (MVIS, `rigs.global_`) and the
+    room frame's stage 2 (MVRS, `rigs.room`: more views, a wider FOV)."""
 
     views: int = 6
     radius_fraction: float = 0.5      # circle radius = this x the room's shortest horizontal axis
     fov_deg: float = 60.0             # vertical field of view
     height_fraction: float = 0.5      # camera height between floor (0) and ceiling (1)
-    neighbours: int = 1               # related views on each side (left and right neighbour)
-
-
-@dataclass
-class RoomRigConfig:
-    """Stage 2 (MVRS) for the room frame: the global placement with more views and a wider FOV."""
-
-    views: int = 12
-    radius_fraction: float = 0.5
-    fov_deg: float = 80.0
-    height_fraction: float = 0.5
+    # Stage 1's related views on each side (left and right neighbour); stage 2 relates all of a rig's views.
+    neighbours: int = 1
 
 
 @dataclass
@@ -93,8 +85,8 @@ class FurnitureRigConfig:
 
 @dataclass
 class RigsConfig:
-    global_: GlobalRigConfig = field(default_factory=GlobalRigConfig)
-    room: RoomRigConfig = field(default_factory=RoomRigConfig)
+    global_: CircleRigConfig = field(default_factory=CircleRigConfig)
+    room: CircleRigConfig = field(default_factory=lambda: CircleRigConfig(views=12, fov_deg=80.0))
     furniture: FurnitureRigConfig = field(default_factory=FurnitureRigConfig)
     wall_margin: float = 0.05         # cameras stay this far inside the room's bounds, metres
     near: float = 0.02                # clip planes, metres
@@ -104,7 +96,7 @@ class RigsConfig:
 @dataclass
 class RenderConfig:
     res: int = 0                      # view resolution, pixels (square); 0 = the model's native size (SDXL 1024)
-    backend: str = "gl"               # "gl" (moderngl/EGL) or "torch" (the pure-torch reference rasterizer)
+    backend: Literal["gl", "torch"] = "gl"   # moderngl (EGL/OSMesa), or the pure-torch reference rasterizer
     previews: int = 10                # novel views rendered after painting (metrics and previews/)
     preview_res: int = 512
     preview_min_share: float = 0.3    # each preview sees at least this share of the instances (export.py)
@@ -175,7 +167,8 @@ class SamplerConfig:
 @dataclass
 class ModelConfig:
     name: str = "auto"                # auto, demo, tiny, sdxl, sdxl-small, sd15, sdxl-random, or a local folder
-    dtype: str = "auto"               # auto = bf16 on CUDA, fp32 on CPU
+    # auto: bf16 on CUDA, fp32 on CPU
+    dtype: Literal["auto", "fp32", "float32", "bf16", "bfloat16", "fp16", "float16"] = "auto"
     fp16_fix_vae: bool = False
 
 
@@ -184,8 +177,8 @@ class PbrConfig:
     """The intrinsics step after stage 2 (beyond the paper, which paints colour only): per-view albedo, roughness
     and metallic from an estimator, merged into each atlas as the colour is (intrinsics/bake.py)."""
 
-    # auto (Marigold where its weights are in the local cache, demo with the demo model, else none), marigold,
-    # demo, none, marigold-random, marigold-tiny, or a local folder (intrinsics/estimators.py)
+    # a name of the estimator table (intrinsics/estimators.py ESTIMATORS: auto, the default, is Marigold where
+    # its weights are in the local cache, demo with the demo model, else none) or a local folder
     estimator: str = "auto"
     steps: int = 0                    # Marigold's denoising steps (0: the model's own default, 4 for v1.1)
     ensemble: int = 1                 # Marigold's ensemble size
@@ -197,14 +190,14 @@ class PbrConfig:
     # "part": one roughness (the mean) and one metallic (the median) per part (a furniture piece whole; the room
     # frame's floor, walls and ceiling apart: intrinsics/consensus.py), for painting models whose objects are one
     # material; "none": per texel, as merged. The demo model's profile sets "part".
-    consensus: str = "none"
+    consensus: Literal["none", "part"] = "none"
 
 
 @dataclass
 class ExportConfig:
     # The GLB's base colour where the PBR step ran: "albedo" (the estimate, lit by the viewer's lights) or
     # "painted" (the painted texture, its painted lighting included). The OBJ's map_Kd is always the painting.
-    base_color: str = "albedo"
+    base_color: Literal["albedo", "painted"] = "albedo"
 
 
 @dataclass
@@ -318,6 +311,10 @@ class Config:
             for x in v if isinstance(v, list) else [v]:
                 if isinstance(x, float) and not math.isfinite(x):
                     raise ConfigError(f"config key '{key}' must be a finite number (got {v!r})")
+        for key, value, options in _literals(self):
+            if value not in options:
+                *rest, last = (f"'{o}'" for o in options)
+                raise ConfigError(f"config key '{key}' must be {', '.join(rest)} or {last} (got {value!r})")
         for key, ok, want in _CHECKS:
             node: Any = self
             for part in key.split("."):
@@ -360,7 +357,6 @@ def _fov(v: float) -> bool:
     return 0.0 < v < 180.0
 
 
-DTYPES = ("auto", "fp32", "float32", "bf16", "bfloat16", "fp16", "float16")
 # The largest texture or render target side the GL rasterizer is sure to have (GL_MAX_TEXTURE_SIZE of llvmpipe
 # and of NVIDIA's drivers).
 MAX_TEXTURE = 16384
@@ -368,9 +364,7 @@ MAX_TEXTURE = 16384
 # (key, test, what the error says the value must be) for Config.validate.
 _CHECKS: list[tuple[str, Any, str]] = [
     ("scene.scale", lambda v: v > 0, "positive"),
-    ("scene.up", lambda v: v in ("auto", "y", "z"), "'auto', 'y' or 'z'"),
     ("scene.frame_footprint_fraction", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),
-    ("model.dtype", lambda v: v in DTYPES, "one of " + ", ".join(DTYPES)),
     ("sampler.guidance_start", _at_least(0), "at least 0"),
     ("sampler.guidance_end", _at_least(0), "at least 0"),
     ("sampler.controlnet_scale", _at_least(0), "at least 0"),
@@ -385,13 +379,11 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("render.previews", _at_least(1), "at least 1 (novel_view_unpainted is measured on them)"),
     ("render.preview_res", _at_least(8), "at least 8"),
     ("render.preview_min_share", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),
-    ("render.backend", lambda v: v in ("gl", "torch"), "'gl' or 'torch'"),
     ("sampler.repaint_threshold", lambda v: 0.0 < v <= 1.0, "in (0, 1]"),
     ("atlas.min_size", _at_least(8), "at least 8"),
     ("atlas.size_multiple", _at_least(1), "at least 1"),
     ("atlas.texels_per_metre", lambda v: v > 0, "positive"),
     ("atlas.padding", _at_least(0), "at least 0"),
-    ("atlas.uvs", lambda v: v in ("auto", "keep", "unwrap"), "'auto', 'keep' or 'unwrap'"),
     ("atlas.max_overlap", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),
     ("atlas.max_degenerate", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),
     ("atlas.max_density_ratio", _at_least(1), "at least 1"),
@@ -415,8 +407,6 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("pbr.ensemble", _at_least(1), "at least 1"),
     ("pbr.processing_res", lambda v: v >= 0 and v % 8 == 0, "0 (the estimator's default) or a multiple of 8"),
     ("pbr.batch", _at_least(1), "at least 1"),
-    ("export.base_color", lambda v: v in ("albedo", "painted"), "'albedo' or 'painted'"),
-    ("pbr.consensus", lambda v: v in ("none", "part"), "'none' or 'part'"),
 ]
 
 
@@ -493,6 +483,17 @@ def _field_types(cls: type) -> dict[str, Any]:
     return typing.get_type_hints(cls)
 
 
+def _literals(node: Any, prefix: str = ""):
+    """(dotted key, value, its options) of every Literal field below `node`, the fields that take one of a few
+    names."""
+    for name, ftype in _field_types(type(node)).items():
+        value = getattr(node, name)
+        if dataclasses.is_dataclass(value):
+            yield from _literals(value, f"{prefix}{name}.")
+        elif typing.get_origin(ftype) is Literal:
+            yield f"{prefix}{name}", value, typing.get_args(ftype)
+
+
 def _coerce(text: str, ftype: Any, key: str) -> Any:
     origin = typing.get_origin(ftype)
     try:
@@ -501,8 +502,8 @@ def _coerce(text: str, ftype: Any, key: str) -> Any:
             if low not in ("1", "0", "true", "false", "yes", "no", "on", "off"):
                 raise ValueError(text)
             return low in ("1", "true", "yes", "on")
-        if ftype in (int, float, str):
-            return ftype(text)
+        if ftype in (int, float, str) or origin is Literal:        # a Literal's options: Config.validate
+            return str(text) if origin is Literal else ftype(text)
         if origin in (list, tuple):
             value = json.loads(text) if text.strip().startswith("[") else [v for v in text.split(",") if v]
             (inner, *_) = typing.get_args(ftype) or (str,)
@@ -551,6 +552,7 @@ def _typed(v: Any, ftype: Any, key: str) -> Any:
     number = not isinstance(v, bool)
     ok, want = {bool: (isinstance(v, bool), "true or false"), int: (number and isinstance(v, int), "a whole number"),
                 float: (number and isinstance(v, (int, float)), "a number"), str: (isinstance(v, str), "a string"),
+                Literal: (isinstance(v, str), "a string"),
                 dict: (isinstance(v, dict) and all(isinstance(a, str) and isinstance(b, str) for a, b in v.items()),
                        "a table of names to strings"),
                 list: (isinstance(v, (list, tuple)), "a list"), tuple: (isinstance(v, (list, tuple)), "a list"),

@@ -26,7 +26,7 @@ from .errors import ConfigError, InputError, ModelError, SceneError
 from .cameras import global_rig
 from .devices import resolve_device
 from .diffusion.ddpm import DDPMSchedule
-from .diffusion.models import demo_trained, model_profile, parameter_count, resolve_dtype, weights_identity
+from .diffusion.models import MODELS, demo_trained, model_profile, parameter_count, resolve_dtype, weights_identity
 from .intrinsics.estimators import Resolved, resolve_estimator
 from .runs import EDITS, RunFiles, RunFolder, check_finished
 from .sampling.mvrs import instance_rig
@@ -160,6 +160,8 @@ def fingerprint(cfg: Config, scene: str | None, room: str | None, future_dir: st
     # pbr.consensus and pbr.estimator change only the PBR pieces, which carry both in their identity (the
     # estimator's weights: stages.pbr_maps): a rerun that changes them makes those again and keeps the rest
     del conf["pbr"]["consensus"], conf["pbr"]["estimator"]
+    # the room rig's neighbours: stage 2 relates all of a rig's views, so the key changes nothing there
+    del conf["rigs"]["room"]["neighbours"]
     key = {"config": conf, "scene": _file_digest(scene), "room": room, "future_dir": future_dir,
            "weights": weights}
     if edit is not None:
@@ -200,21 +202,10 @@ def check_memory(cfg: Config, device: torch.device) -> None:
                                f"({what} here: {have / 2**30:.0f} GiB); lower --res")
 
 
-# Measured or published seconds per UNet evaluation (one view, one guidance half, ControlNet and the texture
-# step included) at a view size, for the dry run's time estimate: (device type, model) -> (seconds, px, basis).
-SECONDS_PER_NFE = {
-    ("cpu", "demo"): (346.4 / 8100, 256, "the sample room on 2 CPU cores (benchmarks/RESULTS.md, demo)"),
-    ("cpu", "tiny"): (390.5 / 8100, 256, "the sample room on 2 CPU cores (benchmarks/RESULTS.md, demo)"),
-    # SDXL 1024 px, 30 steps with guidance in 3.3 s on one A100 (diffusers' published figure, SDPA), plus
-    # the depth ControlNet at about half a UNet: a lower bound for any CUDA card of that class.
-    ("cuda", "sdxl"): (3.3 / 60 * 1.5, 1024, "SDXL's published A100 speed plus the ControlNet"),
-}
-
-
 def estimate(model: str, device: torch.device, cfg: Config, res: int, nfe: int, views: int) -> dict:
     """A rough estimate of a run's peak memory (weights in the run's dtype plus the views' buffers) and time
-    (NFE x seconds per NFE, scaled by the view area from the nearest figure in SECONDS_PER_NFE); None where
-    nothing was measured."""
+    (NFE x seconds per NFE, scaled by the view area from the model table's figure for the device, models.MODELS);
+    None where nothing was measured."""
     try:
         dtype = resolve_dtype(cfg.model.dtype, device)
         params = parameter_count(model)
@@ -223,8 +214,7 @@ def estimate(model: str, device: torch.device, cfg: Config, res: int, nfe: int, 
     itemsize = torch.empty(0, dtype=dtype).element_size()
     buffers = BYTES_PER_VIEW_PIXEL * res * res * views
     mem = None if params is None else params * itemsize + buffers
-    key = (device.type, "sdxl" if model in ("sdxl", "sdxl-small", "sdxl-random") and device.type == "cuda" else model)
-    fig = SECONDS_PER_NFE.get(key)
+    fig = MODELS[model].speed.get(device.type) if model in MODELS else None
     t = None if fig is None else nfe * fig[0] * (res / fig[1]) ** 2
     have, what = memory_here(device)
     return {"parameters": params, "peak_memory_gib": None if mem is None else round(mem / 2**30, 2),

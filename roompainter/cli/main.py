@@ -15,6 +15,7 @@ from ..atlas import uv_choice
 from ..batch import (BatchOptions, PaintJob, house_jobs, job_plan, read_manifest, run_batch, shorthand_jobs,
                      write_house_glb)
 from ..errors import RoomPainterError
+from ..intrinsics import estimators
 from ..evaluate import evaluate, markdown_table
 from ..recipes import run
 from ..plan import EditOptions, RunOptions, plan
@@ -260,7 +261,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--backend", choices=["gl", "torch"], default=None, help="rasterizer (default gl)")
     p.add_argument("--stage1-only", action="store_true", help="run stage 1 only (no exports)")
     p.add_argument("--pbr", default=None, metavar="ESTIMATOR",
-                   help="PBR maps after stage 2: auto (default), marigold, demo, none, or a Marigold folder")
+                   help=f"PBR maps after stage 2: {estimators.NAMES} (default auto)")
     p.add_argument("--no-attn", action="store_true", help="ablation: no related-view attention")
     p.add_argument("--no-mvis", action="store_true", help="ablation: sample views independently, merge at the end")
     p.add_argument("--no-mvrs", action="store_true", help="ablation: stage 1 only, exported like a full run")

@@ -31,19 +31,61 @@ log = logging.getLogger("roompainter")
 logging.getLogger("diffusers").setLevel(logging.ERROR)
 logging.getLogger("transformers").setLevel(logging.ERROR)
 
-REGISTRY = {
-    "sdxl": {"base": "stabilityai/stable-diffusion-xl-base-1.0", "controlnet": "diffusers/controlnet-depth-sdxl-1.0",
-             "family": "sdxl", "res": 1024},
-    "sdxl-small": {"base": "stabilityai/stable-diffusion-xl-base-1.0",
-                   "controlnet": "diffusers/controlnet-depth-sdxl-1.0-small", "family": "sdxl", "res": 1024},
-    "sd15": {"base": "stable-diffusion-v1-5/stable-diffusion-v1-5",
-             "controlnet": "lllyasviel/control_v11f1p_sd15_depth", "family": "sd15", "res": 512},
+# The SDXL base and the parameters of each family's networks (UNet + ControlNet + both text encoders + VAE), from
+# their configs.
+SDXL_BASE = "stabilityai/stable-diffusion-xl-base-1.0"
+_SDXL = 2_567_463_684 + 123_060_480 + 694_659_840 + 83_653_863
+_SD15 = 859_520_964 + 361_278_083 + 123_060_480 + 83_653_863
+# Seconds per UNet evaluation (one view, one guidance half, ControlNet and the texture step included) at a view
+# size, for the dry run's time estimate: device type -> (seconds, px, basis). SDXL: 1024 px, 30 steps with
+# guidance in 3.3 s on one A100 (diffusers' published figure, SDPA), plus the depth ControlNet at about half a
+# UNet: a lower bound for any CUDA card of that class.
+_SDXL_SPEED = {"cuda": (3.3 / 60 * 1.5, 1024, "SDXL's published A100 speed plus the ControlNet")}
+_CPU_DEMO = "the sample room on 2 CPU cores (benchmarks/RESULTS.md, demo)"
+# A batch job's default time limit for the small models: tiny paints the sample room in about 8 minutes on 2 CPU
+# cores, so a job still running after an hour is stuck. Real models have none (a large room on a slow GPU may
+# take many hours).
+SMALL_MODEL_TIMEOUT_S = 3600.0
+
+
+@dataclass(frozen=True)
+class ModelEntry:
+    """One row of the model table: what a named model is, known without loading it.
+
+    Attributes:
+        family: "sdxl" or "sd15".
+        res: the native view size, pixels.
+        base, controlnet: hub ids, for the models whose real weights load from the hub (None for the builds).
+        parameters: how many the networks hold (None: count a folder's files, or unknown).
+        speed: device type -> (seconds per NFE, at px, basis) where measured or published.
+        timeout_s: a batch job's default time limit (None: none).
+    """
+
+    family: str
+    res: int
+    base: str | None = None
+    controlnet: str | None = None
+    parameters: int | None = None
+    speed: dict = field(default_factory=dict)
+    timeout_s: float | None = None
+
+
+MODELS = {
+    "demo": ModelEntry("sdxl", 256, speed={"cpu": (346.4 / 8100, 256, _CPU_DEMO)}, timeout_s=SMALL_MODEL_TIMEOUT_S),
+    "tiny": ModelEntry("sdxl", 256, speed={"cpu": (390.5 / 8100, 256, _CPU_DEMO)}, timeout_s=SMALL_MODEL_TIMEOUT_S),
+    "sdxl": ModelEntry("sdxl", 1024, SDXL_BASE, "diffusers/controlnet-depth-sdxl-1.0", _SDXL + 1_251_468_162,
+                       _SDXL_SPEED),
+    "sdxl-small": ModelEntry("sdxl", 1024, SDXL_BASE, "diffusers/controlnet-depth-sdxl-1.0-small",
+                             _SDXL + 200_000_000, _SDXL_SPEED),
+    "sd15": ModelEntry("sd15", 512, "stable-diffusion-v1-5/stable-diffusion-v1-5",
+                       "lllyasviel/control_v11f1p_sd15_depth", _SD15),
+    "sdxl-random": ModelEntry("sdxl", 1024, parameters=_SDXL + 1_251_468_162, speed=_SDXL_SPEED),
+    "sd15-random": ModelEntry("sd15", 512, parameters=_SD15),
 }
 FP16_FIX_VAE = "madebyollin/sdxl-vae-fp16-fix"
-NATIVE_RES = {"tiny": 256, "demo": 256, "sdxl-random": 1024, "sd15-random": 512}
 # The demo model's weights ship inside the package (trained by roompainter.training; see benchmarks/RESULTS.md).
 DEMO_FOLDER = Path(__file__).resolve().parents[1] / "weights" / "demo"
-NAMES = "auto, demo, tiny, sdxl, sdxl-small, sd15, sdxl-random, sd15-random, or a local diffusers folder"
+NAMES = f"auto, {', '.join(MODELS)}, or a local diffusers folder"
 
 
 @dataclass
@@ -190,7 +232,7 @@ def build_tiny(device="cpu", seed: int = 0) -> Models:
     finally:
         torch.random.set_rng_state(gen_state)
     m = Models("tiny", "sdxl", unet, controlnet, vae, [tok, tok], [te1, te2], real_weights=False,
-               native_res=NATIVE_RES["tiny"])
+               native_res=MODELS["tiny"].res)
     return to_device(m, torch.device(device), torch.float32)
 
 
@@ -229,7 +271,7 @@ def build_random(family: str = "sdxl", device="cpu", dtype: torch.dtype = torch.
         torch.set_default_dtype(old)
     name = "sdxl-random" if sdxl else "sd15-random"
     m = Models(name, family, unet, controlnet, vae, [tok] * len(encs), encs, real_weights=False,
-               native_res=NATIVE_RES[name])
+               native_res=MODELS[name].res)
     if dev.type == "meta":
         return m
     return to_device(m, dev, dtype)
@@ -263,15 +305,20 @@ def _hub_reachable(timeout: float = 3.0) -> bool:
         return False
 
 
+def _on_hub(name: str) -> bool:
+    """Whether `name` is a model of the table whose real weights come from the hub."""
+    return name in MODELS and MODELS[name].base is not None
+
+
 def weights_reachable(name: str) -> bool:
     """Whether registry model `name`'s weights can load here: both repositories in the local cache, or the hub
     reachable (to download them)."""
     # optional (the diffusion extra): only to find or fetch weights
     from huggingface_hub import try_to_load_from_cache
 
-    entry = REGISTRY[name]
+    entry = MODELS[name]
     cached = all(isinstance(try_to_load_from_cache(repo, f), str)
-                 for repo, f in ((entry["base"], "model_index.json"), (entry["controlnet"], "config.json")))
+                 for repo, f in ((entry.base, "model_index.json"), (entry.controlnet, "config.json")))
     return cached or _hub_reachable()
 
 
@@ -305,9 +352,9 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
     # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextModel, CLIPTextModelWithProjection, CLIPTokenizer
 
-    if name in REGISTRY:
-        entry = REGISTRY[name]
-        base, cn_id, family, res, extra = entry["base"], entry["controlnet"], entry["family"], entry["res"], {}
+    if _on_hub(name):
+        entry = MODELS[name]
+        base, cn_id, family, res, extra = entry.base, entry.controlnet, entry.family, entry.res, {}
     else:
         folder = Path(name)
         if not folder.is_dir():
@@ -411,7 +458,7 @@ def demo_trained(name: str) -> bool:
     roompainter.json's source is "demo"), read without loading it."""
     if name == "demo":
         return True
-    meta = _meta_file(name) if name not in REGISTRY else None
+    meta = _meta_file(name)
     if meta is None or not meta.is_file():
         return False
     try:
@@ -429,12 +476,12 @@ def weights_identity(name: str) -> str:
     # optional (the diffusion extra): only to find or fetch weights
     from huggingface_hub import try_to_load_from_cache
 
-    if name in REGISTRY:
-        ids = (REGISTRY[name]["base"], REGISTRY[name]["controlnet"])
+    if _on_hub(name):
+        ids = (MODELS[name].base, MODELS[name].controlnet)
         snaps = [try_to_load_from_cache(i, f) for i, f in zip(ids, ("model_index.json", "config.json"))]
         return ";".join(f"{i}@{Path(s).parent.name if isinstance(s, str) else 'not cached'}"
                         for i, s in zip(ids, snaps))
-    if name in NATIVE_RES and name != "demo":
+    if name in MODELS and name != "demo":
         return name
     folder = DEMO_FOLDER if name == "demo" else Path(name)
     return f"{name}@{folder_digest(folder)}"
@@ -488,7 +535,7 @@ class ModelProfile:
 def _meta_file(name: str) -> Path | None:
     """The roompainter.json of a model folder (the packaged demo model's for "demo"), None for registry
     models and the weightless builds."""
-    folder = DEMO_FOLDER if name == "demo" else None if name in REGISTRY or name in NATIVE_RES else Path(name)
+    folder = DEMO_FOLDER if name == "demo" else None if name in MODELS else Path(name)
     return folder / "roompainter.json" if folder is not None else None
 
 
@@ -518,11 +565,9 @@ def model_profile(name: str, device: str | torch.device = "auto") -> ModelProfil
     demo's profile) elsewhere, as load_models picks it."""
     dev = device if isinstance(device, torch.device) else resolve_device(device)
     resolved = ("sdxl" if dev.type == "cuda" and weights_reachable("sdxl") else "demo") if name == "auto" else name
-    if resolved in REGISTRY:
-        return ModelProfile(name, resolved, REGISTRY[resolved]["res"])
     meta = _meta_file(resolved)
     if meta is None:
-        return ModelProfile(name, resolved, NATIVE_RES[resolved])
+        return ModelProfile(name, resolved, MODELS[resolved].res)
     folder = meta.parent
     if not folder.is_dir():
         raise ModelError(f"unknown model '{name}' (expected {NAMES})")
@@ -535,21 +580,11 @@ def model_profile(name: str, device: str | torch.device = "auto") -> ModelProfil
     return ModelProfile(name, resolved, res, rec, str(meta) if rec else None)
 
 
-# Parameters of the registry models' networks (UNet, ControlNet, both text encoders, VAE), from their configs.
-PARAMETERS = {"sdxl": 2_567_463_684 + 1_251_468_162 + 123_060_480 + 694_659_840 + 83_653_863,
-              "sdxl-small": 2_567_463_684 + 200_000_000 + 123_060_480 + 694_659_840 + 83_653_863,
-              "sd15": 859_520_964 + 361_278_083 + 123_060_480 + 83_653_863}
-PARAMETERS["sdxl-random"] = PARAMETERS["sdxl"]
-PARAMETERS["sd15-random"] = PARAMETERS["sd15"]
-
-
 def parameter_count(name: str) -> int | None:
     """How many parameters model `name` has, without loading it: the registry's figures, or the shapes in a
     folder's safetensors headers; None where unknown."""
-    if name in PARAMETERS:
-        return PARAMETERS[name]
-    if name == "tiny":
-        return None
+    if name in MODELS and name != "demo":
+        return MODELS[name].parameters
     folder = DEMO_FOLDER if name == "demo" else Path(name)
     files = sorted(folder.glob("*/*.safetensors")) if folder.is_dir() else []
     if not files:

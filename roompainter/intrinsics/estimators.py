@@ -26,11 +26,19 @@ from . import level as lv
 from .net import IntrinsicsNet
 from ..diffusion.models import _quiet_loaders, offline_tokenizer
 
-ESTIMATORS = ("auto", "marigold", "demo", "none", "marigold-random", "marigold-tiny")
 MARIGOLD_ID = "prs-eth/marigold-iid-appearance-v1-1"
+# The estimator table: every name --pbr and pbr.estimator take besides a folder, and what it is.
+ESTIMATORS = {
+    "auto": "marigold where its weights are in the local cache, demo with the demo model, else none",
+    "marigold": f"Marigold IID appearance v1.1 ({MARIGOLD_ID}) through diffusers, from the local cache",
+    "demo": "the small network trained here on procedural rooms (python -m roompainter.training pbr)",
+    "none": "no PBR maps: the painted texture is the base colour",
+    "marigold-random": "Marigold's full-size architecture with random weights (timing)",
+    "marigold-tiny": "Marigold's architecture at toy width with random weights (tests)",
+}
 DEMO_FOLDER = Path(__file__).resolve().parents[1] / "weights" / "pbr_demo"
 LEVEL_FILE = "level.safetensors"      # the demo estimator's level model (level.py), beside model.safetensors
-NAMES = "auto, marigold, demo, none, marigold-random, marigold-tiny, or a local Marigold pipeline folder"
+NAMES = f"{', '.join(ESTIMATORS)}, or a local Marigold pipeline folder"
 
 # Marigold v1.1's appearance targets, as its model_index.json names them: the albedo (sRGB), then a stack of
 # roughness and metallicity (linear) in one RGB image.
@@ -273,7 +281,7 @@ def load_estimator(name: str, device="cpu", dtype: torch.dtype = torch.float32, 
         return None
     if name == "demo":
         return load_demo(device, batch, shaded=shaded)
-    if name in ("marigold-random", "marigold-tiny"):
+    if name.startswith("marigold-") and name in ESTIMATORS:
         pipe = build_marigold("full" if name == "marigold-random" else "tiny", device, dtype)
     elif name == "marigold" or Path(name).is_dir():
         folder = Path(name) if name != "marigold" else None
