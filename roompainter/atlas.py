@@ -11,21 +11,21 @@ from __future__ import annotations
 
 import hashlib
 import logging
+import multiprocessing
 import os
 import tempfile
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+import xatlas
+from tqdm import tqdm
 
 from .config import AtlasConfig
 from .errors import SceneError
-from .scene.model import Instance, Scene
-import xatlas
-import multiprocessing
-from concurrent.futures import ProcessPoolExecutor
-from tqdm import tqdm
 from .files import atomic_write
+from .scene.model import Instance, Scene
 
 log = logging.getLogger("roompainter")
 _CACHE_VERSION = "1"

@@ -29,25 +29,26 @@ import hashlib
 import io
 import json
 import logging
+import multiprocessing
 import os
+import signal
 import sys
 import time
 import traceback
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from .config import Config, flatten, override_text
-from .errors import InputError, RoomPainterError, SceneError
-from .files import atomic_write, slug, writable_folder
-import signal
-import multiprocessing
 import trimesh
 from tqdm import tqdm
+
+from .config import Config, flatten, override_text
 from .devices import resolve_device
 from .diffusion.models import MODELS, load_models
-from .recipes import run
+from .errors import InputError, RoomPainterError, SceneError
+from .files import atomic_write, slug, writable_folder
 from .plan import EditOptions, RunOptions, plan
 from .progress import eta
+from .recipes import run
 from .runs import GLB, METRICS, FolderLock, RunFiles
 from .scene.front3d import room_ids
 

@@ -13,15 +13,15 @@ from pathlib import Path
 
 import numpy as np
 import torch
-
-from .files import read_png
-from .runs import STAGE1_VIEWS, Run, load_run
 from PIL import Image
+
 from .cameras import global_rig
 from .export import render_previews
+from .files import read_png
 from .metrics import coverage, seam_score
 from .render import make_rasterizer
 from .render.texturing import render
+from .runs import STAGE1_VIEWS, Run, load_run
 from .sampling.mvis import consistency_rmse
 
 CLIP_MODEL, CLIP_PRETRAINED = "ViT-B-32", "laion2b_s34b_b79k"

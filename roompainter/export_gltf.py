@@ -24,10 +24,9 @@ import struct
 from pathlib import Path
 
 import numpy as np
-
-from .files import atomic_write, slug
 from PIL import Image
 
+from .files import atomic_write, slug
 from .scene.gltf import (ARRAY_BUFFER, COMPONENT_TYPES, ELEMENT_ARRAY_BUFFER, TYPES, GltfFile, accessor, flip_v,
                          read_gltf, uri_bytes)
 from .scene.model import Scene

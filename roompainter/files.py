@@ -6,18 +6,18 @@ so that no layer reaches up into the orchestrator for them.
 from __future__ import annotations
 
 import errno
+import hashlib
+import json
 import os
 import re
 import tempfile
+import zipfile
 from pathlib import Path
 
 import numpy as np
+from PIL import Image, UnidentifiedImageError
 
 from .errors import DamagedFileError, InputError
-import hashlib
-import zipfile
-import json
-from PIL import Image, UnidentifiedImageError
 
 # What a run writes while a file is on its way: `atomic_*` name their temporary files `.<random><suffix>`.
 PARTIAL_SUFFIX = ".partial"

@@ -2,12 +2,13 @@
 from __future__ import annotations
 
 import colorsys
+import io
+import textwrap
 from pathlib import Path
 
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
-import textwrap
-import io
+
 from .files import atomic_write
 
 

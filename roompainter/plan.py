@@ -21,12 +21,12 @@ from pathlib import Path
 
 import torch
 
-from .config import Config
-from .errors import ConfigError, InputError, ModelError, SceneError
 from .cameras import global_rig
+from .config import Config
 from .devices import resolve_device
 from .diffusion.ddpm import DDPMSchedule
 from .diffusion.models import MODELS, demo_trained, model_profile, parameter_count, resolve_dtype, weights_identity
+from .errors import ConfigError, InputError, ModelError, SceneError
 from .intrinsics.estimators import Resolved, resolve_estimator
 from .runs import EDITS, RunFiles, RunFolder, check_finished
 from .sampling.mvrs import instance_rig

@@ -31,8 +31,8 @@ import torch
 from .atlas import unwrap_scene
 from .config import Config
 from .errors import DamagedFileError, InputError, RoomPainterError
-from .files import (PARTIAL_SUFFIX, atomic_npz, atomic_write, check_writable, inside, read_json, read_npz,
-                    read_png, texture_name, writable_folder)
+from .files import (PARTIAL_SUFFIX, atomic_npz, atomic_write, check_writable, inside, read_json, read_npz, read_png,
+                    texture_name, writable_folder)
 from .imaging import save_png
 from .render.texturing import TextureSet
 from .scene import load_scene

@@ -31,9 +31,9 @@ from .diffusion.models import banner, load_models, weights_note
 from .diffusion.prompts import view_prompt
 from .export import export_all
 from .imaging import views_sheet
+from .intrinsics import estimators
 from .intrinsics.bake import CHANNELS, bake, surface_set
 from .intrinsics.consensus import part_consensus
-from .intrinsics import estimators
 from .metrics import coverage, peak_memory, reset_peak_memory, stage_seam
 from .plan import Plan
 from .progress import Progress, eta_s

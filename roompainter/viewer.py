@@ -11,12 +11,12 @@ import os
 from pathlib import Path
 
 import numpy as np
-
-from .errors import RoomPainterError
 from PIL import Image
+
 from .atlas import unwrap_scene
 from .cameras import Camera, global_rig
 from .config import Config
+from .errors import RoomPainterError
 from .imaging import depth_picture, instance_picture, normal_picture, save_png, uv_picture
 from .render import make_rasterizer, render
 from .runs import is_run_folder, load_run

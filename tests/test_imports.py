@@ -100,12 +100,14 @@ def test_the_graph_finds_a_circle():
 
 
 def test_every_import_inside_a_function_says_why():
-    """An import inside a function is for an optional or heavy package (or a context made on use): the line
-    above it, or its own line, says which in a comment."""
+    """An import inside a function is for an optional or heavy package (or a context made on use): its own
+    line, or the comment line above it (or above the group of imports it stands in), says which."""
     _, local = import_graph()
     bare = []
     for mod, line, lines, node in local:
-        here, above = lines[line - 1], lines[line - 2] if line > 1 else ""
-        if "#" not in here and not above.strip().startswith("#"):
+        here, k = lines[line - 1], line - 2
+        while k >= 0 and lines[k].strip().startswith(("from ", "import ")):     # a group of imports shares one
+            k -= 1
+        if "#" not in here and not (k >= 0 and lines[k].strip().startswith("#")):
             bare.append(f"{mod}:{line}: {here.strip()}")
     assert not bare, "imports inside functions without a reason:\n" + "\n".join(bare)

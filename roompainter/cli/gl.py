@@ -6,10 +6,9 @@ import json
 import sys
 from pathlib import Path
 
-from .common import (Parser, add_config_args, add_scene_args, build_config, cli_main, image_side, load_scene_from_args,
-                     nonnegative_int, positive_int, setup_logging)
 import numpy as np
 import torch
+
 from ..atlas import unwrap_scene
 from ..cameras import furniture_rig, global_rig, room_rig
 from ..errors import RoomPainterError
@@ -17,6 +16,8 @@ from ..files import writable_folder
 from ..imaging import contact_sheet, depth_picture, instance_picture, normal_picture, save_png, uv_picture
 from ..render import make_rasterizer
 from ..texture.roundtrip import roundtrip
+from .common import (Parser, add_config_args, add_scene_args, build_config, cli_main, image_side, load_scene_from_args,
+                     nonnegative_int, positive_int, setup_logging)
 
 
 def _info(args) -> int:

@@ -4,22 +4,21 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
-
-from .common import (Parser, add_config_args, add_scene_args, apply_flags, build_config, cli_main,
-                     load_scene_from_args,
-                     nonnegative_float, nonnegative_int, positive_float, positive_int, setup_logging)
 import math
+import sys
 from pathlib import Path
+
 from ..atlas import uv_choice
 from ..batch import (BatchOptions, PaintJob, house_jobs, job_plan, read_manifest, run_batch, shorthand_jobs,
                      write_house_glb)
 from ..errors import RoomPainterError
-from ..intrinsics import estimators
 from ..evaluate import evaluate, markdown_table
-from ..recipes import run
+from ..intrinsics import estimators
 from ..plan import EditOptions, RunOptions, plan
+from ..recipes import run
 from ..web.server import serve
+from .common import (Parser, add_config_args, add_scene_args, apply_flags, build_config, cli_main, load_scene_from_args,
+                     nonnegative_float, nonnegative_int, positive_float, positive_int, setup_logging)
 
 
 def _scene_info(args: argparse.Namespace) -> int:

@@ -20,12 +20,12 @@ from pathlib import Path
 
 import torch
 
+from . import configs
 from ..devices import resolve_device
 from ..errors import ModelError
-from . import configs
-from .tiny_vae import build_tiny_vae
-from .configs import SCHEDULER
 from ..files import folder_digest
+from .configs import SCHEDULER
+from .tiny_vae import build_tiny_vae
 
 log = logging.getLogger("roompainter")
 logging.getLogger("diffusers").setLevel(logging.ERROR)
@@ -215,7 +215,6 @@ def build_tiny(device="cpu", seed: int = 0) -> Models:
     """
     # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import ControlNetModel, UNet2DConditionModel
-    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextConfig, CLIPTextModel, CLIPTextModelWithProjection
 
     gen_state = torch.random.get_rng_state()
@@ -247,7 +246,6 @@ def build_random(family: str = "sdxl", device="cpu", dtype: torch.dtype = torch.
     """
     # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import AutoencoderKL, ControlNetModel, UNet2DConditionModel
-    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextConfig, CLIPTextModel, CLIPTextModelWithProjection
 
     dev = torch.device(device)
@@ -349,7 +347,6 @@ def load_pretrained(name: str, device: torch.device, dtype: torch.dtype, fp16_fi
     """Load a registry entry or a local folder (a diffusers SDXL/SD1.5 pipeline folder or a `save_models` folder)."""
     # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import AutoencoderKL, ControlNetModel, UNet2DConditionModel
-    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextModel, CLIPTextModelWithProjection, CLIPTokenizer
 
     if _on_hub(name):
@@ -392,7 +389,6 @@ def _quiet_loaders() -> None:
     """No loading bars or notices from diffusers and transformers: a run prints its own progress."""
     # heavy, optional (the diffusion extra): loaded only with a model
     import diffusers.utils.logging as dlog
-    # heavy, optional (the diffusion extra): loaded only with a model
     import transformers.utils.logging as tlog
 
     for lib in (dlog, tlog):

@@ -20,11 +20,11 @@ from pathlib import Path
 
 import torch
 
+from . import level as lv
+from ..diffusion.models import _quiet_loaders, offline_tokenizer
 from ..errors import ModelError
 from ..files import folder_digest
-from . import level as lv
 from .net import IntrinsicsNet
-from ..diffusion.models import _quiet_loaders, offline_tokenizer
 
 MARIGOLD_ID = "prs-eth/marigold-iid-appearance-v1-1"
 # The estimator table: every name --pbr and pbr.estimator take besides a folder, and what it is.
@@ -196,7 +196,6 @@ def build_marigold(size: str = "full", device="cpu", dtype: torch.dtype = torch.
     `seed`. Nothing is downloaded: the tokenizer is the offline byte-level one."""
     # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import AutoencoderKL, DDIMScheduler, MarigoldIntrinsicsPipeline, UNet2DConditionModel
-    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextConfig, CLIPTextModel
 
     _quiet_loaders()

@@ -13,11 +13,11 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-
-from .model import Scene
 import trimesh
-from .load import load_scene
+
 from ..config import SceneConfig
+from .load import load_scene
+from .model import Scene
 
 
 def _yaw(deg: float) -> np.ndarray:

@@ -11,13 +11,13 @@ import logging
 from pathlib import Path
 
 import numpy as np
+import trimesh
 
 from ..config import SceneConfig
 from ..errors import SceneError
-from .categories import parse_name
 from .build import Part, build_scene, quat_matrix
+from .categories import parse_name
 from .model import Scene
-import trimesh
 
 log = logging.getLogger("roompainter")
 

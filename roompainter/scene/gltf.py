@@ -17,10 +17,9 @@ import json
 import struct
 from dataclasses import dataclass
 from pathlib import Path
+from urllib.parse import unquote
 
 import numpy as np
-
-from urllib.parse import unquote
 
 from ..errors import SceneError
 from .build import Part, quat_matrix

@@ -6,15 +6,13 @@ from __future__ import annotations
 import logging
 import warnings
 from pathlib import Path
+from urllib.parse import unquote, urlparse
 
 import numpy as np
+import trimesh
 
 from ..config import SceneConfig
 from ..errors import SceneError
-from urllib.parse import unquote, urlparse
-
-import trimesh
-
 from .build import Part, build_scene
 from .categories import parse_name
 from .front3d import load_front3d

@@ -7,9 +7,9 @@ z = -2.25; furniture faces are outward, room-frame faces look into the room.
 from __future__ import annotations
 
 import numpy as np
+import trimesh
 
 from .model import Instance, Scene
-import trimesh
 
 W, D, H = 4.0, 4.5, 2.8          # room width (x), depth (z), height (y)
 CELL = 0.25                      # room-frame grid cell along the floor, metres

@@ -41,23 +41,23 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from ..files import atomic_write
-from ..intrinsics.level import linear_to_srgb, srgb_to_linear
-from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
-from .data import ROOM_TYPES, paint_scene, training_rigs
-from .train import (command_parser, cosine_lr, ema_step, fit_steps, record, room_files, run_command, save_checkpoint,
-                    say_saved, training_folder)
 from ..atlas import unwrap_scene
 from ..cli.common import nonnegative_int, positive_int
 from ..config import AtlasConfig, RigsConfig
 from ..errors import InputError
+from ..files import atomic_write
 from ..intrinsics import level as lv
 from ..intrinsics.bake import surface_set
 from ..intrinsics.estimators import LEVEL_FILE, load_demo
+from ..intrinsics.level import linear_to_srgb, srgb_to_linear
 from ..intrinsics.net import CHANNELS, IntrinsicsNet, geometry_planes
 from ..render import make_rasterizer
 from ..render.texturing import TextureSet, render
 from ..texture.padding import pad_textures
+from .data import ROOM_TYPES, paint_scene, training_rigs
+from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
+from .train import (command_parser, cosine_lr, ema_step, fit_steps, record, room_files, run_command, save_checkpoint,
+                    say_saved, training_folder)
 
 # degrade: what the unlit views are made to look like, now always "mild" (CHANGELOG 0.4: "painting" was removed);
 # a fixed setting, so a folder trained with "painting" is refused

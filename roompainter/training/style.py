@@ -21,9 +21,9 @@ from functools import lru_cache
 
 import torch
 
-from .materials import CLASSES, FRAME_CLASSES, STYLES, category_class, frame_class, room_params, shade
-from .data import paint_instance
 from ..render import make_rasterizer
+from .data import paint_instance
+from .materials import CLASSES, FRAME_CLASSES, STYLES, category_class, frame_class, room_params, shade
 
 
 @lru_cache(maxsize=1)

@@ -37,18 +37,18 @@ from pathlib import Path
 import numpy as np
 import torch
 import torch.nn.functional as F
-
-from ..diffusion.ddpm import alphas_cumprod
-from ..files import atomic_npz, atomic_write, writable_folder
-from .materials import STYLES
 from tqdm import tqdm
-from .data import room_views
+
 from ..cli.common import Parser, positive_float, positive_int, run_cli
 from ..diffusion import configs
 from ..diffusion.configs import SCHEDULER
+from ..diffusion.ddpm import alphas_cumprod
 from ..diffusion.models import Models, save_models, word_tokenizer
 from ..diffusion.tiny_vae import build_tiny_vae
 from ..errors import InputError
+from ..files import atomic_npz, atomic_write, writable_folder
+from .data import room_views
+from .materials import STYLES
 
 # prediction and room_share are fixed now (CHANGELOG 0.4: --prediction and --room-share, tried and not shipped,
 # were removed); they stay fixed settings, so a folder trained with other values is refused
@@ -320,7 +320,6 @@ def encode_all(out: Path, vae, data: dict) -> tuple[np.ndarray, float]:
 def build_networks(seed: int):
     # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers import ControlNetModel, UNet2DConditionModel
-    # heavy, optional (the diffusion extra): loaded only with a model
     from transformers import CLIPTextConfig, CLIPTextModel, CLIPTextModelWithProjection
 
     torch.manual_seed(seed + 2)

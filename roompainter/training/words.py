@@ -35,12 +35,12 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from ..files import atomic_write
-from .train import (_Nets, _log, build_data, command_parser, cosine_lr, encode_all, fit_steps, noised_batch, record,
-                    run_command, say_saved, sdxl_alphas_cumprod, training_folder)
 from ..cli.common import positive_int
 from ..diffusion.models import load_models
 from ..errors import InputError
+from ..files import atomic_write
+from .train import (_log, _Nets, build_data, command_parser, cosine_lr, encode_all, fit_steps, noised_batch, record,
+                    run_command, say_saved, sdxl_alphas_cumprod, training_folder)
 
 # The words the demo model learns on kitchens: what a kitchen's pieces are called (rooms.py random_kitchen, and
 # "cube", the name an unnamed modelled box keeps). None of them is a word of the bedroom training prompts

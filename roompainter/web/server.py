@@ -22,20 +22,20 @@ import io
 import json
 import mimetypes
 import re
+import sys
 from http import HTTPStatus
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
 import numpy as np
+from PIL import Image, UnidentifiedImageError
 
 from .. import runs as run_files
+from ..errors import RoomPainterError
 from ..files import inside
 from ..progress import minutes
 from ..runs import RunFiles, is_run_folder
-import sys
-from PIL import Image, UnidentifiedImageError
-from ..errors import RoomPainterError
 
 STATIC = Path(__file__).resolve().parent / "static"
 MAGENTA = (255, 0, 255)
