@@ -158,24 +158,26 @@ class RunFiles:
     def textures(self, folder: str = TEXTURES) -> list[tuple[int, str, str]]:
         """(k, slug, relative path) of the instances' PNGs in `folder` (TEXTURES, STAGE1_TEXTURES or one of
         PBR_MAPS), by instance index."""
-        d = self.root / folder
         out = []
-        for p in sorted(d.glob("*.png")) if d.is_dir() else []:
-            m = _TEXTURE_NAME.match(p.name)
-            if m and self.file(f"{folder}/{p.name}") is not None:
-                out.append((int(m.group(1)), m.group(2), f"{folder}/{p.name}"))
+        for rel in self._listing(folder, "*.png"):
+            m = _TEXTURE_NAME.match(Path(rel).name)
+            if m:
+                out.append((int(m.group(1)), m.group(2), rel))
         return out
 
     def previews(self) -> list[str]:
         """The relative paths of the novel views the exports rendered, in order."""
-        d = self.root / PREVIEWS
-        names = sorted(f"{PREVIEWS}/{p.name}" for p in d.glob("preview*.png")) if d.is_dir() else []
-        return [n for n in names if self.file(n) is not None]
+        return self._listing(PREVIEWS, "preview*.png")
 
     def finished_instances(self) -> list[str]:
         """The relative paths of the instances' stage-2 files in the run (instances/<k>_<name>.npz)."""
-        d = self.root / INSTANCES
-        names = sorted(f"{INSTANCES}/{p.name}" for p in d.glob("*.npz")) if d.is_dir() else []
+        return self._listing(INSTANCES, "*.npz")
+
+    def _listing(self, folder: str, pattern: str) -> list[str]:
+        """The relative paths of the files in `folder` that match `pattern`, sorted (when contained, only those
+        that really lie in the run)."""
+        d = self.root / folder
+        names = sorted(f"{folder}/{p.name}" for p in d.glob(pattern)) if d.is_dir() else []
         return [n for n in names if self.file(n) is not None]
 
     def result_stamp(self) -> float:
