@@ -58,7 +58,6 @@ def run_edit(p: Plan, models=None) -> dict:
         r2 = repaint_instances(s, p.edited, (final.clone(), base_painted), (final, final_painted),
                                src_run.painted1.to(dev), strength=o.strength,
                                label=f"edit (MVRS, strength {o.strength:g})", desc="edit")
-        stage2_s = s.elapsed()
         # 4. The untouched instances: their texture PNGs and stage-2 files are the source's own bytes.
         src_metrics = p.source_metrics
         src_rows = {r.get("name"): r for r in src_metrics.get("instances", []) if isinstance(r, dict)}
@@ -87,13 +86,9 @@ def run_edit(p: Plan, models=None) -> dict:
         edit_keys = {"instances": rows, "consistency_rmse_stage2": float(sum(rmses) / max(len(rmses), 1)),
                      "edited": list(o.instances), "edit_source": str(src.resolve()), "edits": history,
                      "stage1_nfe_source": done1.get("nfe")}
-        breakdown = {"stage2": r2.breakdown, **({"pbr": pbr.breakdown} if pbr else {}), "finish": done.breakdown}
-        integrated = {"mvrs": r2.integrated_t} if r2.integrated_t is not None else {}
-        time_s = {"total": s.elapsed(), "stage1": 0.0, "stage2": stage2_s, "instances": r2.instance_times,
-                  **({"pbr": pbr.time_s} if pbr else {})}
-        metrics = run.write_record(RunRecord(run_header(s), [kept, edit_keys], done.metrics, breakdown, integrated,
-                                             time_s))
-        run.log(f"edit finished in {time_s['total']:.1f} s")
+        metrics = run.write_record(RunRecord(run_header(s), done, stage2=r2, pbr=pbr, total_s=s.elapsed(),
+                                             parts=[kept, edit_keys]))
+        run.log(f"edit finished in {metrics['time_s']['total']:.1f} s")
         return metrics
     finally:
         s.run.close()

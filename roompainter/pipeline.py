@@ -46,13 +46,12 @@ def run(p: Plan, models=None) -> dict:
         everything = list(range(len(s.scene)))
         # 2. Stage 1 (MVIS): the whole room from the global rig.
         r1 = stage1(s, bars, lines)
-        tex, painted, parts = r1.textures, r1.painted, [r1.metrics()]
+        tex, painted = r1.textures, r1.painted
         # 3. Stage 2 (MVRS): every instance repainted alone from its own rig, over stage 1's textures.
         r2 = None
         if not p.skips_stage2:
             r2 = repaint_instances(s, everything, (tex, painted), (tex, painted), r1.painted)
             tex, painted = r2.textures, r2.painted
-            parts.append(r2.metrics())
         # 4. The PBR step (beyond the paper): albedo, roughness and metallic from the final views.
         pbr = None
         if not o.stage1_only:
@@ -62,15 +61,8 @@ def run(p: Plan, models=None) -> dict:
         # 5. The finish: textures, PBR maps, exports and previews.
         done = finish(s, tex, painted, exports=not o.stage1_only, lines=lines, pbr=pbr)
         # 6. The metrics file, from the stages' results: it marks the run finished.
-        breakdown = {"stage1": r1.breakdown, **({"stage2": r2.breakdown} if r2 else {}),
-                     **({"pbr": pbr.breakdown} if pbr else {}), "finish": done.breakdown}
-        integrated = {"mvis": r1.integrated_t}
-        if r2 and r2.integrated_t is not None:
-            integrated["mvrs"] = r2.integrated_t
-        time_s = {"total": s.elapsed(), "stage1": r1.time_s, "stage2": r2.time_s if r2 else 0.0,
-                  "instances": r2.instance_times if r2 else {}, **({"pbr": pbr.time_s} if pbr else {})}
-        metrics = s.run.write_record(RunRecord(run_header(s), parts, done.metrics, breakdown, integrated, time_s))
-        s.run.log(f"finished in {time_s['total']:.1f} s")
+        metrics = s.run.write_record(RunRecord(run_header(s), done, r1, r2, pbr, s.elapsed()))
+        s.run.log(f"finished in {metrics['time_s']['total']:.1f} s")
     finally:
         s.run.close()
     if banner(s.models):

@@ -479,7 +479,7 @@ class RunFolder:
         """metrics.json from `record`, the run's last file: it marks the run finished. Returns the metrics."""
         metrics = record.metrics()
         atomic_write(self.root / METRICS, json.dumps(metrics, indent=2))
-        self.progress("done", elapsed=record.time_s["total"], latest="finished")
+        self.progress("done", elapsed=record.total_s, latest="finished")
         return metrics
 
 
@@ -496,32 +496,43 @@ def _copy(src: Path, dst: Path) -> None:
 
 @dataclass
 class RunRecord:
-    """metrics.json of a finished run, put together from what its stages returned (stages.py's results), so that
-    no stage edits a shared dict.
+    """metrics.json of a finished run, derived from what its stages returned (stages.py's Stage1, Stage2, PbrMaps
+    and Finish), so that no stage edits a shared dict.
 
     Attributes:
         header: stages.run_header (what ran, with which model and settings).
-        parts: the stages' own keys, in order (Stage1.metrics, Stage2.metrics, an edit's history, ...).
-        finish: stages.Finish.metrics (NFE, coverage, PBR, previews, memory).
-        breakdown: stage -> timing.breakdown of this process's work ("stage1", "stage2", "pbr", "finish").
-        integrated: "mvis"/"mvrs" -> the timesteps at which the sampler integrated the views (stage 1, and the
-            first instance this process repainted): they lie inside phase_boundaries.
-        time_s: {"total", "stage1", "stage2", "instances", "pbr" (where the PBR step ran)}.
+        finish: the finish's result (its `metrics`: NFE, coverage, PBR, previews, memory).
+        stage1, stage2, pbr: the stages' results, None where the run had none (an edit has no stage 1).
+        total_s: the run's seconds so far.
+        parts: the run's own keys in place of the stages' (an edit's: the source's stage-1 figures, every
+            instance's row, the chain of edits); None: Stage1.metrics and Stage2.metrics.
     """
 
     header: dict
-    parts: list[dict]
-    finish: dict
-    breakdown: dict
-    integrated: dict
-    time_s: dict
+    finish: object
+    stage1: object = None
+    stage2: object = None
+    pbr: object = None
+    total_s: float = 0.0
+    parts: list[dict] | None = None
 
     def metrics(self) -> dict:
         out = dict(self.header)
-        for part in self.parts:
+        for part in self.parts if self.parts is not None else [r.metrics() for r in (self.stage1, self.stage2) if r]:
             out.update(part)
-        out.update(self.finish)
-        out.update(time_breakdown=self.breakdown, integrated_t=self.integrated, time_s=self.time_s)
+        out.update(self.finish.metrics)
+        stages = {"stage1": self.stage1, "stage2": self.stage2, "pbr": self.pbr, "finish": self.finish}
+        # Seconds per part and stage of this process's work (a resumed run's earlier instances are not in it).
+        out["time_breakdown"] = {k: r.breakdown for k, r in stages.items() if r is not None}
+        # The timesteps at which the sampler integrated the views (stage 1, and the first instance this process
+        # repainted): they lie inside phase_boundaries, which the sampler was given.
+        out["integrated_t"] = {**({"mvis": self.stage1.integrated_t} if self.stage1 else {}),
+                               **({"mvrs": self.stage2.integrated_t} if self.stage2 and self.stage2.integrated_t
+                                  is not None else {})}
+        out["time_s"] = {"total": self.total_s, "stage1": self.stage1.time_s if self.stage1 else 0.0,
+                         "stage2": self.stage2.time_s if self.stage2 else 0.0,
+                         "instances": self.stage2.instance_times if self.stage2 else {},
+                         **({"pbr": self.pbr.time_s} if self.pbr else {})}
         return out
 
 
