@@ -3,6 +3,7 @@ assembled from them."""
 from __future__ import annotations
 
 import os
+import select
 from pathlib import Path
 
 import pytest
@@ -85,3 +86,11 @@ def browser():
         b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         yield b
         b.close()
+
+
+def readline(stream, timeout: float = 120.0) -> str:
+    """The next line a child process writes to `stream` (a text pipe), or an assertion error after `timeout`
+    seconds: a child that never writes must fail the test, not hang the suite."""
+    ready, _, _ = select.select([stream], [], [], timeout)
+    assert ready, f"no line from the child process in {timeout:g} s"
+    return stream.readline()

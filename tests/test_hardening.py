@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import FIXTURES
+from conftest import FIXTURES, readline
 
 SMALL = ["--model", "tiny", "--res", "64", "--steps", "2", "--quiet", "--set", "atlas.max_size=128",
          "--set", "atlas.texels_per_metre=32", "--set", "render.preview_res=64", "--set", "render.previews=2"]
@@ -544,7 +544,7 @@ def test_a_run_folder_has_one_writer_and_a_dead_ones_lock_is_taken_over(tmp_path
     folder.mkdir()
     holder = subprocess.Popen([sys.executable, "-c", _HOLD, str(folder)], stdout=subprocess.PIPE, text=True)
     try:
-        assert holder.stdout.readline().strip() == "held"
+        assert readline(holder.stdout).strip() == "held"
         with pytest.raises(RoomPainterError, match=f"in use by another RoomPainter process \\(pid {holder.pid}\\)"):
             FolderLock(folder).acquire()
         r = _cli("paint", "--out", str(folder), *SMALL)      # a second run on the folder: one line, nothing done

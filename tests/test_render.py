@@ -137,7 +137,7 @@ def test_render_samples_the_right_texels(sample_unwrapped):
 
 def _gl_cli(*args, env=None):
     return subprocess.run([sys.executable, "-m", "roompainter.cli.gl", *args], capture_output=True, text=True,
-                          env=env)
+                          env=env, timeout=300)
 
 
 def test_render_buffers_contract(tmp_path):

@@ -139,7 +139,8 @@ def test_nan_vertices_name_the_node(tmp_path):
 
 
 def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "roompainter.cli.main", *args], capture_output=True, text=True)
+    return subprocess.run([sys.executable, "-m", "roompainter.cli.main", *args], capture_output=True, text=True,
+                          timeout=300)
 
 
 def _one_line_error(r):

@@ -13,12 +13,15 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from conftest import readline
 from roompainter.web.server import find_runs, make_server, run_status
 from test_pipeline import paint
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+# The network flags keep Chromium from reaching for Google's hosts, which a closed network refuses (slowly).
 CHROMIUM_ARGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist",
-                 "--disable-background-networking"]
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync", "--disable-quic",
+                 "--no-first-run"]
 
 
 class Served:
@@ -112,8 +115,8 @@ def test_serve_cli_warns_off_localhost_and_refuses_non_runs(tmp_path):
     p = subprocess.Popen([sys.executable, "-m", "roompainter.cli.main", "serve", str(run), "--host", "0.0.0.0",
                           "--port", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        warn = p.stderr.readline()
-        url = p.stdout.readline()
+        warn = readline(p.stderr)
+        url = readline(p.stdout)
         assert "WARNING" in warn and "0.0.0.0" in warn and "ssh -L" in warn
         assert url.startswith("serving 1 run at http://")
     finally:

@@ -263,7 +263,7 @@ def test_padding_fills_from_painted_texels_alone_and_treats_channels_apart():
 
 def test_roundtrip_cli_contract():
     r = subprocess.run([sys.executable, "-m", "roompainter.cli.gl", "roundtrip", "--json", "--res", "128",
-                        "--texture-size", "256"], capture_output=True, text=True)
+                        "--texture-size", "256"], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     for k in ["mae", "painted_fraction", "hidden_painted", "views", "res", "texture_size"]:
