@@ -382,7 +382,7 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("sampler.repaint_threshold", lambda v: 0.0 < v <= 1.0, "in (0, 1]"),
     ("atlas.min_size", _at_least(8), "at least 8"),
     ("atlas.size_multiple", _at_least(1), "at least 1"),
-    ("atlas.texels_per_metre", lambda v: v > 0, "positive"),
+    ("atlas.texels_per_metre", lambda v: 0 < v <= 1e6, "positive and at most 1e6 (a texel per micrometre)"),
     ("atlas.padding", _at_least(0), "at least 0"),
     ("atlas.max_overlap", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),
     ("atlas.max_degenerate", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),

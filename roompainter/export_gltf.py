@@ -13,13 +13,17 @@ reads TEXCOORD_0 (or a shifted copy, where the UVs lay in another unit tile). Wh
 the primitive's vertices are rewritten through the instance's `vertex_map` (every attribute of vertex i is the
 input's vertex vertex_map[i]) with a new TEXCOORD set for the atlas; its other texture coordinates still serve
 its other maps. External buffers and images are embedded, so the GLB stands alone.
+
+The GLB is written from the bytes the loader read and checked (`Scene.gltf`), never from a second read of the
+source, and holds only what its scene uses: the bufferViews its accessors and kept images read (bytes outside
+them are dropped), and the images and textures its materials use. An unused image or buffer, which may name
+any file beside the scene, never travels into the output.
 """
 from __future__ import annotations
 
 import copy
 import io
 import json
-import mimetypes
 import struct
 from pathlib import Path
 
@@ -28,39 +32,65 @@ from PIL import Image
 
 from .files import atomic_write, slug
 from .scene.gltf import (ARRAY_BUFFER, COMPONENT_TYPES, ELEMENT_ARRAY_BUFFER, TYPES, GltfFile, accessor, flip_v,
-                         read_gltf, uri_bytes)
+                         texture_infos, used_images)
 from .scene.model import Scene
 # Linear filtering with mipmaps, clamped at the edges (an atlas must not wrap into its opposite border).
 _SAMPLER = {"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 33071}
 
 
 def has_gltf_source(scene: Scene) -> bool:
-    """Whether the scene came from a glTF file whose every textured instance knows its primitives."""
-    return Path(scene.source).suffix.lower() in (".glb", ".gltf") and Path(scene.source).is_file() and all(
-        i.sources is not None for i in scene.instances)
+    """Whether the scene came from a glTF file (read and checked: Scene.gltf) whose every textured instance
+    knows its primitives."""
+    return isinstance(scene.gltf, GltfFile) and all(i.sources is not None for i in scene.instances)
 
 
 class _Writer:
     """The output tree and its one binary buffer, grown as views, accessors, images and materials are added."""
 
     def __init__(self, g: GltfFile):
-        self.tree = copy.deepcopy(g.tree)
+        self.tree = t = copy.deepcopy(g.tree)
         self.blob = bytearray()
-        base = []
-        for b in g.buffers:
-            self._align()
-            base.append(len(self.blob))
-            self.blob += b
-        for bv in self.tree.get("bufferViews", []):
-            bv["byteOffset"] = base[bv.get("buffer", 0)] + int(bv.get("byteOffset", 0))
-            bv["buffer"] = 0
-        for im in self.tree.get("images", []):
-            uri = im.pop("uri", None)
-            if uri is None:
-                continue
-            data, mime = uri_bytes(g.path.parent, uri)
-            im["mimeType"] = im.get("mimeType") or mime or mimetypes.guess_type(uri)[0] or "image/png"
-            im["bufferView"] = self.view(data)
+        # Textures the materials use, and the images those read: the others are dropped, the rest renumbered.
+        tex = sorted({info["index"] for m in t.get("materials", []) for _, info in texture_infos(m)})
+        tex_new = {old: new for new, old in enumerate(tex)}
+        for m in t.get("materials", []):
+            for _, info in texture_infos(m):
+                info["index"] = tex_new[info["index"]]
+        t["textures"] = [t["textures"][i] for i in tex]         # (emptied keys go at the end: glTF has no [])
+        imgs = used_images(g.tree)
+        img_new = {old: new for new, old in enumerate(imgs)}
+        for tx in t["textures"]:
+            if "source" in tx:
+                tx["source"] = img_new[tx["source"]]
+            for ext in (tx.get("extensions") or {}).values():
+                if isinstance(ext, dict) and "source" in ext:
+                    ext["source"] = img_new[ext["source"]]
+        t["images"] = [t.get("images", [])[i] for i in imgs]
+        # bufferViews that accessors and kept images read, copied alone (the bytes between them stay behind).
+        refs = [(a, "bufferView") for a in t.get("accessors", [])]
+        refs += [(a["sparse"][k], "bufferView") for a in t.get("accessors", []) if a.get("sparse")
+                 for k in ("indices", "values")]
+        refs += [(im, "bufferView") for im in t["images"]]
+        views = sorted({d[k] for d, k in refs if k in d})
+        view_new = {old: new for new, old in enumerate(views)}
+        for d, k in refs:
+            if k in d:
+                d[k] = view_new[d[k]]
+        out = []
+        for i in views:
+            bv = dict(t["bufferViews"][i])
+            start = bv.get("byteOffset", 0)
+            self.blob += b"\0" * ((start - len(self.blob)) % 4)    # keeps each accessor's alignment
+            buf = g.buffers[bv.get("buffer", 0)]
+            bv["byteOffset"], bv["buffer"] = len(self.blob), 0
+            self.blob += buf[start:start + bv["byteLength"]]
+            out.append(bv)
+        t["bufferViews"] = out
+        for new, old in enumerate(imgs):
+            im = t["images"][new]
+            if im.pop("uri", None) is not None:
+                data, mime = g.images[old]
+                im["mimeType"], im["bufferView"] = mime, self.view(data)
 
     def _align(self) -> None:
         self.blob += b"\0" * (-len(self.blob) % 4)
@@ -95,6 +125,9 @@ class _Writer:
 
     def glb(self) -> bytes:
         self._align()
+        for key in ("textures", "images", "bufferViews", "samplers", "accessors"):
+            if key in self.tree and not self.tree[key]:
+                del self.tree[key]
         self.tree["buffers"] = [{"byteLength": len(self.blob)}]
         self.tree.setdefault("asset", {"version": "2.0"})["generator"] = "RoomPainter"
         js = json.dumps(self.tree, separators=(",", ":")).encode()
@@ -115,7 +148,7 @@ def export_like_source(path: Path, scene: Scene, mats: list) -> bool:
     Returns False, writing nothing, where the scene did not come from a glTF file (has_gltf_source)."""
     if not has_gltf_source(scene):
         return False
-    g = read_gltf(Path(scene.source))
+    g = scene.gltf
     w = _Writer(g)
     meshes = w.tree.get("meshes", [])
     nodes = w.tree["nodes"]
@@ -191,7 +224,7 @@ def _material(w: _Writer, g: GltfFile, index: int | None, k: int, name: str, tex
     painted texture (or its albedo) and, with `mr_index`, whose metallic-roughness is the PBR step's (factors
     1); everything else of it is kept. Its extras name the instance (`roompainter_instance`: k), which is how
     `roompainter serve` tells the instances apart in a file whose node names are the user's."""
-    orig = g.tree["materials"][index] if index is not None else {}
+    orig = w.tree["materials"][index] if index is not None else {}     # its textures renumbered by _Writer
     mat = copy.deepcopy(orig)
     mat["name"] = f"{orig.get('name') or slug(name)}_painted"
     extras = mat.get("extras") if isinstance(mat.get("extras"), dict) else {}

@@ -10,6 +10,7 @@ import hashlib
 import json
 import os
 import re
+import stat
 import tempfile
 import zipfile
 from pathlib import Path
@@ -54,6 +55,28 @@ def inside(root: Path, rel: str) -> Path | None:
     except (OSError, RuntimeError, ValueError):
         return None
     return real if real.is_relative_to(base) and real.is_file() else None
+
+
+def read_regular(path: Path, limit: int) -> bytes:
+    """The bytes of `path` if it is a regular file of at most `limit` bytes, else OSError with a reason.
+
+    Opened without blocking and without following a final symlink, and checked on the open descriptor, so a
+    FIFO or device never hangs the read and a file swapped for a link after its path was checked is refused.
+    """
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_NOFOLLOW | getattr(os, "O_CLOEXEC", 0))
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            raise OSError(errno.EINVAL, "not a regular file (a pipe, socket or device)")
+        if st.st_size > limit:
+            raise OSError(errno.EFBIG, f"{st.st_size} bytes, over the limit of {limit}")
+        with os.fdopen(fd, "rb", closefd=False) as f:
+            data = f.read(limit + 1)
+        if len(data) > limit:
+            raise OSError(errno.EFBIG, f"over the limit of {limit} bytes")
+        return data
+    finally:
+        os.close(fd)
 
 
 def writable_folder(path: str | Path, what: str = "--out") -> Path:

@@ -4,19 +4,20 @@ parts, and every path ends in `build.build_scene`.
 from __future__ import annotations
 
 import logging
+import os
 import warnings
 from pathlib import Path
-from urllib.parse import unquote, urlparse
 
 import numpy as np
 import trimesh
 
 from ..config import SceneConfig
 from ..errors import SceneError
+from ..files import read_regular
 from .build import Part, build_scene
 from .categories import parse_name
 from .front3d import load_front3d
-from .gltf import gltf_json, gltf_parts, read_gltf
+from .gltf import MAX_FILE_BYTES, gltf_parts, read_gltf
 from .model import Scene
 from .sample import sample_room
 
@@ -54,13 +55,14 @@ def load_scene(path: str | Path | None = None, cfg: SceneConfig | None = None, *
     for opt, val in (("--room", room), ("--future-dir", future_dir)):
         if val is not None:
             raise SceneError(f"{path}: {opt} is for 3D-FRONT house files (.json), not {ext} scenes")
-    origins = None
+    origins = gltf = None
     if ext in (".gltf", ".glb"):
-        check_gltf_uris(path)
-        parts, origins = gltf_parts(read_gltf(path), str(path))
+        gltf = read_gltf(path)
+        parts, origins = gltf_parts(gltf, str(path))
     else:
         parts = _read_trimesh(path, MESH_FORMATS[ext], cfg)
     scene = build_scene(parts, cfg, source=str(path), default_up="y", origins=origins)
+    scene.gltf = gltf          # the checked bytes the export writes from (never a second read of the file)
     # Names that say nothing ("mesh20-geometry") get the file's name instead ("chair_model.obj" -> "chair").
     stem_cat, _ = parse_name(path.stem)
     for inst in scene.furniture:
@@ -82,42 +84,49 @@ def check_scene_path(path: str | Path) -> Path:
     return path
 
 
-def check_gltf_uris(path: Path) -> None:
-    """Refuse a glTF whose buffers or images point outside the scene's folder (`../`, absolute paths, a
-    symlink out, URLs), whatever the installed trimesh would do with them. `data:` URIs are embedded."""
-    tree = gltf_json(path)[0]
-    root = path.resolve().parent
-    for kind in ("buffers", "images"):
-        items = tree.get(kind, [])
-        if not isinstance(items, list):
-            raise SceneError(f"{path}: '{kind}' is not a list")
-        for i, item in enumerate(items):
-            uri = item.get("uri") if isinstance(item, dict) else None
-            if uri is None:
+class _Resolver(trimesh.resolvers.FilePathResolver):
+    """trimesh's reader of the files a scene names (an OBJ's .mtl and textures), inside the scene's folder as
+    trimesh's own, but reading only regular files up to gltf.MAX_FILE_BYTES (a FIFO would block the read
+    forever). What it refuses is kept in `refused`, since trimesh may swallow the error."""
+
+    def __init__(self, source: str):
+        super().__init__(source)
+        self.refused: list[str] = []
+
+    def get(self, name: str) -> bytes:
+        for candidate in (name.strip(), name.strip().lstrip("/"), os.path.split(name)[-1]):
+            try:
+                path = self.absolute(candidate)
+            except ValueError:
                 continue
-            if not isinstance(uri, str):
-                raise SceneError(f"{path}: {kind}[{i}].uri is not a string")
-            if uri.startswith("data:"):
-                continue
-            scheme = urlparse(uri).scheme
-            rel = unquote(uri)
-            target = (root / rel).resolve()
-            outside = target != root and root not in target.parents
-            if (scheme and len(scheme) > 1) or Path(rel).is_absolute() or outside:
-                raise SceneError(f"{path}: {kind}[{i}] refers to '{uri[:120]}', outside the scene's folder; "
-                                 f"only files beside the scene (or embedded data) are read")
+            if path.exists():
+                try:
+                    return read_regular(path, MAX_FILE_BYTES)
+                except OSError as e:
+                    self.refused.append(f"'{name[:120]}' {e.strerror}")
+                    raise
+        self.absolute(name)
+        raise FileNotFoundError(name)
 
 
 def _read_trimesh(path: Path, file_type: str, cfg: SceneConfig) -> list[Part]:
+    resolver = _Resolver(str(path))
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             logging.getLogger("trimesh").setLevel(logging.ERROR)
-            kw = {"split_object": True, "group_material": False} if file_type == "obj" else {}
-            loaded = trimesh.load(str(path), file_type=file_type, force="scene", process=False, **kw)
+            # An OBJ's `o` objects and `g` groups are its pieces; `usemtl` inside one stays in that piece.
+            kw = {"split_objects": True, "split_groups": True, "group_material": False} if file_type == "obj" \
+                else {}
+            loaded = trimesh.load(str(path), file_type=file_type, force="scene", process=False, resolver=resolver,
+                                  **kw)
     except Exception as e:  # noqa: BLE001 - trimesh raises many types for malformed files
+        if resolver.refused:
+            raise SceneError(f"{path}: names {resolver.refused[0]}") from None
         msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise SceneError(f"{path}: cannot read {file_type.upper()} file ({msg[:200]})") from None
+    if resolver.refused:
+        raise SceneError(f"{path}: names {resolver.refused[0]}")
 
     parts: list[Part] = []
     for node in loaded.graph.nodes_geometry:

@@ -98,6 +98,8 @@ class Scene:
         source: the file it was read from, or "sample".
         scale: the scene.scale the coordinates were multiplied by (an export divides it back out).
         room: the room of a 3D-FRONT house it is, else None.
+        gltf: for a glTF input, the file as read and checked (scene.gltf.GltfFile), which the export
+            writes the user's own file back from; else None.
     """
 
     instances: list[Instance]
@@ -106,6 +108,7 @@ class Scene:
     warnings: list[str] = field(default_factory=list)
     scale: float = 1.0
     room: str | None = None
+    gltf: object | None = field(default=None, repr=False)
 
     def __len__(self) -> int:
         return len(self.instances)
