@@ -359,3 +359,29 @@ def test_the_fixture_glb_still_paints_back_as_its_own_file(tmp_path):
     from roompainter.scene.gltf import read_gltf
     t = read_gltf(out / "textured.glb").tree
     assert t["asset"]["generator"] == "RoomPainter"
+
+
+def _pbr_folder(t: Path, damage: str) -> str:
+    """The shipped demo estimator copied, then damaged."""
+    import shutil
+
+    from roompainter.intrinsics.estimators import DEMO_FOLDER
+
+    d = t / "pbr"
+    shutil.copytree(DEMO_FOLDER, d)
+    if damage == "corrupt-safetensors":
+        (d / "model.safetensors").write_bytes(b"\x10\x00\x00\x00\x00\x00\x00\x00{not a header}")
+    elif damage == "no-weights":
+        (d / "model.safetensors").unlink()
+    elif damage == "meta-not-json":
+        (d / "roompainter.json").write_text("{widths: ")
+    return str(d)
+
+
+@pytest.mark.parametrize("damage", ["corrupt-safetensors", "no-weights", "meta-not-json"])
+def test_a_damaged_pbr_folder_is_refused_when_the_run_is_planned(tmp_path, damage):
+    out = tmp_path / "run"
+    for extra in (["--dry-run"], []):
+        one_line(cli("paint", "--pbr", _pbr_folder(tmp_path / damage / str(len(extra)), damage), "--out", str(out),
+                     *SMALL, *extra), "damaged PBR estimator")
+        assert not out.exists() or not any(out.iterdir())

@@ -126,8 +126,38 @@ def resolve_estimator(name: str, painting_model: str, demo_source: bool = False)
         if not ((folder / "model_index.json").is_file() or (folder / "roompainter.json").is_file()):
             raise ModelError(f"--pbr {name}: not a PBR estimator folder (no model_index.json of a Marigold "
                              f"pipeline, no roompainter.json of a demo estimator)")
+        check_folder(folder)
         return Resolved(name)
     raise ModelError(f"unknown PBR estimator '{name}' (expected {NAMES})")
+
+
+def check_folder(folder: Path) -> None:
+    """One-line ModelError unless an estimator folder can be loaded, so that a damaged one is refused when the
+    run is planned, not after its stage 2: a demo estimator is loaded (it is small); a Marigold pipeline's
+    model_index.json is read and each component's config and safetensors headers with it."""
+    if not (folder / "model_index.json").is_file():
+        load_demo(torch.device("cpu"), 1, folder)
+        return
+    # optional (the diffusion extra): only to read weights
+    from safetensors import SafetensorError, safe_open
+
+    try:
+        index = json.loads((folder / "model_index.json").read_text())
+        for comp, spec in index.items():
+            if comp.startswith("_") or not isinstance(spec, list) or spec[0] is None:
+                continue
+            sub = folder / comp
+            if not sub.is_dir():
+                raise ModelError(f"--pbr {folder}: its model_index.json names {comp}, which has no folder")
+            weights = sorted(sub.glob("*.safetensors")) + sorted(sub.glob("*.bin"))
+            if (sub / "config.json").is_file() and not weights:
+                raise ModelError(f"--pbr {folder}: {comp} has no weights (*.safetensors)")
+            for w in weights:
+                if w.suffix == ".safetensors":
+                    with safe_open(str(w), "pt"):
+                        pass
+    except (OSError, ValueError, TypeError, IndexError, SafetensorError) as e:
+        raise ModelError(f"--pbr {folder}: damaged PBR estimator ({str(e).splitlines()[0][:200]})") from None
 
 
 def _missing_marigold(source: str) -> ModelError:
@@ -236,6 +266,7 @@ def _load_marigold(source: str, device, dtype: torch.dtype):
 
 def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER, shaded: bool = True) -> DemoEstimator:
     # optional (the diffusion extra): only to read or write weights
+    from safetensors import SafetensorError
     from safetensors.torch import load_file
 
     meta = folder / "roompainter.json"
@@ -266,7 +297,7 @@ def load_demo(device: torch.device, batch: int = 8, folder: Path = DEMO_FOLDER, 
             tau = d["level"].get("tau")
             level = lv.LevelModel(lnet.to(device), float(d["level"]["sigma"]), spread,
                                   None if tau is None else float(tau))
-    except (OSError, ValueError, KeyError, RuntimeError, TypeError) as e:
+    except (OSError, ValueError, KeyError, RuntimeError, TypeError, SafetensorError) as e:
         raise ModelError(f"{folder}: damaged PBR estimator ({str(e).splitlines()[0][:200]})") from None
     return DemoEstimator(net, device, batch, shaded, level)
 
