@@ -63,8 +63,16 @@ def _uv_areas(uv: np.ndarray, faces: np.ndarray) -> np.ndarray:
                   - (t[:, 2, 0] - t[:, 0, 0]) * (t[:, 1, 1] - t[:, 0, 1]))
 
 
-def uv_coverage(uv: np.ndarray, faces: np.ndarray, size: int, chunk: int = 1 << 22) -> np.ndarray:
-    """(size * size,) int32: how many UV triangles cover each texel centre of a size x size texture.
+def uv_coverage(uv: np.ndarray, faces: np.ndarray, size: int) -> np.ndarray:
+    """(size * size,) int32: how many UV triangles cover each texel centre of a size x size texture (the
+    tiles of uv_coverage_tiles joined; for a whole texture at once, at sizes that fit in memory)."""
+    return np.concatenate([c.reshape(-1) for _, c in uv_coverage_tiles(uv, faces, size)])
+
+
+def uv_coverage_tiles(uv: np.ndarray, faces: np.ndarray, size: int, rows: int = 256, chunk: int = 1 << 20):
+    """Yields (y0, counts): counts (rows', size) int32 is how many UV triangles cover each texel centre of rows
+    y0 .. y0 + rows' of a size x size texture, a band of `rows` rows at a time, so that memory stays
+    O(rows * size + chunk) at any size (an 8192 texture is 64 M texels).
 
     `uv` (V, 2) in [0, 1]. A centre on an edge shared by two triangles counts once (the edge belongs to the
     triangle on its left or below, whichever way each is wound), so only true overlap counts twice.
@@ -72,32 +80,37 @@ def uv_coverage(uv: np.ndarray, faces: np.ndarray, size: int, chunk: int = 1 << 
     p = uv[faces].astype(np.float64) * size                       # (F, 3, 2) in texels
     area = _uv_areas(uv, faces)
     p = np.where((area < 0)[:, None, None], p[:, ::-1], p)[np.abs(area) * size * size > 1e-12]   # all CCW
-    lo = np.clip(np.ceil(p.min(1) - 0.5), 0, size - 1).astype(np.int64)
-    hi = np.clip(np.floor(p.max(1) - 0.5), 0, size - 1).astype(np.int64)
-    nx, ny = np.maximum(hi[:, 0] - lo[:, 0] + 1, 0), np.maximum(hi[:, 1] - lo[:, 1] + 1, 0)
-    n = nx * ny
-    counts = np.zeros(size * size, np.int64)
-    start = 0
-    while start < len(p):
-        # Triangles whose candidate texels together stay under `chunk` (at least one triangle).
-        end = max(start + 1, int(np.searchsorted(np.cumsum(n[start:]), chunk)) + start)
-        sl = slice(start, end)
-        tri = np.repeat(np.arange(start, end), n[sl])
-        local = np.arange(int(n[sl].sum())) - np.repeat(np.cumsum(n[sl]) - n[sl], n[sl])
-        cx = lo[tri, 0] + local % nx[tri]
-        cy = lo[tri, 1] + local // nx[tri]
-        q = np.stack([cx + 0.5, cy + 0.5], 1)
-        inside = np.ones(len(tri), bool)
-        for e in range(3):
-            a, b = p[tri, e], p[tri, (e + 1) % 3]
-            d = b - a
-            ef = d[:, 0] * (q[:, 1] - a[:, 1]) - d[:, 1] * (q[:, 0] - a[:, 0])
-            on = np.abs(ef) <= 1e-9 * (np.abs(d).sum(1) + 1.0)
-            owns = (d[:, 1] < 0) | ((d[:, 1] == 0) & (d[:, 0] > 0))   # antisymmetric: one side owns the edge
-            inside &= (ef > 0) & ~on | on & owns
-        counts += np.bincount(cy[inside] * size + cx[inside], minlength=size * size)
-        start = end
-    return counts.astype(np.int32)
+    lo_all = np.clip(np.ceil(p.min(1) - 0.5), 0, size - 1).astype(np.int64)
+    hi_all = np.clip(np.floor(p.max(1) - 0.5), 0, size - 1).astype(np.int64)
+    for y0 in range(0, size, rows):
+        y1 = min(size, y0 + rows)
+        band = np.nonzero((lo_all[:, 1] < y1) & (hi_all[:, 1] >= y0))[0]
+        pb, lo, hi = p[band], lo_all[band].copy(), hi_all[band].copy()
+        lo[:, 1], hi[:, 1] = np.maximum(lo[:, 1], y0), np.minimum(hi[:, 1], y1 - 1)
+        nx, ny = np.maximum(hi[:, 0] - lo[:, 0] + 1, 0), np.maximum(hi[:, 1] - lo[:, 1] + 1, 0)
+        n = nx * ny
+        counts = np.zeros((y1 - y0) * size, np.int64)
+        start = 0
+        while start < len(pb):
+            # Triangles whose candidate texels together stay under `chunk` (at least one triangle).
+            end = max(start + 1, int(np.searchsorted(np.cumsum(n[start:]), chunk)) + start)
+            sl = slice(start, end)
+            tri = np.repeat(np.arange(start, end), n[sl])
+            local = np.arange(int(n[sl].sum())) - np.repeat(np.cumsum(n[sl]) - n[sl], n[sl])
+            cx = lo[tri, 0] + local % nx[tri]
+            cy = lo[tri, 1] + local // nx[tri]
+            q = np.stack([cx + 0.5, cy + 0.5], 1)
+            inside = np.ones(len(tri), bool)
+            for e in range(3):
+                a, b = pb[tri, e], pb[tri, (e + 1) % 3]
+                d = b - a
+                ef = d[:, 0] * (q[:, 1] - a[:, 1]) - d[:, 1] * (q[:, 0] - a[:, 0])
+                on = np.abs(ef) <= 1e-9 * (np.abs(d).sum(1) + 1.0)
+                owns = (d[:, 1] < 0) | ((d[:, 1] == 0) & (d[:, 0] > 0))   # antisymmetric: one side owns the edge
+                inside &= (ef > 0) & ~on | on & owns
+            counts += np.bincount((cy[inside] - y0) * size + cx[inside], minlength=len(counts))
+            start = end
+        yield y0, counts.astype(np.int32).reshape(y1 - y0, size)
 
 
 def _overlap(uv: np.ndarray, faces: np.ndarray, size: int, cfg: AtlasConfig) -> float:
@@ -112,8 +125,10 @@ def _overlap(uv: np.ndarray, faces: np.ndarray, size: int, cfg: AtlasConfig) -> 
             return float(path.read_text())
         except (OSError, ValueError):
             pass
-    cov = uv_coverage(uv, faces, size)
-    overlap = float((cov >= 2).sum() / max((cov >= 1).sum(), 1))
+    covered = twice = 0
+    for _, cov in uv_coverage_tiles(uv, faces, size):
+        covered, twice = covered + int((cov >= 1).sum()), twice + int((cov >= 2).sum())
+    overlap = float(twice / max(covered, 1))
     if cfg.cache:
         atomic_write(path, repr(overlap))
     return overlap

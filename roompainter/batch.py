@@ -45,7 +45,7 @@ from .config import Config, flatten, override_text
 from .devices import resolve_device
 from .diffusion.models import MODELS, load_models
 from .errors import InputError, RoomPainterError, SceneError
-from .files import atomic_write, slug, writable_folder
+from .files import atomic_write, bounded_slug, slug, writable_folder
 from .plan import EditOptions, RunOptions, plan
 from .progress import eta
 from .recipes import run
@@ -248,19 +248,18 @@ def shorthand_jobs(scenes: str, template: str, styles: list[str], overrides: lis
     return jobs
 
 
-def house_jobs(house: str, future_dir: str | None = None) -> list[PaintJob]:
+def house_jobs(house: str, future_dir: str | None = None, left_out: list[str] | None = None) -> list[PaintJob]:
     """One job per room of a 3D-FRONT house that holds anything (`roompainter paint house.json --room all`);
-    the job ids are the rooms' ids as folder names."""
+    a job's id, its folder, is the room's name (front3d.room_keys) as a bounded slug with a hash
+    (files.bounded_slug), and its front3d.json keeps the room's id as the house has it. Rooms with nothing
+    to paint are left out, a line each in `left_out` (front3d.room_ids)."""
     path = Path(house).resolve()
-    ids = room_ids(path)
+    ids = room_ids(path, left_out)
     if not ids:
         raise SceneError(f"{house}: no room holds any meshes or furniture")
     fd = str(Path(future_dir).resolve()) if future_dir else None
-    jobs = [PaintJob(id=slug(r) or f"room{i}", scene=str(path), room=r, future_dir=fd, source=f"{house}: room {r}")
-            for i, r in enumerate(ids)]
-    for i, j in enumerate(jobs):          # two ids that make the same folder name
-        if any(o.id == j.id for o in jobs[:i]):
-            j.id = f"{j.id}-{i}"
+    jobs = [PaintJob(id=bounded_slug(r), scene=str(path), room=r, future_dir=fd, source=f"{house}: room {r}")
+            for r in ids]
     _check_ids(jobs)
     return jobs
 

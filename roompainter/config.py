@@ -10,6 +10,7 @@ fractions of T (the number of training timesteps, 1000 for Stable Diffusion).
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 import math
 import tomllib
@@ -479,7 +480,9 @@ def override_text(v: Any) -> str:
     return json.dumps(list(v)) if isinstance(v, (list, tuple)) else str(v)
 
 
+@functools.lru_cache(maxsize=None)
 def _field_types(cls: type) -> dict[str, Any]:
+    # Cached: resolving the annotations is most of a validate(), which planning runs per room of a house.
     return typing.get_type_hints(cls)
 
 

@@ -157,7 +157,8 @@ def export_front3d(path: Path, scene: Scene) -> bool:
               for k, inst in enumerate(scene.instances) for r in inst.records or []]
     if not models:
         return False
-    atomic_write(path, json.dumps({"house": scene.source, "room": scene.room, "models": models}, indent=1))
+    atomic_write(path, json.dumps({"house": scene.source, "room": scene.room, **(scene.room_record or {}),
+                                   "models": models}, indent=1))
     return True
 
 

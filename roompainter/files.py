@@ -41,6 +41,21 @@ def text_safe(name: str) -> str:
     return re.sub(r"[\x00-\x1f\x7f\u0085\u2028\u2029]+", " ", name).strip() or "instance"
 
 
+def printable(text: str) -> str:
+    """`text` with control characters written as escapes (ESC as \\x1b), so a name read from a file cannot
+    drive the terminal it is printed to."""
+    return re.sub(r"[\x00-\x1f\x7f-\x9f\u2028\u2029]",
+                  lambda m: f"\\x{ord(m.group()):02x}" if ord(m.group()) < 256 else f"\\u{ord(m.group()):04x}", text)
+
+
+def bounded_slug(name: str, limit: int = 48) -> str:
+    """A folder name for any text: its slug cut to `limit` characters, without leading dots, plus 8 hex of
+    the text's hash, so two names never share a folder and none is too long or hidden ("Bedroom-1" ->
+    "Bedroom-1-1c0a5e7b")."""
+    head = slug(name)[:limit].lstrip(".").strip("_-") or "room"
+    return f"{head}-{hashlib.sha256(name.encode('utf-8', 'surrogatepass')).hexdigest()[:8]}"
+
+
 def inside(root: Path, rel: str) -> Path | None:
     """The regular file `rel` ('/'-separated, relative) inside folder `root`, by its real path (symlinks
     resolved), or None when it is missing, not a plain file, or would lie outside `root` ("..", an absolute

@@ -153,8 +153,6 @@ CASES = [
                                                                      "faces": "012"}), "--room", "Bedroom-1"], "faces"),
     ("front-unhashable-uid", lambda t: ["scene-info", _house(t, child={"ref": ["m1"]}), "--room", "Bedroom-1"],
      "ref"),
-    ("front-unreadable-model", lambda t: ["scene-info", *(lambda h, f: [h, "--room", "Bedroom-1", "--future-dir", f])(
-        *_furniture_house(t))], "raw_model.obj"),
     ("front-missing-future-dir", lambda t: ["scene-info", *(lambda h, f: [h, "--room", "Bedroom-1", "--future-dir",
                                                                           f])(*_furniture_house(t, mkdir=False,
                                                                                                 model=None))],

@@ -385,3 +385,96 @@ def test_a_damaged_pbr_folder_is_refused_when_the_run_is_planned(tmp_path, damag
         one_line(cli("paint", "--pbr", _pbr_folder(tmp_path / damage / str(len(extra)), damage), "--out", str(out),
                      *SMALL, *extra), "damaged PBR estimator")
         assert not out.exists() or not any(out.iterdir())
+
+
+ESC_ID = "Kids\x1b[31mRoom-9"
+LONG_ID = "Library-" + "x" * 300
+
+
+def front_house(t: Path) -> tuple[str, str]:
+    """A 3D-FRONT house in the dataset's own forms: a nested `bbox`, numeric and missing room ids, a repeated
+    id, an id that looks like a path, a 300-character id, an id with an ANSI escape, furniture without models,
+    an unreadable model, and a room whose children all refer to nothing. Returns (house, models folder)."""
+    meshes, rooms = [], []
+
+    def room(rid, r, furniture=("bed",)):
+        x = 5.0 * r
+        for uid, xyz, kind in ((f"floor{r}", [x, 0, 0, x + 4, 0, 0, x + 4, 0, 4, x, 0, 4], "Floor"),
+                               (f"wall{r}", [x, 0, 0, x + 4, 0, 0, x + 4, 2.6, 0, x, 2.6, 0], "WallInner")):
+            meshes.append({"uid": uid, "type": kind, "xyz": xyz, "faces": [0, 2, 1, 0, 3, 2]})
+        kids = [{"ref": f"floor{r}"}, {"ref": f"wall{r}"}]
+        kids += [{"ref": f, "instanceid": f"{f}{r}", "pos": [x + 1 + i, 0, 2]} for i, f in enumerate(furniture)]
+        rooms.append({**({} if rid is None else {"instanceid": rid}), "type": "Bedroom", "children": kids})
+
+    room("Bedroom-1", 0, ("bed", "nested"))
+    room("Bedroom-1", 1, ("broken",))                         # the same id again
+    room(17, 2)                                               # a numeric id
+    room(None, 3)                                             # no id
+    room("../x", 4)
+    room(LONG_ID, 5)
+    room(ESC_ID, 6)
+    rooms.append({"instanceid": "Ghost-1", "children": [{"ref": "nothing-here"}, {"ref": "nor-here"}]})
+    furniture = [{"uid": "bed", "jid": "no-model", "title": "bed/double bed", "size": [1.6, 0.5, 2.0]},
+                 {"uid": "nested", "jid": "n1", "title": "cabinet/storage", "bbox": [[0.65, 0.89, 0.302]]},
+                 {"uid": "broken", "jid": "b1", "title": "chair/armchair", "size": [0.6, 0.9, 0.6]}]
+    house = t / "house.json"
+    house.write_text(json.dumps({"mesh": meshes, "furniture": furniture, "scene": {"room": rooms}}))
+    fut = t / "future"
+    (fut / "b1").mkdir(parents=True)
+    (fut / "b1" / "raw_model.obj").write_bytes(b"garbage\x00\xff")
+    return str(house), str(fut)
+
+
+PLANNED = ["Bedroom-1", "Bedroom-1-2", "17", "room3", "../x", LONG_ID, "Kids\\x1b[31mRoom-9"]
+
+
+def test_room_all_plans_every_room_of_a_house_in_the_datasets_forms(tmp_path):
+    house, fut = front_house(tmp_path)
+    loud = [a for a in SMALL if a != "--quiet"]              # the left-out room is a warning
+    r = cli("paint", house, "--room", "all", "--future-dir", fut, "--dry-run", "--json", "--out", str(tmp_path / "o"),
+            *loud)
+    assert r.returncode == 0, r.stderr[-2000:]
+    plans = json.loads(r.stdout)
+    assert [p["room"] for p in plans] == PLANNED
+    folders = [p["folder"] for p in plans]
+    assert len(set(folders)) == len(folders) and all(len(f) <= 60 and not f.startswith(".") and "/" not in f
+                                                       for f in folders), folders
+    assert "Ghost-1" in r.stderr and "left out" in r.stderr
+    assert "\x1b" not in r.stdout + r.stderr
+    for name in ("17", "room3"):                            # stand-in names that --room takes
+        one = cli("scene-info", house, "--room", name, "--json")
+        assert one.returncode == 0, one.stderr
+    info = json.loads(cli("scene-info", house, "--room", "Bedroom-1", "--future-dir", fut, "--json").stdout)
+    box = next(i for i in info["instances"] if i["name"] == "storage")
+    assert np.allclose(np.subtract(box["bbox"][1], box["bbox"][0]), [0.65, 0.89, 0.302], atol=1e-3)
+    second = cli("scene-info", house, "--room", "Bedroom-1-2", "--future-dir", fut)
+    assert second.returncode == 0 and "unreadable furniture model" in second.stderr and "armchair" in second.stderr
+
+
+def test_room_all_paints_every_room_once_and_keeps_the_houses_ids(tmp_path):
+    house, fut = front_house(tmp_path)
+    out = tmp_path / "house"
+    r = cli("paint", house, "--room", "all", "--future-dir", fut, "--out", str(out), "--no-mvrs", *SMALL,
+            timeout=1500)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "\x1b" not in r.stdout + r.stderr
+    from roompainter.files import bounded_slug
+    from roompainter.scene.gltf import read_gltf
+
+    ids = ["Bedroom-1", "Bedroom-1", 17, None, "../x", LONG_ID, ESC_ID]
+    for name, raw, index in zip(PLANNED, ids, [0, 1, 2, 3, 4, 5, 6]):
+        rec = json.loads((out / bounded_slug(name) / "front3d.json").read_text())
+        assert rec["room"] == name and rec["instanceid"] == raw and rec["index"] == index
+    assert not (tmp_path / "x").exists() and not list(out.glob("*/../x"))
+    names = [n.get("name") for n in read_gltf(out / "house.glb").tree["nodes"]]
+    assert all(names.count(name) == 1 for name in PLANNED), names       # each room once, none twice
+
+
+def test_a_furniture_model_that_is_a_pipe_becomes_a_box_with_a_warning(tmp_path):
+    house, fut = front_house(tmp_path)
+    model = Path(fut) / "b1" / "raw_model.obj"
+    model.unlink()
+    os.mkfifo(model)
+    r = cli("scene-info", house, "--room", "Bedroom-1-2", "--future-dir", fut, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert "unreadable furniture model" in r.stderr and "not a regular file" in r.stderr

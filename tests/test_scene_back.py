@@ -291,10 +291,12 @@ def test_paint_a_whole_house_room_by_room(tmp_path):
                         "--set", "atlas.max_size=128", "--set", "render.previews=2", "--set", "render.preview_res=64"],
                        capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stderr[-2000:]
+    from roompainter.files import bounded_slug
+
     for room in ("Bedroom-1", "Study-2"):
-        m = json.loads((out / room / "metrics.json").read_text())
-        assert m["nfe"] > 0 and (out / room / "front3d.json").is_file()
-    assert not (out / "Empty-3").exists()
+        m = json.loads((out / bounded_slug(room) / "metrics.json").read_text())
+        assert m["nfe"] > 0 and (out / bounded_slug(room) / "front3d.json").is_file()
+    assert not (out / bounded_slug("Empty-3")).exists()
     t = read_gltf(out / "house.glb").tree
     names = [n.get("name") for n in t["nodes"]]
     for room in ("Bedroom-1", "Study-2"):

@@ -10,6 +10,7 @@ from collections.abc import Callable
 
 from ..config import Config, override_text
 from ..errors import RoomPainterError
+from ..files import printable
 from ..scene import load_scene
 
 log = logging.getLogger("roompainter")
@@ -132,7 +133,7 @@ def run_cli(fn: Callable[[], int]) -> int:
     try:
         return fn() or 0
     except RoomPainterError as e:
-        print(f"error: {e}", file=sys.stderr)
+        print(f"error: {printable(str(e))}", file=sys.stderr)   # a name from a file cannot drive the terminal
         return e.exit_code
     except KeyboardInterrupt:
         print("interrupted; finished work is kept in the run folder", file=sys.stderr)

@@ -89,12 +89,24 @@ def _paint_house(args: argparse.Namespace, cfg) -> int:
         raise RoomPainterError("--room all paints every room of a 3D-FRONT house: give the house's .json")
     if args.stage1_only:
         raise RoomPainterError("--room all paints whole runs (with their exports); leave out --stage1-only")
-    jobs = house_jobs(args.scene, args.future_dir)
+    left_out: list[str] = []
+    jobs = house_jobs(args.scene, args.future_dir, left_out)
+    for line in left_out if args.dry_run or not args.quiet else []:
+        print(line, file=sys.stderr)
     out = Path(args.out)
     if args.dry_run:
-        plans = [job_plan(cfg, j, out.resolve(), args.device) for j in jobs]
-        print(json.dumps([{"room": j.room, **p.to_dict()} for j, p in zip(jobs, plans)], indent=2) if args.json
-              else "\n\n".join(f"room {j.room}:\n{dry_run_text(p)}" for j, p in zip(jobs, plans)))
+        # A room that cannot be planned is told and left out; the others are planned (as a paint paints them).
+        planned = []
+        for j in jobs:
+            try:
+                planned.append((j, job_plan(cfg, j, out.resolve(), args.device)))
+            except RoomPainterError as e:
+                print(f"room {j.room}: left out: {e}", file=sys.stderr)
+        if not planned:
+            raise RoomPainterError(f"{args.scene}: no room of the house can be planned")
+        print(json.dumps([{"room": j.room, "folder": j.id, **p.to_dict()} for j, p in planned], indent=2)
+              if args.json else "\n\n".join(f"room {j.room} (into {out / j.id}):\n{dry_run_text(p)}"
+                                              for j, p in planned))
         return 0
     rows = run_batch(jobs, out, cfg, BatchOptions(use_ray=True, device=args.device, quiet=args.quiet))
     n = write_house_glb(out / "house.glb", out.resolve(), jobs, rows)

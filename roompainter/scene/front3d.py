@@ -6,8 +6,10 @@ and ``scene.room[]`` whose ``children`` place them with ``pos``, ``rot`` (quater
 """
 from __future__ import annotations
 
+import io
 import json
 import logging
+import os
 from pathlib import Path
 
 import numpy as np
@@ -15,11 +17,17 @@ import trimesh
 
 from ..config import SceneConfig
 from ..errors import SceneError
+from ..files import printable, read_regular
 from .build import Part, build_scene, quat_matrix
 from .categories import parse_name
+from .gltf import MAX_FILE_BYTES
 from .model import Scene
+from .resolver import FolderResolver
 
 log = logging.getLogger("roompainter")
+
+
+MAX_HOUSE_BYTES = 2 << 30       # a house JSON (the largest of the dataset are some tens of MB)
 
 
 class RoomListError(SceneError):
@@ -69,17 +77,37 @@ def _model_categories(future_dir: Path | None) -> dict[str, str]:
 def _read_obj(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
     """(vertices, faces, UVs or None) of a 3D-FUTURE raw_model.obj; its UVs are an atlas of its own, which
     atlas.uvs = "auto" keeps where usable."""
+    resolver = FolderResolver(str(path))
     try:
-        m = trimesh.load(str(path), file_type="obj", force="mesh", process=False)
+        data = read_regular(path, MAX_FILE_BYTES)      # a pipe or device would block trimesh's read
+        m = trimesh.load(io.BytesIO(data), file_type="obj", force="mesh", process=False, resolver=resolver)
         v, f = np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int64).reshape(-1, 3)
         uv = getattr(m.visual, "uv", None)
     except Exception as e:  # noqa: BLE001 - trimesh raises many types for malformed files
         msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise SceneError(f"{path}: cannot read the furniture model ({msg[:160]})") from None
+    if resolver.refused:
+        raise SceneError(f"{path}: names {resolver.refused[0]}")
     if len(f) == 0:
         raise SceneError(f"{path}: the furniture model holds no triangles (damaged or not an OBJ file)")
     uv = np.asarray(uv, np.float64)[:, :2] if uv is not None and len(uv) == len(v) else None
     return v, f, uv
+
+
+def _size(item: dict) -> np.ndarray | None:
+    """(3,) a piece's size in metres from its `bbox` or `size`: 3 numbers, the nested [[x, y, z]] that
+    3D-FRONT writes for some models, or two corners [[min], [max]]; 0.5 m a side where it has neither; None
+    where what it has cannot be read."""
+    value = item.get("bbox") or item.get("size")
+    if value is None:
+        return np.full(3, 0.5)
+    try:
+        a = np.asarray(value, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        return None
+    if a.size == 6:
+        a = np.abs(a[3:] - a[:3])
+    return a if a.size == 3 and np.isfinite(a).all() else None
 
 
 def _numbers(value, count: int | None, what: str) -> np.ndarray:
@@ -98,56 +126,122 @@ def _numbers(value, count: int | None, what: str) -> np.ndarray:
     return a
 
 
-def room_ids(path: Path) -> list[str]:
-    """The instance ids of a house's rooms that hold anything to paint (`--room all` paints each of them)."""
-    return [str(r.get("instanceid")) for r in _read_house(Path(path))["scene"]["room"] if r.get("children")]
+def room_keys(rooms: list[dict]) -> list[str]:
+    """Each room's name, which `--room` takes and the run records: its instanceid as text (control characters
+    escaped, files.printable; a number as written), `room<i>` for a room without one, and `<id>-2`, `<id>-3`
+    after an id that repeats, so that every room has a name of its own (front3d.json keeps the id as the house
+    has it)."""
+    out, taken = [], set()
+    for i, r in enumerate(rooms):
+        v = r.get("instanceid")
+        base = printable(str(v)) if isinstance(v, (str, int, float)) and not isinstance(v, bool) and str(v).strip() \
+            else f"room{i}"
+        name, n = base, 1
+        while name in taken:
+            n += 1
+            name = f"{base}-{n}"
+        taken.add(name)
+        out.append(name)
+    return out
+
+
+def room_ids(path: Path, left_out: list[str] | None = None) -> list[str]:
+    """The names (room_keys) of a house's rooms that hold anything to paint: a child that refers to a mesh or
+    a piece of furniture the house has (`--room all` paints each of them). A room whose children all refer
+    to nothing is left out, with a line saying so appended to `left_out` (else logged as a warning)."""
+    house = _read_house(Path(path))
+    keys, meshes, furn = house_index(house)
+    out = []
+    for key, r in zip(keys, house["scene"]["room"]):
+        kids = r.get("children", [])
+        if any(_hashable(c.get("ref")) and (c["ref"] in meshes or c["ref"] in furn) for c in kids):
+            out.append(key)
+        elif kids:
+            line = f"room {key}: left out: none of its {len(kids)} children refers to a mesh or furniture of the house"
+            log.warning("%s", line) if left_out is None else left_out.append(line)
+    return out
+
+
+def _hashable(v) -> bool:
+    return isinstance(v, (str, int)) and not isinstance(v, bool)
+
+
+# The last house read, by (path, size, mtime), with its lookups (HouseIndex): `--room all` plans every room of
+# one house, and re-reading and re-indexing a large house per room made planning quadratic in the rooms.
+_HOUSE_CACHE: dict[tuple, dict] = {}
+_INDEX_CACHE: dict[int, tuple] = {}
+
+
+def house_index(house: dict) -> tuple[list[str], dict, dict]:
+    """(room_keys of its rooms, mesh uid -> mesh, furniture uid -> piece) of a house read by _read_house,
+    made once per house."""
+    hit = _INDEX_CACHE.get(id(house))
+    if hit is None or hit[0] is not house:
+        _INDEX_CACHE.clear()
+        hit = _INDEX_CACHE[id(house)] = (house, room_keys(house["scene"]["room"]),
+                                         {m["uid"]: m for m in house.get("mesh", []) if _hashable(m.get("uid"))},
+                                         {f["uid"]: f for f in house.get("furniture", []) if _hashable(f.get("uid"))})
+    return hit[1:]
 
 
 def _read_house(path: Path) -> dict:
     try:
-        house = json.loads(Path(path).read_text())
+        st = os.stat(path)
+        key = (str(Path(path).resolve()), st.st_size, st.st_mtime_ns)
+        if key in _HOUSE_CACHE:
+            return _HOUSE_CACHE[key]
+        house = json.loads(read_regular(Path(path), MAX_HOUSE_BYTES))
+    except RecursionError:
+        raise SceneError(f"{path}: its JSON is nested too deep") from None
     except (OSError, ValueError) as e:
-        raise SceneError(f"{path}: not a readable JSON file ({e})") from None
+        raise SceneError(f"{path}: not a readable JSON file ({getattr(e, 'strerror', None) or e})") from None
     if not isinstance(house, dict) or not isinstance(house.get("scene"), dict) \
             or not isinstance(house["scene"].get("room"), list) \
             or not all(isinstance(r, dict) for r in house["scene"]["room"]):
         raise SceneError(f"{path}: not a 3D-FRONT house (scene.room must be a list of rooms)")
-    for key in ("mesh", "furniture"):
-        if not isinstance(house.get(key, []), list) or not all(isinstance(m, dict) for m in house.get(key, [])):
-            raise SceneError(f"{path}: '{key}' must be a list of objects")
+    for part in ("mesh", "furniture"):
+        if not isinstance(house.get(part, []), list) or not all(isinstance(m, dict) for m in house.get(part, [])):
+            raise SceneError(f"{path}: '{part}' must be a list of objects")
     rooms = house["scene"]["room"]
     for r in rooms:
         if not isinstance(r.get("children", []), list) or not all(isinstance(c, dict) for c in r.get("children", [])):
-            raise SceneError(f"{path}: room '{r.get('instanceid', '?')}': children must be a list of objects")
+            raise SceneError(f"{path}: room '{printable(str(r.get('instanceid', '?')))}': children must be a list "
+                             f"of objects")
+    _HOUSE_CACHE.clear()
+    _HOUSE_CACHE[key] = house
     return house
 
 
 def load_front3d(path: Path, room: str | None, future_dir: str | Path | None, cfg: SceneConfig) -> Scene:
     house = _read_house(path)
     rooms = house["scene"]["room"]
-    ids = [str(r.get("instanceid", "?")) for r in rooms]
+    ids = house_index(house)[0]
     if room is None:
-        listing = ", ".join(f"{r.get('instanceid', '?')} ({len(r.get('children', []))} parts)" for r in rooms)
-        raise RoomListError(f"{path}: choose a room with --room ID (or --room all); rooms: {listing}")
-    match = [r for r in rooms if r.get("instanceid") == room]
-    if not match:
-        raise SceneError(f"{path}: no room '{room}' (rooms: {', '.join(ids)})")
-    rm = match[0]
+        listing = ", ".join(f"{k} ({len(r.get('children', []))} parts)" for k, r in zip(ids, rooms))
+        raise RoomListError(f"{path}: choose a room with --room ID (or --room all); rooms: {listing[:2000]}")
+    index = ids.index(room) if room in ids else next(
+        (i for i, r in enumerate(rooms) if str(r.get("instanceid")) == room), None)
+    if index is None:
+        shown = ", ".join(ids[:50]) + (f", ... ({len(ids)} rooms)" if len(ids) > 50 else "")
+        raise SceneError(f"{path}: no room '{printable(room)}' (rooms: {shown})")
+    rm, room = rooms[index], ids[index]
     fdir = Path(future_dir) if future_dir else None
     if fdir is not None and not fdir.is_dir():
         raise SceneError(f"--future-dir {fdir}: no such folder (leave it out to stand boxes in for the furniture)")
     try:
-        return _build(path, room, rm, house, fdir, cfg)
+        scene = _build(path, room, rm, house, fdir, cfg)
     except (TypeError, ValueError, KeyError, AttributeError) as e:
         raise SceneError(f"{path}: room '{room}': {e}") from None
+    scene.room_record = {"instanceid": rm.get("instanceid"), "index": index}
+    return scene
 
 
 def _build(path: Path, room: str, rm: dict, house: dict, fdir: Path | None, cfg: SceneConfig) -> Scene:
-    meshes = {m["uid"]: m for m in house.get("mesh", []) if "uid" in m}
-    furn = {f["uid"]: f for f in house.get("furniture", []) if "uid" in f}
+    _, meshes, furn = house_index(house)
     cats_by_jid = _model_categories(fdir)
 
     parts, categories, frame_flags, fronts, replaced, records = [], {}, {}, {}, [], {}
+    unreadable, left_out = [], []
     seen: dict[str, int] = {}
     for k, child in enumerate(rm.get("children", [])):
         ref = child.get("ref")
@@ -177,18 +271,24 @@ def _build(path: Path, room: str, rm: dict, house: dict, fdir: Path | None, cfg:
             jid = str(item.get("jid", ""))
             title = str(item.get("title") or item.get("category") or "object")
             cat = cats_by_jid.get(jid) or parse_name(title)[0]
-            seen[cat] = seen.get(cat, 0) + 1
-            name = cat if seen[cat] == 1 else f"{cat}#{seen[cat]}"
+            model = _safe_model_path(fdir, jid, path) if fdir is not None else None   # an escape is refused
             v = f = uv = None
-            if fdir is not None:
-                mp = _safe_model_path(fdir, jid, path)
-                if mp.exists():
-                    v, f, uv = _read_obj(mp)
+            if model is not None and model.exists():
+                try:
+                    v, f, uv = _read_obj(model)
+                except SceneError as e:          # one unreadable model never refuses the room: a box stands in
+                    unreadable.append(f"{printable(cat)} ({str(e).split(': ', 1)[-1][:120]})")
             boxed = v is None
             if boxed:
-                size = _numbers(item.get("bbox") or item.get("size") or [0.5, 0.5, 0.5], 3, f"furniture {ref}: size")
+                size = _size(item)
+                if size is None:
+                    left_out.append(f"{printable(cat)} (furniture {printable(str(ref))[:40]}: its size is "
+                                    f"unreadable)")
+                    continue
                 v, f = _box(size)
                 replaced.append(cat)
+            seen[cat] = seen.get(cat, 0) + 1
+            name = cat if seen[cat] == 1 else f"{cat}#{seen[cat]}"
             v = (v * scale) @ rot.T + pos
             parts.append(Part(name, v, f, None, uv))
             # What rebuilds the house with the painted model (the exports' 3D-FRONT record, runs.FRONT3D).
@@ -210,6 +310,11 @@ def _build(path: Path, room: str, rm: dict, house: dict, fdir: Path | None, cfg:
     scene = build_scene(parts, cfg2, source=str(path), categories=categories, frame_flags=frame_flags,
                         fronts=fronts, records=records)
     scene.room = room
+    for what, items in (("unreadable furniture model(s), replaced by boxes", unreadable),
+                        ("piece(s) of furniture left out", left_out)):
+        if items:
+            scene.warnings.append(f"{path}: room '{room}': {len(items)} {what}: {'; '.join(items[:5])}"
+                                  + ("; ..." if len(items) > 5 else ""))
     if replaced:
         where = "no --future-dir given" if fdir is None else f"missing in {fdir}"
         scene.warnings.append(f"{path}: {len(replaced)} furniture model(s) {where}, replaced by boxes: "

@@ -4,7 +4,6 @@ parts, and every path ends in `build.build_scene`.
 from __future__ import annotations
 
 import logging
-import os
 import warnings
 from pathlib import Path
 
@@ -13,12 +12,12 @@ import trimesh
 
 from ..config import SceneConfig
 from ..errors import SceneError
-from ..files import read_regular
 from .build import Part, build_scene
 from .categories import parse_name
 from .front3d import load_front3d
-from .gltf import MAX_FILE_BYTES, gltf_parts, read_gltf
+from .gltf import gltf_parts, read_gltf
 from .model import Scene
+from .resolver import FolderResolver
 from .sample import sample_room
 
 log = logging.getLogger("roompainter")
@@ -84,33 +83,8 @@ def check_scene_path(path: str | Path) -> Path:
     return path
 
 
-class _Resolver(trimesh.resolvers.FilePathResolver):
-    """trimesh's reader of the files a scene names (an OBJ's .mtl and textures), inside the scene's folder as
-    trimesh's own, but reading only regular files up to gltf.MAX_FILE_BYTES (a FIFO would block the read
-    forever). What it refuses is kept in `refused`, since trimesh may swallow the error."""
-
-    def __init__(self, source: str):
-        super().__init__(source)
-        self.refused: list[str] = []
-
-    def get(self, name: str) -> bytes:
-        for candidate in (name.strip(), name.strip().lstrip("/"), os.path.split(name)[-1]):
-            try:
-                path = self.absolute(candidate)
-            except ValueError:
-                continue
-            if path.exists():
-                try:
-                    return read_regular(path, MAX_FILE_BYTES)
-                except OSError as e:
-                    self.refused.append(f"'{name[:120]}' {e.strerror}")
-                    raise
-        self.absolute(name)
-        raise FileNotFoundError(name)
-
-
 def _read_trimesh(path: Path, file_type: str, cfg: SceneConfig) -> list[Part]:
-    resolver = _Resolver(str(path))
+    resolver = FolderResolver(str(path))
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")

@@ -47,6 +47,7 @@ class Instance:
     vertex_map: np.ndarray | None = None
     sources: list | None = None
     records: list | None = None
+    _bbox: tuple | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def kind(self) -> str:
@@ -58,8 +59,10 @@ class Instance:
 
     @property
     def bbox(self) -> np.ndarray:
-        """(2, 3) min and max corner, metres."""
-        return np.stack([self.vertices.min(0), self.vertices.max(0)])
+        """(2, 3) min and max corner, metres (computed once per vertex array: planning asks for it per view)."""
+        if self._bbox is None or self._bbox[0] is not self.vertices:
+            self._bbox = (self.vertices, np.stack([self.vertices.min(0), self.vertices.max(0)]))
+        return self._bbox[1].copy()
 
     @property
     def center(self) -> np.ndarray:
@@ -97,7 +100,9 @@ class Scene:
         up: the source file's up axis ("y" or "z"); coordinates here are always Y up.
         source: the file it was read from, or "sample".
         scale: the scene.scale the coordinates were multiplied by (an export divides it back out).
-        room: the room of a 3D-FRONT house it is, else None.
+        room: the room of a 3D-FRONT house it is (its name: front3d.room_keys), else None.
+        room_record: for that room, {"instanceid": its id as the house has it, "index": its place in the
+            house's rooms}.
         gltf: for a glTF input, the file as read and checked (scene.gltf.GltfFile), which the export
             writes the user's own file back from; else None.
     """
@@ -109,6 +114,8 @@ class Scene:
     scale: float = 1.0
     room: str | None = None
     gltf: object | None = field(default=None, repr=False)
+    room_record: dict | None = None
+    _bounds: np.ndarray | None = field(default=None, init=False, repr=False, compare=False)
 
     def __len__(self) -> int:
         return len(self.instances)
@@ -136,9 +143,13 @@ class Scene:
 
     @property
     def bounds(self) -> np.ndarray:
-        """(2, 3) min and max corner of the whole scene, metres."""
-        return np.stack([np.min([i.bbox[0] for i in self.instances], 0),
-                         np.max([i.bbox[1] for i in self.instances], 0)])
+        """(2, 3) min and max corner of the whole scene, metres. Computed once: a Scene's instances do not change
+        after it is built (a step that changes them makes a new Scene, dataclasses.replace), and every piece's
+        camera rig asks for it, so recomputing it made planning quadratic in the pieces."""
+        if self._bounds is None:
+            boxes = np.stack([i.bbox for i in self.instances])
+            self._bounds = np.stack([boxes[:, 0].min(0), boxes[:, 1].max(0)])
+        return self._bounds.copy()
 
     @property
     def room_bounds(self) -> np.ndarray:
