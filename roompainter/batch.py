@@ -251,8 +251,8 @@ def shorthand_jobs(scenes: str, template: str, styles: list[str], overrides: lis
 def house_jobs(house: str, future_dir: str | None = None, left_out: list[str] | None = None) -> list[PaintJob]:
     """One job per room of a 3D-FRONT house that holds anything (`roompainter paint house.json --room all`);
     a job's id, its folder, is the room's name (front3d.room_keys) as a bounded slug with a hash
-    (files.bounded_slug), and its front3d.json keeps the room's id as the house has it. Rooms with nothing
-    to paint are left out, a line each in `left_out` (front3d.room_ids)."""
+    (files.bounded_slug), and its 3D-FRONT record (runs.FRONT3D) keeps the room's id as the house has it.
+    Rooms with nothing to paint are left out, a line each in `left_out` (front3d.room_ids)."""
     path = Path(house).resolve()
     ids = room_ids(path, left_out)
     if not ids:

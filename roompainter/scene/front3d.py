@@ -129,8 +129,8 @@ def _numbers(value, count: int | None, what: str) -> np.ndarray:
 def room_keys(rooms: list[dict]) -> list[str]:
     """Each room's name, which `--room` takes and the run records: its instanceid as text (control characters
     escaped, files.printable; a number as written), `room<i>` for a room without one, and `<id>-2`, `<id>-3`
-    after an id that repeats, so that every room has a name of its own (front3d.json keeps the id as the house
-    has it)."""
+    after an id that repeats, so that every room has a name of its own (the run's 3D-FRONT record keeps the id
+    as the house has it)."""
     out, taken = [], set()
     for i, r in enumerate(rooms):
         v = r.get("instanceid")
