@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import resource
 import struct
 import subprocess
 import sys
@@ -84,15 +83,21 @@ def house_json(path: Path, n: int) -> Path:
     return path
 
 
+# Runs the command in a process of its own and prints its peak memory, so that each case's figure is its own
+# (RUSAGE_CHILDREN of this process would be the largest of all commands so far).
+_PEAK = ("import resource, subprocess, sys; r = subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL); "
+         "print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+
+
 def timed(argv: list[str], timeout: float) -> dict:
     t0 = time.perf_counter()
     try:
-        r = subprocess.run(argv, capture_output=True, text=True, timeout=timeout)
-        rc, err = r.returncode, r.stderr.strip().splitlines()[-1:] if r.returncode else []
+        r = subprocess.run([sys.executable, "-c", _PEAK, *argv], capture_output=True, text=True, timeout=timeout)
+        rc, kb = (int(x) for x in r.stdout.split()[-2:])
+        err = r.stderr.strip().splitlines()[-1:] if rc else []
     except subprocess.TimeoutExpired:
-        rc, err = None, [f"still running after {timeout:g} s (killed)"]
-    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
-    return {"seconds": round(time.perf_counter() - t0, 1), "exit": rc, "peak_mb_so_far": round(peak), "error": err}
+        rc, kb, err = None, 0, [f"still running after {timeout:g} s (killed)"]
+    return {"seconds": round(time.perf_counter() - t0, 1), "exit": rc, "peak_mb": round(kb / 1024), "error": err}
 
 
 def main() -> None:

@@ -51,7 +51,7 @@ def printable(text: str) -> str:
 def bounded_slug(name: str, limit: int = 48) -> str:
     """A folder name for any text: its slug cut to `limit` characters, without leading dots, plus 8 hex of
     the text's hash, so two names never share a folder and none is too long or hidden ("Bedroom-1" ->
-    "Bedroom-1-1c0a5e7b")."""
+    "Bedroom-1-0be6d2bc")."""
     head = slug(name)[:limit].lstrip(".").strip("_-") or "room"
     return f"{head}-{hashlib.sha256(name.encode('utf-8', 'surrogatepass')).hexdigest()[:8]}"
 

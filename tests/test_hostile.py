@@ -357,8 +357,10 @@ def test_the_fixture_glb_still_paints_back_as_its_own_file(tmp_path):
     r = cli("paint", str(FIXTURES / "chair.glb"), "--out", str(out), *SMALL)
     assert r.returncode == 0, r.stderr[-2000:]
     from roompainter.scene.gltf import read_gltf
-    t = read_gltf(out / "textured.glb").tree
+    src, t = read_gltf(FIXTURES / "chair.glb").tree, read_gltf(out / "textured.glb").tree
     assert t["asset"]["generator"] == "RoomPainter"
+    assert [n.get("name") for n in t["nodes"]] == [n.get("name") for n in src["nodes"]]   # the user's own tree
+    assert any(m.get("extras", {}).get("roompainter_instance") == 0 for m in t["materials"])
 
 
 def _pbr_folder(t: Path, damage: str) -> str:
@@ -478,3 +480,24 @@ def test_a_furniture_model_that_is_a_pipe_becomes_a_box_with_a_warning(tmp_path)
     r = cli("scene-info", house, "--room", "Bedroom-1-2", "--future-dir", fut, timeout=120)
     assert r.returncode == 0, r.stderr
     assert "unreadable furniture model" in r.stderr and "not a regular file" in r.stderr
+
+
+def test_a_damaged_marigold_folder_is_refused_before_it_loads(tmp_path):
+    from roompainter.errors import ModelError
+    from roompainter.intrinsics.estimators import check_folder
+
+    d = tmp_path / "marigold"
+    (d / "unet").mkdir(parents=True)
+    (d / "model_index.json").write_text(json.dumps({"_class_name": "MarigoldIntrinsicsPipeline",
+                                                    "unet": ["diffusers", "UNet2DConditionModel"],
+                                                    "scheduler": ["diffusers", "DDIMScheduler"]}))
+    (d / "unet" / "config.json").write_text("{}")
+    (d / "unet" / "diffusion_pytorch_model.bin").write_bytes(b"pickle")
+    with pytest.raises(ModelError, match="unet has no weights"):
+        check_folder(d)
+    (d / "unet" / "diffusion_pytorch_model.safetensors").write_bytes(b"\x10" + bytes(7) + b"{broken")
+    with pytest.raises(ModelError, match="damaged PBR estimator"):
+        check_folder(d)
+    (d / "model_index.json").write_text("{not json")
+    with pytest.raises(ModelError, match="damaged PBR estimator"):
+        check_folder(d)

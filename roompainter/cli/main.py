@@ -91,8 +91,9 @@ def _paint_house(args: argparse.Namespace, cfg) -> int:
         raise RoomPainterError("--room all paints whole runs (with their exports); leave out --stage1-only")
     left_out: list[str] = []
     jobs = house_jobs(args.scene, args.future_dir, left_out)
-    for line in left_out if args.dry_run or not args.quiet else []:
-        print(line, file=sys.stderr)
+    if args.dry_run or not args.quiet:          # a dry run always says which rooms it leaves out
+        for line in left_out:
+            print(line, file=sys.stderr)
     out = Path(args.out)
     if args.dry_run:
         # A room that cannot be planned is told and left out; the others are planned (as a paint paints them).

@@ -149,13 +149,12 @@ def check_folder(folder: Path) -> None:
             sub = folder / comp
             if not sub.is_dir():
                 raise ModelError(f"--pbr {folder}: its model_index.json names {comp}, which has no folder")
-            weights = sorted(sub.glob("*.safetensors")) + sorted(sub.glob("*.bin"))
+            weights = sorted(sub.glob("*.safetensors"))     # the loader reads safetensors only
             if (sub / "config.json").is_file() and not weights:
                 raise ModelError(f"--pbr {folder}: {comp} has no weights (*.safetensors)")
             for w in weights:
-                if w.suffix == ".safetensors":
-                    with safe_open(str(w), "pt"):
-                        pass
+                with safe_open(str(w), "pt"):
+                    pass
     except (OSError, ValueError, TypeError, IndexError, SafetensorError) as e:
         raise ModelError(f"--pbr {folder}: damaged PBR estimator ({str(e).splitlines()[0][:200]})") from None
 

@@ -158,7 +158,10 @@ def room_ids(path: Path, left_out: list[str] | None = None) -> list[str]:
             out.append(key)
         elif kids:
             line = f"room {key}: left out: none of its {len(kids)} children refers to a mesh or furniture of the house"
-            log.warning("%s", line) if left_out is None else left_out.append(line)
+            if left_out is None:
+                log.warning("%s", line)
+            else:
+                left_out.append(line)
     return out
 
 

@@ -50,7 +50,6 @@ MAX_DEPTH = 64                      # nesting of the JSON tree, extras included
 # type of a file name's suffix where the file names none.
 IMAGE_TYPES = {"image/png": "PNG", "image/jpeg": "JPEG", "image/webp": "WEBP"}
 SUFFIX_TYPES = {".png": "image/png", ".jpg": "image/jpeg", ".jpeg": "image/jpeg", ".webp": "image/webp"}
-MODES = range(7)                    # points, lines, line loop, line strip, triangles, strip, fan
 
 
 @dataclass
@@ -297,6 +296,7 @@ class _Checker:
         attrs = prim.get("attributes")
         if not isinstance(attrs, dict) or "POSITION" not in attrs:
             self.fail(f"{what}.attributes", "must be an object with POSITION")
+        # points, lines, line loop, line strip (left out), triangles, strip, fan
         self.integer(prim.get("mode", 4), f"{what}.mode", 0, 6)
         if "material" in prim:
             self.index(prim["material"], "materials", f"{what}.material")
