@@ -151,7 +151,7 @@ def check_uris(tree: dict, path: Path) -> None:
     for kind in ("buffers", "images"):
         for i, item in enumerate(tree.get(kind, [])):
             uri = item.get("uri")
-            if uri is None or uri.startswith("data:"):
+            if not uri or uri.startswith("data:"):        # an empty one is told where it is read (uri_bytes)
                 continue
             if uri_file(path.parent, uri) is None:
                 raise SceneError(f"{path}: {kind}[{i}] refers to '{uri[:120]}', outside the scene's folder; "
