@@ -362,10 +362,11 @@ _MODELS: dict[tuple, object] = {}
 
 def worker_models(cfg: Config, device: str):
     """The worker's models for this config, loaded on first use and kept (a worker serves many jobs)."""
-    key = (cfg.model.name, device, cfg.model.dtype, cfg.model.fp16_fix_vae)
+    key = (cfg.model.name, device, cfg.model.dtype, cfg.model.fp16_fix_vae, cfg.model.lora, cfg.model.lora_scale)
     if key in _MODELS:
         return _MODELS[key], False
-    m = load_models(cfg.model.name, device, cfg.model.dtype, cfg.model.fp16_fix_vae)
+    m = load_models(cfg.model.name, device, cfg.model.dtype, cfg.model.fp16_fix_vae, cfg.model.lora,
+                    cfg.model.lora_scale)
     _MODELS[key] = m
     return m, True
 

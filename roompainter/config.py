@@ -136,7 +136,22 @@ class PhaseConfig:
 
 @dataclass
 class SamplerConfig:
+    # The sampler (diffusion/samplers.py): "ddpm", the paper's; "ddim" (with `eta`) and "dpmpp-2m" (DPM-Solver++
+    # 2M) for any model in fewer steps; "tcd", "lcm" and "euler-trailing" for distilled models (sdxl-fast's
+    # LoRAs, demo-fast). Each puts the texture-integrated x0 between the model call and its step.
+    kind: Literal["ddpm", "ddim", "dpmpp-2m", "tcd", "lcm", "euler-trailing"] = "ddpm"
     steps: int = 50
+    eta: float = 0.0                  # ddim: 0 deterministic, 1 DDPM's variance
+    tcd_gamma: float = 0.3            # tcd: the share of each step re-noised (its scheduler's eta; 0 deterministic)
+    original_steps: int = 50          # lcm, tcd: the grid the model was distilled on; their steps are taken from it
+    # Where each step's fresh noise comes from: "view" (the paper), drawn per view; "texture" (Consistency²,
+    # beyond the paper), one Gaussian texture per instance rendered into every view (sampling/noise.py), so
+    # the views' new noise agrees where they see the same surface; background and uncovered latents keep view
+    # noise.
+    noise: Literal["view", "texture"] = "view"
+    # A grid of at most this many steps is too coarse for the phases: every step after the first integrates
+    # (MVRS keeps RePaint where the phases say), as Consistency² merges at every step of 4 (schedule.step_plan).
+    few_steps: int = 8
     train_timesteps: int = 1000
     # Classifier-free guidance, linear over the steps (the paper's 10 -> 7, for SDXL). A model's profile may
     # recommend its own pair (the demo model's 5 -> 3.5); see Config.apply_profile.
@@ -171,6 +186,11 @@ class ModelConfig:
     # auto: bf16 on CUDA, fp32 on CPU
     dtype: Literal["auto", "fp32", "float32", "bf16", "bfloat16", "fp16", "float16"] = "auto"
     fp16_fix_vae: bool = False
+    # A LoRA fused into the UNet (diffusion/lora.py): a name of its table (tcd, lightning-4, lightning-8, lcm), a
+    # hub id ("h1t/TCD-SDXL-LoRA", or "repo:file.safetensors"), or a local file or folder; "" none. sdxl-fast
+    # is sdxl with its default, tcd.
+    lora: str = ""
+    lora_scale: float = 1.0
 
 
 @dataclass
@@ -328,6 +348,10 @@ class Config:
                 raise ConfigError(f"config keys 'sampler.{name}.*': phase boundaries must satisfy 1 >= first_end "
                                   f">= integrate_end >= alternate_end >= 0 (got {ph.first_end}, "
                                   f"{ph.integrate_end}, {ph.alternate_end})")
+        if self.sampler.kind in ("lcm", "tcd") and self.sampler.steps > self.sampler.original_steps:
+            raise ConfigError(f"config key 'sampler.steps' must be at most sampler.original_steps "
+                              f"({self.sampler.original_steps}) with the {self.sampler.kind} sampler; got "
+                              f"{self.sampler.steps}")
         if self.sampler.steps > self.sampler.train_timesteps:
             raise ConfigError(f"config key 'sampler.steps' must be at most sampler.train_timesteps "
                               f"({self.sampler.train_timesteps}); got {self.sampler.steps}")
@@ -372,6 +396,10 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("atlas.max_size", lambda v: v <= MAX_TEXTURE, f"at most {MAX_TEXTURE} (the GL texture limit)"),
     ("render.preview_res", lambda v: v <= MAX_TEXTURE, f"at most {MAX_TEXTURE}"),
     ("sampler.steps", _at_least(1), "at least 1"),
+    ("sampler.eta", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),
+    ("sampler.tcd_gamma", lambda v: 0.0 <= v < 1.0, "in [0, 1)"),
+    ("sampler.original_steps", _at_least(1), "at least 1"),
+    ("sampler.few_steps", _at_least(0), "at least 0 (0: the phases at every step count)"),
     ("sampler.train_timesteps", _at_least(2), "at least 2"),
     ("sampler.chunk", _at_least(1), "at least 1"),
     ("sampler.phase_reference_res", _at_least(0), "at least 0 (0: the boundaries as written at every size)"),

@@ -24,12 +24,13 @@ import torch
 from .cameras import global_rig
 from .config import Config
 from .devices import resolve_device
-from .diffusion.ddpm import DDPMSchedule
 from .diffusion.models import MODELS, demo_trained, model_profile, parameter_count, resolve_dtype, weights_identity
 from .errors import ConfigError, InputError, ModelError, SceneError
 from .intrinsics.estimators import Resolved, resolve_estimator
 from .runs import EDITS, RunFiles, RunFolder, check_finished
+from .diffusion.samplers import timesteps_for
 from .sampling.mvrs import instance_rig
+from .sampling.schedule import evaluations_per_view
 from .scene import load_scene
 from .scene.load import check_scene_path
 
@@ -91,7 +92,7 @@ class Plan:
     scene: object                    # the loaded Scene (not yet unwrapped)
     res: int                         # view size, pixels
     views: dict                      # "stage 1" and each repainted instance -> its number of views
-    nfe: int                         # UNet evaluations of the run (views x steps x 2 guidance halves)
+    nfe: int                         # UNet evaluations of the run (views x steps x guidance halves)
     guidance_from: str = "config"    # "model" where the profile gave the guidance pair
     source_metrics: dict | None = None   # an edit: the edited run's metrics
     edited: list[int] = field(default_factory=list)   # an edit: the instances it repaints
@@ -236,13 +237,11 @@ def _instance_views(scene, cfg: Config, res: int, ks) -> dict[str, int]:
     return {scene.instances[k].name: len(instance_rig(scene, k, cfg, res)) for k in ks}
 
 
-def _steps_run(cfg: Config, strength: float = 1.0) -> int:
-    """How many sampling steps a stage runs (an edit of strength S < 1 starts at the first step at or below
-    S x T)."""
-    ts = [int(t) for t in DDPMSchedule.make(cfg.sampler.steps, cfg.sampler.train_timesteps).timesteps]
-    if strength >= 1.0:
-        return len(ts)
-    return max(sum(t <= strength * cfg.sampler.train_timesteps for t in ts), 1)
+def _evaluations(cfg: Config, strength: float = 1.0) -> int:
+    """UNet evaluations of one view over a stage on the sampler's grid (2 a step with guidance, 1 without; an edit
+    of strength S < 1 starts at the first step at or below S x T)."""
+    s = cfg.sampler
+    return evaluations_per_view(s, timesteps_for(s.kind, s.steps, s.train_timesteps, s.original_steps), strength)
 
 
 def _pbr(cfg: Config, model: str, exports: bool = True):
@@ -269,7 +268,7 @@ def _device(options, models) -> torch.device:
 def _profile(cfg: Config, device: torch.device):
     """(the model's profile, what it set in cfg). `cfg` is valid before it, so a config the profile leaves
     invalid is the profile's fault, told as such."""
-    prof = model_profile(cfg.model.name, device)
+    prof = model_profile(cfg.model.name, device, cfg.model.lora)
     try:
         applied = cfg.apply_profile(prof.recommends)
         cfg.validate()
@@ -285,7 +284,7 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     device = _device(o, models)
     check_memory(cfg, device)
     prof, applied = _profile(cfg, device)
-    weights = weights_identity(prof.resolved)
+    weights = weights_identity(prof.resolved, cfg.model.lora)
     fp = fingerprint(cfg, o.scene, o.room, o.future_dir, weights=weights)
     meta = {"scene": _absolute(o.scene), "room": o.room, "future_dir": _absolute(o.future_dir), "weights": weights}
     RunFolder(o.out, fp, meta, cfg, force=o.force).check()     # a bad --out is told before anything loads
@@ -298,7 +297,7 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     stage1_only = o.stage1_only or not cfg.sampler.use_mvrs
     if not stage1_only:
         views.update(_instance_views(scene, cfg, res, range(len(scene.instances))))
-    nfe = 2 * _steps_run(cfg) * sum(views.values())
+    nfe = _evaluations(cfg) * sum(views.values())
     return Plan("paint", cfg, o, device, cfg.model.name, prof.resolved, prof.source, applied, Path(o.out), fp, meta,
                 scene, res, views, nfe, "model" if "sampler.guidance_start" in applied else "config",
                 pbr=_pbr(cfg, prof.resolved, exports=not o.stage1_only))
@@ -338,8 +337,8 @@ def _plan_edit(o: EditOptions, models) -> Plan:
     if meta.get("scene"):
         check_scene_path(meta["scene"])
     device = _device(o, models)
-    prof = model_profile(cfg.model.name, device)
-    weights = weights_identity(prof.resolved)
+    prof = model_profile(cfg.model.name, device, cfg.model.lora)
+    weights = weights_identity(prof.resolved, cfg.model.lora)
     fp = fingerprint(cfg, meta.get("scene"), meta.get("room"), meta.get("future_dir"), edit_fingerprint_key(src, o),
                      weights=weights)
     out = Path(o.out) if o.out else _default_edit_out(src / EDITS, fp)
@@ -356,7 +355,7 @@ def _plan_edit(o: EditOptions, models) -> Plan:
     edited = [k for k, i in enumerate(scene.instances) if i.name in set(o.instances)]
     res = cfg.render.res or prof.native_res
     views = _instance_views(scene, cfg, res, edited)
-    nfe = 2 * _steps_run(cfg, o.strength) * sum(views.values())
+    nfe = _evaluations(cfg, o.strength) * sum(views.values())
     guidance_from = src_metrics.get("guidance", {}).get("from", "config") \
         if isinstance(src_metrics.get("guidance"), dict) else "config"
     return Plan("edit", cfg, o, device, cfg.model.name, prof.resolved, None, {}, out, fp, run_meta, scene, res,

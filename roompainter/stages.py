@@ -25,10 +25,10 @@ import torch
 from .atlas import unwrap_scene
 from .cameras import global_rig
 from .config import Config
-from .diffusion.ddpm import DDPMSchedule
 from .diffusion.denoiser import Denoiser
 from .diffusion.models import banner, load_models, weights_note
 from .diffusion.prompts import view_prompt
+from .diffusion.samplers import sampler_from
 from .export import export_all
 from .imaging import views_sheet
 from .intrinsics import estimators
@@ -83,7 +83,7 @@ def sampling_context(scene: Scene, cfg: Config, models) -> SamplingContext:
     sizes = [int(i.texture_size or 0) for i in scene.instances]
     valid = valid_texels(maps, sizes, dev)
     s = cfg.sampler
-    schedule = DDPMSchedule.make(s.steps, s.train_timesteps)
+    schedule = sampler_from(s)
     denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention,
                         attention_in_controlnet=s.attention_in_controlnet, alpha_bars=schedule.alphas_cumprod)
     return SamplingContext(res, rast, maps, sizes, valid, schedule, denoiser,
@@ -121,7 +121,8 @@ def open_session(p: Plan, models=None, scene: Scene | None = None) -> Session:
     if models is None:
         # The model the plan resolved ("auto" is "demo" where SDXL cannot load, with the demo's profile),
         # loaded before the run folder is touched: a model that cannot load leaves nothing behind.
-        models = load_models(p.resolved_model, p.device, cfg.model.dtype, cfg.model.fp16_fix_vae)
+        models = load_models(p.resolved_model, p.device, cfg.model.dtype, cfg.model.fp16_fix_vae, cfg.model.lora,
+                             cfg.model.lora_scale)
     run = RunFolder(p.out, p.fingerprint, p.meta, cfg, force=p.options.force)
     run.open()
     try:

@@ -11,6 +11,7 @@ from pathlib import Path
 from ..atlas import uv_choice
 from ..batch import (BatchOptions, PaintJob, house_jobs, job_plan, read_manifest, run_batch, shorthand_jobs,
                      write_house_glb)
+from ..diffusion.samplers import KINDS as SAMPLERS
 from ..errors import RoomPainterError
 from ..evaluate import evaluate, markdown_table
 from ..intrinsics import estimators
@@ -55,7 +56,8 @@ def _scene_info(args: argparse.Namespace) -> int:
 PAINT_FLAGS = (("prompt", "prompt", "--prompt"), ("seed", "seed", "--seed"), ("model", "model.name", "--model"),
                ("dtype", "model.dtype", "--dtype"), ("res", "render.res", "--res"),
                ("steps", "sampler.steps", "--steps"), ("backend", "render.backend", "--backend"),
-               ("pbr", "pbr.estimator", "--pbr"))
+               ("pbr", "pbr.estimator", "--pbr"), ("sampler", "sampler.kind", "--sampler"),
+               ("noise", "sampler.noise", "--noise"), ("lora", "model.lora", "--lora"))
 PAINT_SWITCHES = (("no_attn", "sampler.attention", "--no-attn"), ("no_mvis", "sampler.use_mvis", "--no-mvis"),
                   ("no_mvrs", "sampler.use_mvrs", "--no-mvrs"))
 
@@ -270,6 +272,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--dtype", default=None, help="auto, fp32, bf16 or fp16")
     p.add_argument("--res", type=positive_int, default=None, help="view resolution (default: the model's native size)")
     p.add_argument("--steps", type=positive_int, default=None, help="sampling steps (default 50)")
+    p.add_argument("--sampler", choices=list(SAMPLERS), default=None,
+                   help="ddpm (default, the paper's), ddim, dpmpp-2m; tcd, lcm, euler-trailing for distilled models")
+    p.add_argument("--noise", choices=["view", "texture"], default=None,
+                   help="each step's fresh noise: per view (default, the paper's) or one noise texture per instance")
+    p.add_argument("--lora", default=None, metavar="NAME_PATH_OR_ID",
+                   help="fuse an SDXL LoRA into the UNet: tcd, lightning-4, lightning-8, lcm, a hub id or a local "
+                        "file (model.lora_scale sets its weight)")
     p.add_argument("--backend", choices=["gl", "torch"], default=None, help="rasterizer (default gl)")
     p.add_argument("--stage1-only", action="store_true", help="run stage 1 only (no exports)")
     p.add_argument("--pbr", default=None, metavar="ESTIMATOR",

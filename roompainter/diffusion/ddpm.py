@@ -31,6 +31,7 @@ class DDPMSchedule:
     alphas_cumprod: torch.Tensor
     timesteps: torch.Tensor
     train_timesteps: int
+    kind = "ddpm"               # the sampler's name (diffusion/samplers.py has the others)
 
     @classmethod
     def make(cls, steps: int = 50, train_timesteps: int = 1000, beta_start: float = 0.00085,
@@ -39,6 +40,9 @@ class DDPMSchedule:
         ratio = train_timesteps // steps
         ts = (torch.arange(steps, dtype=torch.int64) * ratio).flip(0) + steps_offset
         return cls(ac, ts, train_timesteps)
+
+    def begin(self) -> None:
+        """Start a trajectory (DDPM keeps no history; samplers.GridSampler's multistep solver does)."""
 
     def prev(self, t: int) -> int:
         return int(t) - self.train_timesteps // len(self.timesteps)

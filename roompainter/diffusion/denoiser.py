@@ -101,7 +101,8 @@ class Denoiser:
             t: timestep.
             emb: per-view embeddings (N views).
             control: (N, 3, H, W) depth conditioning in [0, 1], or None.
-            guidance: classifier-free guidance scale.
+            guidance: classifier-free guidance scale; at most 1 (distilled models: 0) runs the conditional half
+                alone, as diffusers' pipelines do (no unconditional pass, half the NFE).
             related: related-view lists for the attention (None: views independent).
         Returns:
             (N, 4, h, w) float32.
@@ -109,9 +110,11 @@ class Denoiser:
         n = x_t.shape[0]
         self.attn.set_layout(related if related is not None and n > 1 else None)
         nfe0 = self.nfe
+        halves = (0, 1) if guidance > 1 else (1,)
         while True:
             try:
-                out_u, out_c = self._batches(x_t, t, emb, control, related is not None and self.attn.enabled and n > 1)
+                out_u, out_c = self._batches(x_t, t, emb, control, related is not None and self.attn.enabled and n > 1,
+                                             halves)
                 break
             except torch.OutOfMemoryError:
                 # The batches are sized to the memory: halve them and redo the step (what was counted is
@@ -123,21 +126,23 @@ class Denoiser:
                 self.chunk = max(1, self.chunk // 2)
                 if self.device.type == "cuda":
                     torch.cuda.empty_cache()
-        out = out_u + guidance * (out_c - out_u)
+        out = out_u + guidance * (out_c - out_u) if out_u is not None else out_c
         if self.m.prediction_type == "v_prediction":
             out = eps_from_v(out, x_t.float(), float(self.alpha_bars[int(t)]))
         return out
 
-    def _batches(self, x_t, t, emb: PromptEmbeds, control, whole: bool) -> tuple[torch.Tensor, torch.Tensor]:
-        """(unconditional, conditional) predictions, (N, 4, h, w) float32 each, in batches of `chunk` views."""
+    def _batches(self, x_t, t, emb: PromptEmbeds, control, whole: bool, halves: tuple = (0, 1)
+                 ) -> tuple[torch.Tensor | None, torch.Tensor]:
+        """(unconditional, conditional) predictions, (N, 4, h, w) float32 each, in batches of `chunk` views;
+        `halves` (1,): the conditional alone, and None for the unconditional."""
         n = x_t.shape[0]
         # Batches: both halves of a set of views at once when they fit, else one half at a time.
         if whole:
-            groups = [(list(range(n)), (0, 1))] if 2 * n <= 2 * self.chunk else \
-                [(list(range(n)), (0,)), (list(range(n)), (1,))]
+            groups = [(list(range(n)), halves)] if len(halves) * n <= 2 * self.chunk else \
+                [(list(range(n)), (h,)) for h in halves]
         else:
-            groups = [(list(range(a, min(a + self.chunk, n))), (0, 1)) for a in range(0, n, self.chunk)]
-        out_u = torch.empty_like(x_t, dtype=torch.float32)
+            groups = [(list(range(a, min(a + self.chunk, n))), halves) for a in range(0, n, self.chunk)]
+        out_u = torch.empty_like(x_t, dtype=torch.float32) if 0 in halves else None
         out_c = torch.empty_like(x_t, dtype=torch.float32)
         for views, halves in groups:
             idx = torch.tensor(views, device=x_t.device)

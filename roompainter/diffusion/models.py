@@ -10,6 +10,7 @@ message that names the model id, the cache folder, how to download it, and the `
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import logging
 import os
@@ -25,6 +26,7 @@ from ..devices import resolve_device
 from ..errors import ModelError
 from ..files import folder_digest
 from .configs import SCHEDULER
+from .lora import FAST_LORAS, fuse_lora, lora_profile, lora_source
 from .tiny_vae import build_tiny_vae
 
 log = logging.getLogger("roompainter")
@@ -59,6 +61,7 @@ class ModelEntry:
         parameters: how many the networks hold (None: count a folder's files, or unknown).
         speed: device type -> (seconds per NFE, at px, basis) where measured or published.
         timeout_s: a batch job's default time limit (None: none).
+        lora: the LoRA fused into its UNet (diffusion/lora.py FAST_LORAS name; None: none).
     """
 
     family: str
@@ -68,6 +71,7 @@ class ModelEntry:
     parameters: int | None = None
     speed: dict = field(default_factory=dict)
     timeout_s: float | None = None
+    lora: str | None = None
 
 
 MODELS = {
@@ -75,6 +79,11 @@ MODELS = {
     "tiny": ModelEntry("sdxl", 256, speed={"cpu": (390.5 / 8100, 256, _CPU_DEMO)}, timeout_s=SMALL_MODEL_TIMEOUT_S),
     "sdxl": ModelEntry("sdxl", 1024, SDXL_BASE, "diffusers/controlnet-depth-sdxl-1.0", _SDXL + 1_251_468_162,
                        _SDXL_SPEED),
+    # SDXL base with a distilled LoRA fused into the UNet (TCD by default; --lora picks another), the same ControlNet.
+    "sdxl-fast": ModelEntry("sdxl", 1024, SDXL_BASE, "diffusers/controlnet-depth-sdxl-1.0", _SDXL + 1_251_468_162,
+                            _SDXL_SPEED, lora="tcd"),
+    # The demo model with its few-step student UNet (python -m roompainter.training fast).
+    "demo-fast": ModelEntry("sdxl", 256, timeout_s=SMALL_MODEL_TIMEOUT_S),
     "sdxl-small": ModelEntry("sdxl", 1024, SDXL_BASE, "diffusers/controlnet-depth-sdxl-1.0-small",
                              _SDXL + 200_000_000, _SDXL_SPEED),
     "sd15": ModelEntry("sd15", 512, "stable-diffusion-v1-5/stable-diffusion-v1-5",
@@ -85,6 +94,13 @@ MODELS = {
 FP16_FIX_VAE = "madebyollin/sdxl-vae-fp16-fix"
 # The demo model's weights ship inside the package (trained by roompainter.training; see benchmarks/RESULTS.md).
 DEMO_FOLDER = Path(__file__).resolve().parents[1] / "weights" / "demo"
+# The fast demo's student: its UNet and profile only; the rest is the demo model's.
+DEMO_FAST_FOLDER = Path(__file__).resolve().parents[1] / "weights" / "demo_fast"
+# What `auto` paints with where SDXL cannot run (a CPU): the demo model at the paper's 50 steps. (The fast
+# demo's measurement against it is benchmarks/RESULTS.md "fast".)
+CPU_AUTO = "demo"
+# Packaged models: name -> their folder.
+PACKAGED = {"demo": DEMO_FOLDER, "demo-fast": DEMO_FAST_FOLDER}
 NAMES = f"auto, {', '.join(MODELS)}, or a local diffusers folder"
 
 
@@ -452,7 +468,7 @@ def load_demo(device: torch.device, dtype: torch.dtype) -> Models:
 def demo_trained(name: str) -> bool:
     """Whether model `name` is the demo model or a folder that `python -m roompainter.training` made (its
     roompainter.json's source is "demo"), read without loading it."""
-    if name == "demo":
+    if name in PACKAGED:
         return True
     meta = _meta_file(name)
     if meta is None or not meta.is_file():
@@ -463,7 +479,30 @@ def demo_trained(name: str) -> bool:
         return False
 
 
-def weights_identity(name: str) -> str:
+def lora_identity(spec: str) -> str:
+    """The identity of LoRA `spec` for a fingerprint, read without loading it: a local file's name and content
+    digest, a hub file's repo, file and cached snapshot ("not cached" where absent)."""
+    src = lora_source(spec)
+    if isinstance(src, Path):
+        h = hashlib.sha256()
+        with open(src, "rb") as f:
+            for chunk in iter(lambda: f.read(1 << 20), b""):
+                h.update(chunk)
+        return f"lora:{src.name}@{h.hexdigest()[:16]}"
+    # optional (the diffusion extra): only to find or fetch weights
+    from huggingface_hub import try_to_load_from_cache
+
+    hit = try_to_load_from_cache(*src)
+    return f"lora:{src[0]}/{src[1]}@{Path(hit).parent.name if isinstance(hit, str) else 'not cached'}"
+
+
+def weights_identity(name: str, lora: str = "") -> str:
+    """weights_identity of the model with LoRA `lora` (or the model's own) fused: "<model's>;<lora_identity>"."""
+    spec = lora or (MODELS[name].lora if name in MODELS else None) or ""
+    return _weights_identity(name) + (f";{lora_identity(spec)}" if spec else "")
+
+
+def _weights_identity(name: str) -> str:
     """The identity of the weights model `name` (resolved: not "auto") paints with, for a run's fingerprint, read
     without loading them: a resumed run must not keep pieces that other weights painted. The built-in random
     builds (tiny, sdxl-random, sd15-random) are their name (their weights are made from a fixed seed in code);
@@ -472,6 +511,8 @@ def weights_identity(name: str) -> str:
     # optional (the diffusion extra): only to find or fetch weights
     from huggingface_hub import try_to_load_from_cache
 
+    if name == "demo-fast":
+        return f"demo-fast@{folder_digest(DEMO_FAST_FOLDER)}+{_weights_identity('demo')}"
     if _on_hub(name):
         ids = (MODELS[name].base, MODELS[name].controlnet)
         snaps = [try_to_load_from_cache(i, f) for i, f in zip(ids, ("model_index.json", "config.json"))]
@@ -531,7 +572,7 @@ class ModelProfile:
 def _meta_file(name: str) -> Path | None:
     """The roompainter.json of a model folder (the packaged demo model's for "demo"), None for registry
     models and the weightless builds."""
-    folder = DEMO_FOLDER if name == "demo" else None if name in MODELS else Path(name)
+    folder = PACKAGED.get(name) or (None if name in MODELS else Path(name))
     return folder / "roompainter.json" if folder is not None else None
 
 
@@ -555,12 +596,17 @@ def read_meta(meta: Path) -> dict:
     return d
 
 
-def model_profile(name: str, device: str | torch.device = "auto") -> ModelProfile:
+def model_profile(name: str, device: str | torch.device = "auto", lora: str = "") -> ModelProfile:
     """The profile of model `name` on `device`, read without loading weights (see ModelProfile). `auto`
-    counts as `sdxl` on CUDA where its weights are in the cache or the hub answers, and as `demo` (with the
-    demo's profile) elsewhere, as load_models picks it."""
+    counts as `sdxl` on CUDA where its weights are in the cache or the hub answers, and as CPU_AUTO (with its
+    profile) elsewhere, as load_models picks it. A LoRA of the table (`lora`, or the model's own: sdxl-fast's
+    tcd) brings the settings it is distilled for; demo-fast's are the demo's with its student's on top."""
     dev = device if isinstance(device, torch.device) else resolve_device(device)
-    resolved = ("sdxl" if dev.type == "cuda" and weights_reachable("sdxl") else "demo") if name == "auto" else name
+    resolved = ("sdxl" if dev.type == "cuda" and weights_reachable("sdxl") else CPU_AUTO) if name == "auto" else name
+    spec = lora or (MODELS[resolved].lora if resolved in MODELS else None) or ""
+    if spec and lora_profile(spec):
+        return ModelProfile(name, resolved, MODELS[resolved].res if resolved in MODELS else 1024,
+                            lora_profile(spec), f"LoRA {spec} ({FAST_LORAS[spec].repo})")
     meta = _meta_file(resolved)
     if meta is None:
         return ModelProfile(name, resolved, MODELS[resolved].res)
@@ -572,6 +618,9 @@ def model_profile(name: str, device: str | torch.device = "auto") -> ModelProfil
     res = int(d.get("native_res", 1024 if family == "sdxl" else 512))
     # "config": dotted keys; "sampler": sampler keys, as models made by RoomPainter 0.2 recommend guidance.
     rec = {f"sampler.{k}": v for k, v in d.get("sampler", {}).items()}
+    if resolved == "demo-fast":
+        base = model_profile("demo", dev)
+        rec, res = {**base.recommends, **rec}, base.native_res
     rec.update(d.get("config", {}))
     return ModelProfile(name, resolved, res, rec, str(meta) if rec else None)
 
@@ -579,9 +628,9 @@ def model_profile(name: str, device: str | torch.device = "auto") -> ModelProfil
 def parameter_count(name: str) -> int | None:
     """How many parameters model `name` has, without loading it: the registry's figures, or the shapes in a
     folder's safetensors headers; None where unknown."""
-    if name in MODELS and name != "demo":
+    if name in MODELS and name not in PACKAGED:
         return MODELS[name].parameters
-    folder = DEMO_FOLDER if name == "demo" else Path(name)
+    folder = DEMO_FOLDER if name in PACKAGED else Path(name)      # demo-fast: the demo with another UNet
     files = sorted(folder.glob("*/*.safetensors")) if folder.is_dir() else []
     if not files:
         return None
@@ -600,23 +649,70 @@ def parameter_count(name: str) -> int | None:
     return n
 
 
-def load_models(name: str = "auto", device: str | torch.device = "auto", dtype: str = "auto",
-                fp16_fix_vae: bool = False) -> Models:
-    """Load a model by registry name or folder.
+def lora_path(spec: str) -> Path:
+    """The local file of LoRA `spec` (lora.lora_source): a local file as it is; a hub file from the local cache,
+    or from the hub where it answers, else the registry's one-line error saying how to fetch it."""
+    src = lora_source(spec)
+    if isinstance(src, Path):
+        return src
+    # optional (the diffusion extra): only to find or fetch weights
+    from huggingface_hub import hf_hub_download, try_to_load_from_cache
 
-    `auto` picks `sdxl` when CUDA is available and its weights load, and the packaged `demo` model otherwise.
+    repo, file = src
+    hit = try_to_load_from_cache(repo, file)
+    if isinstance(hit, str):
+        return Path(hit)
+    if not _hub_reachable():
+        raise _missing_weights(f"{repo} ({file})")
+    return Path(hf_hub_download(repo, file))
+
+
+def load_demo_fast(device: torch.device, dtype: torch.dtype) -> Models:
+    """The demo model with the fast student's UNet in place of its own."""
+    # heavy, optional (the diffusion extra): loaded only with a model
+    from diffusers import UNet2DConditionModel
+
+    if not (DEMO_FAST_FOLDER / "unet").is_dir():
+        raise ModelError(f"the fast demo's student is not in the package ({DEMO_FAST_FOLDER}); reinstall RoomPainter, "
+                         f"or distil it with `python -m roompainter.training fast --out DIR`")
+    m = load_demo(device, dtype)
+    m.unet = UNet2DConditionModel.from_pretrained(str(DEMO_FAST_FOLDER / "unet"), torch_dtype=dtype,
+                                                  use_safetensors=True, local_files_only=True)
+    m.unet.to(device=device).eval().requires_grad_(False)
+    m.name = "demo-fast"
+    return m
+
+
+def load_models(name: str = "auto", device: str | torch.device = "auto", dtype: str = "auto",
+                fp16_fix_vae: bool = False, lora: str = "", lora_scale: float = 1.0) -> Models:
+    """Load a model by registry name or folder, with LoRA `lora` (or the model's own: sdxl-fast's) fused into
+    its UNet at `lora_scale`.
+
+    `auto` picks `sdxl` when CUDA is available and its weights load, and CPU_AUTO otherwise.
     """
     dev = device if isinstance(device, torch.device) else resolve_device(device)
     dt = resolve_dtype(dtype, dev)
+    spec = lora or (MODELS[name].lora if name in MODELS else None) or ""
+    path = lora_path(spec) if spec else None          # a LoRA that cannot be had is told before any weight loads
+    m = _load(name, dev, dt, fp16_fix_vae)
+    if path is not None:
+        n = fuse_lora(m.unet, path, lora_scale)
+        m.extra["lora"] = {"lora": spec, "file": str(path), "scale": float(lora_scale), "modules": n}
+    return m
+
+
+def _load(name: str, dev: torch.device, dt: torch.dtype, fp16_fix_vae: bool) -> Models:
     if name == "auto":
         if dev.type == "cuda":
             try:
                 return load_pretrained("sdxl", dev, dt, fp16_fix_vae)
             except ModelError as e:
-                log.warning("%s; using the demo model instead", e)
-        return load_demo(dev, dt)
+                log.warning("%s; using the %s model instead", e, CPU_AUTO)
+        name = CPU_AUTO
     if name == "demo":
         return load_demo(dev, dt)
+    if name == "demo-fast":
+        return load_demo_fast(dev, dt)
     if name == "tiny":
         return build_tiny(dev)
     if name in ("sdxl-random", "sd15-random"):

@@ -16,6 +16,7 @@ from ..diffusion.denoiser import Denoiser
 from ..render.texturing import TextureSet
 from ..texture.padding import pad_textures
 from ..timing import CLOCK
+from .noise import TextureNoise
 from .schedule import step_plan
 from .views import RigViews
 
@@ -63,8 +64,10 @@ def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Con
            generator: torch.Generator, progress: bool, desc: str, after_step=None,
            x_init: torch.Tensor | None = None) -> torch.Tensor:
     """The sampling loop both stages share: noise -> guided eps -> x0 (texture-integrated at the integration
-    steps) -> posterior step. `after_step(step, x, noise)` may rewrite the new latents (MVRS's RePaint).
-    `x_init`: the latents at the first of `steps` (default pure noise; an edit's noised old texture).
+    steps) -> the sampler's step (`schedule`: DDPM, the paper's, or a diffusion.samplers.GridSampler).
+    `after_step(step, x, noise)` may rewrite the new latents (MVRS's RePaint). `x_init`: the latents at the
+    first of `steps` (default pure noise; an edit's noised old texture). With `sampler.noise = "texture"` the
+    starting and each step's fresh noise come from one noise texture (sampling/noise.py).
 
     Returns the final latents (N, 4, H/8, W/8).
     """
@@ -72,7 +75,14 @@ def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Con
     dev = denoiser.device
     n, h, w = views.gb.shape
     shape = (n, 4, h // 8, w // 8)
-    x = torch.randn(shape, generator=generator, device=dev) if x_init is None else x_init
+    shared = TextureNoise(views.projector) if s.noise == "texture" else None
+
+    def fresh() -> torch.Tensor:
+        z = torch.randn(shape, generator=generator, device=dev)
+        return z if shared is None else shared.draw(z, generator)
+
+    schedule.begin()
+    x = fresh() if x_init is None else x_init
     emb = denoiser.encode_prompts(views.prompts, s.negative_prompt)
     related = views.rig.related if s.attention else None
     control = views.control.to(dev)
@@ -83,7 +93,7 @@ def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Con
             images = denoiser.decode(x0)
             tex, painted = views.projector.merge(images, st.exponent)
             x0 = denoiser.encode(views.composite(tex, painted, images))
-        noise = torch.randn(shape, generator=generator, device=dev)
+        noise = fresh()
         x = schedule.step(x, x0, st.t, noise)
         if after_step is not None:
             x = after_step(st, x, noise)

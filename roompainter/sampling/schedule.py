@@ -81,12 +81,30 @@ def boundaries_record(phases: dict[str, PhaseConfig]) -> dict:
             for stage, ph in phases.items()}
 
 
+def guidance_at(cfg: SamplerConfig, i: int, n: int) -> float:
+    """The guidance scale of step i of n: linear from guidance_start to guidance_end (the paper's 10 -> 7). At
+    most 1 the step runs the conditional half alone (denoiser.Denoiser.eps)."""
+    return cfg.guidance_start + (cfg.guidance_end - cfg.guidance_start) * (i / max(n - 1, 1))
+
+
+def evaluations_per_view(cfg: SamplerConfig, timesteps, strength: float = 1.0) -> int:
+    """UNet evaluations one view makes over a stage on the grid `timesteps`: 2 a step with guidance, 1 without;
+    with `strength` S < 1 (an edit) only the steps at or below S x T run (at least the last)."""
+    ts = [int(t) for t in timesteps]
+    n = len(ts)
+    run = [i for i, t in enumerate(ts) if strength >= 1.0 or t <= strength * cfg.train_timesteps] or [n - 1]
+    return sum(2 if guidance_at(cfg, i, n) > 1 else 1 for i in run)
+
+
 def step_plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use_integration: bool = True,
          res: int = 0, alphas_cumprod: torch.Tensor | None = None, phases: PhaseConfig | None = None) -> list[Step]:
     """The per-step plan of a stage ("mvis" or "mvrs") over the given descending timesteps.
 
     In MVIS the first phase is plain sampling; in MVRS it is RePaint without texture projection, and RePaint
-    continues (with projection) through the integration phase, as in the paper's Algorithm 2. With the view
+    continues (with projection) through the integration phase, as in the paper's Algorithm 2. A sampler other
+    than the paper's DDPM on a grid of at most `cfg.few_steps` steps integrates at every step after the first
+    (the phases' fractions of T fall between its few timesteps: at 4 trailing steps they would integrate at two
+    of the four), RePaint still following the phases. With the view
     size `res` (px) and the schedule's alphas_cumprod (T,), the boundaries move to that size
     (`phases_at`, `cfg.phase_reference_res`); without them they are the config's fractions as they stand.
     `phases`: the boundaries to use, already resolved (stage_phases).
@@ -97,13 +115,14 @@ def step_plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use
             phases = phases_at(phases, res, cfg.phase_reference_res, alphas_cumprod)
     T = cfg.train_timesteps
     n = len(timesteps)
+    few = cfg.kind != "ddpm" and 0 < n <= cfg.few_steps
     out, alt = [], 0
     for i, t in enumerate(int(x) for x in timesteps):
         p = phase_of(t, T, phases, alt)
         if phases.alternate_end < t / T <= phases.integrate_end:
             alt += 1
-        g = cfg.guidance_start + (cfg.guidance_end - cfg.guidance_start) * (i / max(n - 1, 1))
-        integrate = use_integration and p == INTEGRATE
+        g = guidance_at(cfg, i, n)
+        integrate = use_integration and (i > 0 if few else p == INTEGRATE)
         repaint = stage == "mvrs" and t / T > phases.integrate_end
         out.append(Step(i, t, g, merge_exponent(i, n, tex.exp_start, tex.exp_end), integrate, repaint))
     return out
