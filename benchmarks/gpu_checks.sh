@@ -8,7 +8,7 @@
 # `fetch` puts Python 3.12 wheels of what the GPU image lacks into .whl/ and the glvnd/EGL loader debs into
 # .gl/ (both in .gitignore). `run` writes everything under $OUT (the device tool brings
 # it back): machine.txt, render.jsonl (render_bench, GL and torch on CUDA), texture.jsonl (texture_bench),
-# marigold.txt (the PBR step's Marigold architecture timed), and with `room`, gpu_room.log and RESULTS.md as
+# marigold.txt (the PBR step's Marigold architecture timed), sdxl_speed.jsonl (sdxl_speed.py), and with `room`, gpu_room.log and RESULTS.md as
 # full_room.py left it. Each step has its own time limit, so
 # `run` ends in about 3 minutes, or about 9 with `room`.
 set -uo pipefail
@@ -18,7 +18,7 @@ shift || true
 
 # What the device image (torch, transformers, accelerate, safetensors, huggingface-hub, scipy, pillow, tqdm
 # are there) lacks, at the versions the test suite runs with.
-WHEELS="moderngl==5.13.0 glcontext==3.1.0 xatlas==0.0.11 trimesh==5.2.5 diffusers==0.43.0 importlib_metadata"
+WHEELS="moderngl==5.13.0 glcontext==3.1.0 xatlas==0.0.11 trimesh==5.2.5 diffusers==0.43.0 peft==0.22.0 importlib_metadata"
 DEBS="libegl1 libglvnd0 libopengl0 libgl1 libglx0 libgles2"
 
 case "$mode" in
@@ -67,6 +67,11 @@ run)
   # shellcheck disable=SC2086
   timeout 120 python3 benchmarks/pbr_bench.py --parts marigold --device $dev $mari --no-write 2>&1 \
     | tee "$OUT/marigold.txt"
+  # The full-size SDXL architecture (random weights) at 1024 px, at the paper's settings and at sdxl-fast's
+  # (a random TCD-layout LoRA fused): seconds per NFE and per room (projected), peak GPU memory.
+  if [ "$dry" = 1 ]; then sdxl="--model tiny --res 64 --views 3 --dtype fp32 --device cpu"; else sdxl=""; fi
+  # shellcheck disable=SC2086
+  timeout 240 python3 benchmarks/sdxl_speed.py --json $sdxl 2>&1 | tee "$OUT/sdxl_speed.jsonl"
   if [ "$room" = 1 ]; then
     # shellcheck disable=SC2086
     timeout 330 python3 benchmarks/full_room.py $room_args 2>&1 | tee "$OUT/gpu_room.log"

@@ -56,7 +56,7 @@ def test_dpmpp_2m_matches_diffusers_on_its_grid(steps):
                                       solver_order=2, lower_order_final=True, final_sigmas_type="zero")
     sch.set_timesteps(steps)
     s = GridSampler("dpmpp-2m", steps)
-    s.timesteps = sch.timesteps.long()          # diffusers spaces DPM-Solver's grid its own way; the step is what counts
+    s.timesteps = sch.timesteps.long()          # diffusers spaces DPM-Solver's grid its own way: compare the steps
     ts = s.timesteps.tolist()
     s._next = dict(zip(ts, ts[1:] + [-1]))
     x = torch.linspace(-1, 1, 16).view(1, 1, 4, 4)
@@ -204,10 +204,10 @@ def test_a_lora_fused_into_tiny_changes_it_the_same_in_either_layout(tmp_path):
 
     ref = build_tiny().unet
     x = torch.randn(1, 4, 8, 8, generator=torch.Generator().manual_seed(0))
+    pooled = ref.add_embedding.linear_1.in_features - 6 * ref.config.addition_time_embed_dim
     kw = dict(encoder_hidden_states=torch.randn(1, 77, ref.config.cross_attention_dim),
-              added_cond_kwargs={"text_embeds": torch.randn(1, 32), "time_ids": torch.tensor([[64, 64, 0, 0, 64, 64.]])})
-    kw["added_cond_kwargs"]["text_embeds"] = torch.randn(1, ref.add_embedding.linear_1.in_features - 6 *
-                                                        ref.config.addition_time_embed_dim)
+              added_cond_kwargs={"text_embeds": torch.randn(1, pooled),
+                                 "time_ids": torch.tensor([[64, 64, 0, 0, 64, 64.]])})
     with torch.no_grad():
         before = ref(x, 500, **kw).sample
     outs = {}

@@ -136,6 +136,12 @@ def dry_run_text(p) -> str:
     lines.append("documented fixes (all models; README 'Where RoomPainter differs from the paper'):")
     lines += [f"  {name}" + (f" [{switch}]" if switch else "") for name, switch in d["fixes"].items()]
     lines.append("views: " + ", ".join(f"{k} {v}" for k, v in d["views"].items()))
+    sm = d["config"]["sampler"]
+    halves = "no guidance pass" if max(sm["guidance_start"], sm["guidance_end"]) <= 1 else "2 guidance halves"
+    lines.append(f"sampler: {sm['kind']}, {sm['steps']} steps, guidance {sm['guidance_start']:g} -> "
+                 f"{sm['guidance_end']:g} ({halves}), {sm['noise']} noise"
+                 + (f"; every step after the first integrates (at most {sm['few_steps']} steps)"
+                    if sm["kind"] != "ddpm" and sm["steps"] <= sm["few_steps"] else ""))
     e = d["estimate"]
     mem = "unknown" if e["peak_memory_gib"] is None else f"about {e['peak_memory_gib']} GiB"
     t = "unknown" if e["time_s"] is None else f"about {e['time_s'] / 60:.1f} min"

@@ -110,8 +110,8 @@ def run_info(root: Path) -> dict:
     model = str(metrics.get("model", model_cfg))
     real = metrics.get("real_weights") if isinstance(metrics.get("real_weights"), bool) else None
     if real is False:
-        note = ("demo model: a small model trained by RoomPainter on procedural rooms, not SDXL" if model == "demo"
-                else f"{model} model: random weights, not a real painting")
+        note = (f"{model} model: a small model trained by RoomPainter on procedural rooms, not SDXL"
+                if model in ("demo", "demo-fast") else f"{model} model: random weights, not a real painting")
     else:
         note = ""
     rows_in = metrics.get("instances") if isinstance(metrics.get("instances"), list) else []
