@@ -57,7 +57,7 @@ def paint(out: Path, scene: str | None, prompt: str, flags: list[str], extra: li
         m["wall_s"] = float(wall_file.read_text())
         return m
     cmd = [sys.executable, "-m", "roompainter.cli.main", "paint", "--out", str(out), "--prompt", prompt, "--quiet",
-           "--force", *(["--scene", scene] if scene else []), *flags, *extra]
+           "--force", *([scene] if scene else []), *flags, *extra]
     print(" ".join(cmd[2:]), file=sys.stderr, flush=True)
     t0 = time.perf_counter()
     r = subprocess.run(cmd, capture_output=True, text=True)
@@ -102,7 +102,7 @@ def main() -> None:
     ap.add_argument("--settings", default="demo-50,demo-dpmpp-20,demo-fast")
     ap.add_argument("--samplers", action="store_true", help="also ddim / dpmpp-2m at 10 and 20 steps (sample room)")
     ap.add_argument("--noise", action="store_true",
-                    help="also the other noise of demo-50 and demo-fast (sample room, with their w/o MVIS)")
+                    help="also the other noise of demo-50 and demo-fast (sample room, full runs only)")
     ap.add_argument("--rooms", default="sample,kitchen")
     ap.add_argument("--out", default=str(ROOT / "runs" / "fast-bench"))
     ap.add_argument("--fixtures", default=os.environ.get("ROOMPAINTER_FIXTURES", str(ROOT / "tests" / "data")))
@@ -134,9 +134,7 @@ def main() -> None:
     if a.noise:
         for s in ("demo-50-texture", "demo-fast-view"):
             full = out / f"sample_{s}"
-            m = paint(full, None, ROOMS["sample"][1], SETTINGS[s][1], [])
-            abl = paint(out / f"sample_{s}_no_mvis", None, ROOMS["sample"][1], SETTINGS[s][1], ["--no-mvis"])
-            extra.append((s, row(full, m, abl)))
+            extra.append((s, row(full, paint(full, None, ROOMS["sample"][1], SETTINGS[s][1], []), None)))
 
     def cells(r):
         seam = "-" if r["seam"] is None else f"{r['seam']:.2f}"

@@ -19,6 +19,7 @@ import time
 from pathlib import Path
 
 import torch
+from safetensors.torch import save_file
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from report import describe  # noqa: E402
@@ -103,8 +104,6 @@ def main() -> None:
     if dev.type == "cuda":
         torch.cuda.empty_cache()
     with tempfile.TemporaryDirectory() as d:
-        from safetensors.torch import save_file   # the diffusion extra, present with any model
-
         f = Path(d) / "tcd_layout.safetensors"
         save_file(random_lora(unet_for_layout, rank=64, seed=1), str(f))
         del unet_for_layout

@@ -51,6 +51,21 @@ from .timing import CLOCK, breakdown
 log = logging.getLogger("roompainter")
 
 
+# The most view pixels (views x H x W, over all kept rigs) a session keeps for the PBR step: about 1 GB of
+# G-buffers and projector taps; larger rigs (SDXL's 1024 px) are made again, as they were.
+VIEW_CACHE_PIXELS = 1 << 23
+
+
+def _keep_views(s: "Session", k: int, views) -> None:
+    """Keep instance k's stage-2 views for the PBR step where the session's budget allows."""
+    def pixels(v) -> int:
+        n, h, w = v.gb.shape
+        return n * h * w
+    if s.plan.pbr is not None and s.plan.pbr.name != "none" and \
+            sum(pixels(v) for v in s.views.values()) + pixels(views) <= VIEW_CACHE_PIXELS:
+        s.views[k] = views
+
+
 def random_stream(device: torch.device, seed: int, *salt: int) -> torch.Generator:
     """The random stream of one part of a run (stage 1: salt (1,); instance k in stage 2: (2, k)), so that
     the parts' results do not depend on their order or on what a resumed run skips."""
@@ -103,6 +118,9 @@ class Session:
     note: str                    # what a picture's title says of the model ("" for real weights)
     t_start: float
     estimator: object = None     # the PBR estimator, loaded when the PBR step first needs it
+    # Stage 2's rig views of each instance, kept for the PBR step, which renders the final texture into the same
+    # rig (instance_views is deterministic, so reusing them changes nothing), within VIEW_CACHE_PIXELS.
+    views: dict = field(default_factory=dict)
 
     @property
     def cfg(self) -> Config:
@@ -289,6 +307,7 @@ def _repaint(s: Session, k: int, tex: TextureSet, painted: torch.Tensor, painted
     sl = slice(tex.offsets[k], tex.offsets[k + 1])
     t0, nfe0 = time.perf_counter(), denoiser.nfe
     views = instance_views(s.scene, k, cfg, sc.res, sc.rast, sc.maps, sc.sizes)
+    _keep_views(s, k, views)
     n_views = len(views.rig)
     prog.set_postfix(inst.name)
     r = mvrs(denoiser, sc.schedule, views, cfg, sc.valid, base, random_stream(denoiser.device, cfg.seed, 2, k),
@@ -373,7 +392,8 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
     for group, views in groups:
         ti = time.perf_counter()
         if views is None:
-            views = instance_views(scene, group[0], cfg, sc.res, sc.rast, sc.maps, sc.sizes)
+            views = s.views.pop(group[0], None) or instance_views(scene, group[0], cfg, sc.res, sc.rast, sc.maps,
+                                                                  sc.sizes)
         run.progress("pbr", elapsed=s.elapsed(), latest=f"PBR maps of {scene.instances[group[0]].name}")
         baked = bake(views, tex, s.estimator, cfg, sc.valid, surface, scene.room_bounds)
         if cfg.pbr.consensus == "part":

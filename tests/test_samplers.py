@@ -292,3 +292,32 @@ def test_tiny_paints_the_sample_room_with_a_fast_sampler(tmp_path, kind):
     assert m["integrated_t"]["mvis"] == timesteps_for(kind, 3).tolist()[1:]
     cfg = json.loads((Path(out) / "config.json").read_text())
     assert cfg["sampler"]["kind"] == kind and cfg["sampler"]["noise"] == "texture"
+
+
+def test_each_distinct_prompt_is_encoded_once_and_the_vae_runs_only_at_integration_steps(sample_gl, monkeypatch):
+    """Time outside the networks: the text encoders see each distinct prompt once per run (the denoiser keeps
+    its embeddings), and the VAE decodes and encodes the views only at the steps that integrate, batched."""
+    from roompainter.cameras import global_rig
+    from roompainter.diffusion.denoiser import Denoiser
+    from roompainter.diffusion.models import build_tiny
+    from roompainter.sampling.mvis import sample
+    from roompainter.sampling.views import prepare
+
+    scene, rast, maps, sizes = sample_gl
+    cfg = Config()
+    cfg.sampler.kind, cfg.sampler.steps = "tcd", 4
+    dn = Denoiser(build_tiny(), attention=False)
+    texts, vae_calls = [], []
+    real_text, real_decode, real_encode = dn._encode_text, dn.decode, dn.encode
+    monkeypatch.setattr(dn, "_encode_text", lambda t: texts.append(t) or real_text(t))
+    monkeypatch.setattr(dn, "decode", lambda z: vae_calls.append(("decode", len(z))) or real_decode(z))
+    monkeypatch.setattr(dn, "encode", lambda x: vae_calls.append(("encode", len(x))) or real_encode(x))
+    views = prepare(global_rig(scene, cfg.rigs, 64), rast, maps, sizes, cfg.texture, [])
+    views.prompts = (["a", "b"] * len(views.rig))[:len(views.rig)]
+    schedule = make_sampler("tcd", 4)
+    steps = step_plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvis")
+    for _ in range(2):                                          # two rigs of one run
+        sample(dn, schedule, views, cfg, steps, torch.Generator().manual_seed(0), False, "t")
+    assert sorted(texts) == ["a", "b"]
+    n = len(views.rig)
+    assert vae_calls == [("decode", n), ("encode", n)] * (3 * 2)      # 3 integrating steps of 4, in each rig

@@ -271,8 +271,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--prompt", default=None, help='holistic prompt (default: "A Chinese style bedroom")')
     p.add_argument("--out", default="runs/paint", help="run folder (default runs/paint); rerunning resumes")
     p.add_argument("--model", default=None,
-                   help="auto (default: sdxl on CUDA when its weights load, else demo), demo, tiny, sdxl, sdxl-small, "
-                        "sd15, sdxl-random, sd15-random, or a local diffusers folder")
+                   help="auto (default: sdxl on CUDA when its weights load, else demo), demo, demo-fast, tiny, sdxl, "
+                        "sdxl-fast, sdxl-small, sd15, sdxl-random, sd15-random, or a local diffusers folder")
     p.add_argument("--seed", type=int, default=None)
     p.add_argument("--device", default="auto", help="torch device (default: cuda if available)")
     p.add_argument("--dtype", default=None, help="auto, fp32, bf16 or fp16")

@@ -39,8 +39,8 @@ class LoraEntry:
 
 
 def _fast(kind: str, steps: int) -> dict:
-    # Distilled: no guidance pass (guidance <= 1 runs the conditional half alone), and the shared noise texture,
-    # which the fast demo measured better at 4 steps (RESULTS.md "fast").
+    # The LoRAs' recipes: no guidance pass (guidance <= 1 runs the conditional half alone). The shared noise
+    # texture is Consistency²'s, which paints with SDXL at 4 LCM steps that way (nothing here can measure SDXL).
     return {"sampler.kind": kind, "sampler.steps": steps, "sampler.guidance_start": 0.0,
             "sampler.guidance_end": 0.0, "sampler.noise": "texture"}
 

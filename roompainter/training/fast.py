@@ -47,9 +47,9 @@ TEACHER_STEPS = 20
 DEFAULTS = dict(bedrooms=6, kitchens=2, trajectories=320, teacher_batch=16, steps=900, batch=16, lr=1e-4,
                 warmup=50, ckpt_every=100, guidance_start=5.0, guidance_end=3.5)
 FIXED = ("seed", "bedrooms", "kitchens", "trajectories", "base")
-# The student's profile: the base's, with the sampler it was distilled for. TCD's stochastic step (gamma 0.3)
-# re-noises part of each step, which the student's x0 at off-trajectory points tolerates better than a
-# deterministic jump (RESULTS.md "fast": measured against ddim-style steps on the sample room).
+# The student's profile: the base's, with the sampler it was distilled for: TCD's step (gamma 0.3, its recipe)
+# on the trailing 4-step grid, guidance 0 (distilled in), and the shared noise texture, which measured a little
+# better than view noise on the sample room (RESULTS.md "fast").
 PROFILE = {"sampler.kind": "tcd", "sampler.steps": 4, "sampler.guidance_start": 0.0, "sampler.guidance_end": 0.0,
            "sampler.noise": "texture"}
 
