@@ -11,7 +11,8 @@ accuracy (training.style.style_report: the share of parts whose colour is neares
 "w/o MVIS / full" (the consistency RMSE of the same setting with sampler.use_mvis=false over the full one's).
 `--samplers` adds the demo model at ddim and dpmpp-2m with 10 and 20 steps on the sample room (full runs only);
 `--noise` the other noise (texture at 50 DDPM steps, view for demo-fast) on the sample room.
-A contact sheet per room puts the settings' run contact sheets side by side (fast_<room>.png here). The table
+A contact sheet per room stacks the settings' preview sheets, novel views of the painted room (fast_<room>.png
+here). The table
 goes into RESULTS.md between the "fast" markers. Rerunning reuses finished run folders (their recorded wall time).
 """
 from __future__ import annotations
@@ -80,20 +81,22 @@ def row(run: Path, m: dict, ablation: dict | None) -> dict:
             ablation["consistency_rmse"] / max(m["consistency_rmse"], 1e-9)}
 
 
-def sheet(runs: list[tuple[str, Path]], dest: Path, width: int = 720) -> None:
-    """The runs' contact sheets side by side, each scaled to `width` px and titled with its setting."""
+def sheet(runs: list[tuple[str, Path]], dest: Path, width: int = 900) -> None:
+    """The runs' preview contact sheets (novel views of the painted room) one above the other, each scaled to
+    `width` px and titled with its setting."""
     tiles = []
     for label, run in runs:
-        im = Image.open(run / "contact.png").convert("RGB")
+        im = Image.open(run / "previews" / "contact.png").convert("RGB")
         im = im.resize((width, int(im.height * width / im.width)))
         canvas = Image.new("RGB", (width, im.height + 24), "white")
         canvas.paste(im, (0, 24))
         ImageDraw.Draw(canvas).text((6, 6), label, fill="black")
         tiles.append(canvas)
-    h = max(t.height for t in tiles)
-    out = Image.new("RGB", (width * len(tiles), h), "white")
-    for i, t in enumerate(tiles):
-        out.paste(t, (i * width, 0))
+    out = Image.new("RGB", (width, sum(t.height for t in tiles)), "white")
+    y = 0
+    for t in tiles:
+        out.paste(t, (0, y))
+        y += t.height
     out.save(dest, optimize=True)
 
 
@@ -131,10 +134,18 @@ def main() -> None:
                 continue
             full = out / f"sample_{s}"
             extra.append((s, row(full, paint(full, None, ROOMS["sample"][1], SETTINGS[s][1], []), None)))
+    noise = []
     if a.noise:
-        for s in ("demo-50-texture", "demo-fast-view"):
-            full = out / f"sample_{s}"
-            extra.append((s, row(full, paint(full, None, ROOMS["sample"][1], SETTINGS[s][1], []), None)))
+        # At 50 steps stage 1 alone (its consistency RMSE against the full demo-50 run's stage-1 figure); at 4 steps
+        # the whole run.
+        st1 = paint(out / "sample_demo-50-texture_stage1", None, ROOMS["sample"][1], SETTINGS["demo-50-texture"][1],
+                    ["--stage1-only"])
+        base = json.loads((out / "sample_demo-50" / "metrics.json").read_text())
+        noise.append(f"- 50 DDPM steps, stage 1 (MVIS) consistency RMSE: view noise "
+                     f"{base['consistency_rmse_stage1']:.4f}, texture noise {st1['consistency_rmse_stage1']:.4f}")
+        full = out / "sample_demo-fast-view"
+        extra.append(("demo-fast-view", row(full, paint(full, None, ROOMS["sample"][1],
+                                                        SETTINGS["demo-fast-view"][1], []), None)))
 
     def cells(r):
         seam = "-" if r["seam"] is None else f"{r['seam']:.2f}"
@@ -158,6 +169,10 @@ def main() -> None:
                         f"style {f['style']:.2f} (demo {b['style']:.2f}), unpainted {f['unpainted']:.4f}, "
                         f"largest seam {f['seam']:.2f} vs {b['seam']:.2f}, w/o MVIS / full {f['no_mvis_ratio']:.2f} "
                         f"(demo {b['no_mvis_ratio']:.2f})")
+    if noise:
+        text += ["", "The shared noise texture against view noise, sample room:", ""] + noise + [
+            f"- demo-fast, whole run: view noise {dict(extra)['demo-fast-view']['rmse']:.4f}, texture noise "
+            f"{results[('sample', 'demo-fast')]['rmse']:.4f}" if ("sample", "demo-fast") in results else ""]
     block = "\n".join(text)
     print(block)
     (out / "fast.json").write_text(json.dumps({f"{k[0]}/{k[1]}": v for k, v in results.items()}, indent=1))

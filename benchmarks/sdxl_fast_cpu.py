@@ -42,9 +42,10 @@ def main() -> None:
     a = ap.parse_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    lora = out / f"tcd_layout_rank{a.rank}.safetensors"
-    if not lora.exists():
-        save_file(random_lora(build_random("sdxl", "meta").unet, rank=a.rank, seed=3, std=0.01), str(lora))
+    lora = out / f"tcd_layout_rank{a.rank}_fp16.safetensors"
+    if not lora.exists():        # in fp16, as the published LoRA files are
+        save_file({k: v.half() for k, v in random_lora(build_random("sdxl", "meta").unet, rank=a.rank, seed=3,
+                                                       std=0.01).items()}, str(lora))
     lines = [f"Machine: {describe()}. Command: `python benchmarks/sdxl_fast_cpu.py {' '.join(sys.argv[1:])}` "
              f"(each paint a child process; RSS is its peak).", "",
              "| setting | wall s | NFE | peak RSS GB | outside UNet + ControlNet | " + " | ".join(PARTS) + " |",

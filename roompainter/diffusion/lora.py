@@ -109,7 +109,10 @@ def check_layout(unet, path: Path) -> int:
     """Check that every layer of LoRA file `path` fits a module of `unet` (name and shape), without loading
     anything into it (works on the meta device); returns the number of adapted modules. ModelError naming the
     first layer that does not fit."""
-    state, _ = _unet_state(path)
+    return _check(unet, _unet_state(path)[0], path)
+
+
+def _check(unet, state: dict, path: Path) -> int:
     mods = dict(unet.named_modules())
     seen = set()
     for key, w in state.items():
@@ -131,14 +134,15 @@ def check_layout(unet, path: Path) -> int:
 
 def fuse_lora(unet, path: Path, scale: float = 1.0) -> int:
     """Fuse the LoRA in file `path` into `unet` in place at `scale`; returns the number of modules it changed."""
-    n = check_layout(unet, path)
     state, alphas = _unet_state(path)
+    n = _check(unet, state, path)
     dtype = next(unet.parameters()).dtype
-    state = {k: v.to(dtype) for k, v in state.items()}
+    state = {k: v.to(dtype) for k, v in state.items()}     # in place of the file's copy: one copy at a time
     try:
         unet.load_lora_adapter(state, network_alphas=alphas, prefix="unet", adapter_name="roompainter")
     except ImportError as e:
         raise ModelError(f"--lora needs peft (pip install peft): {e}") from None
+    del state
     unet.fuse_lora(lora_scale=float(scale))
     unet.unload_lora()
     return n

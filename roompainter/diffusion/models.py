@@ -83,7 +83,7 @@ MODELS = {
     "sdxl-fast": ModelEntry("sdxl", 1024, SDXL_BASE, "diffusers/controlnet-depth-sdxl-1.0", _SDXL + 1_251_468_162,
                             _SDXL_SPEED, lora="tcd"),
     # The demo model with its few-step student UNet (python -m roompainter.training fast).
-    "demo-fast": ModelEntry("sdxl", 256, timeout_s=SMALL_MODEL_TIMEOUT_S),
+    "demo-fast": ModelEntry("sdxl", 256, speed={"cpu": (95.3 / 324, 256, _CPU_DEMO)}, timeout_s=SMALL_MODEL_TIMEOUT_S),
     "sdxl-small": ModelEntry("sdxl", 1024, SDXL_BASE, "diffusers/controlnet-depth-sdxl-1.0-small",
                              _SDXL + 200_000_000, _SDXL_SPEED),
     "sd15": ModelEntry("sd15", 512, "stable-diffusion-v1-5/stable-diffusion-v1-5",
