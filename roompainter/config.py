@@ -182,7 +182,7 @@ class SamplerConfig:
 
 @dataclass
 class ModelConfig:
-    name: str = "auto"                # auto, demo, tiny, sdxl, sdxl-small, sd15, sdxl-random, or a local folder
+    name: str = "auto"                # auto, demo, demo-fast, tiny, sdxl, sdxl-fast, sdxl-small, sd15, ..., a folder
     # auto: bf16 on CUDA, fp32 on CPU
     dtype: Literal["auto", "fp32", "float32", "bf16", "bfloat16", "fp16", "float16"] = "auto"
     fp16_fix_vae: bool = False

@@ -89,9 +89,9 @@ def test_a_run_seam_pads_its_textures(tmp_path):
 
 
 def test_cfg_halves_stay_apart_and_split_halves_equal_the_joint_batch(setup, tiny):
-    """The conditional half of a batch never attends to the unconditional one: at guidance 1 (the conditional
-    prediction alone) another negative embedding changes nothing. And more views than `chunk` (each half
-    run on its own) give the joint batch's result."""
+    """The conditional half of a batch never attends to the unconditional one: with both halves in one batch,
+    another negative embedding leaves the conditional prediction as it is. More views than `chunk` (each half
+    run on its own) give the joint batch's result. Guidance 1 runs the conditional half alone."""
     from roompainter.diffusion.denoiser import Denoiser, PromptEmbeds
 
     views, _ = _stage1_views(setup, views=3)
@@ -103,13 +103,18 @@ def test_cfg_halves_stay_apart_and_split_halves_equal_the_joint_batch(setup, tin
     emb = joint.encode_prompts(["A Chinese style bedroom."] * 3)
     other = PromptEmbeds(emb.hidden, emb.pooled, torch.randn(emb.neg_hidden.shape, generator=g),
                          None if emb.neg_pooled is None else torch.randn(emb.neg_pooled.shape, generator=g))
-    a = joint.eps(x, 501, emb, control, 1.0, related)
-    b = joint.eps(x, 501, other, control, 1.0, related)
-    assert torch.allclose(a, b, atol=1e-5), float((a - b).abs().max())
     c = split.eps(x, 501, emb, control, 7.5, related)
     d = joint.eps(x, 501, emb, control, 7.5, related)
     assert torch.allclose(c, d, atol=1e-4), float((c - d).abs().max())
-    assert joint.nfe == 3 * 2 * 3 and split.nfe == 3 * 2      # both halves evaluated each time
+    assert joint.nfe == 3 * 2 and split.nfe == 3 * 2      # both halves evaluated
+    # The denoiser made last holds the models' attention processors (attention.install), so it runs the rest.
+    alone = Denoiser(tiny, chunk=8)
+    alone.attn.set_layout(related)
+    a = alone._batches(x, 501, emb, control, True)[1]          # (unconditional, conditional), one batch
+    b = alone._batches(x, 501, other, control, True)[1]
+    assert torch.allclose(a, b, atol=1e-5), float((a - b).abs().max())
+    cond = alone.eps(x, 501, other, control, 1.0, related)     # guidance 1: the conditional half alone
+    assert torch.allclose(cond, a, atol=1e-5) and alone.nfe == 2 * 3 * 2 + 3
 
 
 def test_batches_shrink_to_the_memory(setup, tiny, monkeypatch):
