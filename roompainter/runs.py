@@ -51,6 +51,10 @@ ALBEDO, ROUGHNESS, METALLIC = "textures/albedo", "textures/roughness", "textures
 PBR_MAPS = (ALBEDO, ROUGHNESS, METALLIC)
 LOCK = ".lock"          # held (flock) by the one process that writes the run; the kernel lets go when it dies
 TOOL = "roompainter"    # run.json's "tool": this folder's run.json was written by RoomPainter
+# The most often progress.json is rewritten during sampling (seconds): often enough for a panel to move, rarely
+# enough that a step of a few milliseconds (the tiny model) is not slowed by the file writes. The variable lets
+# a test watch a tiny model's steps, which are over in a blink.
+PROGRESS_EVERY_S = float(os.environ.get("ROOMPAINTER_PROGRESS_EVERY_S") or 1.0)
 
 # The files of one instance, (folder, extension) beside its texture name (files.texture_name, `003_double_bed`):
 # its final texture, its stage-2 piece and contact sheet, its PBR piece and maps. An edit copies them for the
@@ -267,6 +271,7 @@ class RunFolder:
         self.force = force
         self._notes: list[str] = []     # said in log.txt once the folder is open
         self._done = self._total = 0    # progress.json's instance counts
+        self._written = float("-inf")   # when progress.json was last written (time.monotonic)
         self._lock = FolderLock(self.root)
 
     @property
@@ -358,15 +363,28 @@ class RunFolder:
             f.write(f"{time.strftime('%Y-%m-%d %H:%M:%S')} {msg}\n")
 
     def progress(self, stage: str, done: int | None = None, total: int | None = None, elapsed: float = 0.0,
-                 eta: float | None = None, latest: str = "") -> None:
-        """Write progress.json: {stage, instances_done, instances, elapsed_s, eta_s, latest, updated}.
-        `stage`: "stage 1", "stage 2", "exports" or "done"; `done` and `total` (instances of stage 2) keep
-        their last values where not given."""
+                 eta: float | None = None, latest: str = "", step: int | None = None,
+                 steps: int | None = None) -> None:
+        """Write progress.json: {stage, instances_done, instances, step, steps, elapsed_s, eta_s, latest, updated}.
+        `stage`: "stage 1", "stage 2", "pbr", "exports" or "done"; `done` and `total` (instances of stage 2) keep
+        their last values where not given; `step` of `steps`: the sampling step of stage 1 or of the instance
+        being repainted (None between them)."""
         self._done = self._done if done is None else done
         self._total = self._total if total is None else total
         atomic_write(self.root / PROGRESS, json.dumps({
-            "stage": stage, "instances_done": self._done, "instances": self._total, "elapsed_s": round(elapsed, 2),
-            "eta_s": None if eta is None else round(eta, 2), "latest": latest, "updated": time.time()}))
+            "stage": stage, "instances_done": self._done, "instances": self._total, "step": step, "steps": steps,
+            "elapsed_s": round(elapsed, 2), "eta_s": None if eta is None else round(eta, 2), "latest": latest,
+            "updated": time.time()}))
+        self._written = time.monotonic()
+
+    def step_progress(self, stage: str, step: int, steps: int, elapsed: float, eta: float | None = None,
+                      latest: str = "") -> bool:
+        """progress.json at a sampling step, at most once every PROGRESS_EVERY_S since its last write (of any
+        kind). Returns whether it was written."""
+        if time.monotonic() - self._written < PROGRESS_EVERY_S:
+            return False
+        self.progress(stage, elapsed=elapsed, eta=eta, latest=latest, step=step, steps=steps)
+        return True
 
     # -- stage 1 -------------------------------------------------------------------------------------------
     def load_stage1(self) -> dict | None:

@@ -208,8 +208,13 @@ def stage1(s: Session, progress: bool, lines: bool) -> Stage1:
     nfe0 = denoiser.nfe
     if lines:
         log.info("stage 1 (MVIS): %d views, %d steps", len(rig), cfg.sampler.steps)
+    t_sample = time.perf_counter()
+
+    def on_step(done: int, total: int) -> None:
+        run.step_progress("stage 1", done, total, s.elapsed(), eta_s(time.perf_counter() - t_sample, done,
+                                                                     total - done), "painting the whole room")
     r1 = mvis(denoiser, sc.schedule, views, cfg, sc.valid, random_stream(dev, cfg.seed, 1), progress,
-              phases=sc.phases["mvis"])
+              phases=sc.phases["mvis"], on_step=on_step)
     t = time.perf_counter() - t0
     spent = breakdown(clock0, CLOCK.snapshot(), t)
     run.save_textures(scene, r1.textures, folder=STAGE1_TEXTURES)
@@ -267,6 +272,7 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
     t_stage, clock0 = time.perf_counter(), CLOCK.snapshot()
     done_before = 0.0
     prog = Progress(len(ks), desc, "inst", s.plan.options.quiet)
+    steps_done = 0          # sampling steps this process has run in this stage (the step ETA's rate)
     for i, k in enumerate(ks):
         inst = scene.instances[k]
         sl = slice(tex.offsets[k], tex.offsets[k + 1])
@@ -283,7 +289,15 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
         else:
             run.progress("stage 2", i, len(ks), s.elapsed(),
                          eta_s(time.perf_counter() - t_stage, prog.worked, len(ks) - i), f"repainting {inst.name}")
-            t_inst, rmse, n_views, seam, steps = _repaint(s, k, tex, painted, painted1, base, strength, label, prog)
+
+            def on_step(done: int, total: int, i=i, name=inst.name) -> None:
+                # The steps left: this instance's and, at its step count, those of the instances after it.
+                left = total - done + (len(ks) - i - 1) * total
+                run.step_progress("stage 2", done, total, s.elapsed(),
+                                  eta_s(time.perf_counter() - t_stage, steps_done + done, left), f"repainting {name}")
+            t_inst, rmse, n_views, seam, steps = _repaint(s, k, tex, painted, painted1, base, strength, label, prog,
+                                                          on_step)
+            steps_done += len(steps)
             first_t = integrated_t(steps) if first_t is None else first_t
             what = f"{inst.name} repainted in {t_inst:.1f} s ({n_views} views)"
         run.progress("stage 2", i + 1, len(ks), s.elapsed(),
@@ -299,9 +313,9 @@ def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.T
 
 
 def _repaint(s: Session, k: int, tex: TextureSet, painted: torch.Tensor, painted1: torch.Tensor, base, strength,
-             label: str, prog: Progress) -> tuple[float, float, int, float | None, list]:
+             label: str, prog: Progress, on_step=None) -> tuple[float, float, int, float | None, list]:
     """Repaint instance k into `tex` and `painted` (in place) and save its piece and contact sheet. Returns
-    (seconds, consistency RMSE, views, stage seam, the step plan)."""
+    (seconds, consistency RMSE, views, stage seam, the step plan). `on_step(done, total)`: after every step."""
     run, cfg, sc, inst = s.run, s.cfg, s.sc, s.scene.instances[k]
     denoiser = sc.denoiser
     sl = slice(tex.offsets[k], tex.offsets[k + 1])
@@ -312,7 +326,7 @@ def _repaint(s: Session, k: int, tex: TextureSet, painted: torch.Tensor, painted
     prog.set_postfix(inst.name)
     r = mvrs(denoiser, sc.schedule, views, cfg, sc.valid, base, random_stream(denoiser.device, cfg.seed, 2, k),
              prog.bar_on, desc=inst.name, init=base[0] if strength < 1.0 else None, strength=strength,
-             phases=sc.phases["mvrs"])
+             phases=sc.phases["mvrs"], on_step=on_step)
     t_inst, rmse = time.perf_counter() - t0, r.consistency_rmse
     tex.data[sl] = r.textures.data[sl]
     painted[sl] = r.painted[sl]

@@ -21,7 +21,8 @@ def test_wheel_ships_shaders_and_packages(tmp_path):
               "uvclear.frag"]:
         assert f"roompainter/shaders/{s}" in names
     for mod in ["roompainter/diffusion/models.py", "roompainter/sampling/mvis.py", "roompainter/sampling/mvrs.py",
-                "roompainter/cli/main.py", "roompainter/scene/sample.py"]:
+                "roompainter/cli/main.py", "roompainter/scene/sample.py", "roompainter/web/app.py",
+                "roompainter/blender/__init__.py", "roompainter/blender/blender_manifest.toml"]:
         assert mod in names
     entry = next(n for n in names if n.endswith("entry_points.txt"))
     text = zipfile.ZipFile(whl).read(entry).decode()

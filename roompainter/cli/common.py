@@ -8,9 +8,10 @@ import os
 import sys
 from collections.abc import Callable
 
-from ..config import Config, override_text
+from ..config import Config
 from ..errors import RoomPainterError
 from ..files import printable
+from ..paint_options import apply_flags
 from ..scene import load_scene
 
 log = logging.getLogger("roompainter")
@@ -94,15 +95,6 @@ def add_config_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--config", default=None, help="config file (.json or .toml), any subset of keys")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a config value, e.g. --set rigs.global_.views=8 (repeatable)")
-
-
-def apply_flags(cfg: Config, flags) -> Config:
-    """Set config keys from CLI flags, as overrides whose source is the flag: [(dotted key, value or None,
-    "--flag")], None leaving the key as it is."""
-    for key, value, flag in flags:
-        if value is not None:
-            cfg.override([f"{key}={override_text(value)}"], source=flag)
-    return cfg
 
 
 def build_config(args: argparse.Namespace) -> Config:

@@ -9,15 +9,17 @@ import sys
 from pathlib import Path
 
 from ..atlas import uv_choice
+from ..blender_addon import write_addon_zip
 from ..batch import (BatchOptions, PaintJob, house_jobs, job_plan, read_manifest, run_batch, shorthand_jobs,
                      write_house_glb)
 from ..diffusion.samplers import KINDS as SAMPLERS
 from ..errors import RoomPainterError
 from ..evaluate import evaluate, markdown_table
 from ..intrinsics import estimators
+from ..paint_options import PAINT_FLAGS, PAINT_SWITCHES
 from ..plan import EditOptions, RunOptions, plan
 from ..recipes import run
-from ..web.server import serve
+from ..web.server import find_runs, serve
 from .common import (Parser, add_config_args, add_scene_args, apply_flags, build_config, cli_main, load_scene_from_args,
                      nonnegative_float, nonnegative_int, positive_float, positive_int, setup_logging)
 
@@ -50,16 +52,6 @@ def _scene_info(args: argparse.Namespace) -> int:
         print(f"{i['name']:<{w}}  {i['category']:<{wc}}  {i['kind']:<10}  {i['triangles']:>7}  "
               f"{i['texture_size']:>5}  {size:<18}  {i['uvs']['used']}: {i['uvs']['why']}")
     return 0
-
-
-# Paint flags that set a config key: (argparse dest, dotted key, flag); the flag is recorded as the key's source.
-PAINT_FLAGS = (("prompt", "prompt", "--prompt"), ("seed", "seed", "--seed"), ("model", "model.name", "--model"),
-               ("dtype", "model.dtype", "--dtype"), ("res", "render.res", "--res"),
-               ("steps", "sampler.steps", "--steps"), ("backend", "render.backend", "--backend"),
-               ("pbr", "pbr.estimator", "--pbr"), ("sampler", "sampler.kind", "--sampler"),
-               ("noise", "sampler.noise", "--noise"), ("lora", "model.lora", "--lora"))
-PAINT_SWITCHES = (("no_attn", "sampler.attention", "--no-attn"), ("no_mvis", "sampler.use_mvis", "--no-mvis"),
-                  ("no_mvrs", "sampler.use_mvrs", "--no-mvrs"))
 
 
 def _paint(args: argparse.Namespace) -> int:
@@ -202,8 +194,49 @@ class _Pairs(argparse.Action):
 
 
 def _serve(args: argparse.Namespace) -> int:
-    setup_logging(True)
-    serve(args.runs, args.host, args.port)
+    setup_logging(not args.jobs)
+    try:
+        # optional (the server extra: FastAPI, uvicorn, python-multipart); without it the viewer runs on the
+        # standard library
+        from ..web import app
+        from ..web.jobs import Jobs, JobSettings
+    except ImportError:
+        if args.jobs:
+            raise RoomPainterError("serve --jobs needs the server extra: pip install 'roompainter[server]'") from None
+        app = None
+    if app is not None:
+        app.check_bind(args.host, args.token)
+    if not args.jobs:
+        if not args.runs:
+            raise RoomPainterError("give the run folders to show (RUN_DIR ...), or --jobs to run a job server")
+        if app is None:
+            serve(args.runs, args.host, args.port)
+            return 0
+        runs = find_runs_or_fail(args.runs)
+        app.serve_app(app.make_app(runs, token=args.token), args.host, args.port,
+                      f"{len(runs)} run{'s' if len(runs) != 1 else ''}")
+        return 0
+    settings = JobSettings(Path(args.workdir), max_upload_mb=args.max_upload_mb, max_queue=args.max_queue,
+                           address=args.address, device=args.device)
+    jobs = Jobs(settings)
+    jobs.start()
+    runs = find_runs_or_fail(args.runs) if args.runs else []
+    app.serve_app(app.make_app(runs, jobs, args.token), args.host, args.port,
+                  f"the job server (work folder {settings.workdir})", on_stop=jobs.stop)
+    return 0
+
+
+def find_runs_or_fail(paths: list[str]) -> list[Path]:
+    try:
+        return find_runs([Path(p) for p in paths])
+    except ValueError as e:
+        raise RoomPainterError(str(e)) from None
+
+
+def _blender_addon(args: argparse.Namespace) -> int:
+    out = write_addon_zip(Path(args.out))
+    print(f"wrote the Blender add-on to {out}: in Blender, Edit > Preferences > Get Extensions > Install from Disk "
+          f"(Blender 4.2 or later), then start `roompainter serve --jobs`")
     return 0
 
 
@@ -319,13 +352,31 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true", help="no progress bars or summary")
     p.set_defaults(func=_edit)
 
-    p = sub.add_parser("serve", help="look at runs in a browser: a local web page per run (three.js)")
-    p.add_argument("runs", nargs="+", metavar="RUN_DIR",
+    p = sub.add_parser("serve", help="look at runs in a browser (a web page per run, three.js); with --jobs, a job "
+                                     "server that paints uploaded scenes (the Blender add-on's)")
+    p.add_argument("runs", nargs="*", metavar="RUN_DIR",
                    help="run folders, or a folder of run folders (a batch output): an index page lists them")
+    p.add_argument("--jobs", action="store_true",
+                   help="also run a job server: POST /api/jobs paints an uploaded scene (README: Paint from Blender)")
+    p.add_argument("--token", default=None,
+                   help="bearer token every request must carry (needed for any --host but this machine's)")
+    p.add_argument("--workdir", default="runs/jobs", help="with --jobs: the jobs' folder (default runs/jobs)")
+    p.add_argument("--max-upload-mb", type=positive_float, default=512.0,
+                   help="with --jobs: the largest upload, counted as it streams in (default 512)")
+    p.add_argument("--max-queue", type=positive_int, default=16,
+                   help="with --jobs: the most jobs queued or running at once (default 16)")
+    p.add_argument("--address", default=None, help="with --jobs: send each job to this Ray cluster (as batch does)")
+    p.add_argument("--device", default="auto", help="with --jobs: torch device of the jobs (default: cuda if "
+                                                     "available)")
     p.add_argument("--port", type=port_number, default=8000, help="TCP port (default 8000; 0: any free port)")
     p.add_argument("--host", default="127.0.0.1",
                    help="address to listen on (default 127.0.0.1: this machine only; use an SSH tunnel)")
     p.set_defaults(func=_serve)
+
+    p = sub.add_parser("blender-addon", help="write the Blender add-on (4.2+ extension zip) that paints through "
+                                             "`roompainter serve --jobs`")
+    p.add_argument("--out", default="roompainter-blender.zip", help="the zip (default roompainter-blender.zip)")
+    p.set_defaults(func=_blender_addon)
 
     p = sub.add_parser("eval", help="recompute metrics of saved runs and print a comparison table (markdown)")
     p.add_argument("runs", nargs="+", metavar="RUN_DIR", help="run folders written by `roompainter paint`")

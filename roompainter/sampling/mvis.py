@@ -62,10 +62,11 @@ def merge_views(views: RigViews, images: torch.Tensor, valid: torch.Tensor, cfg:
 
 def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, steps: list,
            generator: torch.Generator, progress: bool, desc: str, after_step=None,
-           x_init: torch.Tensor | None = None) -> torch.Tensor:
+           x_init: torch.Tensor | None = None, on_step=None) -> torch.Tensor:
     """The sampling loop both stages share: noise -> guided eps -> x0 (texture-integrated at the integration
     steps) -> the sampler's step (`schedule`: DDPM, the paper's, or a diffusion.samplers.GridSampler).
-    `after_step(step, x, noise)` may rewrite the new latents (MVRS's RePaint). `x_init`: the latents at the
+    `after_step(step, x, noise)` may rewrite the new latents (MVRS's RePaint). `on_step(done, total)` is told
+    after every step (the run folder's progress file); it reads nothing of the sampling. `x_init`: the latents at the
     first of `steps` (default pure noise; an edit's noised old texture). With `sampler.noise = "texture"` the
     starting and each step's fresh noise come from one noise texture (sampling/noise.py).
 
@@ -86,7 +87,7 @@ def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Con
     emb = denoiser.encode_prompts(views.prompts, s.negative_prompt)
     related = views.rig.related if s.attention else None
     control = views.control.to(dev)
-    for st in tqdm(steps, desc=desc, unit="step", disable=not progress, leave=False):
+    for i, st in enumerate(tqdm(steps, desc=desc, unit="step", disable=not progress, leave=False)):
         eps = denoiser.eps(x, st.t, emb, control, st.guidance, related)
         x0 = schedule.predict_x0(x, eps, st.t)
         if st.integrate:
@@ -97,17 +98,20 @@ def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Con
         x = schedule.step(x, x0, st.t, noise)
         if after_step is not None:
             x = after_step(st, x, noise)
+        if on_step is not None:
+            on_step(i + 1, len(steps))
     return x
 
 
 def mvis(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, valid: torch.Tensor,
          generator: torch.Generator, progress: bool = False, desc: str = "stage 1",
-         phases: PhaseConfig | None = None) -> StageResult:
+         phases: PhaseConfig | None = None, on_step=None) -> StageResult:
     """Sample the rig's views with multi-view integrated sampling; returns the merged texture. `phases`: the
-    stage's boundaries (schedule.stage_phases; default: resolved here for the views' size)."""
+    stage's boundaries (schedule.stage_phases; default: resolved here for the views' size); `on_step`: as in
+    `sample`."""
     steps = step_plan(schedule.timesteps, cfg.sampler, cfg.texture, "mvis", use_integration=cfg.sampler.use_mvis,
                  res=views.gb.shape[-1], alphas_cumprod=schedule.alphas_cumprod, phases=phases)
-    x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc)
+    x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc, on_step=on_step)
     r = merge_views(views, denoiser.decode(x), valid, cfg)
     r.steps = steps
     return r

@@ -34,13 +34,14 @@ def latent_mask(coverage: torch.Tensor, factor: int = 8, threshold: float = 1.0)
 def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Config, valid: torch.Tensor,
          base: tuple[TextureSet, torch.Tensor], generator: torch.Generator, progress: bool = False,
          desc: str = "stage 2", init: TextureSet | None = None, strength: float = 1.0,
-         phases: PhaseConfig | None = None) -> StageResult:
+         phases: PhaseConfig | None = None, on_step=None) -> StageResult:
     """Repaint the instance the rig's projector paints, starting from `base` (stage-1 textures, painted).
 
     Editing (SDEdit): with `strength` S < 1, `init` (the instance's old texture) rendered into the views and
     noised to the first step at or below S x T starts the sampling, and the steps above it are skipped, so
     the old layout stays and its look changes; S = 1 samples from pure noise. `phases`: the stage's boundaries
-    (schedule.stage_phases; default: resolved here for the views' size).
+    (schedule.stage_phases; default: resolved here for the views' size). `on_step(done, total)`: told after
+    every step (mvis.sample).
     """
     tex1, painted1 = base
     # The painted views and mask (P^n), from the stage-1 texture.
@@ -64,7 +65,7 @@ def mvrs(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Confi
         noise = torch.randn(z_old.shape, generator=generator, device=z_old.device)
         x_init = schedule.add_noise(z_old, noise, steps[0].t)
     x = sample(denoiser, schedule, views, cfg, steps, generator, progress, desc, after_step=repaint,
-               x_init=x_init)
+               x_init=x_init, on_step=on_step)
     r = merge_views(views, denoiser.decode(x), valid, cfg, base=base, instances=views.projector.paint_instances)
     r.known, r.steps = cov, steps
     return r

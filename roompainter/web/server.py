@@ -23,6 +23,7 @@ import json
 import mimetypes
 import re
 import sys
+from dataclasses import dataclass, field
 from http import HTTPStatus
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
@@ -65,12 +66,14 @@ def find_runs(paths: list[Path]) -> list[Path]:
 
 def run_status(root: Path) -> dict:
     """Where a run stands, from its folder (its progress file, which the stages write, and the finished files):
-    {"complete", "stage", "instances_done", "instances", "eta_s", "message", "latest", "stamp"}. `stamp`
-    changes whenever the run writes a result (the page reloads on it)."""
+    {"complete", "stage", "instances_done", "instances", "step", "steps", "eta_s", "elapsed_s", "message",
+    "latest", "stamp"}. `step` of `steps`: the sampling step of stage 1 or of the instance being repainted
+    (None between them); `eta_s`: seconds left in the stage, from the steps done. `stamp` changes whenever the
+    run writes a result (the page reloads on it)."""
     files = RunFiles(root, contained=True)
     complete = files.finished("full")
     prog = files.progress() or {}
-    live = prog.get("stage") in ("stage 1", "stage 2", "pbr", "exports")
+    live = prog.get("stage") in ("stage 1", "stage 2", "pbr", "exports") and not complete
     total = prog.get("instances") if isinstance(prog.get("instances"), int) else None
     if live and isinstance(prog.get("instances_done"), int):
         n = prog["instances_done"]
@@ -82,17 +85,24 @@ def run_status(root: Path) -> dict:
         stage = prog["stage"]
     else:
         stage = "stage 2" if files.file(run_files.STAGE1_DONE) is not None else "stage 1"
-    eta = prog.get("eta_s") if live and stage == "stage 2" and isinstance(prog.get("eta_s"), (int, float)) \
-        else None
+
+    def number(key, kind=(int, float)):
+        v = prog.get(key)
+        return v if live and isinstance(v, kind) and not isinstance(v, bool) else None
+    step, steps = number("step", int), number("steps", int)
+    eta = number("eta_s") if stage in ("stage 1", "stage 2") else None
     if not complete:
         msg = {"stage 1": "stage 1 (MVIS): painting the whole room",
                "stage 2": f"stage 2 (MVRS): {n}/{total if total else '?'} instances repainted",
                "pbr": "PBR maps: albedo, roughness and metallic of the final views",
                "exports": "writing the exports and previews"}[stage]
+        if step is not None and steps:
+            msg += f", step {step}/{steps}"
         if eta is not None:
             msg += f", ETA {minutes(eta)}"
     latest = str(prog.get("latest", "")) if live else ""
-    return {"complete": bool(complete), "stage": stage, "instances_done": n, "instances": total, "eta_s": eta,
+    return {"complete": bool(complete), "stage": stage, "instances_done": n, "instances": total, "step": step,
+            "steps": steps, "eta_s": eta, "elapsed_s": number("elapsed_s"),
             "message": msg + (f" (latest: {latest})" if latest and not complete else ""), "latest": latest,
             "stamp": files.result_stamp()}
 
@@ -191,9 +201,10 @@ def mask_png(root: Path, k: int) -> bytes | None:
     return buf.getvalue()
 
 
-def index_html(runs: list[Path]) -> str:
+def index_html(runs: dict[str, Path], title: str = "") -> str:
+    """The index page: one row per run, linked to /run/<key>/."""
     rows = []
-    for i, r in enumerate(runs):
+    for key, r in runs.items():
         try:      # one damaged run must not take the whole index down
             files = RunFiles(r, contained=True)
             st, info = run_status(r)["message"], files.metrics() or {}
@@ -203,99 +214,125 @@ def index_html(runs: list[Path]) -> str:
                 prompt = ""
         except Exception as e:  # noqa: BLE001 - whatever is wrong with it, the page shows the others
             st, info, prompt = f"unreadable ({type(e).__name__})", {}, ""
-        rows.append(f'<tr><td><a href="/run/{i}/">{html.escape(r.name)}</a></td>'
+        name = r.parent.name if r.name == "run" else r.name      # a job's run folder is named for its job
+        rows.append(f'<tr><td><a href="/run/{html.escape(key)}/">{html.escape(name)}</a></td>'
                     f'<td>{html.escape(str(prompt))}</td>'
                     f'<td>{html.escape(str(info.get("model", "")))}</td>'
                     f'<td>{html.escape(st)}</td></tr>')
+    heading = title or f"RoomPainter: {len(runs)} runs"
     return ("<!doctype html><html><head><meta charset='utf-8'><title>RoomPainter runs</title>"
             "<link rel='icon' href='data:,'><link rel='stylesheet' href='/static/viewer.css'></head>"
             "<body class='index'>"
-            f"<h1>RoomPainter: {len(runs)} runs</h1><table id='runs'><tr><th>run</th><th>prompt</th><th>model</th>"
+            f"<h1>{html.escape(heading)}</h1><table id='runs'><tr><th>run</th><th>prompt</th><th>model</th>"
             f"<th>status</th></tr>{''.join(rows)}</table></body></html>")
 
 
+@dataclass
+class Reply:
+    """One answer of the viewer's routes, whatever server sends it: a status, a body (or a file to send) and
+    its type and extra headers."""
+
+    status: int
+    body: bytes = b""
+    ctype: str = "text/plain; charset=utf-8"
+    headers: dict = field(default_factory=dict)
+    file: Path | None = None          # send this file's bytes as the body
+
+
+NOT_FOUND = Reply(HTTPStatus.NOT_FOUND, b"not found\n")
+# A run's key in its URL (/run/<key>/): its index among `roompainter serve`'s folders, or a job's id.
+_RUN_URL = re.compile(r"^/run/([A-Za-z0-9_-]{1,64})(/.*)?$")
+
+
+def file_reply(path: Path | None) -> Reply:
+    if path is None:
+        return NOT_FOUND
+    return Reply(HTTPStatus.OK, ctype=mimetypes.guess_type(path.name)[0] or "application/octet-stream", file=path)
+
+
+def _json_reply(obj) -> Reply:
+    return Reply(HTTPStatus.OK, json.dumps(obj).encode(), "application/json")
+
+
+def route(raw_path: str, query: str, runs: dict[str, Path], title: str = "") -> Reply:
+    """The viewer's answer to GET `raw_path` (as sent, still percent-encoded) with `query` (without its "?"),
+    for the runs by key (see the module docstring). Used by the stdlib server here and by the FastAPI app
+    (web/app.py), so both serve the same pages."""
+    q = f"?{query}" if query else ""
+    low = raw_path.lower()
+    # Encoded slashes, backslashes and dots never name a file of a run: refuse before decoding.
+    if any(x in low for x in ("%2f", "%5c", "%00", "%2e")) or "\\" in raw_path:
+        return NOT_FOUND
+    path = unquote(raw_path)
+    if path in ("/", "/index.html"):
+        if len(runs) == 1 and not title:     # the query (?view=N, ?ui=0) goes along
+            return Reply(HTTPStatus.FOUND, headers={"Location": f"/run/{next(iter(runs))}/{q}"})
+        return Reply(HTTPStatus.OK, index_html(runs, title).encode(), "text/html; charset=utf-8")
+    if path.startswith("/static/"):
+        return file_reply(inside(STATIC, path[len("/static/"):]))
+    m = _RUN_URL.match(path)
+    if not m or m.group(1) not in runs:
+        return NOT_FOUND
+    if m.group(2) is None:            # the page's relative URLs need the slash
+        return Reply(HTTPStatus.FOUND, headers={"Location": f"/run/{m.group(1)}/{q}"})
+    root, rest = runs[m.group(1)], m.group(2)
+    if rest == "/":
+        return file_reply(STATIC / "viewer.html")
+    if rest == "/api/info":
+        return _json_reply(run_info(root))
+    if rest == "/api/status":
+        return _json_reply(run_status(root))
+    mm = re.match(r"^/api/mask/(\d{1,9})\.png$", rest)
+    if mm:
+        body = mask_png(root, int(mm.group(1)))
+        return NOT_FOUND if body is None else Reply(HTTPStatus.OK, body, "image/png")
+    if rest.startswith("/files/"):
+        return file_reply(inside(root, rest[len("/files/"):]))
+    return NOT_FOUND
+
+
+def numbered(runs: list[Path]) -> dict[str, Path]:
+    """`roompainter serve`'s runs by key: their index in the order given."""
+    return {str(i): r for i, r in enumerate(runs)}
+
+
 class Handler(BaseHTTPRequestHandler):
-    runs: list[Path] = []
+    runs: dict[str, Path] = {}
     server_version = "RoomPainter"
     timeout = SOCKET_TIMEOUT_S
 
     def log_message(self, fmt, *args):   # quiet: the terminal shows the URL, not every request
         pass
 
-    def _send(self, code: int, body: bytes, ctype: str, extra: dict | None = None):
-        self.send_response(code)
-        self.send_header("Content-Type", ctype)
-        self.send_header("Content-Length", str(len(body)))
-        self.send_header("Cache-Control", "no-store")
-        self.send_header("X-Content-Type-Options", "nosniff")
-        for k, v in (extra or {}).items():
+    def _send(self, r: Reply):
+        body = r.file.read_bytes() if r.file is not None else r.body
+        self.send_response(r.status)
+        for k, v in {**HEADERS, "Content-Type": r.ctype, "Content-Length": str(len(body)), **r.headers}.items():
             self.send_header(k, v)
         self.end_headers()
         if self.command != "HEAD":
             self.wfile.write(body)
-
-    def _not_found(self):
-        self._send(HTTPStatus.NOT_FOUND, b"not found\n", "text/plain; charset=utf-8")
-
-    def _file(self, path: Path | None):
-        if path is None:
-            return self._not_found()
-        ctype = mimetypes.guess_type(path.name)[0] or "application/octet-stream"
-        self._send(HTTPStatus.OK, path.read_bytes(), ctype)
-
-    def _json(self, obj):
-        self._send(HTTPStatus.OK, json.dumps(obj).encode(), "application/json")
 
     def do_HEAD(self):
         self.do_GET()
 
     def do_GET(self):
         try:
-            self._get()
+            url = urlsplit(self.path)
+            self._send(route(url.path, url.query, self.runs))
         except (BrokenPipeError, ConnectionResetError):
             pass
         except Exception as e:  # noqa: BLE001 - one bad request or run must not take the server down
-            self._send(HTTPStatus.INTERNAL_SERVER_ERROR, f"error: {type(e).__name__}\n".encode(),
-                       "text/plain; charset=utf-8")
+            self._send(Reply(HTTPStatus.INTERNAL_SERVER_ERROR, f"error: {type(e).__name__}\n".encode()))
 
-    def _get(self):
-        url = urlsplit(self.path)
-        raw, query = url.path, f"?{url.query}" if url.query else ""
-        low = raw.lower()
-        # Encoded slashes, backslashes and dots never name a file of a run: refuse before decoding.
-        if any(x in low for x in ("%2f", "%5c", "%00", "%2e")) or "\\" in raw:
-            return self._not_found()
-        path = unquote(raw)
-        if path in ("/", "/index.html"):
-            if len(self.runs) == 1:     # the query (?view=N, ?ui=0) goes along
-                return self._send(HTTPStatus.FOUND, b"", "text/plain", {"Location": f"/run/0/{query}"})
-            return self._send(HTTPStatus.OK, index_html(self.runs).encode(), "text/html; charset=utf-8")
-        if path.startswith("/static/"):
-            return self._file(inside(STATIC, path[len("/static/"):]))
-        m = re.match(r"^/run/(\d{1,9})(/.*)?$", path)
-        if not m or int(m.group(1)) >= len(self.runs):
-            return self._not_found()
-        if m.group(2) is None:            # the page's relative URLs need the slash
-            return self._send(HTTPStatus.FOUND, b"", "text/plain", {"Location": f"/run/{m.group(1)}/{query}"})
-        root, rest = self.runs[int(m.group(1))], m.group(2)
-        if rest == "/":
-            return self._file(STATIC / "viewer.html")
-        if rest == "/api/info":
-            return self._json(run_info(root))
-        if rest == "/api/status":
-            return self._json(run_status(root))
-        mm = re.match(r"^/api/mask/(\d{1,9})\.png$", rest)
-        if mm:
-            body = mask_png(root, int(mm.group(1)))
-            return self._not_found() if body is None else self._send(HTTPStatus.OK, body, "image/png")
-        if rest.startswith("/files/"):
-            return self._file(inside(root, rest[len("/files/"):]))
-        return self._not_found()
+
+# Every answer's headers besides its type and length: never cached (a run still painting changes), never sniffed.
+HEADERS = {"Cache-Control": "no-store", "X-Content-Type-Options": "nosniff"}
 
 
 def make_server(runs: list[Path], host: str = "127.0.0.1", port: int = 8000) -> ThreadingHTTPServer:
     """An HTTP server for these run folders (port 0: any free port; see server.server_address)."""
-    handler = type("RunHandler", (Handler,), {"runs": list(runs)})
+    handler = type("RunHandler", (Handler,), {"runs": numbered(list(runs))})
     srv = ThreadingHTTPServer((host, port), handler)
     srv.daemon_threads = True
     return srv
