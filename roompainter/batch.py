@@ -49,7 +49,7 @@ from .files import atomic_write, bounded_slug, slug, writable_folder
 from .plan import EditOptions, RunOptions, plan
 from .progress import eta
 from .recipes import run
-from .runs import GLB, METRICS, FolderLock, RunFiles
+from .runs import GLB, METRICS, FolderLock, RunFiles, run_status
 from .scene.front3d import room_ids
 
 log = logging.getLogger("roompainter")
@@ -60,6 +60,8 @@ _KEYS = ("id", "scene", "room", "prompt", "seed", "model", "future_dir", "overri
 # The metrics values the summary shows, in this order.
 SUMMARY_METRICS = ("model", "device", "novel_view_unpainted", "coverage_stage1", "coverage_final",
                    "consistency_rmse", "nfe", "peak_mem_bytes")
+# Seconds between two status lines of the running jobs (read from their progress files) in a log.
+STATUS_EVERY_S = 30.0
 
 
 @dataclass
@@ -424,7 +426,9 @@ class _Worker:
         self.target = target            # what runs a job there: run_job, or a module-level stand-in in tests
         self.proc = self.conn = None
 
-    def run(self, job: Job, out: Path, base: Config, device: str, limit: float, planned=None) -> dict:
+    def run(self, job: Job, out: Path, base: Config, device: str, limit: float, planned=None,
+            on_wait=None) -> dict:
+        """Run `job` in the worker; `on_wait()` is called every STATUS_EVERY_S while it runs."""
         t0 = time.perf_counter()
         try:
             if self.proc is None:
@@ -442,8 +446,14 @@ class _Worker:
                 self.conn.recv()
                 t0 = time.perf_counter()
             self.conn.send((job, str(out), base, device, planned))
-            if self.conn.poll(max(limit - (time.perf_counter() - t0), 0.0)):
-                return self.conn.recv()
+            while True:
+                left = max(limit - (time.perf_counter() - t0), 0.0)
+                if self.conn.poll(min(left, STATUS_EVERY_S)):
+                    return self.conn.recv()
+                if left <= STATUS_EVERY_S:
+                    break
+                if on_wait is not None:
+                    on_wait()
         except (EOFError, OSError) as e:      # the worker died (out of memory, a crash)
             self.proc.join(5.0)
             code = self.proc.exitcode
@@ -519,6 +529,8 @@ class _Runner:
         self.queue: list[Job] = []
         self.plans: dict = {}             # job id -> its plan, made once by the batch
         self.worker = _Worker()           # sequential jobs with a time limit run in it
+        self.status_lines = False         # log where the running jobs stand every STATUS_EVERY_S
+        self._said = time.perf_counter()
         if opts.use_ray:
             try:
                 # optional (the batch extra): only where a batch runs on Ray
@@ -561,12 +573,14 @@ class _Runner:
                 limit = job_timeout(job, self.base, self.opts)
                 if limit:
                     yield job, self.worker.run(job, self.out, self.base, self.opts.device, limit,
-                                               self.plans.get(job.id))
+                                               self.plans.get(job.id), lambda job=job: self._status([job]))
                 else:
                     yield job, run_job(job, self.out, self.base, self.opts.device, planned=self.plans.get(job.id))
                 continue
             ready, _ = self.ray.wait(list(self.pending), num_returns=1, timeout=1.0)
             now = time.perf_counter()
+            if now - self._said >= STATUS_EVERY_S:
+                self._status(list(self.pending.values()))
             for ref in [r for r in self.pending if r not in ready]:
                 limit = job_timeout(self.pending[ref], self.base, self.opts)
                 if limit and now - self.started[ref] > limit:
@@ -584,6 +598,16 @@ class _Runner:
                 res = {"id": job.id, "status": "failed", "kind": "crash", "error": f"{type(e).__name__}: "
                        f"{str(e).splitlines()[0] if str(e) else ''}"}
             yield job, res
+
+    def _status(self, jobs: list[Job]) -> None:
+        """One log line per running job: where its run stands, from its folder's progress file (step, ETA)."""
+        self._said = time.perf_counter()
+        if not self.status_lines:
+            return
+        for job in jobs:
+            root = self.out / job.id
+            if (root / "run.json").is_file():
+                log.info("job %s: %s", job.id, run_status(root)["message"])
 
     def stop(self) -> None:
         self.worker.stop()
@@ -624,10 +648,11 @@ def _run_batch(jobs: list[Job], out: Path, base: Config, opts: BatchOptions) -> 
 
     runner = _Runner(out, base, opts)
     runner.plans = plans
+    progress = not opts.quiet and sys.stderr.isatty()
+    runner.status_lines = not progress and not opts.quiet
     attempts = {j.id: 0 for j in todo}
     failed = finished = 0
     t0 = time.perf_counter()
-    progress = not opts.quiet and sys.stderr.isatty()
     bar = tqdm(total=len(jobs), initial=skipped, desc="batch", unit="job", disable=not progress)
     try:
         how = runner.start()

@@ -34,6 +34,7 @@ from .errors import DamagedFileError, InputError, RoomPainterError
 from .files import (PARTIAL_SUFFIX, atomic_npz, atomic_write, check_writable, inside, read_json, read_npz, read_png,
                     texture_name, writable_folder)
 from .imaging import save_png
+from .progress import minutes
 from .render.texturing import TextureSet
 from .scene import load_scene
 
@@ -193,6 +194,49 @@ class RunFiles:
 def is_run_folder(path: str | Path) -> bool:
     """A folder some run of this tool opened (it has a run.json)."""
     return (Path(path) / RUN).is_file()
+
+
+def run_status(root: Path) -> dict:
+    """Where a run stands, from its folder (its progress file, which the stages write, and the finished files):
+    {"complete", "stage", "instances_done", "instances", "step", "steps", "eta_s", "elapsed_s", "message",
+    "latest", "stamp"}. `step` of `steps`: the sampling step of stage 1 or of the instance being repainted
+    (None between them); `eta_s`: seconds left in the stage, from the steps done. `stamp` changes whenever the
+    run writes a result (the page reloads on it)."""
+    files = RunFiles(root, contained=True)
+    complete = files.finished("full")
+    prog = files.progress() or {}
+    live = prog.get("stage") in ("stage 1", "stage 2", "pbr", "exports") and not complete
+    total = prog.get("instances") if isinstance(prog.get("instances"), int) else None
+    if live and isinstance(prog.get("instances_done"), int):
+        n = prog["instances_done"]
+    else:       # no progress, or it says done while the run's files say otherwise: count the finished instances
+        n = len(files.finished_instances())
+    if complete:
+        stage, msg = "done", "finished"
+    elif live:
+        stage = prog["stage"]
+    else:
+        stage = "stage 2" if files.file(STAGE1_DONE) is not None else "stage 1"
+
+    def number(key, kind=(int, float)):
+        v = prog.get(key)
+        return v if live and isinstance(v, kind) and not isinstance(v, bool) else None
+    step, steps = number("step", int), number("steps", int)
+    eta = number("eta_s") if stage in ("stage 1", "stage 2") else None
+    if not complete:
+        msg = {"stage 1": "stage 1 (MVIS): painting the whole room",
+               "stage 2": f"stage 2 (MVRS): {n}/{total if total else '?'} instances repainted",
+               "pbr": "PBR maps: albedo, roughness and metallic of the final views",
+               "exports": "writing the exports and previews"}[stage]
+        if step is not None and steps:
+            msg += f", step {step}/{steps}"
+        if eta is not None:
+            msg += f", ETA {minutes(eta)}"
+    latest = str(prog.get("latest", "")) if live else ""
+    return {"complete": bool(complete), "stage": stage, "instances_done": n, "instances": total, "step": step,
+            "steps": steps, "eta_s": eta, "elapsed_s": number("elapsed_s"),
+            "message": msg + (f" (latest: {latest})" if latest and not complete else ""), "latest": latest,
+            "stamp": files.result_stamp()}
 
 
 def _ours(meta: dict | None) -> bool:

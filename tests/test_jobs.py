@@ -348,3 +348,26 @@ def test_progress_is_written_at_most_once_a_second(tmp_path, monkeypatch):
     assert rf.step_progress("stage 1", 2, 10, 0.2, eta=1.6, latest="painting")
     p = json.loads((tmp_path / "r" / "progress.json").read_text())
     assert (p["stage"], p["step"], p["steps"], p["eta_s"]) == ("stage 1", 2, 10, 1.6)
+
+
+def test_batch_status_lines_and_serve_show_the_step(tmp_path, caplog):
+    """A run's progress file at a sampling step reaches `roompainter serve`'s status and the batch's log lines."""
+    import logging
+
+    from roompainter.batch import BatchOptions, PaintJob, _Runner
+    from roompainter.config import Config
+    from roompainter.runs import RunFolder, run_status
+    rf = RunFolder(tmp_path / "job1", "fp", {}, Config())
+    rf.open()
+    rf.progress("stage 2", 1, 3, elapsed=20.0)
+    rf._written = float("-inf")
+    rf.step_progress("stage 2", 12, 50, 30.0, eta=45.0, latest="repainting sink")
+    rf.close()
+    st = run_status(tmp_path / "job1")
+    assert (st["stage"], st["instances_done"], st["instances"], st["step"], st["steps"]) == ("stage 2", 1, 3, 12, 50)
+    assert "step 12/50" in st["message"] and "ETA 45 s" in st["message"]
+    runner = _Runner(tmp_path, Config(), BatchOptions(use_ray=False))
+    runner.status_lines = True
+    with caplog.at_level(logging.INFO, logger="roompainter"):
+        runner._status([PaintJob(id="job1", scene=None)])
+    assert "job job1: stage 2 (MVRS): 1/3 instances repainted, step 12/50, ETA 45 s" in caplog.text

@@ -39,8 +39,7 @@ from ..errors import RoomPainterError
 from ..files import atomic_write, read_json
 from ..paint_options import check_options, options_argv, options_config, options_row
 from ..plan import RunOptions, plan
-from ..runs import GLB, RunFiles
-from .server import run_status
+from ..runs import GLB, RunFiles, run_status
 from .uploads import UploadRefused, place
 
 log = logging.getLogger("roompainter")

@@ -35,8 +35,7 @@ from PIL import Image, UnidentifiedImageError
 from .. import runs as run_files
 from ..errors import RoomPainterError
 from ..files import inside
-from ..progress import minutes
-from ..runs import RunFiles, is_run_folder
+from ..runs import RunFiles, is_run_folder, run_status
 
 STATIC = Path(__file__).resolve().parent / "static"
 MAGENTA = (255, 0, 255)
@@ -62,49 +61,6 @@ def find_runs(paths: list[Path]) -> list[Path]:
             raise ValueError(f"{p}: not a run folder and holds no run folders")
         runs += inner
     return runs
-
-
-def run_status(root: Path) -> dict:
-    """Where a run stands, from its folder (its progress file, which the stages write, and the finished files):
-    {"complete", "stage", "instances_done", "instances", "step", "steps", "eta_s", "elapsed_s", "message",
-    "latest", "stamp"}. `step` of `steps`: the sampling step of stage 1 or of the instance being repainted
-    (None between them); `eta_s`: seconds left in the stage, from the steps done. `stamp` changes whenever the
-    run writes a result (the page reloads on it)."""
-    files = RunFiles(root, contained=True)
-    complete = files.finished("full")
-    prog = files.progress() or {}
-    live = prog.get("stage") in ("stage 1", "stage 2", "pbr", "exports") and not complete
-    total = prog.get("instances") if isinstance(prog.get("instances"), int) else None
-    if live and isinstance(prog.get("instances_done"), int):
-        n = prog["instances_done"]
-    else:       # no progress, or it says done while the run's files say otherwise: count the finished instances
-        n = len(files.finished_instances())
-    if complete:
-        stage, msg = "done", "finished"
-    elif live:
-        stage = prog["stage"]
-    else:
-        stage = "stage 2" if files.file(run_files.STAGE1_DONE) is not None else "stage 1"
-
-    def number(key, kind=(int, float)):
-        v = prog.get(key)
-        return v if live and isinstance(v, kind) and not isinstance(v, bool) else None
-    step, steps = number("step", int), number("steps", int)
-    eta = number("eta_s") if stage in ("stage 1", "stage 2") else None
-    if not complete:
-        msg = {"stage 1": "stage 1 (MVIS): painting the whole room",
-               "stage 2": f"stage 2 (MVRS): {n}/{total if total else '?'} instances repainted",
-               "pbr": "PBR maps: albedo, roughness and metallic of the final views",
-               "exports": "writing the exports and previews"}[stage]
-        if step is not None and steps:
-            msg += f", step {step}/{steps}"
-        if eta is not None:
-            msg += f", ETA {minutes(eta)}"
-    latest = str(prog.get("latest", "")) if live else ""
-    return {"complete": bool(complete), "stage": stage, "instances_done": n, "instances": total, "step": step,
-            "steps": steps, "eta_s": eta, "elapsed_s": number("elapsed_s"),
-            "message": msg + (f" (latest: {latest})" if latest and not complete else ""), "latest": latest,
-            "stamp": files.result_stamp()}
 
 
 def run_info(root: Path) -> dict:
