@@ -337,6 +337,20 @@ def test_with_an_address_a_job_is_a_one_row_batch_on_ray(tmp_path):
     assert jobs.run_folder(jid) == tmp_path / "w" / "jobs" / jid / "batch" / "run"
 
 
+def test_with_address_local_a_job_runs_on_ray(tmp_path):
+    """`--address local` starts a Ray instance of the batch's own: the job is a one-row batch on it."""
+    srv = Server(tmp_path / "w", "--address", "local")
+    try:
+        jid = srv.post(options={**OPTIONS, "steps": 4}).json()["id"]
+        st = srv.wait(jid, lambda s: s["state"] in ("done", "failed"))
+        assert st["state"] == "done", st
+        assert httpx.get(f"{srv.url}/api/jobs/{jid}/result.glb", timeout=60).content[:4] == b"glTF"
+    finally:
+        srv.stop()
+    log = (tmp_path / "w" / "jobs" / jid / "log.txt").read_text()
+    assert "on Ray (local" in log and (tmp_path / "w" / "jobs" / jid / "batch" / "run" / "metrics.json").is_file()
+
+
 def test_progress_is_written_at_most_once_a_second(tmp_path, monkeypatch):
     from roompainter import runs
     from roompainter.config import Config
@@ -371,3 +385,24 @@ def test_batch_status_lines_and_serve_show_the_step(tmp_path, caplog):
     with caplog.at_level(logging.INFO, logger="roompainter"):
         runner._status([PaintJob(id="job1", scene=None)])
     assert "job job1: stage 2 (MVRS): 1/3 instances repainted, step 12/50, ETA 45 s" in caplog.text
+
+
+def test_serve_without_jobs_is_the_viewer_of_the_standard_library_server(tmp_path):
+    """`roompainter serve` on FastAPI answers every viewer path as the standard library server does (one set of
+    routes, web/server.route), escapes and traversals included."""
+    from fastapi.testclient import TestClient
+    from test_serve import Served, fake_run
+    runs = [fake_run(tmp_path / "a"), fake_run(tmp_path / "b")]
+    c, s = TestClient(make_app(runs)), Served(runs)
+    try:
+        for path in ("/", "/run/0", "/run/1/", "/run/1/api/status", "/run/0/api/info", "/run/0/files/run.json",
+                     "/run/0/files/../../etc/passwd", "/run/0/files/%2e%2e/x", "/run/0/files/textures%2f000.png",
+                     "/run/7/", "/static/viewer.js", "/static/../pyproject.toml", "/nothing"):
+            code, body = s.get(path)
+            r = c.get(path, follow_redirects=False)
+            assert r.status_code == code, path
+            if code == 200 and "api/" not in path and path != "/":
+                assert r.content == body, path
+    finally:
+        s.close()
+    assert c.get("/api/jobs").status_code == 404          # no job API without --jobs

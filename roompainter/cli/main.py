@@ -19,7 +19,7 @@ from ..intrinsics import estimators
 from ..paint_options import PAINT_FLAGS, PAINT_SWITCHES
 from ..plan import EditOptions, RunOptions, plan
 from ..recipes import run
-from ..web.server import find_runs, serve
+from ..web.server import check_bind, find_runs, serve
 from .common import (Parser, add_config_args, add_scene_args, apply_flags, build_config, cli_main, load_scene_from_args,
                      nonnegative_float, nonnegative_int, positive_float, positive_int, setup_logging)
 
@@ -201,11 +201,11 @@ def _serve(args: argparse.Namespace) -> int:
         from ..web import app
         from ..web.jobs import Jobs, JobSettings
     except ImportError:
-        if args.jobs:
-            raise RoomPainterError("serve --jobs needs the server extra: pip install 'roompainter[server]'") from None
+        if args.jobs or args.token:
+            raise RoomPainterError(f"serve {'--jobs' if args.jobs else '--token'} needs the server extra: "
+                                   f"pip install 'roompainter[server]'") from None
         app = None
-    if app is not None:
-        app.check_bind(args.host, args.token)
+    check_bind(args.host, args.token)
     if not args.jobs:
         if not args.runs:
             raise RoomPainterError("give the run folders to show (RUN_DIR ...), or --jobs to run a job server")
@@ -216,7 +216,8 @@ def _serve(args: argparse.Namespace) -> int:
         app.serve_app(app.make_app(runs, token=args.token), args.host, args.port,
                       f"{len(runs)} run{'s' if len(runs) != 1 else ''}")
         return 0
-    settings = JobSettings(Path(args.workdir), max_upload_mb=args.max_upload_mb, max_queue=args.max_queue,
+    settings = JobSettings(Path(args.workdir), max_upload_mb=args.max_upload_mb,
+                           max_unpacked_mb=4 * args.max_upload_mb, max_queue=args.max_queue,
                            address=args.address, device=args.device)
     jobs = Jobs(settings)
     jobs.start()

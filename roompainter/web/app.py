@@ -37,7 +37,6 @@ from .jobs import JobNotFound, Jobs
 from .server import HEADERS, Reply, file_reply, numbered, route
 from .uploads import UploadRefused, receive
 
-LOOPBACK = ("127.0.0.1", "localhost", "::1")
 TOKEN_COOKIE = "roompainter_token"
 # Seconds between two looks at a job for its event stream, and between two keep-alive comments.
 EVENTS_POLL_S, EVENTS_KEEPALIVE_S = 0.5, 15.0
@@ -167,14 +166,6 @@ def _job_routes(app: FastAPI, jobs: Jobs) -> None:
         raw = request.scope.get("raw_path", b"").decode("latin-1").lower()
         p = None if any(x in raw for x in ("%2f", "%5c", "%00", "%2e")) else inside(jobs.run_folder(jid), rel)
         return _error(404, "not found") if p is None else _send(file_reply(p))
-
-
-def check_bind(host: str, token: str | None) -> None:
-    """Refuse a bind beyond this machine without a token."""
-    if host not in LOOPBACK and not token:
-        raise RoomPainterError(f"refusing to listen on {host} without --token: anyone who can reach this machine "
-                               f"could use the server; give --token, or keep the default 127.0.0.1 and use an SSH "
-                               f"tunnel")
 
 
 def serve_app(app: FastAPI, host: str, port: int, what: str, out=None, on_stop=None) -> None:

@@ -18,7 +18,7 @@ Layout of the work folder:
 A crash or cancel of the child never takes the server down. A server killed with its children (SIGKILL to its
 process group) leaves the job "running" in job.json: the next server requeues it, and the run resumes from its
 folder (runs.py), so it ends with exactly the textures of a run that was never interrupted. The child dies with
-the server even when only the server is killed (cli/child.py asks the kernel for that).
+the server, even though it runs in a process group of its own (cli/child.py asks the kernel for that).
 """
 from __future__ import annotations
 
@@ -56,7 +56,7 @@ class JobSettings:
     Attributes:
         workdir: the work folder (jobs/, .uploads/).
         max_upload_mb: the most an upload may be (counted as it streams in).
-        max_unpacked_mb: the most an uploaded archive may unpack to.
+        max_unpacked_mb: the most an uploaded archive may unpack to (`serve --jobs`: 4 x max_upload_mb).
         max_queue: the most jobs queued or running at once (a new one past it is refused, HTTP 429).
         address: a Ray cluster to send each job to (as `roompainter batch --address`); None: a child process here.
         device: the torch device of the jobs (`paint --device`).
@@ -307,8 +307,10 @@ class Jobs:
             logf = open(d / LOG_FILE, "ab")
             start = logf.tell()
             env = {**os.environ, "PYTHONUNBUFFERED": "1", "ROOMPAINTER_SERVER_PID": str(os.getpid())}
+            # A process group of its own: a Ctrl-C at the server's terminal reaches the server alone, which then
+            # stops the child itself and leaves the job to resume (`stop`); a cancel signals the whole group.
             self._proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=logf, stderr=subprocess.STDOUT,
-                                          cwd=d, env=env)
+                                          cwd=d, env=env, process_group=0)
             self._running = jid
         log.info("job %s: running (attempt %d)", jid, rec["attempts"])
         rc = self._proc.wait()
@@ -332,14 +334,18 @@ class Jobs:
             log.info("job %s: failed: %s", jid, error)
 
     def _stop_child(self, proc: subprocess.Popen) -> None:
-        """SIGINT (a run saves what it has finished and stops), then SIGKILL after stop_grace_s."""
+        """SIGINT to the child's process group (a run saves what it has finished and stops), then SIGKILL after
+        stop_grace_s."""
+        def signal_group(sig) -> None:
+            try:
+                os.killpg(proc.pid, sig)
+            except (ProcessLookupError, PermissionError):
+                pass
+        signal_group(signal.SIGINT)
         try:
-            proc.send_signal(signal.SIGINT)
             proc.wait(self.settings.stop_grace_s)
         except subprocess.TimeoutExpired:
-            proc.kill()
-        except ProcessLookupError:
-            pass
+            signal_group(signal.SIGKILL)
 
 
 def _error_line(logfile: Path, start: int, rc: int) -> str:

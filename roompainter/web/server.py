@@ -294,8 +294,20 @@ def make_server(runs: list[Path], host: str = "127.0.0.1", port: int = 8000) -> 
     return srv
 
 
+LOOPBACK = ("127.0.0.1", "localhost", "::1")
+
+
+def check_bind(host: str, token: str | None) -> None:
+    """Refuse a bind beyond this machine without a token (`roompainter serve --host`)."""
+    if host not in LOOPBACK and not token:
+        raise RoomPainterError(f"refusing to listen on {host} without --token: anyone who can reach this machine "
+                               f"could use the server; give --token, or keep the default 127.0.0.1 and use an SSH "
+                               f"tunnel")
+
+
 def serve(paths: list[str], host: str = "127.0.0.1", port: int = 8000, out=None) -> None:
-    """Serve until interrupted, printing the URL (and a warning for a non-local bind)."""
+    """Serve until interrupted (on the standard library, without the server extra), printing the URL; this machine
+    only (a token needs the server extra's app)."""
     out = out or sys.stdout
     try:
         runs = find_runs([Path(p) for p in paths])
@@ -305,10 +317,7 @@ def serve(paths: list[str], host: str = "127.0.0.1", port: int = 8000, out=None)
         srv = make_server(runs, host, port)
     except OSError as e:
         raise RoomPainterError(f"cannot listen on {host}:{port} ({e.strerror or e})") from None
-    if host not in ("127.0.0.1", "localhost", "::1"):
-        print(f"WARNING: serving on {host}: anyone who can reach this machine can see these runs; the default "
-              f"127.0.0.1 with an SSH tunnel (ssh -L {port}:localhost:{port} HOST) keeps them private",
-              file=sys.stderr)
+    check_bind(host, None)
     shown = "localhost" if host in ("127.0.0.1", "0.0.0.0", "::") else host
     print(f"serving {len(runs)} run{'s' if len(runs) != 1 else ''} at http://{shown}:{srv.server_address[1]}/ "
           f"(Ctrl-C stops)", file=out, flush=True)

@@ -54,6 +54,8 @@ uv_before = {o.name: uv_data(o) for o in meshes}
 s = bpy.context.scene.roompainter
 s.server, s.prompt, s.model, s.steps, s.res, s.seed, s.pbr = server, "A Japanese style kitchen", "tiny", 4, 64, 3, True
 s.settings = "pbr.estimator=demo; atlas.max_size=512; render.preview_res=128"
+if shot:        # the README's picture: a real paint (the demo student), at its own sizes
+    s.model, s.steps, s.res, s.settings = "demo-fast", 0, 0, ""
 result = bpy.ops.roompainter.paint(wait=True)
 after = state()
 report = {"result": sorted(result), "before": before, "after": after, "status": s.status, "job": s.job,
@@ -81,7 +83,10 @@ for o in meshes:
         "previous": o.get("roompainter_previous_materials")}
 if shot:
     sc = bpy.context.scene
-    cam.location, cam.rotation_euler = (3.2, -2.6, 2.2), (1.1, 0.0, 0.9)
+    from mathutils import Vector
+    cam.location = Vector((2.2, -2.3, 1.7))
+    cam.rotation_euler = (Vector((-0.17, -0.1, 0.4)) - cam.location).to_track_quat("-Z", "Y").to_euler()
+    cam.data.lens = 30
     sc.camera = cam
     sc.render.engine = "BLENDER_WORKBENCH"
     sc.display.shading.color_type = "TEXTURE"
