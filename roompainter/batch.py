@@ -49,7 +49,7 @@ from .files import atomic_write, bounded_slug, slug, writable_folder
 from .plan import EditOptions, RunOptions, plan
 from .progress import eta
 from .recipes import run
-from .runs import GLB, METRICS, FolderLock, RunFiles, run_status
+from .runs import GLB, METRICS, FolderLock, RunFiles, is_run_folder, run_status
 from .scene.front3d import room_ids
 
 log = logging.getLogger("roompainter")
@@ -606,7 +606,7 @@ class _Runner:
             return
         for job in jobs:
             root = self.out / job.id
-            if (root / "run.json").is_file():
+            if is_run_folder(root):
                 log.info("job %s: %s", job.id, run_status(root)["message"])
 
     def stop(self) -> None:

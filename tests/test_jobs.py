@@ -347,7 +347,7 @@ def test_with_address_local_a_job_runs_on_ray(tmp_path):
         assert httpx.get(f"{srv.url}/api/jobs/{jid}/result.glb", timeout=60).content[:4] == b"glTF"
     finally:
         srv.stop()
-    log = (tmp_path / "w" / "jobs" / jid / "log.txt").read_text()
+    log = (tmp_path / "w" / "jobs" / jid / "output.txt").read_text()
     assert "on Ray (local" in log and (tmp_path / "w" / "jobs" / jid / "batch" / "run" / "metrics.json").is_file()
 
 

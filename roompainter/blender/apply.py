@@ -1,6 +1,6 @@
 """Put a RoomPainter result on the user's own objects: one new material per painted object, matched by node name.
 
-    painted = read_result(Path("textured.glb"))          # node name -> Painted (triangles, UVs, images)
+    painted = read_result(Path("painted.glb"))           # node name -> Painted (triangles, UVs, images)
     report = apply_result(painted, objects, workdir)      # {object name: "kept UVMap" | "new UV layer ..."}
 
 The result GLB is RoomPainter's own export of the uploaded scene: node names and local coordinates are the

@@ -12,7 +12,7 @@ Layout of the work folder:
     jobs/<id>/job.json   id, state, created, options, scene and run (relative), error, the child's exit code
     jobs/<id>/scene/     the uploaded scene (scene.glb, scene.gltf, or the zip's files)
     jobs/<id>/run/       the run folder (runs.py); with Ray, batch/run/ inside a batch folder
-    jobs/<id>/log.txt    the child process's output
+    jobs/<id>/output.txt the child process's output
     .uploads/            uploads while they stream in
 
 A crash or cancel of the child never takes the server down. A server killed with its children (SIGKILL to its
@@ -39,14 +39,14 @@ from ..errors import RoomPainterError
 from ..files import atomic_write, read_json
 from ..paint_options import check_options, options_argv, options_config, options_row
 from ..plan import RunOptions, plan
-from ..runs import GLB, RunFiles, run_status
+from ..runs import GLB, RunFiles, is_run_folder, run_status
 from .uploads import UploadRefused, place
 
 log = logging.getLogger("roompainter")
 
 STATES = ("queued", "running", "done", "failed", "cancelled")
 FINAL_STATES = ("done", "failed", "cancelled")
-JOBS, UPLOADS, JOB_FILE, LOG_FILE = "jobs", ".uploads", "job.json", "log.txt"
+JOBS, UPLOADS, JOB_FILE, LOG_FILE = "jobs", ".uploads", "job.json", "output.txt"
 
 
 @dataclass
@@ -199,7 +199,7 @@ class Jobs:
                 p = self.run_folder(jid)
             except RoomPainterError:
                 continue
-            if (p / "run.json").is_file():
+            if is_run_folder(p):
                 out[jid] = p
         return out
 
