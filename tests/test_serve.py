@@ -106,18 +106,21 @@ def test_progress_of_a_run_still_painting(tmp_path):
     assert run_status(run)["stage"] == "exports"
 
 
-def test_serve_cli_warns_off_localhost_and_refuses_non_runs(tmp_path):
+def test_serve_cli_needs_a_token_off_localhost_and_refuses_non_runs(tmp_path):
     r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "serve", str(tmp_path)], capture_output=True,
                        text=True, timeout=60)
     assert r.returncode != 0 and "not a run folder" in r.stderr and "Traceback" not in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
     run = fake_run(tmp_path / "run")
+    r = subprocess.run([sys.executable, "-m", "roompainter.cli.main", "serve", str(run), "--host", "0.0.0.0",
+                        "--port", "0"], capture_output=True, text=True, timeout=60)
+    assert r.returncode != 0 and len(r.stderr.strip().splitlines()) == 1
+    assert "refusing to listen on 0.0.0.0 without --token" in r.stderr and "SSH tunnel" in r.stderr
     p = subprocess.Popen([sys.executable, "-m", "roompainter.cli.main", "serve", str(run), "--host", "0.0.0.0",
-                          "--port", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                          "--port", "0", "--token", "s3cret"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True)
     try:
-        warn = readline(p.stderr)
         url = readline(p.stdout)
-        assert "WARNING" in warn and "0.0.0.0" in warn and "ssh -L" in warn
         assert url.startswith("serving 1 run at http://")
     finally:
         p.terminate()
