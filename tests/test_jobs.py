@@ -406,3 +406,12 @@ def test_serve_without_jobs_is_the_viewer_of_the_standard_library_server(tmp_pat
     finally:
         s.close()
     assert c.get("/api/jobs").status_code == 404          # no job API without --jobs
+
+
+def test_the_job_servers_index_lists_every_job_with_its_state(tmp_path):
+    jobs, c = _client(tmp_path)
+    jid = _post(c, KITCHEN.read_bytes()).json()["id"]
+    page = c.get("/").text
+    assert "1 jobs" in page and jid in page and "queued" in page and OPTIONS["prompt"] in page
+    jobs.cancel(jid)
+    assert "cancelled" in c.get("/").text

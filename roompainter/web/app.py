@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import asyncio
 import hmac
+import html
 import json
 import socket
 import sys
@@ -83,14 +84,41 @@ def make_app(runs: list[Path] = (), jobs: Jobs | None = None, token: str | None 
     async def viewer(request: Request, rest: str):
         raw = request.scope.get("raw_path", request.url.path.encode()).decode("latin-1")
         query = request.scope.get("query_string", b"").decode("latin-1")
-        title = f"RoomPainter: {len(jobs.ids())} jobs" if jobs is not None else ""
         try:
-            r = await run_in_threadpool(route, raw, query, all_runs(), title)
+            if jobs is not None and raw in ("/", "/index.html"):
+                r = Reply(200, (await run_in_threadpool(jobs_html, jobs, given)).encode(), "text/html; charset=utf-8")
+            else:
+                r = await run_in_threadpool(route, raw, query, all_runs())
         except Exception as e:  # noqa: BLE001 - one bad request or run must not take the server down
             r = Reply(500, f"error: {type(e).__name__}\n".encode())
         return _send(r, request.method == "HEAD")
 
     return app
+
+
+def jobs_html(jobs: Jobs, given: dict[str, Path]) -> str:
+    """The job server's index page: every job (newest first) with its state, where it stands, its prompt and its
+    links (the viewer page once its run exists, the painted GLB once done), then the runs given on the command
+    line."""
+    rows = []
+    for jid in reversed(jobs.ids()):
+        try:
+            st = jobs.status(jid)
+        except RoomPainterError as e:      # one damaged job must not take the page down
+            st = {"state": "unreadable", "message": str(e), "prompt": "", "error": ""}
+        links = [f'<a href="{html.escape(u)}">{t}</a>' for u, t in ((st.get("view_url"), "view"),
+                                                                   (st.get("result_url"), "result.glb")) if u]
+        where = st.get("error") if st["state"] == "failed" else st.get("message", "")
+        rows.append(f"<tr><td>{html.escape(jid)}</td><td>{html.escape(st['state'])}</td>"
+                    f"<td>{html.escape(str(where or ''))}</td><td>{html.escape(str(st.get('prompt') or ''))}</td>"
+                    f"<td>{' '.join(links)}</td></tr>")
+    runs = "".join(f'<li><a href="/run/{html.escape(k)}/">{html.escape(p.name)}</a></li>' for k, p in given.items())
+    return ("<!doctype html><html><head><meta charset='utf-8'><title>RoomPainter jobs</title>"
+            "<meta http-equiv='refresh' content='5'>"
+            "<link rel='icon' href='data:,'><link rel='stylesheet' href='/static/viewer.css'></head>"
+            f"<body class='index'><h1>RoomPainter: {len(rows)} jobs</h1><table id='jobs'><tr><th>job</th>"
+            f"<th>state</th><th>where it stands</th><th>prompt</th><th></th></tr>{''.join(rows)}</table>"
+            + (f"<h2>Runs</h2><ul>{runs}</ul>" if runs else "") + "</body></html>")
 
 
 def _job_routes(app: FastAPI, jobs: Jobs) -> None:

@@ -157,7 +157,7 @@ def mask_png(root: Path, k: int) -> bytes | None:
     return buf.getvalue()
 
 
-def index_html(runs: dict[str, Path], title: str = "") -> str:
+def index_html(runs: dict[str, Path]) -> str:
     """The index page: one row per run, linked to /run/<key>/."""
     rows = []
     for key, r in runs.items():
@@ -175,7 +175,7 @@ def index_html(runs: dict[str, Path], title: str = "") -> str:
                     f'<td>{html.escape(str(prompt))}</td>'
                     f'<td>{html.escape(str(info.get("model", "")))}</td>'
                     f'<td>{html.escape(st)}</td></tr>')
-    heading = title or f"RoomPainter: {len(runs)} runs"
+    heading = f"RoomPainter: {len(runs)} runs"
     return ("<!doctype html><html><head><meta charset='utf-8'><title>RoomPainter runs</title>"
             "<link rel='icon' href='data:,'><link rel='stylesheet' href='/static/viewer.css'></head>"
             "<body class='index'>"
@@ -210,7 +210,7 @@ def _json_reply(obj) -> Reply:
     return Reply(HTTPStatus.OK, json.dumps(obj).encode(), "application/json")
 
 
-def route(raw_path: str, query: str, runs: dict[str, Path], title: str = "") -> Reply:
+def route(raw_path: str, query: str, runs: dict[str, Path]) -> Reply:
     """The viewer's answer to GET `raw_path` (as sent, still percent-encoded) with `query` (without its "?"),
     for the runs by key (see the module docstring). Used by the stdlib server here and by the FastAPI app
     (web/app.py), so both serve the same pages."""
@@ -221,9 +221,9 @@ def route(raw_path: str, query: str, runs: dict[str, Path], title: str = "") -> 
         return NOT_FOUND
     path = unquote(raw_path)
     if path in ("/", "/index.html"):
-        if len(runs) == 1 and not title:     # the query (?view=N, ?ui=0) goes along
+        if len(runs) == 1:     # the query (?view=N, ?ui=0) goes along
             return Reply(HTTPStatus.FOUND, headers={"Location": f"/run/{next(iter(runs))}/{q}"})
-        return Reply(HTTPStatus.OK, index_html(runs, title).encode(), "text/html; charset=utf-8")
+        return Reply(HTTPStatus.OK, index_html(runs).encode(), "text/html; charset=utf-8")
     if path.startswith("/static/"):
         return file_reply(inside(STATIC, path[len("/static/"):]))
     m = _RUN_URL.match(path)
