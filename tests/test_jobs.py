@@ -415,3 +415,28 @@ def test_the_job_servers_index_lists_every_job_with_its_state(tmp_path):
     assert "1 jobs" in page and jid in page and "queued" in page and OPTIONS["prompt"] in page
     jobs.cancel(jid)
     assert "cancelled" in c.get("/").text
+
+
+def test_one_worker_per_device_runs_jobs_side_by_side(tmp_path, monkeypatch):
+    """With two devices (two GPUs), two jobs run at once, each on its own device; each job is claimed once."""
+    jobs, c = _client(tmp_path, devices=["cuda:0", "cuda:1"])
+    ids = [_post(c, KITCHEN.read_bytes()).json()["id"] for _ in range(3)]
+    seen = []
+    monkeypatch.setattr(jobs, "command", lambda jid, device=None: seen.append((jid, device)) or
+                        [sys.executable, "-c", "import time; time.sleep(4)"])
+    jobs.start()
+    try:
+        t0 = time.time()
+        while time.time() - t0 < 60 and sum(jobs.status(j)["state"] == "running" for j in ids) < 2:
+            time.sleep(0.1)
+        assert sum(jobs.status(j)["state"] == "running" for j in ids) == 2
+        assert jobs.status(ids[2])["state"] == "queued"          # the third waits for a free device
+        assert sorted(d for _, d in seen) == ["cuda:0", "cuda:1"]
+        # The stand-in child paints nothing, so each job ends failed, the third after the first two.
+        t0 = time.time()
+        while time.time() - t0 < 60 and any(jobs.status(j)["state"] in ("queued", "running") for j in ids):
+            time.sleep(0.2)
+        assert [jobs.status(j)["state"] for j in ids] == ["failed"] * 3
+        assert sorted(j for j, _ in seen) == sorted(ids)
+    finally:
+        jobs.stop()

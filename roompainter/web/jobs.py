@@ -1,5 +1,6 @@
 """The job server's queue: each job a folder under the work folder, run in order, one at a time, in a child
-process (`roompainter paint` into the job's run folder; with a Ray address, `roompainter batch` of one row).
+process (`roompainter paint` into the job's run folder; with a Ray address, `roompainter batch` of one row); with
+several GPUs, one worker per GPU.
 
     jobs = Jobs(JobSettings(workdir=Path("runs/jobs")))
     jobs.start()                               # lists the old jobs, requeues the unfinished ones, starts the worker
@@ -35,6 +36,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import torch
+
 from ..errors import RoomPainterError
 from ..files import atomic_write, read_json
 from ..paint_options import check_options, options_argv, options_config, options_row
@@ -60,6 +63,8 @@ class JobSettings:
         max_queue: the most jobs queued or running at once (a new one past it is refused, HTTP 429).
         address: a Ray cluster to send each job to (as `roompainter batch --address`); None: a child process here.
         device: the torch device of the jobs (`paint --device`).
+        devices: one worker per device, each running one job at a time (default: one per CUDA GPU where `device`
+            is "auto" and there are several, else one).
         stop_grace_s: seconds a cancelled or stopped child has to save its state before it is killed.
     """
 
@@ -69,6 +74,7 @@ class JobSettings:
     max_queue: int = 16
     address: str | None = None
     device: str = "auto"
+    devices: list[str] | None = None
     stop_grace_s: float = 10.0
 
 
@@ -85,9 +91,8 @@ class Jobs:
         self._lock = threading.Lock()          # guards the job records and the running child
         self._wake = threading.Event()
         self._stopping = threading.Event()
-        self._thread: threading.Thread | None = None
-        self._proc: subprocess.Popen | None = None
-        self._running: str | None = None
+        self._threads: list[threading.Thread] = []
+        self._procs: dict[str, subprocess.Popen] = {}      # job id -> its running child
         self._cancel: set[str] = set()
 
     # -- the folder ------------------------------------------------------------------------------------------
@@ -220,7 +225,7 @@ class Jobs:
                 self._cancel.add(jid)
                 if rec["state"] == "queued":
                     self._update(jid, state="cancelled", error="")
-                proc = self._proc if self._running == jid else None
+                proc = self._procs.get(jid)
         if proc is not None:
             self._stop_child(proc)
         return self.status(jid)
@@ -245,37 +250,52 @@ class Jobs:
             if self.record(jid).get("state") == "running":
                 self._update(jid, state="queued")
                 log.info("job %s: resumed (the server stopped while it ran)", jid)
-        self._thread = threading.Thread(target=self._loop, name="roompainter-jobs", daemon=True)
-        self._thread.start()
+        for device in self.devices():
+            t = threading.Thread(target=self._loop, args=(device,), name=f"roompainter-jobs-{device}", daemon=True)
+            t.start()
+            self._threads.append(t)
+
+    def devices(self) -> list[str]:
+        """One worker per device: `settings.devices`; else, with device "auto" on a machine of several CUDA GPUs,
+        one per GPU; else one on `settings.device`."""
+        if self.settings.devices:
+            return list(self.settings.devices)
+        if self.settings.device == "auto" and not self.settings.address and torch.cuda.device_count() > 1:
+            return [f"cuda:{i}" for i in range(torch.cuda.device_count())]
+        return [self.settings.device]
 
     def stop(self) -> None:
-        """Stop the worker; a running job's child is stopped (its run saves what it finished) and the job stays
+        """Stop the workers; a running job's child is stopped (its run saves what it finished) and the job stays
         "running" in its record, so the next server resumes it."""
         self._stopping.set()
         self._wake.set()
         with self._lock:
-            proc = self._proc
-        if proc is not None:
+            procs = list(self._procs.values())
+        for proc in procs:
             self._stop_child(proc)
-        if self._thread is not None:
-            self._thread.join(self.settings.stop_grace_s + 5)
+        for t in self._threads:
+            t.join(self.settings.stop_grace_s + 5)
 
-    def _next(self) -> str | None:
+    def _claim(self) -> str | None:
+        """The oldest queued job, marked running (under the lock, so two workers never take the same one)."""
         with self._lock:
             for jid in self.ids():
-                if self.record(jid).get("state") == "queued":
+                rec = self.record(jid)
+                if rec.get("state") == "queued" and jid not in self._cancel:
+                    self._update(jid, state="running", error="", exit_code=None,
+                                 attempts=rec.get("attempts", 0) + 1, started=time.time())
                     return jid
         return None
 
-    def _loop(self) -> None:
+    def _loop(self, device: str) -> None:
         while not self._stopping.is_set():
-            jid = self._next()
+            jid = self._claim()
             if jid is None:
                 self._wake.wait(1.0)
                 self._wake.clear()
                 continue
             try:
-                self._run(jid)
+                self._run(jid, device)
             except Exception as e:  # noqa: BLE001 - one job's trouble (a damaged record) must not stop the queue
                 log.error("job %s: %s", jid, e)
                 try:
@@ -283,8 +303,9 @@ class Jobs:
                 except RoomPainterError:
                     pass
 
-    def command(self, jid: str) -> list[str]:
-        """The child process's command line for the job."""
+    def command(self, jid: str, device: str | None = None) -> list[str]:
+        """The child process's command line for the job, on `device` (default settings.device)."""
+        device = device or self.settings.device
         rec, d = self.record(jid), self.folder(jid)
         child = [sys.executable, "-m", "roompainter.cli.child"]
         if self.settings.address:
@@ -292,31 +313,33 @@ class Jobs:
             atomic_write(manifest, json.dumps({"id": "run", "scene": str(d / rec["scene"]),
                                                **options_row(rec["options"])}) + "\n")
             return child + ["batch", str(manifest), "--out", str(d / "batch"), "--address", self.settings.address,
-                            "--device", self.settings.device]
-        return child + ["paint", str(d / rec["scene"]), "--out", str(d / rec["run"]), "--device",
-                        self.settings.device, *options_argv(rec["options"])]
+                            "--device", device]
+        return child + ["paint", str(d / rec["scene"]), "--out", str(d / rec["run"]), "--device", device,
+                        *options_argv(rec["options"])]
 
-    def _run(self, jid: str) -> None:
+    def _run(self, jid: str, device: str) -> None:
+        """Run a claimed job in its child process on `device` and record how it ended."""
         d = self.folder(jid)
         with self._lock:
-            if jid in self._cancel or self.record(jid).get("state") != "queued":
+            if jid in self._cancel:           # cancelled between its claim and here
+                self._cancel.discard(jid)
+                self._update(jid, state="cancelled", error="")
                 return
-            rec = self._update(jid, state="running", error="", exit_code=None,
-                               attempts=self.record(jid).get("attempts", 0) + 1, started=time.time())
-            cmd = self.command(jid)
+            rec = self.record(jid)
+            cmd = self.command(jid, device)
             logf = open(d / LOG_FILE, "ab")
             start = logf.tell()
             env = {**os.environ, "PYTHONUNBUFFERED": "1", "ROOMPAINTER_SERVER_PID": str(os.getpid())}
             # A process group of its own: a Ctrl-C at the server's terminal reaches the server alone, which then
             # stops the child itself and leaves the job to resume (`stop`); a cancel signals the whole group.
-            self._proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=logf, stderr=subprocess.STDOUT,
-                                          cwd=d, env=env, process_group=0)
-            self._running = jid
-        log.info("job %s: running (attempt %d)", jid, rec["attempts"])
-        rc = self._proc.wait()
+            proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=logf, stderr=subprocess.STDOUT, cwd=d,
+                                    env=env, process_group=0)
+            self._procs[jid] = proc
+        log.info("job %s: running on %s (attempt %d)", jid, device, rec["attempts"])
+        rc = proc.wait()
         logf.close()
         with self._lock:
-            self._proc, self._running = None, None
+            self._procs.pop(jid, None)
             if self._stopping.is_set() and jid not in self._cancel:
                 return                    # the server is stopping: the next one resumes the job
             if jid in self._cancel:
