@@ -88,6 +88,16 @@ def test_the_addon_paints_the_kitchen_onto_the_users_own_objects(blender_run):
     assert list(job["options"]["instance_prompts"].values()) == ["a pale oak shelf"]
 
 
+def test_a_server_error_is_one_line_in_blender(blender_run):
+    report, _, _ = blender_run
+    gone, bad = report["refusals"]["tiny"], report["refusals"]["no-such-model"]
+    assert gone["result"] == ["CANCELLED"] and "cannot reach the RoomPainter server" in gone["status"]
+    assert bad["result"] == ["CANCELLED"] and "answered 400" in bad["status"] and "no-such-model" in bad["status"]
+    assert "\n" not in gone["status"] + bad["status"] and "Traceback" not in gone["status"] + bad["status"]
+    for r in (gone, bad):      # a script sees the report as RuntimeError("Error: <the line>")
+        assert r["raised"].strip() == f"Error: {r['status']}", r
+
+
 def test_nothing_else_of_the_scene_changes_and_restore_puts_the_materials_back(blender_run):
     report, _, _ = blender_run
     before, after = report["before"], report["after"]

@@ -422,8 +422,9 @@ def test_one_worker_per_device_runs_jobs_side_by_side(tmp_path, monkeypatch):
     jobs, c = _client(tmp_path, devices=["cuda:0", "cuda:1"])
     ids = [_post(c, KITCHEN.read_bytes()).json()["id"] for _ in range(3)]
     seen = []
+    child = "import sys, time; time.sleep(4); print('error: the stand-in paints nothing'); sys.exit(2)"
     monkeypatch.setattr(jobs, "command", lambda jid, device=None: seen.append((jid, device)) or
-                        [sys.executable, "-c", "import time; time.sleep(4)"])
+                        [sys.executable, "-c", child])
     jobs.start()
     try:
         t0 = time.time()
@@ -437,6 +438,7 @@ def test_one_worker_per_device_runs_jobs_side_by_side(tmp_path, monkeypatch):
         while time.time() - t0 < 60 and any(jobs.status(j)["state"] in ("queued", "running") for j in ids):
             time.sleep(0.2)
         assert [jobs.status(j)["state"] for j in ids] == ["failed"] * 3
+        assert jobs.status(ids[0])["error"] == "the stand-in paints nothing"     # the child's one line
         assert sorted(j for j, _ in seen) == sorted(ids)
     finally:
         jobs.stop()

@@ -52,14 +52,26 @@ def state():
 before = state()
 uv_before = {o.name: uv_data(o) for o in meshes}
 s = bpy.context.scene.roompainter
+# A server that is not there, and one that refuses the options: one line each, nothing changed. (An operator
+# called from a script raises its ERROR report as a RuntimeError; from the panel, Blender shows the report.)
+refusals = {}
+for server_url, model in (("http://127.0.0.1:9", "tiny"), (server, "no-such-model")):
+    s.server, s.model = server_url, model
+    try:
+        got = sorted(bpy.ops.roompainter.paint(wait=True))
+        raised = ""
+    except RuntimeError as e:
+        got, raised = ["CANCELLED"], str(e)
+    refusals[model] = {"result": got, "status": s.status, "raised": raised}
+assert state() == before
 s.server, s.prompt, s.model, s.steps, s.res, s.seed, s.pbr = server, "A Japanese style kitchen", "tiny", 4, 64, 3, True
 s.settings = "pbr.estimator=demo; atlas.max_size=512; render.preview_res=128"
 if shot:        # the README's picture: a real paint (the demo student), at its own sizes
     s.model, s.steps, s.res, s.settings = "demo-fast", 0, 0, ""
 result = bpy.ops.roompainter.paint(wait=True)
 after = state()
-report = {"result": sorted(result), "before": before, "after": after, "status": s.status, "job": s.job,
-          "last": json.loads(bpy.context.scene.get("roompainter_last", "{}")), "objects": {}}
+report = {"result": sorted(result), "refusals": refusals, "before": before, "after": after, "status": s.status,
+          "job": s.job, "last": json.loads(bpy.context.scene.get("roompainter_last", "{}")), "objects": {}}
 import numpy as np  # noqa: E402 - Blender's Python ships numpy; only the image dump needs it
 
 for o in meshes:
