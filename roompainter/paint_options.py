@@ -26,7 +26,7 @@ PAINT_SWITCHES = (("no_attn", "sampler.attention", "--no-attn"), ("no_mvis", "sa
 # The JSON options beside the flags: a stage-2 text per instance and config overrides (`--set KEY=VALUE`).
 OPTION_KEYS = tuple(d for d, _, _ in PAINT_FLAGS) + ("instance_prompts", "set")
 _INTS = {"seed": (None, "a whole number"), "steps": (1, "a whole number of at least 1"),
-         "res": (8, "a whole number of at least 8")}
+         "res": (1, "a whole number of at least 1")}
 
 
 def apply_flags(cfg: Config, flags) -> Config:
