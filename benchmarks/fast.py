@@ -20,13 +20,11 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
 import sys
-import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from report import describe, write_section  # noqa: E402
+from report import describe, timed_paint, write_section  # noqa: E402
 
 from PIL import Image, ImageDraw  # noqa: E402
 
@@ -59,12 +57,7 @@ def paint(out: Path, scene: str | None, prompt: str, flags: list[str], extra: li
         return m
     cmd = [sys.executable, "-m", "roompainter.cli.main", "paint", "--out", str(out), "--prompt", prompt, "--quiet",
            "--force", *([scene] if scene else []), *flags, *extra]
-    print(" ".join(cmd[2:]), file=sys.stderr, flush=True)
-    t0 = time.perf_counter()
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    wall = time.perf_counter() - t0
-    if r.returncode != 0:
-        raise SystemExit(f"{out}: paint failed: {r.stderr.strip()[-800:]}")
+    wall = timed_paint(cmd, str(out))
     wall_file.write_text(f"{wall:.1f}\n")
     m = json.loads(done.read_text())
     m["wall_s"] = wall

@@ -38,6 +38,22 @@ def write_section(name: str, text: str) -> None:
     path.write_text(body)
 
 
+def timed_paint(cmd: list[str], what: str) -> float:
+    """Run a paint command line (a child process, so its memory peak is its own), printing it; its wall seconds.
+    A failed paint stops the benchmark with the end of its stderr, named for `what`."""
+    import subprocess
+    import sys
+    import time
+
+    print(" ".join(cmd[2:]), file=sys.stderr, flush=True)
+    t0 = time.perf_counter()
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if r.returncode != 0:
+        raise SystemExit(f"{what}: paint failed: {r.stderr.strip()[-800:]}")
+    return wall
+
+
 def paint_variant(prompt: str, model: str, res: int, steps: int, sets: list[str], scene: str | None,
                   run_dir, device: str, label: str) -> dict:
     """Paint (or resume) one benchmark run: the paper's config with these overrides; returns its metrics."""

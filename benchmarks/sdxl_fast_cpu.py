@@ -11,13 +11,11 @@ from __future__ import annotations
 import argparse
 import json
 import resource
-import subprocess
 import sys
-import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from report import describe, write_section  # noqa: E402
+from report import describe, timed_paint, write_section  # noqa: E402
 
 from safetensors.torch import save_file  # noqa: E402
 
@@ -54,13 +52,8 @@ def main() -> None:
         run = out / s
         cmd = [sys.executable, "-m", "roompainter.cli.main", "paint", "--model", "sdxl-random", "--out", str(run),
                *SMALL, *SETTINGS[s], *(["--lora", str(lora)] if s == "fast" else [])]
-        print(" ".join(cmd[2:]), file=sys.stderr, flush=True)
-        t0 = time.perf_counter()
         # RUSAGE_CHILDREN: the largest peak of the paints so far (run one setting per call for its own)
-        r = subprocess.run(cmd, capture_output=True, text=True)
-        wall = time.perf_counter() - t0
-        if r.returncode != 0:
-            raise SystemExit(f"{s}: paint failed: {r.stderr.strip()[-800:]}")
+        wall = timed_paint(cmd, s)
         rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1e6      # kB -> GB
         m = json.loads((run / "metrics.json").read_text())
         tot = {p: 0.0 for p in (*PARTS, "total")}

@@ -46,13 +46,13 @@ class TextureNoise:
         nb = n * hb * wb
         taps = projector.pixel_taps
         self.cell = cell or self._cell_side(block, taps, projector.num_texels)
-        cells, self.num_texels = _cells(taps, projector.sizes, self.cell, dev)
-        m = max(self.num_texels, 1)
+        cells, self.num_cells = _cells(taps, projector.sizes, self.cell, dev)
+        m = max(self.num_cells, 1)
         keys = (block[:, None] * m + cells).reshape(-1)
         share = (projector.pixel_weights.float() / factor ** 2).reshape(-1)
         uniq, inv = torch.unique(keys, return_inverse=True)
         self.a = torch.zeros(len(uniq), device=dev).index_add_(0, inv, share)      # a_j per (latent, cell)
-        self.block, self.texel = uniq // m, uniq % m
+        self.block, self.cell_of = uniq // m, uniq % m          # per (latent, cell) pair: its latent and cell
         var = torch.zeros(nb, device=dev).index_add_(0, self.block, self.a * self.a)
         count = torch.zeros(nb, device=dev).index_add_(0, block, torch.ones_like(block, dtype=torch.float32))
         self.std = var.clamp_min(1e-12).sqrt()
@@ -69,10 +69,10 @@ class TextureNoise:
 
     def draw(self, view_noise: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
         """(N, C, h, w) noise: a fresh Gaussian texture rendered into the latents on the scene, `view_noise`
-        elsewhere. Draws num_texels x C values from `generator`."""
-        tex = torch.randn((self.num_texels, self.channels), generator=generator, device=view_noise.device)
+        elsewhere. Draws num_cells x C values from `generator`."""
+        tex = torch.randn((self.num_cells, self.channels), generator=generator, device=view_noise.device)
         z = torch.zeros((self.std.numel(), self.channels), device=view_noise.device)
-        z.index_add_(0, self.block, self.a[:, None] * tex[self.texel])
+        z.index_add_(0, self.block, self.a[:, None] * tex[self.cell_of])
         z = (z / self.std[:, None]).view(self.shape[0], self.shape[2], self.shape[3], self.channels)
         return torch.where(self.on_scene, z.permute(0, 3, 1, 2).to(view_noise.dtype), view_noise)
 

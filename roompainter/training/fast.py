@@ -38,7 +38,7 @@ from ..diffusion.models import load_models
 from ..diffusion.samplers import GridSampler
 from ..errors import InputError
 from ..files import atomic_npz, atomic_write
-from .train import (_log, build_data, command_parser, cosine_lr, fit_steps, record, run_command, say_saved,
+from .train import (_log, build_data, command_parser, cosine_lr, fit_steps, optimise, record, run_command, say_saved,
                     training_folder)
 
 # The student's grid (euler-trailing's at 4 steps) and the teacher's (trailing at 20 steps, which holds it).
@@ -134,12 +134,7 @@ def train_student(out: Path, models, data: dict, traj: dict, p: dict, seed: int,
         x0 = a.sqrt() * xt - (1 - a).sqrt() * v            # the v-prediction's x0
         loss = F.mse_loss(x0, target)
         lr = cosine_lr(p, step)
-        for g in opt.param_groups:
-            g["lr"] = lr
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        torch.nn.utils.clip_grad_norm_(student.parameters(), 1.0)
-        opt.step()
+        optimise(opt, student, loss, lr)
         return loss.item(), lr
 
     step, stopped = fit_steps("student", out / "student_ckpt.pt", out / "loss.csv", p["steps"],

@@ -56,8 +56,8 @@ from ..render.texturing import TextureSet, render
 from ..texture.padding import pad_textures
 from .data import ROOM_TYPES, paint_scene, training_rigs
 from .materials import FRAME_CLASSES, STYLES, category_class, frame_class, room_params, surface
-from .train import (command_parser, cosine_lr, ema_step, fit_steps, record, room_files, run_command, save_checkpoint,
-                    say_saved, training_folder)
+from .train import (command_parser, cosine_lr, ema_step, fit_steps, optimise, record, room_files, run_command,
+                    save_checkpoint, say_saved, training_folder)
 
 # degrade: what the unlit views are made to look like, now always "mild" (CHANGELOG 0.4: "painting" was removed);
 # a fixed setting, so a folder trained with "painting" is refused
@@ -284,11 +284,7 @@ def train(out: Path, data: dict, seed: int, p: dict, deadline: float):
         x, alb, rough, metal, mask, lit, geo = _batch(data, idx, p["crop"], gen)
         loss = loss_of(net.raw(x, lit, geo), x, alb, rough, metal, mask)
         lr = cosine_lr(p, step)
-        for g in opt.param_groups:
-            g["lr"] = lr
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        opt.step()
+        optimise(opt, None, loss, lr)
         ema_step(ema, net, step, p["ema"])           # GroupNorm only: the network has no buffers to copy
         return loss.item(), lr
 

@@ -386,6 +386,19 @@ def cosine_lr(p: dict, step: int) -> float:
     return p["lr"] * min(1.0, (step + 1) / p["warmup"]) * (0.5 + 0.5 * math.cos(math.pi * step / p["steps"]))
 
 
+def optimise(opt: torch.optim.Optimizer, model: torch.nn.Module | None, loss: torch.Tensor, lr: float,
+             clip: float = 1.0) -> None:
+    """One optimiser step on `loss` at learning rate `lr`, the gradients of `model` clipped to norm `clip` (no
+    clipping where `model` is None)."""
+    for g in opt.param_groups:
+        g["lr"] = lr
+    opt.zero_grad(set_to_none=True)
+    loss.backward()
+    if model is not None:
+        torch.nn.utils.clip_grad_norm_(model.parameters(), clip)
+    opt.step()
+
+
 def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: dict, deadline: float):
     tok, unet, cn, te1, te2 = build_networks(seed)
     nets = _Nets(unet, cn, te1, te2)
@@ -408,12 +421,7 @@ def train_diffusion(out: Path, data: dict, latents: np.ndarray, seed: int, p: di
         pred = nets(xt, t, ids_all[idx], drop, c, res)
         loss = F.mse_loss(pred, target)
         lr = cosine_lr(p, step)
-        for g in opt.param_groups:
-            g["lr"] = lr
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        torch.nn.utils.clip_grad_norm_(nets.parameters(), 1.0)
-        opt.step()
+        optimise(opt, nets, loss, lr)
         ema_step(ema, nets, step, p["ema"])
         return loss.item(), lr
 
