@@ -8,6 +8,7 @@ scene has (a modifier, a second UV layer, a camera, an object's own prompt), pai
 object's base colour image as raw float32 RGBA (Blender's rows: bottom first) for the test to compare.
 """
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -110,4 +111,7 @@ if shot:
 bpy.ops.roompainter.restore()
 report["restored"] = {o.name: [s.material.name if s.material else None for s in o.material_slots] for o in meshes}
 (out / "report.json").write_text(json.dumps(report, indent=1))
-print("report written")
+print("report written", flush=True)
+# bpy 4.2 as a module can crash while the interpreter tears Blender down (after everything above is written);
+# leave without the teardown, as Blender itself does when a script run with --python ends.
+os._exit(0)
