@@ -442,3 +442,18 @@ def test_one_worker_per_device_runs_jobs_side_by_side(tmp_path, monkeypatch):
         assert sorted(j for j, _ in seen) == sorted(ids)
     finally:
         jobs.stop()
+
+
+def test_a_gltf_with_embedded_data_is_queued_and_an_external_one_is_400(tmp_path):
+    import trimesh
+    jobs, c = _client(tmp_path)
+    scene = trimesh.load(str(KITCHEN), force="scene")
+    gltf = scene.export(file_type="gltf", embed_buffers=True)["model.gltf"]
+    r = _post(c, gltf, name="kitchen.gltf")
+    assert r.status_code == 201, r.text
+    assert (tmp_path / "w" / "jobs" / r.json()["id"] / "scene" / "scene.gltf").is_file()
+    tree = json.loads(gltf)
+    tree["buffers"][0]["uri"] = "kitchen.bin"           # data beside the file, which an upload cannot bring
+    r = _post(c, json.dumps(tree).encode(), name="kitchen.gltf")
+    assert r.status_code == 400 and "buffers[0] cannot be read" in r.json()["error"], r.text
+    assert "with its data embedded" in r.json()["error"]

@@ -163,7 +163,10 @@ class Jobs:
                 plan(options_config(opts), RunOptions(scene=str(scene), out=str(d / run), quiet=True,
                                                       device=s.device))
             except RoomPainterError as e:
-                raise UploadRefused(400, str(e).replace(str(d) + "/", "")) from None
+                msg = str(e).replace(str(d) + "/", "")
+                if scene.suffix == ".gltf" and "cannot be read" in msg:     # its data was beside it, not sent
+                    msg += " (upload a GLB, a glTF with its data embedded, or a zip of the glTF and its files)"
+                raise UploadRefused(400, msg) from None
             rec = {"id": jid, "state": "queued", "created": time.time(), "options": opts,
                    "scene": str(scene.relative_to(d)), "run": run, "error": "", "exit_code": None,
                    "attempts": 0}
