@@ -16,6 +16,7 @@ import shutil
 import subprocess
 import sys
 import time
+from importlib.metadata import version
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -74,7 +75,8 @@ def main() -> None:
     m = json.loads((run / "metrics.json").read_text())
     text = "\n".join([
         "## The job server (`benchmarks/job_server.py`)", "",
-        f"{describe()}; `python benchmarks/job_server.py --model {a.model}`. The fixture kitchen with "
+        f"{describe()}; {version('roompainter')}, {time.strftime('%Y-%m-%d')}; "
+        f"`python benchmarks/job_server.py --model {a.model}`. The fixture kitchen with "
         f"`{json.dumps(options)}` ({m['steps']} steps, NFE {m['nfe']}), painted by the CLI and through "
         "`roompainter serve --jobs` (upload, queue, child process, event stream to the end).", "",
         "| path | wall s | events | with a step in stage 1 | in stage 2 | final state | textures as the CLI's |",
