@@ -68,12 +68,14 @@ def make_app(runs: list[Path] = (), jobs: Jobs | None = None, token: str | None 
             return await call_next(request)
         sent = request.headers.get("authorization", "")
         sent = sent[len("Bearer "):] if sent.startswith("Bearer ") else request.cookies.get(TOKEN_COOKIE, "")
-        query = request.query_params.get("token")
-        ok = any(hmac.compare_digest(t.encode(), token.encode()) for t in (sent, query or "") if t)
-        if not ok:
+        query = request.query_params.get("token") or ""
+
+        def valid(t: str) -> bool:
+            return bool(t) and hmac.compare_digest(t.encode(), token.encode())
+        if not (valid(sent) or valid(query)):
             return _error(401, "a valid token is needed (Authorization: Bearer <token>)")
         response = await call_next(request)
-        if query:
+        if valid(query):            # a browser that came with ?token= keeps it in a cookie for the page's requests
             response.set_cookie(TOKEN_COOKIE, query, httponly=True, samesite="strict")
         return response
 
