@@ -18,7 +18,9 @@ Manifest: JSONL (one object per line) or CSV with a header; paths are relative t
 
 Keys: `scene` ("sample" or empty: the built-in room) or `edit` (a finished run, with `instances` and
 `strength`), `room`, `prompt`, `seed`, `model`, `future_dir`, `id` (the run folder's name), `instance_prompts`,
-`overrides` ("key=value;key=value") and any dotted config key (`sampler.steps`).
+`reference` (an image: the room's, or an edit row's instances'), `reference_scale`, `instance_references`
+("name=image;name=image", or an object), `overrides` ("key=value;key=value") and any dotted config key
+(`sampler.steps`).
 """
 from __future__ import annotations
 
@@ -56,7 +58,7 @@ log = logging.getLogger("roompainter")
 
 SCENE_SUFFIXES = (".glb", ".gltf", ".obj", ".ply", ".json")
 _KEYS = ("id", "scene", "room", "prompt", "seed", "model", "future_dir", "overrides", "instance_prompts", "edit",
-         "instances", "strength")
+         "instances", "strength", "reference", "reference_scale", "instance_references")
 # The metrics values the summary shows, in this order.
 SUMMARY_METRICS = ("model", "device", "novel_view_unpainted", "coverage_stage1", "coverage_final",
                    "consistency_rmse", "nfe", "peak_mem_bytes")
@@ -78,6 +80,7 @@ class PaintJob:
     overrides: list[str] = field(default_factory=list)
     source: str = ""                  # where the row came from, for error messages
     instance_prompts: dict[str, str] = field(default_factory=dict)   # instance name -> own text
+    instance_references: dict[str, str] = field(default_factory=dict)   # instance name -> its image (absolute)
 
 
 @dataclass
@@ -94,6 +97,7 @@ class EditJob:
     source: str = ""
     instance_prompts: dict[str, str] = field(default_factory=dict)
     model: str | None = None          # edits always use the model of the run they edit: a row's is refused
+    reference: str | None = None      # the edited instances' reference image (absolute)
 
 
 Job = PaintJob | EditJob
@@ -123,19 +127,25 @@ def _scene_path(value, base: Path) -> str | None:
     return str((p if p.is_absolute() else base / p).resolve())
 
 
-def _pairs(v, where: str) -> dict[str, str]:
-    """instance_prompts from a JSON object or a CSV cell "name=text;name=text"."""
+def _file_path(value, base: Path) -> str:
+    """A path of a row (an image), absolute: relative ones from the manifest's folder."""
+    p = Path(str(value).strip()).expanduser()
+    return str((p if p.is_absolute() else base / p).resolve())
+
+
+def _pairs(v, where: str, key: str = "instance_prompts", what: str = "TEXT") -> dict[str, str]:
+    """instance_prompts (or `key`) from a JSON object or a CSV cell "name=text;name=text"."""
     if v is None or (isinstance(v, str) and not v.strip()):
         return {}
     if isinstance(v, dict):
         if not all(isinstance(a, str) and isinstance(b, str) for a, b in v.items()):
-            raise RoomPainterError(f"{where}: instance_prompts must map instance names to strings")
+            raise RoomPainterError(f"{where}: {key} must map instance names to strings")
         return dict(v)
     out = {}
     for item in str(v).split(";"):
         if item.strip():
             if "=" not in item:
-                raise RoomPainterError(f"{where}: instance_prompts item '{item.strip()}' is not NAME=TEXT")
+                raise RoomPainterError(f"{where}: {key} item '{item.strip()}' is not NAME={what}")
             a, b = item.split("=", 1)
             out[a.strip()] = b.strip()
     return out
@@ -147,6 +157,9 @@ def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
                                f"({row[None][0]!r}...); quote values that hold commas")
     row = {k.strip(): v for k, v in row.items() if k is not None}
     prompts = _pairs(row.pop("instance_prompts", None), where)
+    # image paths are relative to the manifest's folder, as scenes are
+    refs = {n: _file_path(p, base) for n, p in
+            _pairs(row.pop("instance_references", None), where, "instance_references", "IMAGE").items()}
     row = flatten(row, keep=())
     unknown = [k for k in row if k not in _KEYS and "." not in k]
     if unknown:
@@ -166,6 +179,9 @@ def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
         items = ov if isinstance(ov, list) else str(ov).split(";")
         overrides += [str(i).strip() for i in items if str(i).strip()]
     overrides += [f"{k}={override_text(v)}" for k, v in row.items() if "." in k and opt(k) is not None]
+    reference = _file_path(opt("reference"), base) if opt("reference") is not None else None
+    if opt("reference_scale") is not None:
+        overrides.append(f"reference.scale={override_text(opt('reference_scale'))}")
     seed = opt("seed")
     if seed is not None:
         try:
@@ -188,14 +204,16 @@ def _row_job(row: dict, base: Path, where: str, index: int) -> Job:
                                    f"run it edits)")
         return EditJob(id=str(opt("id") or f"{index:03d}_edit_{slug(src.name)}"), edit=str(src),
                        instances=[str(n) for n in names], prompt=opt("prompt"), seed=seed, strength=strength,
-                       overrides=overrides, source=where, instance_prompts=prompts)
+                       overrides=overrides, source=where, instance_prompts=prompts, reference=reference)
+    if reference is not None:
+        overrides.append(f"reference.image={override_text(reference)}")
     scene = _scene_path(row.get("scene"), base)
     name = Path(scene).stem if scene else "sample"
     fd = opt("future_dir")
     return PaintJob(id=str(opt("id") or f"{index:03d}_{slug(name)}"), scene=scene, prompt=opt("prompt"),
                room=opt("room"), seed=seed, model=opt("model"),
                future_dir=str((base / fd).resolve()) if fd else None, overrides=overrides, source=where,
-               instance_prompts=prompts)
+               instance_prompts=prompts, instance_references=refs)
 
 
 def read_manifest(path: str | Path) -> list[Job]:
@@ -309,12 +327,14 @@ def job_plan(base: Config, job: Job, out: Path, device: str = "auto", models=Non
         return plan(None, EditOptions(source=job.edit, instances=list(job.instances), prompt=job.prompt,
                                       seed=job.seed, strength=job.strength, out=str(out / job.id), quiet=True,
                                       device=device, overrides=given + list(job.overrides),
-                                      instance_prompts={**base.instance_prompts, **job.instance_prompts}), models)
+                                      instance_prompts={**base.instance_prompts, **job.instance_prompts},
+                                      reference=job.reference), models)
     # A deep copy keeps which keys the batch's config file gave (Config.given), which the model's profile respects.
     cfg = copy.deepcopy(base).override(job.overrides, source="manifest")
     cfg.override([f"{k}={v}" for k, v in (("prompt", job.prompt), ("seed", job.seed), ("model.name", job.model))
                   if v is not None], source="manifest")
     cfg.instance_prompts.update(job.instance_prompts)
+    cfg.reference.instances.update(job.instance_references)
     return plan(cfg, RunOptions(scene=job.scene, room=job.room, future_dir=job.future_dir, out=str(out / job.id),
                                 quiet=True, device=device), models)
 

@@ -194,6 +194,18 @@ class ModelConfig:
 
 
 @dataclass
+class ReferenceConfig:
+    """Reference images (beyond the paper: IP-Adapter, diffusion/adapters.py). None by default: the paper's
+    text-only painting."""
+
+    image: str = ""                   # the room's reference: every view of both stages is conditioned on it
+    # instance name -> its own reference: its stage-2 rig, and in stage 1 its pixels only (masked)
+    instances: dict[str, str] = field(default_factory=dict)
+    scale: float = 1.0                # the image attention's weight (diffusers' default); 0 reads no image
+    adapter: str = "auto"             # auto (the model's: demo's own, or ip-adapter_sdxl), or a name of its table
+
+
+@dataclass
 class PbrConfig:
     """The intrinsics step after stage 2 (beyond the paper, which paints colour only): per-view albedo, roughness
     and metallic from an estimator, merged into each atlas as the colour is (intrinsics/bake.py)."""
@@ -237,6 +249,7 @@ class Config:
     model: ModelConfig = field(default_factory=ModelConfig)
     pbr: PbrConfig = field(default_factory=PbrConfig)
     export: ExportConfig = field(default_factory=ExportConfig)
+    reference: ReferenceConfig = field(default_factory=ReferenceConfig)
 
     def __post_init__(self) -> None:
         # Dotted key -> where it was given ("file", "--set", or the CLI flag that set it); a model profile's
@@ -396,6 +409,7 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("atlas.max_size", lambda v: v <= MAX_TEXTURE, f"at most {MAX_TEXTURE} (the GL texture limit)"),
     ("render.preview_res", lambda v: v <= MAX_TEXTURE, f"at most {MAX_TEXTURE}"),
     ("sampler.steps", _at_least(1), "at least 1"),
+    ("reference.scale", lambda v: 0.0 <= v <= 10.0, "in [0, 10]"),
     ("sampler.eta", lambda v: 0.0 <= v <= 1.0, "in [0, 1]"),
     ("sampler.tcd_gamma", lambda v: 0.0 <= v < 1.0, "in [0, 1)"),
     ("sampler.original_steps", _at_least(1), "at least 1"),

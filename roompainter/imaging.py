@@ -1,15 +1,22 @@
-"""Pictures for people: buffer visualisations, PNG writing and labelled contact sheets."""
+"""Pictures for people: buffer visualisations, PNG writing, labelled contact sheets, and reading the pictures
+people give (reference images)."""
 from __future__ import annotations
 
 import colorsys
 import io
+import re
 import textwrap
 from pathlib import Path
 
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
+from .errors import InputError
 from .files import atomic_write
+
+# The largest picture read as a reference image: its pixels are only averaged down to the encoder's few hundred,
+# so a larger one is a mistake (or a decompression bomb), told rather than decoded.
+MAX_IMAGE_PIXELS = 64_000_000
 
 
 def to_uint8(img: np.ndarray) -> np.ndarray:
@@ -118,3 +125,48 @@ def views_sheet(control: np.ndarray, images: np.ndarray, rendered: np.ndarray, t
     cols = ["depth control"] + (["painted mask P"] if known is not None else []) + ["final image",
                                                                                     "texture rendered back"]
     return contact_sheet(rows, [f"view {n}" for n in range(len(images))], cols, title=title, cell=cell)
+
+
+def read_image(path: str | Path, what: str = "--reference") -> np.ndarray:
+    """A picture file as (H, W, 3) uint8 sRGB, row 0 at the top, or InputError in one line naming `what` and
+    the file. Any format Pillow reads; an animated image gives its first frame; 16-bit images are scaled to 8
+    bits (not clipped); alpha is composited over white; more than MAX_IMAGE_PIXELS is refused before decoding."""
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(f"{what} {p}: no such file" if not p.exists() else f"{what} {p}: not a file")
+    try:
+        with Image.open(p) as im:
+            w, h = im.size
+            if w * h > MAX_IMAGE_PIXELS:
+                raise InputError(f"{what} {p}: {w} x {h} pixels is more than a reference image needs (at most "
+                                 f"{MAX_IMAGE_PIXELS // 1_000_000} megapixels); scale it down")
+            if getattr(im, "n_frames", 1) > 1:
+                im.seek(0)
+            im.load()
+            return _rgb8(im)
+    except InputError:
+        raise
+    except Image.DecompressionBombError as e:     # Pillow's own guard, past twice its limit: the same refusal
+        n = re.search(r"\((\d+) pixels\)", str(e))
+        raise InputError(f"{what} {p}: {int(n.group(1)) / 1e6 if n else 'too many '}"
+                         f"{' megapixels' if n else 'pixels'} is more than a reference image needs (at most "
+                         f"{MAX_IMAGE_PIXELS // 1_000_000} megapixels); scale it down") from None
+    except (OSError, ValueError, SyntaxError) as e:
+        raise InputError(f"{what} {p}: not an image RoomPainter can read ({str(e).splitlines()[0][:120]})") from None
+
+
+def _rgb8(im: Image.Image) -> np.ndarray:
+    """A loaded Pillow image of any mode as (H, W, 3) uint8."""
+    if im.mode in ("I;16", "I;16B", "I;16L", "I;16N", "I"):
+        a = np.asarray(im, dtype=np.float64)
+        top = 65535.0 if im.mode.startswith("I;16") or a.max() > 255 else 255.0
+        g = np.clip(a / top * 255 + 0.5, 0, 255).astype(np.uint8)
+        return np.repeat(g[..., None], 3, -1)
+    if im.mode == "F":
+        g = np.clip(np.asarray(im, dtype=np.float64) * 255 + 0.5, 0, 255).astype(np.uint8)
+        return np.repeat(g[..., None], 3, -1)
+    if im.mode in ("RGBA", "LA", "PA") or (im.mode == "P" and "transparency" in im.info):
+        rgba = np.asarray(im.convert("RGBA"), dtype=np.float32) / 255
+        rgb = rgba[..., :3] * rgba[..., 3:] + (1 - rgba[..., 3:])
+        return (rgb * 255 + 0.5).astype(np.uint8)
+    return np.ascontiguousarray(np.asarray(im.convert("RGB"), dtype=np.uint8))

@@ -114,3 +114,26 @@ def peak_memory(device: torch.device) -> int:
         return int(torch.cuda.max_memory_allocated(device))
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     return int(rss if sys.platform == "darwin" else rss * 1024)
+
+
+def srgb_to_lab(rgb: torch.Tensor) -> torch.Tensor:
+    """(..., 3) sRGB in [0, 1] -> (..., 3) CIELAB (L in [0, 100]), D65 white."""
+    rgb = rgb.float().clamp(0, 1)
+    lin = torch.where(rgb <= 0.04045, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    m = torch.tensor([[0.4124564, 0.3575761, 0.1804375], [0.2126729, 0.7151522, 0.0721750],
+                      [0.0193339, 0.1191920, 0.9503041]], device=rgb.device)
+    xyz = lin @ m.T / torch.tensor([0.95047, 1.0, 1.08883], device=rgb.device)
+    eps, kappa = 216 / 24389, 24389 / 27
+    f = torch.where(xyz > eps, xyz.clamp_min(1e-12) ** (1 / 3), (kappa * xyz + 16) / 116)
+    return torch.stack([116 * f[..., 1] - 16, 500 * (f[..., 0] - f[..., 1]), 200 * (f[..., 1] - f[..., 2])], -1)
+
+
+def delta_e(a: torch.Tensor, b: torch.Tensor) -> float:
+    """CIE76 colour distance between two sRGB colours (3,) in [0, 1]: the Euclidean distance in CIELAB."""
+    return float((srgb_to_lab(a) - srgb_to_lab(b)).norm())
+
+
+def mean_colour_distance(texels: torch.Tensor, image: torch.Tensor) -> float:
+    """The reference metric: ΔE (delta_e) between the mean sRGB colour of `texels` (K, 3) and that of `image`
+    (H, W, 3), both in [0, 1]."""
+    return delta_e(texels.float().mean(0), image.reshape(-1, 3).float().mean(0))

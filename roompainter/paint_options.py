@@ -19,12 +19,16 @@ PAINT_FLAGS = (("prompt", "prompt", "--prompt"), ("seed", "seed", "--seed"), ("m
                ("dtype", "model.dtype", "--dtype"), ("res", "render.res", "--res"),
                ("steps", "sampler.steps", "--steps"), ("backend", "render.backend", "--backend"),
                ("pbr", "pbr.estimator", "--pbr"), ("sampler", "sampler.kind", "--sampler"),
-               ("noise", "sampler.noise", "--noise"), ("lora", "model.lora", "--lora"))
+               ("noise", "sampler.noise", "--noise"), ("lora", "model.lora", "--lora"),
+               ("reference", "reference.image", "--reference"),
+               ("reference_scale", "reference.scale", "--reference-scale"),
+               ("reference_adapter", "reference.adapter", "--reference-adapter"))
 # Switches that turn a config key off: (dest, dotted key, flag).
 PAINT_SWITCHES = (("no_attn", "sampler.attention", "--no-attn"), ("no_mvis", "sampler.use_mvis", "--no-mvis"),
                   ("no_mvrs", "sampler.use_mvrs", "--no-mvrs"))
-# The JSON options beside the flags: a stage-2 text per instance and config overrides (`--set KEY=VALUE`).
-OPTION_KEYS = tuple(d for d, _, _ in PAINT_FLAGS) + ("instance_prompts", "set")
+# The JSON options beside the flags: a stage-2 text and a reference image per instance, and config overrides
+# (`--set KEY=VALUE`).
+OPTION_KEYS = tuple(d for d, _, _ in PAINT_FLAGS) + ("instance_prompts", "instance_references", "set")
 _INTS = {"seed": (None, "a whole number"), "steps": (1, "a whole number of at least 1"),
          "res": (1, "a whole number of at least 1")}
 
@@ -59,10 +63,13 @@ def check_options(options) -> dict:
             v = "none" if v is False else None if v is True else v
             if v is None:
                 continue
-        elif key == "instance_prompts":
+        elif key in ("instance_prompts", "instance_references"):
             if not isinstance(v, dict) or not all(isinstance(a, str) and isinstance(b, str) and a.strip()
                                                   for a, b in v.items()):
-                raise ConfigError("options: 'instance_prompts' must map instance names to strings")
+                raise ConfigError(f"options: '{key}' must map instance names to strings")
+        elif key == "reference_scale":
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                raise ConfigError(f"options: 'reference_scale' must be a number (got {v!r})")
         elif key == "set":
             if not isinstance(v, list) or not all(isinstance(x, str) and "=" in x for x in v):
                 raise ConfigError("options: 'set' must be a list of \"KEY=VALUE\" strings")
@@ -79,6 +86,7 @@ def options_config(options: dict, base: Config | None = None) -> Config:
     cfg.override(o.get("set", []))
     apply_flags(cfg, [(key, o.get(dest), flag) for dest, key, flag in PAINT_FLAGS])
     cfg.instance_prompts.update(o.get("instance_prompts", {}))
+    cfg.reference.instances.update(o.get("instance_references", {}))
     return cfg.validate()
 
 
@@ -93,17 +101,21 @@ def options_argv(options: dict) -> list[str]:
             argv += [flag, override_text(o[dest])]
     for name, text in o.get("instance_prompts", {}).items():
         argv += ["--instance-prompt", f"{name}={text}"]
+    for name, image in o.get("instance_references", {}).items():
+        argv += ["--instance-reference", f"{name}={image}"]
     return argv
 
 
 def options_row(options: dict) -> dict:
     """The options as a batch manifest row's keys (batch.read_manifest): prompt, seed, model, instance_prompts,
-    overrides and dotted config keys."""
+    instance_references, overrides and dotted config keys."""
     o = check_options(options)
     row: dict = {k: o[k] for k in ("prompt", "seed", "model") if k in o}
     row.update({key: o[dest] for dest, key, _ in PAINT_FLAGS if dest in o and dest not in row})
     if o.get("instance_prompts"):
         row["instance_prompts"] = o["instance_prompts"]
+    if o.get("instance_references"):
+        row["instance_references"] = o["instance_references"]
     if o.get("set"):
         row["overrides"] = o["set"]
     return row

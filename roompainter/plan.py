@@ -22,10 +22,12 @@ from pathlib import Path
 import torch
 
 from .cameras import global_rig
-from .config import Config
+from .config import Config, override_text
 from .devices import resolve_device
+from .diffusion.adapters import ADAPTERS, adapter_for, adapter_identity, adapter_parameters, adapter_profile
 from .diffusion.models import MODELS, demo_trained, model_profile, parameter_count, resolve_dtype, weights_identity
 from .errors import ConfigError, InputError, ModelError, SceneError
+from .imaging import read_image
 from .intrinsics.estimators import Resolved, resolve_estimator
 from .runs import EDITS, RunFiles, RunFolder, check_finished
 from .diffusion.samplers import timesteps_for
@@ -66,11 +68,12 @@ class EditOptions:
     force: bool = False
     overrides: list[str] = field(default_factory=list)          # "key=value" on top of the source's config
     instance_prompts: dict[str, str] = field(default_factory=dict)   # more instances' own texts
+    reference: str | None = None     # a reference image for the edited instances (their stage-2 rigs)
 
 
-# Config keys that say what a run is (its text, seed, model), not how the paper's method runs.
+# Config keys that say what a run is (its text, reference images, seed, model), not how the paper's method runs.
 # The PBR step and the export's material choice come after the method's painting and change none of it.
-NOT_METHOD = ("prompt", "seed", "instance_prompts", "model", "pbr", "export")
+NOT_METHOD = ("prompt", "seed", "instance_prompts", "model", "pbr", "export", "reference")
 
 
 @dataclass
@@ -97,6 +100,10 @@ class Plan:
     source_metrics: dict | None = None   # an edit: the edited run's metrics
     edited: list[int] = field(default_factory=list)   # an edit: the instances it repaints
     pbr: object = None               # the PBR estimator it runs (intrinsics.estimators.Resolved)
+    # The reference images (reference_inputs: instance or None for the room's, image, sha256), and the adapter
+    # that reads them (diffusion/adapters.py; None without any).
+    references: list[dict] = field(default_factory=list)
+    adapter: str | None = None
 
     @property
     def skips_stage2(self) -> bool:
@@ -114,14 +121,31 @@ class Plan:
 
     def to_dict(self) -> dict:
         """What `roompainter paint --dry-run --json` prints."""
-        est = estimate(self.resolved_model, self.device, self.cfg, self.res, self.nfe, max(self.views.values()))
+        ref = self.reference_record()
+        est = estimate(self.resolved_model, self.device, self.cfg, self.res, self.nfe, max(self.views.values()),
+                       (ref or {}).get("parameters") or 0)
         return {"kind": self.kind, "model": self.resolved_model, "model_as_given": self.model,
                 "profile": {"source": self.profile_source, "applied": self.applied},
                 "device": str(self.device), "out": str(self.out), "fingerprint": self.fingerprint,
                 "weights": self.meta.get("weights"),
                 "res": self.res, "config": self.cfg.to_dict(), "differs_from_paper": self.differs_from_paper(),
                 "fixes": FIXES, "views": self.views, "nfe": self.nfe, "estimate": est,
-                "pbr": {"estimator": self.pbr.name, "why": self.pbr.why, "shaded_input": not self.pbr.unlit}}
+                "pbr": {"estimator": self.pbr.name, "why": self.pbr.why, "shaded_input": not self.pbr.unlit},
+                "reference": ref}
+
+    def reference_record(self) -> dict | None:
+        """The dry run's "reference": the images, their scale, and the adapter with its parameters and memory in
+        the run's dtype (None without a reference)."""
+        if self.adapter is None:
+            return None
+        try:
+            n = adapter_parameters(self.adapter)
+        except ModelError:
+            n = None
+        item = torch.empty(0, dtype=resolve_dtype(self.cfg.model.dtype, self.device)).element_size()
+        return {"adapter": self.adapter, "parameters": n,
+                "memory_gib": None if n is None else round(n * item / 2**30, 2), "scale": self.cfg.reference.scale,
+                "images": self.references}
 
 
 # The departures from the paper that fix or settle it, for every model (README "Where RoomPainter differs from
@@ -153,11 +177,15 @@ def _file_digest(path: str | None) -> str:
 
 
 def fingerprint(cfg: Config, scene: str | None, room: str | None, future_dir: str | None,
-                edit: dict | None = None, weights: str = "") -> str:
+                edit: dict | None = None, weights: str = "", references: list[dict] | None = None) -> str:
     """What makes two runs the same: every parameter (but pbr.consensus and pbr.estimator), the scene's bytes,
-    the room, the painting model's weights (`weights`: diffusion/models.py weights_identity), and for an edit
-    what it repaints and how."""
+    the room, the painting model's weights (`weights`: diffusion/models.py weights_identity), the reference
+    images' bytes and their adapter's weights (`references`: reference_inputs, the adapter's identity in
+    `weights`), and for an edit what it repaints and how."""
     conf = cfg.to_dict()
+    # the reference images count by their bytes (references), not by where they lie; without any, the section
+    # is left out (a run without one keeps the fingerprint it had before references existed)
+    ref = conf.pop("reference")
     # pbr.consensus and pbr.estimator change only the PBR pieces, which carry both in their identity (the
     # estimator's weights: stages.pbr_maps): a rerun that changes them makes those again and keeps the rest
     del conf["pbr"]["consensus"], conf["pbr"]["estimator"]
@@ -165,6 +193,9 @@ def fingerprint(cfg: Config, scene: str | None, room: str | None, future_dir: st
     del conf["rigs"]["room"]["neighbours"]
     key = {"config": conf, "scene": _file_digest(scene), "room": room, "future_dir": future_dir,
            "weights": weights}
+    if references:
+        key["references"] = [[r["instance"], r["sha256"]] for r in references]
+        key["reference"] = {"scale": ref["scale"], "adapter": ref["adapter"]}
     if edit is not None:
         key["edit"] = edit
     return hashlib.sha256(json.dumps(key, sort_keys=True).encode()).hexdigest()[:16]
@@ -203,10 +234,11 @@ def check_memory(cfg: Config, device: torch.device) -> None:
                                f"({what} here: {have / 2**30:.0f} GiB); lower --res")
 
 
-def estimate(model: str, device: torch.device, cfg: Config, res: int, nfe: int, views: int) -> dict:
-    """A rough estimate of a run's peak memory (weights in the run's dtype plus the views' buffers) and time
-    (NFE x seconds per NFE, scaled by the view area from the model table's figure for the device, models.MODELS);
-    None where nothing was measured."""
+def estimate(model: str, device: torch.device, cfg: Config, res: int, nfe: int, views: int,
+             extra_parameters: int = 0) -> dict:
+    """A rough estimate of a run's peak memory (weights in the run's dtype, a reference adapter's
+    `extra_parameters` included, plus the views' buffers) and time (NFE x seconds per NFE, scaled by the view area
+    from the model table's figure for the device, models.MODELS); None where nothing was measured."""
     try:
         dtype = resolve_dtype(cfg.model.dtype, device)
         params = parameter_count(model)
@@ -214,7 +246,7 @@ def estimate(model: str, device: torch.device, cfg: Config, res: int, nfe: int, 
         dtype, params = torch.float32, None
     itemsize = torch.empty(0, dtype=dtype).element_size()
     buffers = BYTES_PER_VIEW_PIXEL * res * res * views
-    mem = None if params is None else params * itemsize + buffers
+    mem = None if params is None else (params + extra_parameters) * itemsize + buffers
     fig = MODELS[model].speed.get(device.type) if model in MODELS else None
     t = None if fig is None else nfe * fig[0] * (res / fig[1]) ** 2
     have, what = memory_here(device)
@@ -230,6 +262,40 @@ def check_instance_names(scene, names, what: str) -> None:
     for n in names:
         if n not in known:
             raise InputError(f"{what} {n}: no such instance (instances: {', '.join(known)})")
+
+
+# -- reference images -----------------------------------------------------------------------------------------
+def reference_inputs(cfg: Config, known: list[dict] | None = None) -> list[dict]:
+    """The run's reference images, each read and checked (imaging.read_image: one line for a missing, unreadable,
+    huge or non-image file) and hashed: [{"instance": None (the room's) or a name, "image": absolute path,
+    "sha256": the file's digest}]. `known`: an edited run's, whose images need not still be where they were
+    (the run folder keeps a copy)."""
+    ref = cfg.reference
+    wanted = ([(None, ref.image, "--reference")] if ref.image else []) + [
+        (name, path, f"--instance-reference {name}=") for name, path in sorted(ref.instances.items())]
+    out = []
+    for inst, path, what in wanted:
+        had = next((r for r in known or [] if r["instance"] == inst and r["image"] == _absolute(path)), None)
+        if had is not None and not Path(path).is_file():
+            out.append(dict(had))
+            continue
+        read_image(path, what.rstrip("="))
+        out.append({"instance": inst, "image": _absolute(path), "sha256": _file_digest(path)})
+    return out
+
+
+def _adapter(cfg: Config, resolved: str, references: list[dict]) -> tuple[str | None, str]:
+    """(the adapter that reads the references, or None without any; its identity for the fingerprint)."""
+    if not references:
+        return None, ""
+    family = MODELS[resolved].family if resolved in MODELS else \
+        "sdxl" if (Path(resolved) / "text_encoder_2").is_dir() else "sd15"
+    name = adapter_for(cfg.reference.adapter, resolved, demo_trained(resolved),
+                       resolved not in ("tiny", "sdxl-random", "sd15-random"), family)
+    if family not in (ADAPTERS[name].families if name in ADAPTERS else ("sdxl",)):
+        raise ModelError(f"--reference-adapter {name}: it is for {'/'.join(ADAPTERS[name].families)} models, and "
+                         f"{resolved} is {family}; leave it auto or pick one of the model's family")
+    return name, adapter_identity(name)
 
 
 # -- rigs and NFE ---------------------------------------------------------------------------------------------
@@ -284,14 +350,22 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     device = _device(o, models)
     check_memory(cfg, device)
     prof, applied = _profile(cfg, device)
-    weights = weights_identity(prof.resolved, cfg.model.lora)
-    fp = fingerprint(cfg, o.scene, o.room, o.future_dir, weights=weights)
-    meta = {"scene": _absolute(o.scene), "room": o.room, "future_dir": _absolute(o.future_dir), "weights": weights}
+    references = reference_inputs(cfg)       # the instance names are checked once the scene is read
+    adapter, adapter_id = _adapter(cfg, prof.resolved, references)
+    if adapter is not None:
+        # the adapter's own recommendations (the demo adapter's scale, tuned on the demo model), where the user
+        # gave nothing; recorded with the model's as the profile's
+        applied = {**applied, **cfg.apply_profile(adapter_profile(adapter))}
+    weights = weights_identity(prof.resolved, cfg.model.lora) + (f";{adapter_id}" if adapter_id else "")
+    fp = fingerprint(cfg, o.scene, o.room, o.future_dir, weights=weights, references=references)
+    meta = {"scene": _absolute(o.scene), "room": o.room, "future_dir": _absolute(o.future_dir), "weights": weights,
+            **({"references": references} if references else {})}
     RunFolder(o.out, fp, meta, cfg, force=o.force).check()     # a bad --out is told before anything loads
     scene = load_scene(o.scene, cfg.scene, room=o.room, future_dir=o.future_dir)
     for w in scene.warnings:
         log.warning("%s", w)
     check_instance_names(scene, cfg.instance_prompts, "--instance-prompt")
+    check_instance_names(scene, cfg.reference.instances, "--instance-reference")
     res = cfg.render.res or prof.native_res       # both multiples of 8 (Config.validate, models.read_meta)
     views = {"stage 1": len(global_rig(scene, cfg.rigs, res))}
     stage1_only = o.stage1_only or not cfg.sampler.use_mvrs
@@ -300,7 +374,7 @@ def _plan_paint(cfg: Config, o: RunOptions, models) -> Plan:
     nfe = _evaluations(cfg) * sum(views.values())
     return Plan("paint", cfg, o, device, cfg.model.name, prof.resolved, prof.source, applied, Path(o.out), fp, meta,
                 scene, res, views, nfe, "model" if "sampler.guidance_start" in applied else "config",
-                pbr=_pbr(cfg, prof.resolved, exports=not o.stage1_only))
+                pbr=_pbr(cfg, prof.resolved, exports=not o.stage1_only), references=references, adapter=adapter)
 
 
 def edit_fingerprint_key(src: Path, o: EditOptions) -> dict:
@@ -333,25 +407,37 @@ def _plan_edit(o: EditOptions, models) -> Plan:
     if o.prompt:
         for n in o.instances:
             cfg.instance_prompts[n] = o.prompt
+    if o.reference:
+        for n in o.instances:
+            cfg.reference.instances[n] = o.reference
     cfg.validate()
     if meta.get("scene"):
         check_scene_path(meta["scene"])
     device = _device(o, models)
     prof = model_profile(cfg.model.name, device, cfg.model.lora)
-    weights = weights_identity(prof.resolved, cfg.model.lora)
+    # the source's images need not be where they were: its folder keeps each image and its embeddings
+    references = reference_inputs(cfg, meta.get("references"))
+    adapter, adapter_id = _adapter(cfg, prof.resolved, references)
+    if adapter is not None and not meta.get("references") and not any(
+            a.split("=", 1)[0].strip().startswith("reference.") for a in o.overrides):
+        # the source read no image, so its config holds no choice of these: the adapter's recommendations apply
+        for key, v in adapter_profile(adapter).items():
+            cfg.override([f"{key}={override_text(v)}"], source="profile")
+    weights = weights_identity(prof.resolved, cfg.model.lora) + (f";{adapter_id}" if adapter_id else "")
     fp = fingerprint(cfg, meta.get("scene"), meta.get("room"), meta.get("future_dir"), edit_fingerprint_key(src, o),
-                     weights=weights)
+                     weights=weights, references=references)
     out = Path(o.out) if o.out else _default_edit_out(src / EDITS, fp)
     inside = out.resolve().is_relative_to(src.resolve())
     if inside and out.resolve().parent != (src / EDITS).resolve():
         raise InputError(f"--out {out}: lies inside the run being edited (an edit never modifies its source; "
                                f"edits of it go to {src / EDITS}/<name>/ or outside it)")
     run_meta = {"scene": meta.get("scene"), "room": meta.get("room"), "future_dir": meta.get("future_dir"),
-                "weights": weights}
+                "weights": weights, **({"references": references} if references else {})}
     RunFolder(out, fp, run_meta, cfg, force=o.force).check()
     scene = load_scene(meta.get("scene"), cfg.scene, room=meta.get("room"), future_dir=meta.get("future_dir"))
     check_instance_names(scene, o.instances, "--instance")
     check_instance_names(scene, o.instance_prompts, "instance_prompts:")
+    check_instance_names(scene, cfg.reference.instances, "--instance-reference")
     edited = [k for k, i in enumerate(scene.instances) if i.name in set(o.instances)]
     res = cfg.render.res or prof.native_res
     views = _instance_views(scene, cfg, res, edited)
@@ -359,7 +445,7 @@ def _plan_edit(o: EditOptions, models) -> Plan:
     guidance_from = src_metrics.get("guidance", {}).get("from", "config") \
         if isinstance(src_metrics.get("guidance"), dict) else "config"
     return Plan("edit", cfg, o, device, cfg.model.name, prof.resolved, None, {}, out, fp, run_meta, scene, res,
-                views, nfe, guidance_from, src_metrics, edited, _pbr(cfg, prof.resolved))
+                views, nfe, guidance_from, src_metrics, edited, _pbr(cfg, prof.resolved), references, adapter)
 
 
 def _default_edit_out(root: Path, fp: str) -> Path:

@@ -17,6 +17,7 @@ so a run is finished exactly when its metrics.json carries its run.json's finger
 from __future__ import annotations
 
 import fcntl
+import hashlib
 import json
 import os
 import re
@@ -48,6 +49,12 @@ GLB, OBJ, MTL, FRONT3D, VERTEX_MAP = "textured.glb", "textured.obj", "textured.m
 CAMERAS = "previews/cameras.json"
 PREVIEW_SHEET, STAGE1_SHEET = f"{PREVIEWS}/{CONTACT}", f"{STAGE1}/{CONTACT}"
 PBR = "pbr"
+# The run's reference images: reference/<sha>.png (each image as it was read, at most REFERENCE_PX a side, for
+# the viewer) and reference/<sha>.<adapter>.npz (its embeddings through one adapter: cond, neg), so a resume or an
+# edit never encodes an image again.
+REFERENCE = "reference"
+REFERENCE_PX = 1024
+REFERENCE_KEYS = ("cond", "neg", "adapter")
 ALBEDO, ROUGHNESS, METALLIC = "textures/albedo", "textures/roughness", "textures/metallic"
 PBR_MAPS = (ALBEDO, ROUGHNESS, METALLIC)
 LOCK = ".lock"          # held (flock) by the one process that writes the run; the kernel lets go when it dies
@@ -65,9 +72,9 @@ INSTANCE_FILES = ((TEXTURES, ".png"), (INSTANCES, ".npz"), (INSTANCES, ".png"), 
 # What a run writes into its folder, relative paths with glob patterns: --force removes these and nothing else.
 RUN_OUTPUTS = (CONFIG, RUN, METRICS, LOG, PROGRESS, CONTACT, GLB, OBJ, MTL, FRONT3D, VERTEX_MAP,
                STAGE1_DONE, STAGE1_PAINTED, STAGE1_SHEET, f"{STAGE1_TEXTURES}/*.png", f"{STAGE1_VIEWS}/view*.png",
-               f"{PREVIEWS}/preview*.png", PREVIEW_SHEET, CAMERAS,
+               f"{PREVIEWS}/preview*.png", PREVIEW_SHEET, CAMERAS, f"{REFERENCE}/*.png", f"{REFERENCE}/*.npz",
                *dict.fromkeys(f"{folder}/*{ext}" for folder, ext in INSTANCE_FILES))
-RUN_FOLDERS = ("", STAGE1, STAGE1_TEXTURES, STAGE1_VIEWS, INSTANCES, TEXTURES, PREVIEWS, PBR, *PBR_MAPS)
+RUN_FOLDERS = ("", STAGE1, STAGE1_TEXTURES, STAGE1_VIEWS, INSTANCES, TEXTURES, PREVIEWS, PBR, REFERENCE, *PBR_MAPS)
 # The arrays of an instance's stage-2 file (instances/<k>_<name>.npz).
 INSTANCE_KEYS = ("texels", "painted", "time_s", "consistency_rmse", "nfe", "views", "fingerprint")
 # The arrays of an instance's PBR file (pbr/<k>_<name>.npz): maps (T * T, 5) uint8 (albedo RGB, roughness,
@@ -93,6 +100,13 @@ def view_file(k: int) -> str:
 def preview_file(i: int) -> str:
     """Novel view i of the exports."""
     return f"{PREVIEWS}/preview{i:02d}.png"
+
+
+def reference_file(sha: str, adapter: str | None = None) -> str:
+    """A reference image's copy (adapter None) or its embeddings through adapter `adapter` (its identity)."""
+    if adapter is None:
+        return f"{REFERENCE}/{sha}.png"
+    return f"{REFERENCE}/{sha}.{hashlib.sha256(adapter.encode()).hexdigest()[:12]}.npz"
 
 
 class RunFiles:
@@ -173,6 +187,16 @@ class RunFiles:
     def previews(self) -> list[str]:
         """The relative paths of the novel views the exports rendered, in order."""
         return self._listing(PREVIEWS, "preview*.png")
+
+    def references(self) -> list[dict]:
+        """The run's reference images that its folder holds: [{"instance": None (the room's) or a name, "image":
+        the file it was read from, "file": its copy's relative path}] in run.json's order."""
+        out = []
+        for r in (self.meta() or {}).get("references") or []:
+            if isinstance(r, dict) and isinstance(r.get("sha256"), str) and self.file(reference_file(r["sha256"])):
+                out.append({"instance": r.get("instance"), "image": str(r.get("image", "")),
+                            "file": reference_file(r["sha256"])})
+        return out
 
     def finished_instances(self) -> list[str]:
         """The relative paths of the instances' stage-2 files in the run (instances/<k>_<name>.npz)."""
@@ -511,6 +535,45 @@ class RunFolder:
         """textures/albedo/, roughness/ and metallic/ of the instances in `ks` (default all), from 5-channel maps."""
         for folder, chans in zip(PBR_MAPS, (slice(0, 3), slice(3, 4), slice(4, 5))):
             self.save_textures(scene, TextureSet(maps.sizes, maps.data[:, chans]), ks, folder)
+
+    # -- reference images -----------------------------------------------------------------------------------
+    def save_reference(self, sha: str, image: np.ndarray) -> None:
+        """A reference image (H, W, 3) uint8, shrunk to at most REFERENCE_PX a side, as reference/<sha>.png."""
+        if (self.root / reference_file(sha)).exists():
+            return
+        h, w = image.shape[:2]
+        f = min(1.0, REFERENCE_PX / max(h, w))
+        if f < 1.0:
+            # optional here: Pillow's filter, only for an image larger than the viewer shows
+            from PIL import Image
+
+            image = np.asarray(Image.fromarray(image).resize((max(1, round(w * f)), max(1, round(h * f))),
+                                                             Image.Resampling.LANCZOS))
+        save_png(self.root / reference_file(sha), image)
+
+    def load_reference_embeds(self, sha: str, adapter: str, also: Path | None = None) -> dict | None:
+        """The embeddings of image `sha` through adapter `adapter` saved by this run (or by the run in `also`: an
+        edit's source), as numpy arrays {cond, neg}; None where neither has them."""
+        for root in (self.root, also):
+            f = None if root is None else Path(root) / reference_file(sha, adapter)
+            if f is None or not f.is_file():
+                continue
+            try:
+                z = read_npz(f, REFERENCE_KEYS)
+            except DamagedFileError:
+                continue            # a damaged copy is encoded again
+            if str(z["adapter"]) == adapter:
+                return {"cond": z["cond"], "neg": z["neg"]}
+        return None
+
+    def save_reference_embeds(self, sha: str, adapter: str, cond: np.ndarray, neg: np.ndarray) -> None:
+        atomic_npz(self.root / reference_file(sha, adapter), cond=cond, neg=neg, adapter=np.array(adapter))
+
+    def copy_references(self, src: Path) -> None:
+        """The source run's reference images and embeddings (an edit's), where this run has none of its own."""
+        for p in sorted((Path(src) / REFERENCE).glob("*")):
+            if p.is_file() and not p.name.endswith(PARTIAL_SUFFIX) and not (self.root / REFERENCE / p.name).exists():
+                _copy(p, self.root / REFERENCE / p.name)
 
     # -- an edit's copies ------------------------------------------------------------------------------------
     def copy_stage1(self, src: Path) -> dict:

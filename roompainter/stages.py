@@ -18,6 +18,7 @@ import logging
 import sys
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import torch
@@ -25,23 +26,26 @@ import torch
 from .atlas import unwrap_scene
 from .cameras import global_rig
 from .config import Config
+from .diffusion.adapters import load_adapter
 from .diffusion.denoiser import Denoiser
 from .diffusion.models import banner, load_models, weights_note
 from .diffusion.prompts import view_prompt
 from .diffusion.samplers import sampler_from
 from .export import export_all
-from .imaging import views_sheet
 from .intrinsics import estimators
 from .intrinsics.bake import CHANNELS, bake, surface_set
 from .intrinsics.consensus import part_consensus
-from .metrics import coverage, peak_memory, reset_peak_memory, stage_seam
+from .files import read_png
+from .imaging import read_image, views_sheet
+from .metrics import coverage, mean_colour_distance, peak_memory, reset_peak_memory, stage_seam
 from .plan import Plan
 from .progress import Progress, eta_s
 from .render import make_rasterizer
 from .render.texturing import TextureSet
-from .runs import STAGE1_TEXTURES, RunFolder
+from .runs import STAGE1_TEXTURES, RunFolder, reference_file
 from .sampling.mvis import mvis
 from .sampling.mvrs import instance_views, mvrs
+from .sampling.reference import ReferenceSet
 from .sampling.schedule import boundaries_record, stage_phases
 from .sampling.views import prepare
 from .scene.model import Scene
@@ -89,8 +93,9 @@ class SamplingContext:
     phases: dict                 # "mvis"/"mvrs" -> PhaseConfig at this view size (schedule.stage_phases)
 
 
-def sampling_context(scene: Scene, cfg: Config, models) -> SamplingContext:
-    """The sampling context of an unwrapped scene on the models' device."""
+def sampling_context(scene: Scene, cfg: Config, models, adapter=None) -> SamplingContext:
+    """The sampling context of an unwrapped scene on the models' device; `adapter` (adapters.ImageAdapter): the
+    IP-Adapter that reads the run's reference images, or None."""
     dev = models.device
     res = cfg.render.res or models.native_res
     rast = make_rasterizer(scene, cfg.render.backend, dev)
@@ -100,7 +105,8 @@ def sampling_context(scene: Scene, cfg: Config, models) -> SamplingContext:
     s = cfg.sampler
     schedule = sampler_from(s)
     denoiser = Denoiser(models, s.controlnet_scale, s.chunk, s.attention,
-                        attention_in_controlnet=s.attention_in_controlnet, alpha_bars=schedule.alphas_cumprod)
+                        attention_in_controlnet=s.attention_in_controlnet, alpha_bars=schedule.alphas_cumprod,
+                        adapter=adapter)
     return SamplingContext(res, rast, maps, sizes, valid, schedule, denoiser,
                            stage_phases(s, res, schedule.alphas_cumprod))
 
@@ -121,6 +127,8 @@ class Session:
     # Stage 2's rig views of each instance, kept for the PBR step, which renders the final texture into the same
     # rig (instance_views is deterministic, so reusing them changes nothing), within VIEW_CACHE_PIXELS.
     views: dict = field(default_factory=dict)
+    refs: ReferenceSet | None = None     # the reference images' embeddings (None: a run without any)
+    reference_images: dict = field(default_factory=dict)   # sha256 -> (H, W, 3) float image, as the run keeps it
 
     @property
     def cfg(self) -> Config:
@@ -141,17 +149,75 @@ def open_session(p: Plan, models=None, scene: Scene | None = None) -> Session:
         # loaded before the run folder is touched: a model that cannot load leaves nothing behind.
         models = load_models(p.resolved_model, p.device, cfg.model.dtype, cfg.model.fp16_fix_vae, cfg.model.lora,
                              cfg.model.lora_scale)
+    # the reference adapter too: one that cannot load (not in the cache) leaves nothing behind either
+    adapter = load_adapter(p.adapter, models) if p.adapter else None
     run = RunFolder(p.out, p.fingerprint, p.meta, cfg, force=p.options.force)
     run.open()
     try:
         if banner(models) and not (p.options.quiet and p.kind == "edit"):
             print(banner(models), file=sys.stderr)
         scene = unwrap_scene(p.scene, cfg.atlas) if scene is None else scene
-        sc = sampling_context(scene, cfg, models)
+        sc = sampling_context(scene, cfg, models, adapter)
+        s = Session(p, run, models, scene, sc, weights_note(models), t_start)
+        if adapter is not None:
+            s.refs = reference_set(s, adapter)
     except BaseException:
         run.close()
         raise
-    return Session(p, run, models, scene, sc, weights_note(models), t_start)
+    return s
+
+
+def reference_set(s: Session, adapter) -> ReferenceSet:
+    """The plan's reference images as embeddings through `adapter`: each image kept in the run folder (a copy at
+    most runs.REFERENCE_PX a side, which is what the encoder reads, so a resume encodes the same picture), its
+    embeddings saved beside it and read back on a resume or an edit (from its source) instead of encoding again."""
+    run, p = s.run, s.plan
+    source = Path(p.options.source) if p.kind == "edit" else None
+    if source is not None:
+        run.copy_references(source)
+    names = {inst.name: k for k, inst in enumerate(s.scene.instances)}
+    dev = s.sc.denoiser.device
+    refs = ReferenceSet(scale=s.cfg.reference.scale)
+    for r in p.references:
+        sha = r["sha256"]
+        copy = run.path(reference_file(sha))
+        if not copy.is_file():
+            run.save_reference(sha, read_image(r["image"], "--reference"))
+        img = read_png(copy)
+        s.reference_images[sha] = torch.from_numpy(np.array(img)).float() / 255
+        z = run.load_reference_embeds(sha, adapter.identity)
+        if z is None:
+            with CLOCK.section("reference", dev):
+                cond, neg = adapter.embed([img])
+            run.save_reference_embeds(sha, adapter.identity, cond.cpu().numpy(), neg.cpu().numpy())
+            run.log(f"reference {Path(r['image']).name}: encoded by {adapter.name}")
+        else:
+            cond, neg = torch.from_numpy(z["cond"]), torch.from_numpy(z["neg"])
+        pair = (cond.to(dev), neg.to(dev))
+        if r["instance"] is None:
+            refs.room = pair
+        else:
+            refs.instances[names[r["instance"]]] = pair
+    return refs
+
+
+def reference_record(s: Session, tex: TextureSet, painted: torch.Tensor) -> dict:
+    """The run metrics' "reference": per instance that a reference image concerns (its own, else the room's),
+    the image, the scale and the colour distance: mean CIELAB ΔE between its painted texels' mean colour and the
+    image's (metrics.mean_colour_distance)."""
+    room = next((r for r in s.plan.references if r["instance"] is None), None)
+    own = {r["instance"]: r for r in s.plan.references if r["instance"] is not None}
+    out = {}
+    for k, inst in enumerate(s.scene.instances):
+        r = own.get(inst.name, room)
+        sl = slice(tex.offsets[k], tex.offsets[k + 1])
+        sel = painted[sl] & s.sc.valid[sl]
+        if r is None or not tex.sizes[k] or not sel.any():
+            continue
+        out[inst.name] = {"image": r["image"], "sha256": r["sha256"], "own": r["instance"] is not None,
+                          "scale": s.cfg.reference.scale,
+                          "delta_e": mean_colour_distance(tex.data[sl][sel], s.reference_images[r["sha256"]])}
+    return out
 
 
 def run_header(s: Session) -> dict:
@@ -205,6 +271,8 @@ def stage1(s: Session, progress: bool, lines: bool) -> Stage1:
     # The view prompts name what each view's G-buffer shows.
     prompts = [view_prompt(cfg.prompt, scene, views.gb.instance[k], cfg.sampler.sigma) for k in range(len(rig))]
     views.prompts = prompts
+    if s.refs:
+        views.reference = s.refs.stage1(views.gb.instance.to(dev))
     nfe0 = denoiser.nfe
     if lines:
         log.info("stage 1 (MVIS): %d views, %d steps", len(rig), cfg.sampler.steps)
@@ -321,6 +389,8 @@ def _repaint(s: Session, k: int, tex: TextureSet, painted: torch.Tensor, painted
     sl = slice(tex.offsets[k], tex.offsets[k + 1])
     t0, nfe0 = time.perf_counter(), denoiser.nfe
     views = instance_views(s.scene, k, cfg, sc.res, sc.rast, sc.maps, sc.sizes)
+    if s.refs:
+        views.reference = s.refs.stage2(k)
     _keep_views(s, k, views)
     n_views = len(views.rig)
     prog.set_postfix(inst.name)
@@ -468,5 +538,7 @@ def finish(s: Session, tex: TextureSet, painted: torch.Tensor, ks=None, exports:
         run.progress("exports", elapsed=s.elapsed(), latest="writing the exports and previews")
         out.update(export_all(run.root, s.scene, tex, painted, s.cfg, sc.rast, s.note,
                               None if pbr is None else pbr.maps))
+    if s.plan.references:
+        out["reference"] = reference_record(s, tex, painted)
     out["peak_mem_bytes"] = peak_memory(sc.denoiser.device)
     return Finish(out, breakdown(clock0, CLOCK.snapshot(), time.perf_counter() - t0))

@@ -22,7 +22,10 @@ def test_wheel_ships_shaders_and_packages(tmp_path):
         assert f"roompainter/shaders/{s}" in names
     for mod in ["roompainter/diffusion/models.py", "roompainter/sampling/mvis.py", "roompainter/sampling/mvrs.py",
                 "roompainter/cli/main.py", "roompainter/scene/sample.py", "roompainter/web/app.py",
-                "roompainter/blender/__init__.py", "roompainter/blender/blender_manifest.toml"]:
+                "roompainter/blender/__init__.py", "roompainter/blender/blender_manifest.toml",
+                "roompainter/weights/demo_adapter/ip_adapter.safetensors",
+                "roompainter/weights/demo_adapter/image_encoder.safetensors",
+                "roompainter/weights/demo_adapter/roompainter.json"]:
         assert mod in names
     entry = next(n for n in names if n.endswith("entry_points.txt"))
     text = zipfile.ZipFile(whl).read(entry).decode()

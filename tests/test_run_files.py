@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parents[1] / "roompainter"
 NAMES = [runs.RUN, runs.METRICS, runs.PROGRESS, runs.LOG, runs.GLB, runs.OBJ, runs.MTL, runs.FRONT3D,
          runs.VERTEX_MAP, runs.CAMERAS, runs.STAGE1_PAINTED, "done.json", "painted.npz", "cameras.json"]
 PATTERNS = [r"view\{[^}]*\}\.png", r"preview\{", r"preview\*", r"textures/\{", r"instances/\{", r"pbr/\{",
-            r"f\"[^\"]*\{texture_name\("]
+            r"reference/\{", r"f\"[^\"]*\{texture_name\("]
 
 
 def offenders() -> list[str]:

@@ -60,6 +60,7 @@ def _paint(args: argparse.Namespace) -> int:
     apply_flags(cfg, [(key, getattr(args, dest), flag) for dest, key, flag in PAINT_FLAGS]
                 + [(key, False, flag) for dest, key, flag in PAINT_SWITCHES if getattr(args, dest)])
     cfg.instance_prompts.update(args.instance_prompt or {})
+    cfg.reference.instances.update(args.instance_reference or {})
     if args.room == "all":
         return _paint_house(args, cfg)
     opts = RunOptions(scene=args.scene, room=args.room, future_dir=args.future_dir, out=args.out,
@@ -141,6 +142,13 @@ def dry_run_text(p) -> str:
                  f"({e['time_basis']})")
     lines.append(f"PBR maps: {d['pbr']['estimator']}" + (f" ({d['pbr']['why']})" if d["pbr"]["why"] else "")
                  + ("" if d["pbr"]["estimator"] == "none" or d["pbr"]["shaded_input"] else "; the views are unlit"))
+    ref = d["reference"]
+    if ref is not None:
+        n = "unknown" if ref["parameters"] is None else f"{ref['parameters'] / 1e6:.1f} M parameters, " \
+            f"about {ref['memory_gib']} GiB"
+        lines.append(f"reference images: {len(ref['images'])} at scale {ref['scale']:g}, adapter {ref['adapter']} "
+                     f"({n}): " + ", ".join(f"{r['instance'] or 'the room'} <- {Path(r['image']).name}"
+                                            for r in ref["images"]))
     lines.append(f"run folder: {d['out']} (nothing written: --dry-run)")
     return "\n".join(lines)
 
@@ -148,7 +156,8 @@ def dry_run_text(p) -> str:
 def _edit(args: argparse.Namespace) -> int:
     setup_logging(args.quiet)
     opts = EditOptions(source=args.run_dir, instances=args.instance, prompt=args.prompt, seed=args.seed,
-                       strength=args.strength, out=args.out, quiet=args.quiet, device=args.device, force=args.force)
+                       strength=args.strength, out=args.out, quiet=args.quiet, device=args.device, force=args.force,
+                       reference=args.reference)
     p = plan(None, opts)
     m = run(p)
     if not args.quiet:
@@ -175,6 +184,13 @@ def unit_interval(text: str) -> float:
     if v > 1:
         raise argparse.ArgumentTypeError(f"must be in (0, 1] (got {text})")
     return v
+
+
+def _instance_reference(text: str) -> tuple[str, str]:
+    if "=" not in text or not text.split("=", 1)[0].strip() or not text.split("=", 1)[1].strip():
+        raise argparse.ArgumentTypeError(f"'{text}' is not NAME=IMAGE (e.g. double_bed=swatch.png)")
+    name, value = text.split("=", 1)
+    return name.strip(), value.strip()
 
 
 def _instance_prompt(text: str) -> tuple[str, str]:
@@ -329,6 +345,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--instance-prompt", type=_instance_prompt, action=_Pairs, default=None, metavar="NAME=TEXT",
                    help="stage-2 text of one instance in place of its category (repeatable), e.g. "
                         "double_bed=\"red leather double bed\"")
+    p.add_argument("--reference", default=None, metavar="IMAGE",
+                   help="paint like this picture: every view of both stages reads it (IP-Adapter; the prompt "
+                        "still applies, --prompt \"\" paints from the image alone)")
+    p.add_argument("--reference-scale", type=float, default=None, metavar="S",
+                   help="the reference images' weight (default 1)")
+    p.add_argument("--instance-reference", type=_instance_reference, action=_Pairs, default=None,
+                   metavar="NAME=IMAGE", help="one instance's own reference image (repeatable): its stage-2 rig, "
+                                              "and its pixels only in stage 1")
+    p.add_argument("--reference-adapter", default=None, metavar="NAME",
+                   help="auto (default: the model's), ip-adapter_sdxl, ip-adapter-plus_sdxl_vit-h, "
+                        "ip-adapter_sd15, demo, random")
     p.add_argument("--dry-run", action="store_true",
                    help="print the plan (model, profile, what differs from the paper, views, NFE, estimates); "
                         "loads no weights and writes nothing")
@@ -347,6 +374,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=None, help="default: the run's seed + 1")
     p.add_argument("--strength", type=unit_interval, default=1.0,
                    help="1 (default): regenerate; S < 1: start from the old texture noised to S x T")
+    p.add_argument("--reference", default=None, metavar="IMAGE",
+                   help="a reference image for the instances (their rigs read it)")
     p.add_argument("--out", default=None, help="new run folder (default RUN_DIR/edits/<n>/); rerunning resumes")
     p.add_argument("--device", default="auto", help="torch device (default: cuda if available)")
     p.add_argument("--force", action="store_true", help="discard a run in --out made with other settings")

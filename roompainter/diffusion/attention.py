@@ -97,17 +97,22 @@ class RelatedViewAttnProcessor:
 
 
 def install(model, processor: RelatedViewAttnProcessor | None) -> int:
-    """Give every attn1 layer of a UNet/ControlNet `processor` (None: the stock processor everywhere, so a
-    model shared between denoisers never keeps an old one); returns how many layers got it."""
+    """Give every attn1 layer of a UNet/ControlNet `processor` (None: the stock processor), and every other layer
+    the stock processor, so a model shared between denoisers never keeps an old one; an IP-Adapter processor
+    (diffusion/adapters.py: attached for a reference image) keeps its attn2 layer. Returns how many layers got
+    `processor`."""
     # heavy, optional (the diffusion extra): loaded only with a model
     from diffusers.models.attention_processor import AttnProcessor2_0
 
     procs = {}
     count = 0
-    for name in model.attn_processors:
+    current = model.attn_processors
+    for name in current:
         if processor is not None and name.endswith("attn1.processor"):
             procs[name] = processor
             count += 1
+        elif hasattr(current[name], "to_k_ip"):
+            procs[name] = current[name]
         else:
             procs[name] = AttnProcessor2_0()
     model.set_attn_processor(procs)

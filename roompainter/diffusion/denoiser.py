@@ -14,32 +14,59 @@ import torch
 
 from ..errors import ModelError
 from ..timing import CLOCK
+from .adapters import ImageAdapter, attach, detach, set_scale
 from .attention import RelatedViewAttnProcessor, install
 from .ddpm import alphas_cumprod, eps_from_v
 from .models import Models
 
 
 @dataclass
+class ImageCondition:
+    """Reference images for N views (an IP-Adapter attached to the UNet reads them).
+
+    embeds, neg: (M, D) or (M, L, D): the M images' conditional and unconditional embeddings
+        (adapters.ImageAdapter.embed).
+    masks: (N, M, h, w) float in [0, 1]: where in each view each image acts, at the latents' size; None: the one
+        image acts everywhere (M = 1).
+    scales: M weights of the image attention, one per image.
+    """
+
+    embeds: torch.Tensor
+    neg: torch.Tensor
+    masks: torch.Tensor | None
+    scales: list[float]
+
+
+@dataclass
 class PromptEmbeds:
     """Per-view conditional and unconditional embeddings.
 
-    hidden: (N, 77, D); pooled: (N, P) or None (sd15); the same for the negative (unconditional) side.
+    hidden: (N, 77, D); pooled: (N, P) or None (sd15); the same for the negative (unconditional) side; image:
+    the views' reference images, or None.
     """
 
     hidden: torch.Tensor
     pooled: torch.Tensor | None
     neg_hidden: torch.Tensor
     neg_pooled: torch.Tensor | None
+    image: ImageCondition | None = None
 
 
 class Denoiser:
     """Counts its UNet evaluations in `nfe` (one per view and guidance half)."""
 
     def __init__(self, models: Models, controlnet_scale: float = 1.0, chunk: int = 8, attention: bool = True,
-                 attention_in_controlnet: bool = False, alpha_bars: torch.Tensor | None = None):
+                 attention_in_controlnet: bool = False, alpha_bars: torch.Tensor | None = None,
+                 adapter: ImageAdapter | None = None):
         """alpha_bars: (T,) the training schedule's cumulative alphas, needed to turn a v-prediction model's
-        output into epsilon (default: Stable Diffusion's schedule)."""
+        output into epsilon (default: Stable Diffusion's schedule). adapter: the IP-Adapter that reads reference
+        images (attached to the UNet's attn2 layers; None: any attached before is taken out)."""
         self.m = models
+        self.adapter = adapter
+        if adapter is not None:
+            attach(models.unet, adapter)
+        else:
+            detach(models.unet)
         self.alpha_bars = alphas_cumprod() if alpha_bars is None else alpha_bars
         self.controlnet_scale = controlnet_scale
         self.chunk = max(1, chunk)
@@ -144,9 +171,10 @@ class Denoiser:
             groups = [(list(range(a, min(a + self.chunk, n))), halves) for a in range(0, n, self.chunk)]
         out_u = torch.empty_like(x_t, dtype=torch.float32) if 0 in halves else None
         out_c = torch.empty_like(x_t, dtype=torch.float32)
+        img = emb.image
         for views, halves in groups:
             idx = torch.tensor(views, device=x_t.device)
-            xs, hs, ps, cs = [], [], [], []
+            xs, hs, ps, cs, ims, ms = [], [], [], [], [], []
             for half in halves:
                 xs.append(x_t[idx])
                 hs.append((emb.neg_hidden if half == 0 else emb.hidden)[idx])
@@ -154,14 +182,22 @@ class Denoiser:
                     ps.append((emb.neg_pooled if half == 0 else emb.pooled)[idx])
                 if control is not None:
                     cs.append(control[idx])
+                if img is not None:
+                    e_img = img.neg if half == 0 else img.embeds
+                    ims.append(e_img[None].expand(len(views), *e_img.shape))
+                    if img.masks is not None:
+                        ms.append(img.masks[idx.to(img.masks.device)])
+            image = None if img is None else (torch.cat(ims), torch.cat(ms) if ms else None, img.scales)
             e = self._forward(torch.cat(xs), t, torch.cat(hs), torch.cat(ps) if ps else None,
-                              torch.cat(cs) if cs else None)
+                              torch.cat(cs) if cs else None, image)
             k = len(views)
             for j, half in enumerate(halves):
                 (out_u if half == 0 else out_c)[idx] = e[j * k:(j + 1) * k].float()
         return out_u, out_c
 
-    def _forward(self, x, t, hidden, pooled, control):
+    def _forward(self, x, t, hidden, pooled, control, image=None):
+        """One batch through ControlNet + UNet. image: (embeds (B, M, ...), masks (B, M, h, w) or None, scales)
+        for the UNet's IP-Adapter; the ControlNet reads the text alone (it has no image attention)."""
         m = self.m
         b, _, h, w = x.shape
         x = x.to(m.dtype)
@@ -177,10 +213,20 @@ class Denoiser:
                 down, mid = m.controlnet(x, tt, encoder_hidden_states=hidden, controlnet_cond=control.to(m.dtype),
                                          conditioning_scale=self.controlnet_scale, added_cond_kwargs=added,
                                          return_dict=False)
+        unet_added, kw = added, {}
+        if image is not None:
+            embeds, masks, scales = image
+            unet_added = {**(added or {}), "image_embeds": [embeds.to(device=x.device, dtype=m.dtype)]}
+            if masks is not None:
+                kw["cross_attention_kwargs"] = {"ip_adapter_masks": [masks.to(device=x.device, dtype=m.dtype)]}
+            # masked images: one weight each; one unmasked image: its weight
+            set_scale(m.unet, list(scales) if masks is not None else float(scales[0]))
+        elif self.adapter is not None:
+            raise ModelError("an IP-Adapter is attached but these views have no reference image")
         with CLOCK.section("unet", x.device):
-            out = m.unet(x, tt, encoder_hidden_states=hidden, added_cond_kwargs=added,
+            out = m.unet(x, tt, encoder_hidden_states=hidden, added_cond_kwargs=unet_added,
                          down_block_additional_residuals=down, mid_block_additional_residual=mid,
-                         return_dict=False)[0]
+                         return_dict=False, **kw)[0]
         self.nfe += b
         return out
 

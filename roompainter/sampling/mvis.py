@@ -85,6 +85,7 @@ def sample(denoiser: Denoiser, schedule: DDPMSchedule, views: RigViews, cfg: Con
     schedule.begin()
     x = fresh() if x_init is None else x_init
     emb = denoiser.encode_prompts(views.prompts, s.negative_prompt)
+    emb.image = views.reference
     related = views.rig.related if s.attention else None
     control = views.control.to(dev)
     for i, st in enumerate(tqdm(steps, desc=desc, unit="step", disable=not progress, leave=False)):

@@ -36,6 +36,7 @@ class RigViews:
     projector: Projector
     control: torch.Tensor          # (N, 3, H, W)
     prompts: list[str]
+    reference: object = None       # the views' reference images (denoiser.ImageCondition), or None
 
     @property
     def mask(self) -> torch.Tensor:

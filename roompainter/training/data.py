@@ -136,3 +136,22 @@ def merge(parts: list[TrainingViews]) -> TrainingViews:
     return TrainingViews(np.concatenate([p.images for p in parts]), np.concatenate([p.control for p in parts]),
                          [s for p in parts for s in p.prompts], np.concatenate([p.style for p in parts]),
                          np.concatenate([p.room for p in parts]))
+
+
+def reference_view(seed: int, style: str, res: int = 256, view: int = 0, room_type: str = "bedroom",
+                   rigs: RigsConfig | None = None) -> np.ndarray:
+    """(res, res, 3) uint8: global view `view` of random room `seed` (of `room_type`) painted in `style`'s
+    procedural materials, as a training view is: the kind of picture the demo image adapter takes as a reference
+    (training/adapter.py; benchmarks/reference.py renders held-out ones)."""
+    make, _ = ROOM_TYPES[room_type]
+    scene = unwrap_scene(make(seed), AtlasConfig(cache=False))
+    rast = make_rasterizer(scene, "gl", "cpu")
+    try:
+        maps = rast.texel_maps()
+        sizes = [int(i.texture_size or 0) for i in scene.instances]
+        rig = global_rig(scene, rigs or RigsConfig(), res)
+        gb = rast.gbuffers(rig.cameras[view:view + 1], None)
+        tex = paint_scene(scene, maps, sizes, style, room_params(seed))
+        return _to_u8(render(tex, gb))[0]
+    finally:
+        rast.release()

@@ -221,7 +221,8 @@ def build_data(out: Path, seed: int, rooms: int, res: int, room_type: str = "bed
     return {"images": np.concatenate([p["images"] for p in parts]),
             "control": np.concatenate([p["control"] for p in parts]),
             "prompts": [str(s) for p in parts for s in p["prompts"]],
-            "style": np.concatenate([p["style"] for p in parts])}
+            "style": np.concatenate([p["style"] for p in parts]),
+            "room": np.concatenate([p["room"] for p in parts])}
 
 
 # -- 2. VAE ----------------------------------------------------------------------------------------------------

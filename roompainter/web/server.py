@@ -6,10 +6,11 @@
 Pages and data, all read from the run folders on every request (a run still painting is followed live):
     /                         the index of the runs (a single run redirects to its page)
     /run/<i>/                 the viewer page of run i (static/viewer.html)
-    /run/<i>/api/info         JSON: prompt, model (and what its weights are), metrics, instances, preview cameras
+    /run/<i>/api/info         JSON: prompt, model (and what its weights are), metrics, instances, preview cameras,
+                              reference images
     /run/<i>/api/status       JSON: painting progress (stage, instances done, ETA) read from the run folder
     /run/<i>/api/mask/<k>.png instance k's final texture with unpainted texels in magenta
-    /run/<i>/files/<path>     a file of run i (its GLB, textures/, stage1/, previews/)
+    /run/<i>/files/<path>     a file of run i (its GLB, textures/, stage1/, previews/, reference/)
     /static/<path>            the page's scripts (three.js and the viewer)
 
 Only files inside the given folders are served: a path with "..", an absolute path, a backslash, an encoded
@@ -109,7 +110,7 @@ def run_info(root: Path) -> dict:
     return {"title": root.name, "prompt": prompt, "model": model, "real_weights": real, "note": note,
             "metrics": shown, "instances": insts, "cameras": cams, "previews": previews, "sheets": sheets,
             "start_view": _start_view(cams), "glb": run_files.GLB if files.file(run_files.GLB) else None,
-            "edited": [str(e) for e in edited], "status": run_status(root),
+            "edited": [str(e) for e in edited], "status": run_status(root), "references": files.references(),
             "pbr": any(i["roughness"] for i in insts)}
 
 

@@ -191,6 +191,19 @@ function showInfo() {
     tr.insertCell().textContent = k;
     tr.insertCell().textContent = typeof v === 'number' ? (Number.isInteger(v) ? v : v.toFixed(4)) : String(v);
   }
+  // The reference images the run was painted from, beside the room (the room's, then each instance's own).
+  const refs = $('references');
+  refs.innerHTML = '';
+  for (const r of info.references || []) {
+    const fig = document.createElement('figure');
+    const img = document.createElement('img');
+    img.src = `files/${r.file}`;
+    img.alt = img.title = r.instance ? `reference of ${r.instance}` : 'reference of the room';
+    const cap = document.createElement('figcaption');
+    cap.textContent = (r.instance ? `${r.instance}: ` : 'reference: ') + r.image.split('/').pop();
+    fig.append(img, cap);
+    refs.append(fig);
+  }
   const sheets = $('sheets');
   sheets.innerHTML = '';
   for (const [name, rel] of Object.entries(info.sheets)) {
