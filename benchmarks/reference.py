@@ -18,7 +18,8 @@ random IP-Adapter.
 
 Paints are `roompainter paint` child processes, one after another. --setting fast (default) samples with
 dpmpp-2m at 10 steps, the multistep setting RESULTS "fast" measured as consistent as the fast demo with style
-1.00, so the 40 paints fit in an hour here; paper: 50 DDPM steps. No PBR maps (--pbr none: they read the painted
+1.00, so its 21 paints take about 40 minutes here; paper: 50 DDPM steps. The reference scale is the demo adapter's
+profile's (2; RESULTS "adapter_training"). No PBR maps (--pbr none: they read the painted
 colours and change none of the figures). A contact sheet (reference image, without, with: each run's first novel
 view) goes to benchmarks/reference_<part>.png. Finished run folders are reused. The tables go into RESULTS.md
 between the "reference" markers.

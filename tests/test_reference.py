@@ -329,3 +329,15 @@ def test_demo_and_demo_fast_paint_from_a_reference(tmp_path, images):
         m = json.loads((out / "metrics.json").read_text())
         assert m["model"] == model and set(m["reference"]) >= {"double_bed", "room_frame"}
         assert "encoded by demo" in (out / "log.txt").read_text()
+
+
+def test_the_demo_adapter_profile_applies_where_no_scale_was_given(tmp_path, images):
+    base = ["paint", "--out", str(tmp_path / "run"), "--model", "demo", "--reference", str(images["room"]),
+            "--dry-run", "--json"]
+    d = json.loads(cli(*base).stdout)
+    assert d["reference"]["adapter"] == "demo" and d["reference"]["scale"] == 2.0
+    assert d["profile"]["applied"]["reference.scale"] == 2.0
+    d = json.loads(cli(*base, "--reference-scale", "1").stdout)
+    assert d["reference"]["scale"] == 1.0 and "reference.scale" not in d["profile"]["applied"]
+    d = json.loads(cli("paint", "--out", str(tmp_path / "run"), "--model", "demo", "--dry-run", "--json").stdout)
+    assert d["reference"] is None and "reference.scale" not in d["profile"]["applied"]
