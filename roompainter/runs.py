@@ -8,6 +8,7 @@ Every other module reaches a run's files through here; none spells their names.
     textures/    *.png, the final texture of every instance; where the PBR step ran, albedo/, roughness/ and
                  metallic/ beside them (one PNG per instance each)
     pbr/         <k>_<name>.npz (one per instance whose PBR maps are done: the step resumes from them)
+    reference/   <sha>.png and <sha>.<adapter>.npz (each reference image as the encoder read it; its embeddings)
     textured.glb  textured.obj  textured.mtl  previews/  (an edit's default home: edits/<n>/)
 
 `run.json` is written first and carries the run's fingerprint (what makes two runs the same); every finished
