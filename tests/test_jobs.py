@@ -316,14 +316,19 @@ def test_the_options_are_the_paint_flags():
     from roompainter.cli.common import build_config
     from roompainter.cli.main import PAINT_FLAGS, build_parser
     from roompainter.paint_options import apply_flags
-    opts = {**OPTIONS, "instance_prompts": {"sink": "white ceramic"}, "sampler": "ddim", "noise": "texture"}
+    opts = {**OPTIONS, "instance_prompts": {"sink": "white ceramic"}, "sampler": "ddim", "noise": "texture",
+            "reference": "/refs/room.png", "reference_scale": 0.5, "instance_references": {"sink": "/refs/tile.png"}}
     args = build_parser().parse_args(["paint", "--out", "x", *options_argv(opts)])
     cfg = apply_flags(build_config(args), [(key, getattr(args, dest), flag) for dest, key, flag in PAINT_FLAGS])
     cfg.instance_prompts.update(args.instance_prompt or {})
+    cfg.reference.instances.update(args.instance_reference or {})
     assert options_config(opts).to_dict() == cfg.validate().to_dict()
+    assert cfg.reference.image == "/refs/room.png" and cfg.reference.scale == 0.5
+    assert cfg.reference.instances == {"sink": "/refs/tile.png"}
     assert options_config({"pbr": False}).pbr.estimator == "none"
     row = options_row(opts)
     assert row["sampler.steps"] == 40 and row["overrides"] == OPTIONS["set"] and row["model"] == "tiny"
+    assert row["reference.image"] == "/refs/room.png" and row["instance_references"] == {"sink": "/refs/tile.png"}
 
 
 def test_with_an_address_a_job_is_a_one_row_batch_on_ray(tmp_path):
