@@ -28,12 +28,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import resource
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from report import describe, timed_paint, write_section  # noqa: E402
+from report import describe, timed_paint_rss, write_section  # noqa: E402
 
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
@@ -59,14 +58,16 @@ SDXL = ["--model", "sdxl-random", "--dtype", "bf16", "--res", "64", "--steps", "
 
 
 def paint(out: Path, flags: list[str]) -> tuple[dict, float]:
-    """`roompainter paint` into `out` (or its finished folder); (metrics, wall seconds)."""
-    wall_file = out / "wall_s.txt"
+    """`roompainter paint` into `out` (or its finished folder); (metrics, wall seconds). The paint's own peak RSS
+    is kept beside its wall time, in out/rss_gb.txt."""
+    wall_file, rss_file = out / "wall_s.txt", out / "rss_gb.txt"
     if (out / "metrics.json").exists() and wall_file.exists():
         return json.loads((out / "metrics.json").read_text()), float(wall_file.read_text())
     cmd = [sys.executable, "-m", "roompainter.cli.main", "paint", "--out", str(out), "--quiet", "--force",
            "--pbr", "none", *flags]
-    wall = timed_paint(cmd, str(out))
+    wall, rss = timed_paint_rss(cmd, str(out))
     wall_file.write_text(f"{wall:.1f}\n")
+    rss_file.write_text(f"{rss:.2f}\n")
     return json.loads((out / "metrics.json").read_text()), wall
 
 
@@ -163,8 +164,9 @@ def instance(root: Path, setting: list[str], seeds: int) -> dict:
 
 def sdxl(root: Path) -> dict:
     img = save(reference_view(REFERENCE_ROOM, "Japanese"), root / "refs" / "Japanese.png")
-    m, wall = paint(root / "sdxl_random", [*SDXL, "--reference", str(img)])
-    rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1e6
+    out = root / "sdxl_random"
+    m, wall = paint(out, [*SDXL, "--reference", str(img)])
+    rss = float((out / "rss_gb.txt").read_text())
     return {"wall": wall, "rss": rss, "nfe": m["nfe"], "adapter": m.get("reference", {})}
 
 

@@ -41,17 +41,28 @@ def write_section(name: str, text: str) -> None:
 def timed_paint(cmd: list[str], what: str) -> float:
     """Run a paint command line (a child process, so its memory peak is its own), printing it; its wall seconds.
     A failed paint stops the benchmark with the end of its stderr, named for `what`."""
+    return timed_paint_rss(cmd, what)[0]
+
+
+def timed_paint_rss(cmd: list[str], what: str) -> tuple[float, float]:
+    """`timed_paint`, and the child's own peak resident memory in GB (its rusage, not the largest child's so far)."""
+    import os
     import subprocess
     import sys
+    import tempfile
     import time
 
     print(" ".join(cmd[2:]), file=sys.stderr, flush=True)
-    t0 = time.perf_counter()
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    wall = time.perf_counter() - t0
-    if r.returncode != 0:
-        raise SystemExit(f"{what}: paint failed: {r.stderr.strip()[-800:]}")
-    return wall
+    with tempfile.TemporaryFile("w+") as err:
+        t0 = time.perf_counter()
+        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err)
+        _, status, usage = os.wait4(proc.pid, 0)
+        wall = time.perf_counter() - t0
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        if proc.returncode != 0:
+            err.seek(0)
+            raise SystemExit(f"{what}: paint failed: {err.read().strip()[-800:]}")
+    return wall, usage.ru_maxrss / 1e6
 
 
 def paint_variant(prompt: str, model: str, res: int, steps: int, sets: list[str], scene: str | None,
