@@ -88,6 +88,18 @@ def browser():
         b.close()
 
 
+def one_line_error(r, *words) -> str:
+    """Assert that a finished command (subprocess.run's result) failed with one line on stderr, no traceback, and
+    that line holding each of `words`; return the line."""
+    lines = [ln for ln in r.stderr.strip().splitlines() if ln.strip()]
+    assert r.returncode != 0, r.stderr[-2000:]
+    assert "Traceback" not in r.stderr, r.stderr[-3000:]
+    assert len(lines) == 1, r.stderr[-2000:]
+    for w in words:
+        assert w in lines[0], lines[0]
+    return lines[0]
+
+
 def readline(stream, timeout: float = 120.0) -> str:
     """The next line a child process writes to `stream` (a text pipe), or an assertion error after `timeout`
     seconds: a child that never writes must fail the test, not hang the suite."""

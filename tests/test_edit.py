@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from conftest import one_line_error
 from test_pipeline import SMALL, metrics, paint
 
 BED_TEXT = "red leather double bed"
@@ -40,15 +41,6 @@ def tree_hashes(root: Path, skip=("edits",)) -> dict:
 
 def pixels(run) -> dict:
     return {p.name: np.asarray(Image.open(p)) for p in sorted((Path(run) / "textures").glob("*.png"))}
-
-
-def one_line_error(r, *words):
-    assert r.returncode != 0
-    lines = [ln for ln in r.stderr.strip().splitlines() if ln.strip()]
-    assert len(lines) == 1, r.stderr[-2000:]
-    assert "Traceback" not in r.stderr
-    for w in words:
-        assert w in lines[0], lines[0]
 
 
 @pytest.fixture(scope="module")

@@ -255,7 +255,21 @@ CASES = [
     ("train-minutes-negative", lambda t: ["train", "--out", str(t / "tr"), "--minutes", "-1"], "--minutes"),
     ("train-rerun-other-seed", lambda t: ["train", "--out", _train_folder(t), "--seed", "5"], "--seed 0, not 5"),
     ("train-rerun-other-res", lambda t: ["train", "--out", _train_folder(t), "--res", "128"], "--res 256, not 128"),
+    # The image adapter's step sampling comes from its DEFAULTS (no flag): a folder begun with other shares is
+    # refused by the setting's name, before anything is trained into it.
+    ("train-adapter-other-shares", lambda t: ["train", "adapter", "--out", _adapter_folder(t, free_share=0.6)],
+     "free_share 0.6, not 0.8"),
 ]
+
+
+def _adapter_folder(t: Path, **changed) -> str:
+    """An image adapter's training folder begun with the default settings but `changed`."""
+    from roompainter.training.adapter import DEFAULTS, FIXED
+
+    d = t / "ad"
+    _write(d / "settings.json", json.dumps({"seed": 0, "base": "demo",
+                                            **{k: DEFAULTS[k] for k in FIXED[1:-1]}, **changed}))
+    return str(d)
 
 
 def _train_folder(t: Path) -> str:

@@ -16,7 +16,7 @@ import pytest
 import trimesh
 from PIL import Image
 
-from conftest import FIXTURES
+from conftest import FIXTURES, one_line_error
 
 SMALL = ["--model", "tiny", "--res", "64", "--steps", "2", "--quiet", "--set", "atlas.max_size=128",
          "--set", "atlas.texels_per_metre=32", "--set", "render.preview_res=64", "--set", "render.previews=2"]
@@ -219,25 +219,17 @@ REFUSED = [
 ]
 
 
-def one_line(r, words):
-    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
-    assert r.returncode != 0, r.stderr[-2000:]
-    assert "Traceback" not in r.stderr, r.stderr[-3000:]
-    assert len(lines) == 1, r.stderr[-2000:]
-    assert words in lines[0], lines[0]
-
-
 @pytest.mark.parametrize("case, build, words", REFUSED, ids=[c[0] for c in REFUSED])
 def test_a_hostile_scene_is_one_line_before_painting(tmp_path, case, build, words):
     scene = build(tmp_path)
-    one_line(cli("scene-info", scene, timeout=120), words)
+    one_line_error(cli("scene-info", scene, timeout=120), words)
     out = tmp_path / "run"
-    one_line(cli("paint", scene, "--dry-run", "--out", str(out), *SMALL, timeout=120), words)
+    one_line_error(cli("paint", scene, "--dry-run", "--out", str(out), *SMALL, timeout=120), words)
     assert not out.exists() or not any(out.iterdir())
 
 
 def test_texels_per_metre_1e308_is_one_line(tmp_path):
-    one_line(cli("scene-info", "--set", "atlas.texels_per_metre=1e308"), "atlas.texels_per_metre")
+    one_line_error(cli("scene-info", "--set", "atlas.texels_per_metre=1e308"), "atlas.texels_per_metre")
 
 
 def test_a_5_kb_file_declaring_huge_accessors_stays_under_1_gb(tmp_path):
@@ -384,8 +376,8 @@ def _pbr_folder(t: Path, damage: str) -> str:
 def test_a_damaged_pbr_folder_is_refused_when_the_run_is_planned(tmp_path, damage):
     out = tmp_path / "run"
     for extra in (["--dry-run"], []):
-        one_line(cli("paint", "--pbr", _pbr_folder(tmp_path / damage / str(len(extra)), damage), "--out", str(out),
-                     *SMALL, *extra), "damaged PBR estimator")
+        one_line_error(cli("paint", "--pbr", _pbr_folder(tmp_path / damage / str(len(extra)), damage), "--out",
+                           str(out), *SMALL, *extra), "damaged PBR estimator")
         assert not out.exists() or not any(out.iterdir())
 
 

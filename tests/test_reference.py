@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from conftest import one_line_error
 from PIL import Image
 
 from roompainter.errors import InputError
@@ -25,15 +26,6 @@ RIGS = ["--model", "tiny", "--res", "64", "--steps", "3", "--quiet", "--pbr", "n
 def cli(*args, timeout=900):
     return subprocess.run([sys.executable, "-m", "roompainter.cli.main", *args], capture_output=True, text=True,
                           timeout=timeout)
-
-
-def one_line_error(r, *words):
-    assert r.returncode != 0
-    lines = [ln for ln in r.stderr.strip().splitlines() if ln.strip()]
-    assert len(lines) == 1, r.stderr[-2000:]
-    assert "Traceback" not in r.stderr
-    for w in words:
-        assert w in lines[0], lines[0]
 
 
 def solid(path: Path, rgb, size=(48, 40)) -> Path:

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from conftest import fixture, furnished_fixture_room
+from conftest import fixture, furnished_fixture_room, one_line_error
 from roompainter.config import SceneConfig
 from roompainter.errors import SceneError
 from roompainter.scene import load_scene, parse_name, sample_room, style_word
@@ -143,28 +143,20 @@ def _cli(*args):
                           timeout=300)
 
 
-def _one_line_error(r):
-    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
-    assert r.returncode != 0, r.stderr
-    assert "Traceback" not in r.stderr, r.stderr
-    assert len(lines) == 1, r.stderr
-    return lines[0]
-
-
 def test_bad_input_errors(tmp_path):
-    assert "no such file" in _one_line_error(_cli("scene-info", str(tmp_path / "nope.glb")))
+    assert "no such file" in one_line_error(_cli("scene-info", str(tmp_path / "nope.glb")))
     (tmp_path / "x.xyz").write_text("1 2 3")
-    assert "unknown format" in _one_line_error(_cli("scene-info", str(tmp_path / "x.xyz")))
+    assert "unknown format" in one_line_error(_cli("scene-info", str(tmp_path / "x.xyz")))
     (tmp_path / "empty.gltf").write_text(json.dumps({"asset": {"version": "2.0"}, "scene": 0,
                                                       "scenes": [{"nodes": [0]}], "nodes": [{"name": "root"}]}))
-    assert "empty" in _one_line_error(_cli("scene-info", str(tmp_path / "empty.gltf")))
+    assert "empty" in one_line_error(_cli("scene-info", str(tmp_path / "empty.gltf")))
     (tmp_path / "pts.ply").write_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                       "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n")
-    assert "no faces" in _one_line_error(_cli("scene-info", str(tmp_path / "pts.ply")))
+    assert "no faces" in one_line_error(_cli("scene-info", str(tmp_path / "pts.ply")))
     (tmp_path / "nan.obj").write_text("o bad_node\nv 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n")
-    assert "bad_node" in _one_line_error(_cli("scene-info", str(tmp_path / "nan.obj")))
+    assert "bad_node" in one_line_error(_cli("scene-info", str(tmp_path / "nan.obj")))
     (tmp_path / "garbage.glb").write_bytes(b"not a glb at all")
-    _one_line_error(_cli("scene-info", str(tmp_path / "garbage.glb")))
+    one_line_error(_cli("scene-info", str(tmp_path / "garbage.glb")))
 
 
 def test_no_room_frame_is_a_warning():
@@ -232,9 +224,9 @@ def test_front3d_room(tmp_path, caplog):
 def test_front3d_cli_cases(tmp_path):
     p, fut = _house(tmp_path)
     r = _cli("scene-info", str(p))
-    line = _one_line_error(r)
+    line = one_line_error(r)
     assert "Bedroom-17" in line and "LivingRoom-3" in line
-    assert "no room 'Kitchen-1'" in _one_line_error(_cli("scene-info", str(p), "--room", "Kitchen-1"))
+    assert "no room 'Kitchen-1'" in one_line_error(_cli("scene-info", str(p), "--room", "Kitchen-1"))
     r = _cli("scene-info", str(p), "--room", "Bedroom-17", "--future-dir", str(fut), "--json")
     assert r.returncode == 0, r.stderr
     assert r.stderr.count("replaced by boxes") == 1

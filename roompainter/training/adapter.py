@@ -42,12 +42,15 @@ from ..diffusion.models import load_models
 from ..errors import InputError
 from ..files import atomic_write
 from .materials import STYLES
-from .train import (_log, build_data, command_parser, cosine_lr, fit_steps, optimise, record, run_command, say_saved,
-                    sdxl_alphas_cumprod, training_folder)
+from .train import (_log, bedrooms_and_kitchens, command_parser, cosine_lr, fit_steps, optimise, record, run_command,
+                    say_saved, sdxl_alphas_cumprod, training_folder)
 
 DEFAULTS = dict(bedrooms=6, kitchens=2, steps=1900, batch=16, lr=1e-3, warmup=50, ckpt_every=100, tokens=4,
                 width=64, embed_dim=64, free_share=0.8, text_drop=0.1, image_drop=0.1, high_t_share=0.5, high_t=500)
-FIXED = ("seed", "bedrooms", "kitchens", "base")
+# What a rerun into the same --out may not change: the data, and the sampling of the training steps (the checkpoint
+# of a run with other shares is not a step of this one).
+SAMPLING = ("free_share", "text_drop", "image_drop", "high_t_share", "high_t")       # DEFAULTS only: no flags
+FIXED = ("seed", "bedrooms", "kitchens", *SAMPLING, "base")
 # The adapter's profile: the config values it recommends for itself, written to its roompainter.json ("config")
 # and applied where the user gave nothing (diffusion/adapters.py adapter_profile). Tuned on the demo model, on a
 # validation room the benchmark does not paint (random room 920_001, references from room 920_101; RESULTS.md
@@ -221,19 +224,12 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     p = dict(DEFAULTS, bedrooms=a.bedrooms, kitchens=a.kitchens, steps=a.steps, batch=a.batch,
              ckpt_every=a.ckpt_every)
     out, t0, deadline = training_folder(a, {"seed": a.seed, "base": a.base, **{k: p[k] for k in FIXED[1:-1]}},
-                                        FIXED, ("data", "adapter_ckpt.pt"))
+                                        FIXED, ("data", "adapter_ckpt.pt"), SAMPLING)
     models = load_models(a.base, "cpu", "fp32")
     if models.prediction_type != "v_prediction" or models.family != "sdxl":
         raise InputError(f"--base {a.base}: the adapter is fitted through the demo model's v-prediction UNet")
     detach(models.unet)
-    beds = build_data(out / "bedrooms", a.seed, p["bedrooms"], models.native_res)
-    kits = build_data(out / "kitchens", a.seed, p["kitchens"], models.native_res, room_type="kitchen")
-    data = {"images": np.concatenate([beds["images"], kits["images"]]),
-            "control": np.concatenate([beds["control"], kits["control"]]),
-            "prompts": beds["prompts"] + kits["prompts"],
-            "style": np.concatenate([beds["style"], kits["style"]]),
-            # rooms: the bedrooms' 0.., the kitchens' after them
-            "room": np.concatenate([beds["room"], kits["room"] + 10_000])}
+    data = bedrooms_and_kitchens(out, a.seed, p["bedrooms"], p["kitchens"], models.native_res)
     _log(f"data: {len(data['prompts'])} views")
     nets, step, stopped = train_adapter(out, models, data, p, a.seed, deadline)
     rec = record("adapter", a, argv, out, p, t0, len(data["prompts"]), step, stopped)

@@ -38,8 +38,8 @@ from ..diffusion.models import load_models
 from ..diffusion.samplers import GridSampler
 from ..errors import InputError
 from ..files import atomic_npz, atomic_write
-from .train import (_log, build_data, command_parser, cosine_lr, fit_steps, optimise, record, run_command, say_saved,
-                    training_folder)
+from .train import (_log, bedrooms_and_kitchens, command_parser, cosine_lr, fit_steps, optimise, record, run_command,
+                    say_saved, training_folder)
 
 # The student's grid (euler-trailing's at 4 steps) and the teacher's (trailing at 20 steps, which holds it).
 STUDENT_T = (999, 749, 499, 249)
@@ -172,9 +172,7 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
     models = load_models(a.base, "cpu", "fp32")
     if models.prediction_type != "v_prediction":
         raise InputError(f"--base {a.base}: the student is fitted through a v-prediction UNet (the demo model's)")
-    beds = build_data(out / "bedrooms", a.seed, p["bedrooms"], models.native_res)
-    kits = build_data(out / "kitchens", a.seed, p["kitchens"], models.native_res, room_type="kitchen")
-    data = {"control": np.concatenate([beds["control"], kits["control"]]), "prompts": beds["prompts"] + kits["prompts"]}
+    data = bedrooms_and_kitchens(out, a.seed, p["bedrooms"], p["kitchens"], models.native_res)
     _log(f"data: {len(data['prompts'])} views")
     traj = teacher_trajectories(out, models, data, p, a.seed)
     student, step, stopped = train_student(out, models, data, traj, p, a.seed, deadline)

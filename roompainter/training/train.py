@@ -115,13 +115,13 @@ def run_command(ap: argparse.ArgumentParser, train, argv: list[str] | None) -> i
     return run_cli(body)
 
 
-def training_folder(a: argparse.Namespace, want: dict, fixed: tuple[str, ...], markers: tuple[str, ...]
-                    ) -> tuple[Path, float, float]:
+def training_folder(a: argparse.Namespace, want: dict, fixed: tuple[str, ...], markers: tuple[str, ...],
+                    from_defaults: tuple[str, ...] = ()) -> tuple[Path, float, float]:
     """A training command's start: torch on --threads, --out made and its settings checked (`check_settings`);
     returns (the folder, the start time, the --minutes deadline), times as time.time()."""
     torch.set_num_threads(a.threads)
     out = writable_folder(a.out)
-    check_settings(out, want, fixed, markers)
+    check_settings(out, want, fixed, markers, from_defaults)
     t0 = time.time()
     return out, t0, t0 + 60 * a.minutes
 
@@ -223,6 +223,17 @@ def build_data(out: Path, seed: int, rooms: int, res: int, room_type: str = "bed
             "prompts": [str(s) for p in parts for s in p["prompts"]],
             "style": np.concatenate([p["style"] for p in parts]),
             "room": np.concatenate([p["room"] for p in parts])}
+
+
+def bedrooms_and_kitchens(out: Path, seed: int, bedrooms: int, kitchens: int, res: int) -> dict:
+    """`build_data` of `bedrooms` bedrooms (out/bedrooms) and `kitchens` kitchens (out/kitchens), joined: the
+    bedrooms' views first. "room" numbers the bedrooms 0.. and the kitchens from 10,000, so no two rooms share one."""
+    beds = build_data(out / "bedrooms", seed, bedrooms, res)
+    kits = build_data(out / "kitchens", seed, kitchens, res, room_type="kitchen")
+    data = {k: np.concatenate([beds[k], kits[k]]) for k in ("images", "control", "style")}
+    data["prompts"] = beds["prompts"] + kits["prompts"]
+    data["room"] = np.concatenate([beds["room"], kits["room"] + 10_000])
+    return data
 
 
 # -- 2. VAE ----------------------------------------------------------------------------------------------------
@@ -461,9 +472,15 @@ def export(out: Path, folder: Path, tok, ema: _Nets, vae, scale: float, record: 
 FIXED = ("seed", "rooms", "res", "decoder_steps", "batch", "prediction", "room_share")
 
 
-def check_settings(out: Path, want: dict, fixed: tuple[str, ...], markers: tuple[str, ...]) -> None:
+def check_settings(out: Path, want: dict, fixed: tuple[str, ...], markers: tuple[str, ...],
+                   from_defaults: tuple[str, ...] = ()) -> None:
     """Record a training folder's `fixed` settings (`want`) on its first run; refuse a rerun that changes any of
-    them, and a folder that holds training files (`markers`) but no record of their settings."""
+    them, and a folder that holds training files (`markers`) but no record of their settings. The refusal names a
+    setting by its flag, or by its name for those in `from_defaults` (settings the command takes from its DEFAULTS,
+    with no flag, so they change only with the code)."""
+    def flag(k: str) -> str:
+        return k if k in from_defaults else "--" + k.replace("_", "-")
+
     f = out / "settings.json"
     if f.exists():
         try:
@@ -473,7 +490,7 @@ def check_settings(out: Path, want: dict, fixed: tuple[str, ...], markers: tuple
         changed = [k for k in fixed if k in had and had[k] != want[k]]
         if changed:
             raise InputError(f"--out {out}: holds a training run made with other settings ("
-                             + ", ".join(f"--{k.replace('_', '-')} {had[k]}, not {want[k]}" for k in changed)
+                             + ", ".join(f"{flag(k)} {had[k]}, not {want[k]}" for k in changed)
                              + "); use another --out, or the same settings to resume it")
     elif any((out / m).exists() for m in markers):
         raise InputError(f"--out {out}: holds training files of unknown settings (no settings.json); use another "
