@@ -182,7 +182,9 @@ def reference_set(s: Session, adapter) -> ReferenceSet:
         sha = r["sha256"]
         copy = run.path(reference_file(sha))
         if not copy.is_file():
-            run.save_reference(sha, read_image(r["image"], "--reference"))
+            # The flag that named it, for the error should the file have gone since the plan read it.
+            flag = "--reference" if r["instance"] is None else f"--instance-reference {r['instance']}"
+            run.save_reference(sha, read_image(r["image"], flag))
         img = read_png(copy)
         s.reference_images[sha] = torch.from_numpy(np.array(img)).float() / 255
         z = run.load_reference_embeds(sha, adapter.identity)
