@@ -199,10 +199,16 @@ class ReferenceConfig:
     text-only painting."""
 
     image: str = ""                   # the room's reference: every view of both stages is conditioned on it
-    # instance name -> its own reference: its stage-2 rig, and in stage 1 its pixels only (masked)
+    # instance name -> its own reference: its stage-2 rig, and in stage 1 as `instance_stage1` says
     instances: dict[str, str] = field(default_factory=dict)
     scale: float = 1.0                # the image attention's weight (diffusers' default); 0 reads no image
     adapter: str = "auto"             # auto (the model's: demo's own, or ip-adapter_sdxl), or a name of its table
+    # Where an instance's own image acts in stage 1. "masked": inside that instance's pixels of each view (masked
+    # image attention; the rest of each view reads the room's image, if any). "none": not at all, so stage 1
+    # paints as it would without the image, and that instance's stage-1 paint is not kept into stage 2, whose
+    # rig paints it from its image alone (no RePaint of stage 1's colours). A model that keeps one style across
+    # an image pulls the rest of the room towards a masked image; "none" leaves every other instance as it was.
+    instance_stage1: Literal["masked", "none"] = "masked"
 
 
 @dataclass

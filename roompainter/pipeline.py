@@ -15,7 +15,7 @@ from .config import Config
 from .diffusion.models import banner
 from .plan import Plan, RunOptions, plan
 from .runs import RunRecord
-from .stages import finish, open_session, pbr_maps, repaint_instances, run_header, stage1
+from .stages import finish, open_session, pbr_maps, repaint_instances, run_header, stage1, stage2_base
 
 log = logging.getLogger("roompainter")
 
@@ -50,7 +50,7 @@ def run(p: Plan, models=None) -> dict:
         # 3. Stage 2 (MVRS): every instance repainted alone from its own rig, over stage 1's textures.
         r2 = None
         if not p.skips_stage2:
-            r2 = repaint_instances(s, everything, (tex, painted), (tex, painted), r1.painted)
+            r2 = repaint_instances(s, everything, stage2_base(s, tex, painted), (tex, painted), r1.painted)
             tex, painted = r2.textures, r2.painted
         # 4. The PBR step (beyond the paper): albedo, roughness and metallic from the final views.
         pbr = None

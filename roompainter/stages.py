@@ -161,6 +161,7 @@ def open_session(p: Plan, models=None, scene: Scene | None = None) -> Session:
         s = Session(p, run, models, scene, sc, weights_note(models), t_start)
         if adapter is not None:
             s.refs = reference_set(s, adapter)
+            adapter.release()          # embedded and attached: the encoder is not needed again this run
     except BaseException:
         run.close()
         raise
@@ -177,7 +178,7 @@ def reference_set(s: Session, adapter) -> ReferenceSet:
         run.copy_references(source)
     names = {inst.name: k for k, inst in enumerate(s.scene.instances)}
     dev = s.sc.denoiser.device
-    refs = ReferenceSet(scale=s.cfg.reference.scale)
+    refs = ReferenceSet(scale=s.cfg.reference.scale, masked=s.cfg.reference.instance_stage1 == "masked")
     for r in p.references:
         sha = r["sha256"]
         copy = run.path(reference_file(sha))
@@ -323,6 +324,22 @@ class Stage2:
     def metrics(self) -> dict:
         return {"instances": self.rows, "consistency_rmse_stage2": float(
             sum(r["consistency_rmse"] for r in self.rows) / max(len(self.rows), 1))}
+
+
+def stage2_base(s: Session, tex: TextureSet, painted: torch.Tensor) -> tuple[TextureSet, torch.Tensor]:
+    """What stage 2 repaints each instance over: stage 1's (textures, painted), less the painted texels of the
+    instances whose own reference image acts in stage 2 alone (reference.instance_stage1 = "none"), so that
+    their rigs paint them from their images instead of RePainting stage 1's colours."""
+    if s.cfg.reference.instance_stage1 == "masked":
+        return tex, painted
+    names = {r["instance"] for r in s.plan.references if r["instance"] is not None}
+    if not names:
+        return tex, painted
+    painted = painted.clone()
+    for k, inst in enumerate(s.scene.instances):
+        if inst.name in names:
+            painted[tex.offsets[k]:tex.offsets[k + 1]] = False
+    return tex, painted
 
 
 def repaint_instances(s: Session, ks: list[int], base: tuple[TextureSet, torch.Tensor],

@@ -253,6 +253,27 @@ def test_edit_with_a_reference(ref_run, images, tmp_path):
     assert (out / "reference" / f"{m['reference']['wardrobe']['sha256']}.png").is_file()
 
 
+def test_an_instance_image_kept_out_of_stage1_leaves_every_other_instance_as_it_was(tmp_path, images):
+    """reference.instance_stage1 = "none": stage 1 paints as without the image (the attached adapter reads a blank
+    at weight 0), so every other instance ends bit for bit as in the run without it, and the bed, repainted by its
+    rig from its image alone, does not."""
+    from roompainter.evaluate import load_run
+
+    plain, own = tmp_path / "plain", tmp_path / "own"
+    for out, extra in ((plain, []), (own, ["--instance-reference", f"double_bed={images['bed']}",
+                                           "--set", "reference.instance_stage1=none"])):
+        r = cli("paint", "--out", str(out), *RIGS, *extra)
+        assert r.returncode == 0, r.stderr[-2000:]
+    a, b = load_run(plain), load_run(own)
+    offs = a.textures.offsets
+    for k, inst in enumerate(a.scene.instances):
+        sl = slice(offs[k], offs[k + 1])
+        same = torch.equal(a.textures.data[sl], b.textures.data[sl]) and torch.equal(a.painted[sl], b.painted[sl])
+        assert same == (inst.name != "double_bed"), inst.name
+    m = json.loads((own / "metrics.json").read_text())
+    assert m["reference"]["double_bed"]["own"] and set(m["reference"]) == {"double_bed"}
+
+
 def test_bad_reference_inputs_get_one_line(tmp_path, images):
     one_line_error(cli("paint", "--out", str(tmp_path / "a"), *RIGS, "--instance-reference",
                        f"no_such_piece={images['bed']}", "--dry-run"), "no_such_piece", "instances:", "double_bed")

@@ -25,6 +25,8 @@ is missing and the hub cannot be reached, one line says how to download it.
 """
 from __future__ import annotations
 
+import contextlib
+
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -155,7 +157,14 @@ class ImageAdapter:
     @property
     def parameters(self) -> int:
         n = sum(v.numel() for part in self.state.values() for v in part.values())
-        return n + sum(p.numel() for p in self.encoder.parameters())
+        return n + (sum(p.numel() for p in self.encoder.parameters()) if self.encoder is not None else 0)
+
+    def release(self) -> None:
+        """Drop the image encoder and the loaded tensors once the run's images are embedded and the adapter is
+        attached (the UNet holds its own copy): sdxl's ViT-bigG is 3.7 GB in bf16, and sampling needs neither.
+        `embed` then refuses; attaching it again works only onto the UNet it is attached to."""
+        self.encoder = None
+        self.state = {}
 
     @torch.no_grad()
     def embed(self, images: list[np.ndarray]) -> tuple[torch.Tensor, torch.Tensor]:
@@ -163,6 +172,8 @@ class ImageAdapter:
         "clip" and "demo", (M, L, D) for "clip-hidden". The unconditional side is zeros, as diffusers' pipelines
         take it, except for "plus", whose is the encoder's hidden states of a black image."""
         enc = self.encoder
+        if enc is None:
+            raise RuntimeError(f"reference adapter '{self.name}': its encoder was released (ImageAdapter.release)")
         dev, dt = next(enc.parameters()).device, next(enc.parameters()).dtype
         x = torch.stack([square(torch.from_numpy(np.ascontiguousarray(im)).float() / 255, self.size)
                          for im in images]).permute(0, 3, 1, 2).to(dev)
@@ -268,17 +279,20 @@ def attach(unet, adapter: ImageAdapter) -> int:
     if missing:
         raise ModelError(f"reference adapter '{adapter.name}' does not fit this UNet: it lacks {len(missing)} of its "
                          f"{n_layers} cross-attention layers (e.g. ip_adapter.{missing[0]})")
+    first = next(unet.parameters())
+    old = torch.get_default_dtype()
     try:
-        meta = next(unet.parameters()).device.type == "meta"
-        if meta:
-            with torch.device("meta"):
-                unet._load_ip_adapter_weights([adapter.state], low_cpu_mem_usage=False)
-        else:
+        # diffusers builds the processors' layers in the default dtype and casts the UNet after: built in the
+        # UNet's own dtype, a bf16 SDXL skips an fp32 copy of them (1.4 GB) at the run's memory peak
+        torch.set_default_dtype(first.dtype if first.dtype.is_floating_point else old)
+        with torch.device("meta") if first.device.type == "meta" else contextlib.nullcontext():
             unet._load_ip_adapter_weights([adapter.state], low_cpu_mem_usage=False)
     except (RuntimeError, KeyError) as e:
         detach(unet)
         raise ModelError(f"reference adapter '{adapter.name}' does not fit this UNet "
                          f"({str(e).splitlines()[0][:200]})") from None
+    finally:
+        torch.set_default_dtype(old)
     unet._roompainter_adapter = adapter.identity
     return n_layers
 

@@ -6,9 +6,10 @@
 
 Stage 1 sees the whole room, so an instance's reference acts only inside that instance's pixels of each view
 (IP-Adapter's masked image attention) and the room's reference acts on every other pixel: the rest of the room is
-not pulled towards the instance's picture. Stage 2 renders each instance alone, so its rig reads one image
-everywhere: its own, or else the room's. Views no image concerns read a blank one at weight 0 (the attached
-adapter then adds nothing: diffusers' processors skip a weight of 0).
+not pulled towards the instance's picture, as far as the model keeps pixels apart (reference.instance_stage1 =
+"none" keeps the instances' images out of stage 1 altogether). Stage 2 renders each instance alone, so its rig
+reads one image everywhere: its own, or else the room's. Views no image concerns read a blank one at weight 0
+(the attached adapter then adds nothing: diffusers' processors skip a weight of 0).
 """
 from __future__ import annotations
 
@@ -25,12 +26,14 @@ class ReferenceSet:
     """A run's reference images as embeddings (adapters.ImageAdapter.embed, one image each).
 
     room: (cond, neg) of the room's image, or None; instances: instance index -> (cond, neg) of its own; scale:
-    the image attention's weight (reference.scale).
+    the image attention's weight (reference.scale); masked: whether the instances' images act in stage 1, on
+    their own pixels (reference.instance_stage1).
     """
 
     room: tuple[torch.Tensor, torch.Tensor] | None = None
     instances: dict[int, tuple[torch.Tensor, torch.Tensor]] = field(default_factory=dict)
     scale: float = 1.0
+    masked: bool = True               # reference.instance_stage1 = "masked": the instances' images act in stage 1
 
     def __bool__(self) -> bool:
         return self.room is not None or bool(self.instances)
@@ -42,7 +45,7 @@ class ReferenceSet:
     def stage1(self, instance: torch.Tensor) -> ImageCondition:
         """The global rig's condition. instance: (N, H, W) int instance ids of the views (-1 background), rows
         from the top; the masks are their share per latent pixel (H/8, W/8)."""
-        if not self.instances:
+        if not self.instances or not self.masked:
             cond, neg = self.room if self.room is not None else self._blank()
             return ImageCondition(cond, neg, None, [self.scale if self.room is not None else 0.0])
         ks = sorted(self.instances)
