@@ -12,7 +12,8 @@ random IP-Adapter.
   the same seed without it, over --seeds seeds: the bed's colour distance to IMG (metrics "reference": mean CIELAB
   delta E of the painted texels' mean colour to the image's) with and without; and every other instance's
   distance to its own texture of the run without the reference, against the seed-to-seed distance of the runs
-  without it (seed s against seed s + 1).
+  without it (seed s against seed s + 1). Both ways of `reference.instance_stage1`: masked (the image acts in
+  stage 1 inside the bed's pixels, the issue's design) and none (in the bed's stage-2 rig alone).
 - sdxl: sdxl-random in bf16 with the random IP-Adapter (ip-adapter_sdxl's shapes, ViT-bigG encoder) paints the
   sample room at 64 px, 2 views per rig: wall time and peak RSS of the command.
 
@@ -122,6 +123,10 @@ def held_out(root: Path, setting: list[str]) -> dict:
     return res
 
 
+# reference.instance_stage1 -> the folder suffix of its runs (masked: the issue's design, and the default)
+MODES = {"masked": "bed", "none": "bed_stage2"}
+
+
 def instance(root: Path, setting: list[str], seeds: int) -> dict:
     img_path = save(reference_view(REFERENCE_ROOM, "industrial"), root / "refs" / "industrial.png")
     img = torch.from_numpy(np.asarray(Image.open(img_path).convert("RGB"))).float() / 255
@@ -130,15 +135,17 @@ def instance(root: Path, setting: list[str], seeds: int) -> dict:
     for s in range(seeds + 1):            # seed `seeds` only for the last seed-to-seed pair
         m, wall = paint(root / f"sample_s{s}_none", ["--seed", str(s), *setting])
         walls.append(wall)
-        runs[("none", s)] = load_run(root / f"sample_s{s}_none")
+        runs[("without", s)] = load_run(root / f"sample_s{s}_none")
         if s < seeds:
-            m, wall = paint(root / f"sample_s{s}_bed", ["--seed", str(s), "--instance-reference",
-                                                        f"double_bed={img_path}", *setting])
-            walls.append(wall)
-            runs[("bed", s)] = load_run(root / f"sample_s{s}_bed")
-            rows.append((f"seed {s}", [np.asarray(Image.open(img_path)), first_view(root / f"sample_s{s}_none"),
-                                       first_view(root / f"sample_s{s}_bed")]))
-    sheet(rows, ["reference (the bed's)", "without", "with --instance-reference double_bed"],
+            for mode, suffix in MODES.items():
+                m, wall = paint(root / f"sample_s{s}_{suffix}", [
+                    "--seed", str(s), "--instance-reference", f"double_bed={img_path}",
+                    "--set", f"reference.instance_stage1={mode}", *setting])
+                walls.append(wall)
+                runs[(mode, s)] = load_run(root / f"sample_s{s}_{suffix}")
+            rows.append((f"seed {s}", [np.asarray(Image.open(img_path)), first_view(root / f"sample_s{s}_none")]
+                         + [first_view(root / f"sample_s{s}_{suffix}") for suffix in MODES.values()]))
+    sheet(rows, ["reference (the bed's)", "without"] + [f"with, instance_stage1 {m}" for m in MODES],
           ROOT / "benchmarks" / "reference_instance.png")
 
     def texels(run, name):
@@ -149,16 +156,18 @@ def instance(root: Path, setting: list[str], seeds: int) -> dict:
     def mean(run, name):
         return texels(run, name).mean(0)
 
-    names = [i.name for i in runs[("none", 0)].scene.instances]
-    bed = [(mean_colour_distance(texels(runs[("bed", s)], "double_bed"), img),
-            mean_colour_distance(texels(runs[("none", s)], "double_bed"), img)) for s in range(seeds)]
+    names = [i.name for i in runs[("without", 0)].scene.instances]
+    bed = [[mean_colour_distance(texels(runs[(key, s)], "double_bed"), img) for key in (*MODES, "without")]
+           for s in range(seeds)]
     others = {}
     for n in names:
         if n == "double_bed":
             continue
-        change = [delta_e(mean(runs[("bed", s)], n), mean(runs[("none", s)], n)) for s in range(seeds)]
-        seed_to_seed = [delta_e(mean(runs[("none", s)], n), mean(runs[("none", s + 1)], n)) for s in range(seeds)]
-        others[n] = (float(np.mean(change)), float(np.mean(seed_to_seed)))
+        change = [float(np.mean([delta_e(mean(runs[(mode, s)], n), mean(runs[("without", s)], n))
+                                 for s in range(seeds)])) for mode in MODES]
+        seed_to_seed = [delta_e(mean(runs[("without", s)], n), mean(runs[("without", s + 1)], n))
+                        for s in range(seeds)]
+        others[n] = (change, float(np.mean(seed_to_seed)))
     return {"bed": bed, "others": others, "walls": walls}
 
 
@@ -201,20 +210,24 @@ def main() -> int:
                  f"({'met' if w - n >= 0.3 else 'missed'}). Wall time per paint {np.mean(r['walls']):.0f} s.", ""]
     if "instance" in parts:
         r = instance(root / "instance", setting, a.seeds)
-        closer = sum(w < n for w, n in r["bed"])
         text += [f"The sample room, `--instance-reference double_bed=IMG` (IMG: room {REFERENCE_ROOM}, industrial), "
-                 f"against the same seed without it, seeds 0-{a.seeds - 1} (contact sheet "
-                 "`benchmarks/reference_instance.png`):", "",
-                 "| seed | bed's delta E to IMG, with | without |", "|---|---|---|"]
-        text += [f"| {s} | {w:.1f} | {n:.1f} |" for s, (w, n) in enumerate(r["bed"])]
-        text += ["", f"Closer with the reference in {closer} of {a.seeds} seeds (acceptance: at least 4).", "",
-                 "| other instance | delta E, with vs without (seed mean) | seed-to-seed, without (mean) | within |",
+                 f"against the same seed without it, seeds 0-{a.seeds - 1}, with each `reference.instance_stage1` "
+                 "(masked: the image acts in stage 1 inside the bed's pixels, the issue's design and the default; "
+                 "none: in the bed's stage-2 rig alone; contact sheet `benchmarks/reference_instance.png`):", "",
+                 "| seed | bed's delta E to IMG, masked | none | without the reference |", "|---|---|---|---|"]
+        text += [f"| {s} | " + " | ".join(f"{v:.1f}" for v in row) + " |" for s, row in enumerate(r["bed"])]
+        closer = [sum(row[i] < row[-1] for row in r["bed"]) for i in range(len(MODES))]
+        text += ["", "Closer with the reference: " + "; ".join(f"{m} in {c} of {a.seeds} seeds"
+                                                              for m, c in zip(MODES, closer))
+                 + " (acceptance: at least 4).", "",
+                 "| other instance | delta E with vs without (seed mean), masked | none | seed to seed, without |",
                  "|---|---|---|---|"]
-        ok = 0
-        for n, (c, v) in r["others"].items():
-            ok += c <= v
-            text.append(f"| {n} | {c:.2f} | {v:.2f} | {'yes' if c <= v else 'no'} |")
-        text += ["", f"{ok} of {len(r['others'])} other instances within the seed-to-seed variation.", ""]
+        within = [0] * len(MODES)
+        for n, (change, v) in r["others"].items():
+            within = [w + (c <= v) for w, c in zip(within, change)]
+            text.append(f"| {n} | " + " | ".join(f"{c:.2f}" for c in change) + f" | {v:.2f} |")
+        text += ["", "Other instances within the seed-to-seed variation: " + "; ".join(
+            f"{m} {w} of {len(r['others'])}" for m, w in zip(MODES, within)) + ".", ""]
     if "sdxl" in parts:
         r = sdxl(root)
         text += [f"sdxl-random in bf16 with the random IP-Adapter (ip-adapter_sdxl's shapes, ViT-bigG encoder), the "

@@ -134,8 +134,8 @@ class Plan:
                 "reference": ref}
 
     def reference_record(self) -> dict | None:
-        """The dry run's "reference": the images, their scale, and the adapter with its parameters and memory in
-        the run's dtype (None without a reference)."""
+        """The dry run's "reference": the images, their scale, where instance images act in stage 1, and the
+        adapter with its parameters and memory in the run's dtype (None without a reference)."""
         if self.adapter is None:
             return None
         try:
@@ -145,7 +145,7 @@ class Plan:
         item = torch.empty(0, dtype=resolve_dtype(self.cfg.model.dtype, self.device)).element_size()
         return {"adapter": self.adapter, "parameters": n,
                 "memory_gib": None if n is None else round(n * item / 2**30, 2), "scale": self.cfg.reference.scale,
-                "images": self.references}
+                "instance_stage1": self.cfg.reference.instance_stage1, "images": self.references}
 
 
 # The departures from the paper that fix or settle it, for every model (README "Where RoomPainter differs from

@@ -350,7 +350,13 @@ def test_the_demo_adapter_profile_applies_where_no_scale_was_given(tmp_path, ima
     d = json.loads(cli(*base).stdout)
     assert d["reference"]["adapter"] == "demo" and d["reference"]["scale"] == 2.0
     assert d["profile"]["applied"]["reference.scale"] == 2.0
-    d = json.loads(cli(*base, "--reference-scale", "1").stdout)
+    assert d["profile"]["applied"]["reference.instance_stage1"] == d["reference"]["instance_stage1"] == "none"
+    d = json.loads(cli(*base, "--reference-scale", "1", "--set", "reference.instance_stage1=masked").stdout)
     assert d["reference"]["scale"] == 1.0 and "reference.scale" not in d["profile"]["applied"]
+    assert "reference.instance_stage1" not in d["profile"]["applied"]
+    # SDXL's adapter has no profile: the issue's masked stage 1, at diffusers' scale
+    d = json.loads(cli("paint", "--out", str(tmp_path / "sx"), "--model", "sdxl-random", "--reference",
+                       str(images["room"]), "--dry-run", "--json").stdout)
+    assert d["reference"]["scale"] == 1.0 and not any(k.startswith("reference.") for k in d["profile"]["applied"])
     d = json.loads(cli("paint", "--out", str(tmp_path / "run"), "--model", "demo", "--dry-run", "--json").stdout)
     assert d["reference"] is None and "reference.scale" not in d["profile"]["applied"]

@@ -146,9 +146,11 @@ def dry_run_text(p) -> str:
     if ref is not None:
         n = "unknown" if ref["parameters"] is None else f"{ref['parameters'] / 1e6:.1f} M parameters, " \
             f"about {ref['memory_gib']} GiB"
+        own = any(r["instance"] for r in ref["images"])
         lines.append(f"reference images: {len(ref['images'])} at scale {ref['scale']:g}, adapter {ref['adapter']} "
                      f"({n}): " + ", ".join(f"{r['instance'] or 'the room'} <- {Path(r['image']).name}"
-                                            for r in ref["images"]))
+                                            for r in ref["images"])
+                     + (f"; instances' images in stage 1: {ref['instance_stage1']}" if own else ""))
     lines.append(f"run folder: {d['out']} (nothing written: --dry-run)")
     return "\n".join(lines)
 
