@@ -90,6 +90,7 @@ class Projector:
         self.shape = (n, h, w)
         self.paint_instances = None if paint_instances is None else set(paint_instances)
         self._interior: torch.Tensor | None = None     # (N, H, W) bool, for the two-band merge
+        self._seen: tuple[torch.Tensor, torch.Tensor] | None = None    # (texels seen, each pair's row among them)
         maps = [m for m in texel_maps if paint_instances is None or m.instance in paint_instances]
 
         # All candidate texels of the paintable atlases.
@@ -208,15 +209,25 @@ class Projector:
 
     def _merge(self, images: torch.Tensor, exponent: float) -> tuple[TextureSet, torch.Tensor]:
         tx = self.texels
+        if self._seen is None:
+            # The merge runs over the texels the rig sees, numbered 0.. (a stage-2 rig sees one instance of an
+            # atlas set of millions), then lands in the full set. Each texel sums its pairs in the same order
+            # either way, so the result is the full-size merge's, bit for bit; unseen texels are 0 in both.
+            self._seen = torch.unique(tx.texel, sorted=True, return_inverse=True)
+        seen, row = self._seen
         if self.cfg.detail_exponent > 0:
             if self._interior is None:
                 self._interior = surface_interior(self.gb.instance, self.cfg.detail_sigma_px)
             bands = split_bands(images, self._interior, self.cfg.detail_sigma_px)
-            data, painted = band_merge(self.back_project(bands), tx.texel, tx.weight,
-                                       exponent, self.cfg.detail_exponent, self.num_texels, self.cfg.gamma)
+            part, painted_part = band_merge(self.back_project(bands), row, tx.weight, exponent,
+                                            self.cfg.detail_exponent, len(seen), self.cfg.gamma)
         else:
-            data, painted = dynamic_merge(self.back_project(images), tx.texel, tx.weight, exponent,
-                                          self.num_texels, self.cfg.gamma)
+            part, painted_part = dynamic_merge(self.back_project(images), row, tx.weight, exponent, len(seen),
+                                               self.cfg.gamma)
+        data = torch.zeros((self.num_texels, part.shape[1]), device=part.device, dtype=part.dtype)
+        data[seen] = part
+        painted = torch.zeros(self.num_texels, dtype=torch.bool, device=part.device)
+        painted[seen] = painted_part
         return TextureSet(list(self.sizes), data), painted
 
     def render(self, textures: TextureSet, background=None) -> torch.Tensor:
