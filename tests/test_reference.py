@@ -11,9 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from conftest import one_line_error
 from PIL import Image
 
+from conftest import one_line_error
 from roompainter.errors import InputError
 from roompainter.imaging import read_image
 

@@ -26,7 +26,6 @@ is missing and the hub cannot be reached, one line says how to download it.
 from __future__ import annotations
 
 import contextlib
-
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -140,7 +139,6 @@ class ImageAdapter:
         kind: "clip" (the image embedding), "clip-hidden" (penultimate hidden states: "plus"), "demo".
         size: the encoder's input, pixels (square).
         tokens: image tokens per image in each attn2 layer.
-        parameters: the adapter's and its encoder's parameter count.
         identity: what a run's fingerprint records of its weights.
     """
 
@@ -153,11 +151,6 @@ class ImageAdapter:
     identity: str
     vae: object = None
     extra: dict = field(default_factory=dict)
-
-    @property
-    def parameters(self) -> int:
-        n = sum(v.numel() for part in self.state.values() for v in part.values())
-        return n + (sum(p.numel() for p in self.encoder.parameters()) if self.encoder is not None else 0)
 
     def release(self) -> None:
         """Drop the image encoder and the loaded tensors once the run's images are embedded and the adapter is
