@@ -1,8 +1,8 @@
 """Fast sampling on this machine: the demo model at 50 DDPM steps (the paper's sampler), at multistep settings, and
 the fast student (`--model demo-fast`), on the sample bedroom and the fixture kitchen.
 
-    python benchmarks/fast.py [--settings demo-50,demo-dpmpp-20,demo-fast] [--samplers] [--noise]
-                              [--out runs/fast-bench] [--no-write]
+    python benchmarks/fast.py [--settings demo-50,demo-dpmpp-20,demo-fast] [--samplers] [--noise] [--profile]
+                              [--reuse-no-mvis SETTING,...@DIR] [--out runs/fast-bench] [--no-write]
 
 Each paint is the CLI command a user runs (`roompainter paint ...` in a child process, so the wall time is the
 whole command's: start, model load, painting, PBR maps, exports), one after another with the machine to itself.
@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import sys
 from pathlib import Path
 
@@ -40,7 +41,12 @@ SETTINGS = {
     "demo-dpmpp-10": ("demo, dpmpp-2m 10 steps", ["--model", "demo", "--sampler", "dpmpp-2m", "--steps", "10"]),
     "demo-ddim-20": ("demo, ddim 20 steps", ["--model", "demo", "--sampler", "ddim", "--steps", "20"]),
     "demo-ddim-10": ("demo, ddim 10 steps", ["--model", "demo", "--sampler", "ddim", "--steps", "10"]),
-    "demo-fast": ("demo-fast (its profile: tcd, 4 steps, no guidance pass)", ["--model", "demo-fast"]),
+    "demo-fast": ("demo-fast (its profile: tcd, 4 steps, no guidance pass, one-band merge, views from below)",
+                  ["--model", "demo-fast"]),
+    # the student's profile as it was before the one-band merge and the views from below (RESULTS.md "fast")
+    "demo-fast-two-band": ("demo-fast, the demo's two-band merge, the paper's rigs",
+                           ["--model", "demo-fast", "--set", "texture.detail_exponent=32", "--set",
+                            "rigs.furniture.underside_views=0"]),
     "demo-fast-view": ("demo-fast, view noise", ["--model", "demo-fast", "--noise", "view"]),
     "demo-50-texture": ("demo, 50 DDPM steps, texture noise", ["--model", "demo", "--noise", "texture"]),
 }
@@ -100,6 +106,11 @@ def main() -> None:
     ap.add_argument("--noise", action="store_true",
                     help="also the other noise of demo-50 and demo-fast (sample room, full runs only)")
     ap.add_argument("--rooms", default="sample,kitchen")
+    ap.add_argument("--profile", action="store_true",
+                    help="also demo-fast with its earlier profile (two-band merge, no views from below), full runs")
+    ap.add_argument("--reuse-no-mvis", default="", metavar="DIR",
+                    help="take the w/o MVIS runs of these settings from an earlier benchmark folder "
+                         "(SETTING,...@DIR), where they would come out the same: only their RMSE is reported")
     ap.add_argument("--out", default=str(ROOT / "runs" / "fast-bench"))
     ap.add_argument("--fixtures", default=os.environ.get("ROOMPAINTER_FIXTURES", str(ROOT / "tests" / "data")))
     ap.add_argument("--no-write", action="store_true")
@@ -110,6 +121,10 @@ def main() -> None:
     if not kitchen.exists():
         save_glb(fixture_room(a.fixtures), str(kitchen))
     settings = [s for s in a.settings.split(",") if s]
+    reuse = {}
+    if a.reuse_no_mvis:
+        names, _, folder = a.reuse_no_mvis.partition("@")
+        reuse = {n: Path(folder) for n in names.split(",") if n}
     rooms = [r for r in a.rooms.split(",") if r]
     results: dict = {}
     for room in rooms:
@@ -117,6 +132,8 @@ def main() -> None:
         for s in settings:
             full = out / f"{room}_{s}"
             m = paint(full, scene, ROOMS[room][1], SETTINGS[s][1], [])
+            if s in reuse and not (out / f"{room}_{s}_no_mvis").exists():
+                shutil.copytree(reuse[s] / f"{room}_{s}_no_mvis", out / f"{room}_{s}_no_mvis", symlinks=True)
             abl = paint(out / f"{room}_{s}_no_mvis", scene, ROOMS[room][1], SETTINGS[s][1], ["--no-mvis"])
             results[(room, s)] = row(full, m, abl)
         sheet([(SETTINGS[s][0], out / f"{room}_{s}") for s in settings], Path(__file__).parent / f"fast_{room}.png")
@@ -126,7 +143,13 @@ def main() -> None:
             if s in settings:
                 continue
             full = out / f"sample_{s}"
-            extra.append((s, row(full, paint(full, None, ROOMS["sample"][1], SETTINGS[s][1], []), None)))
+            extra.append((s, row(full, paint(full, None, ROOMS["sample"][1], SETTINGS[s][1], []), None), "sample"))
+    if a.profile:
+        for room in rooms:
+            full = out / f"{room}_demo-fast-two-band"
+            extra.append(("demo-fast-two-band", row(full, paint(full, str(kitchen) if ROOMS[room][0] else None,
+                                                                ROOMS[room][1], SETTINGS["demo-fast-two-band"][1],
+                                                                []), None), room))
     noise = []
     if a.noise:
         # At 50 steps stage 1 alone (its consistency RMSE against the full demo-50 run's stage-1 figure); at 4 steps
@@ -138,7 +161,7 @@ def main() -> None:
                      f"{base['consistency_rmse_stage1']:.4f}, texture noise {st1['consistency_rmse_stage1']:.4f}")
         full = out / "sample_demo-fast-view"
         extra.append(("demo-fast-view", row(full, paint(full, None, ROOMS["sample"][1],
-                                                        SETTINGS["demo-fast-view"][1], []), None)))
+                                                        SETTINGS["demo-fast-view"][1], []), None), "sample"))
 
     def cells(r):
         seam = "-" if r["seam"] is None else f"{r['seam']:.2f}"
@@ -151,8 +174,8 @@ def main() -> None:
             "style acc. | w/o MVIS / full |", "|---|---|---|---|---|---|---|---|---|"]
     for (room, s), r in results.items():
         text.append(f"| {room} | {SETTINGS[s][0]} | {cells(r)} |")
-    for s, r in extra:
-        text.append(f"| sample | {SETTINGS[s][0]} | {cells(r)} |")
+    for s, r, room in extra:
+        text.append(f"| {room} | {SETTINGS[s][0]} | {cells(r)} |")
     if "demo-50" in settings and "demo-fast" in settings:
         text += ["", "demo-fast against demo at 50 DDPM steps, same run (acceptance: style >= 0.9, RMSE <= 1.1x, "
                  "unpainted <= 0.001, largest seam no higher, w/o MVIS / full >= 1.5, wall <= 0.2x):", ""]
@@ -164,8 +187,13 @@ def main() -> None:
                         f"(demo {b['no_mvis_ratio']:.2f})")
     if noise:
         text += ["", "The shared noise texture against view noise, sample room:", ""] + noise + [
-            f"- demo-fast, whole run: view noise {dict(extra)['demo-fast-view']['rmse']:.4f}, texture noise "
+            f"- demo-fast, whole run: view noise {next(r for n, r, _ in extra if n == 'demo-fast-view')['rmse']:.4f}, "
+            f"texture noise "
             f"{results[('sample', 'demo-fast')]['rmse']:.4f}" if ("sample", "demo-fast") in results else ""]
+    if reuse:
+        text += ["", f"The w/o MVIS runs of {', '.join(sorted(reuse))} were taken from "
+                 f"{a.reuse_no_mvis.partition('@')[2]}, an earlier run of this benchmark whose code paints them the "
+                 "same (only their RMSE is reported)."]
     block = "\n".join(text)
     print(block)
     (out / "fast.json").write_text(json.dumps({f"{k[0]}/{k[1]}": v for k, v in results.items()}, indent=1))

@@ -264,12 +264,28 @@ def piece_front(scene: Scene, inst: Instance) -> np.ndarray:
     return to_room / n if n > 1e-6 else np.array([0.0, 0.0, 1.0])
 
 
+def underside_share(inst: Instance, floor_y: float, clearance_m: float) -> float:
+    """The share of a piece's surface area (by its faces' winding) that faces down (normal Y below -0.5) and
+    lies more than `clearance_m` metres above `floor_y`: an underside a camera in the room can see."""
+    tri = inst.vertices[inst.faces].astype(np.float64)                  # (F, 3, 3) metres
+    cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    area = 0.5 * np.linalg.norm(cross, axis=1)
+    total = float(area.sum())
+    if total <= 0:
+        return 0.0
+    down = cross[:, 1] < -0.5 * np.linalg.norm(cross, axis=1)
+    above = tri[:, :, 1].mean(1) > floor_y + clearance_m
+    return float(area[down & above].sum()) / total
+
+
 def furniture_rig(scene: Scene, inst: Instance, cfg: RigsConfig | None = None, res: int = 512) -> Rig:
     """Stage 2 for one furniture piece: N = 9 cameras around it at 0.95 x its bounding-box diagonal.
 
     The ring views sit at `ring_elevation_deg` starting in front of the piece (`piece_front`); the last
     `top_views` look down on it. The piece is rendered alone (the paper's decoupled stage 2), so every camera
     stands at exactly that distance from the piece's centre, looking at it with `fov_deg`; nothing can block it.
+    With `underside_views` (beyond the paper; 0 by default), a piece with an exposed underside (`underside_share`)
+    gets that many more views from below, at `underside_elevation_deg`, after the others.
     """
     cfg = cfg or RigsConfig()
     fc: FurnitureRigConfig = cfg.furniture
@@ -287,10 +303,15 @@ def furniture_rig(scene: Scene, inst: Instance, cfg: RigsConfig | None = None, r
     for k in range(n_top):
         a = base_az + 2 * np.pi * k / max(n_top, 1)
         dirs.append((a, np.radians(fc.top_elevation_deg)))
+    n_under = fc.underside_views if fc.underside_views and underside_share(
+        inst, float(scene.room_bounds[0][1]), fc.underside_clearance_m) >= fc.underside_min_share else 0
+    for k in range(n_under):
+        a = base_az + 2 * np.pi * k / n_under
+        dirs.append((a, np.radians(fc.underside_elevation_deg)))
 
     def unit(a, e):
         return np.array([np.cos(e) * np.sin(a), np.sin(e), np.cos(e) * np.cos(a)])
 
     cams = [Camera(center + dist * unit(a, e), center.astype(np.float64), float(np.radians(fc.fov_deg)), res,
                    res, near=cfg.near, far=cfg.far) for a, e in dirs]
-    return Rig("furniture", cams, _all_related(fc.views), instance=inst.name)
+    return Rig("furniture", cams, _all_related(len(cams)), instance=inst.name)

@@ -82,6 +82,13 @@ class FurnitureRigConfig:
     ring_elevation_deg: float = 25.0  # all views but the top ones sit on a ring at this elevation
     top_views: int = 1                # views looking down on the piece
     top_elevation_deg: float = 70.0
+    # Views from below (beyond the paper, whose rigs never see a piece's underside): added to the rig of a piece
+    # whose downward-facing surface above the floor (higher than `underside_clearance_m`) is at least
+    # `underside_min_share` of its area (a table top: about half). 0 = the paper's rig.
+    underside_views: int = 0
+    underside_elevation_deg: float = -35.0
+    underside_min_share: float = 0.2
+    underside_clearance_m: float = 0.1
 
 
 @dataclass
@@ -150,7 +157,8 @@ class SamplerConfig:
     # noise.
     noise: Literal["view", "texture"] = "view"
     # A grid of at most this many steps is too coarse for the phases: every step after the first integrates
-    # (MVRS keeps RePaint where the phases say), as Consistency² merges at every step of 4 (schedule.step_plan).
+    # (MVRS keeps RePaint where the phases say, but for the last step), as Consistency² merges at every step of 4
+    # (schedule.step_plan).
     few_steps: int = 8
     train_timesteps: int = 1000
     # Classifier-free guidance, linear over the steps (the paper's 10 -> 7, for SDXL). A model's profile may
@@ -442,6 +450,7 @@ _CHECKS: list[tuple[str, Any, str]] = [
     ("rigs.room.views", _at_least(1), "at least 1"),
     ("rigs.furniture.views", _at_least(1), "at least 1"),
     ("rigs.furniture.top_views", _at_least(0), "at least 0"),
+    ("rigs.furniture.underside_views", _at_least(0), "at least 0"),
     ("rigs.global_.fov_deg", _fov, "between 0 and 180 degrees"),
     ("rigs.room.fov_deg", _fov, "between 0 and 180 degrees"),
     ("rigs.furniture.fov_deg", _fov, "between 0 and 180 degrees"),

@@ -143,11 +143,18 @@ def atomic_write(path: Path, data: bytes | str) -> None:
 
 
 def atomic_npz(path: Path, **arrays) -> None:
-    """np.savez_compressed, atomically (see `atomic_write`)."""
+    """An .npz (np.load reads it), atomically (see `atomic_write`): float arrays stored as they are, the others
+    deflated. Why: a texture's float32 texels deflate to about half at some 30 MB/s (3 s for a room frame's
+    atlas), while masks, indices and text shrink many times at little cost."""
     path = Path(path)
     fd, tmp = _temp(path)
-    with os.fdopen(fd, "wb") as f:   # a file object: numpy would append ".npz" to a name
-        np.savez_compressed(f, **arrays)
+    with os.fdopen(fd, "wb") as f, zipfile.ZipFile(f, "w") as z:
+        for name, value in arrays.items():
+            a = np.asanyarray(value)
+            info = zipfile.ZipInfo(name + ".npy")
+            info.compress_type = zipfile.ZIP_STORED if a.dtype.kind in "fc" else zipfile.ZIP_DEFLATED
+            with z.open(info, "w", force_zip64=True) as member:
+                np.lib.format.write_array(member, a, allow_pickle=False)
     os.chmod(tmp, 0o644)
     os.replace(tmp, path)
 

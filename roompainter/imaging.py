@@ -17,6 +17,9 @@ from .files import atomic_write
 # The largest picture read as a reference image: its pixels are only averaged down to the encoder's few hundred,
 # so a larger one is a mistake (or a decompression bomb), told rather than decoded.
 MAX_IMAGE_PIXELS = 64_000_000
+# zlib level of the PNGs a run writes: 1 encodes about 3x faster than Pillow's default 6 for files 10-20% larger;
+# a run writes some 70 pictures (views, sheets, textures), and at 6 their encoding took a tenth of a fast run.
+PNG_LEVEL = 1
 
 
 def to_uint8(img: np.ndarray) -> np.ndarray:
@@ -30,7 +33,7 @@ def save_png(path: str | Path, img: np.ndarray) -> None:
     if a.dtype != np.uint8:
         a = to_uint8(a)
     buf = io.BytesIO()
-    Image.fromarray(a).save(buf, format="PNG")
+    Image.fromarray(a).save(buf, format="PNG", compress_level=PNG_LEVEL)
     atomic_write(Path(path), buf.getvalue())
 
 

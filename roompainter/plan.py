@@ -226,7 +226,8 @@ def check_memory(cfg: Config, device: torch.device) -> None:
     res = cfg.render.res
     if not res:
         return
-    views = max(cfg.rigs.global_.views, cfg.rigs.room.views, cfg.rigs.furniture.views)
+    views = max(cfg.rigs.global_.views, cfg.rigs.room.views,
+                cfg.rigs.furniture.views + cfg.rigs.furniture.underside_views)
     need = BYTES_PER_VIEW_PIXEL * res * res * views
     have, what = memory_here(device)
     if need > have:

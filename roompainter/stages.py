@@ -484,8 +484,8 @@ def pbr_maps(s: Session, tex: TextureSet, ks: list[int], base: TextureSet | None
         s.estimator = estimators.load_estimator(resolved.name, dev, s.models.dtype, p.steps, p.ensemble,
                                                 p.processing_res, p.batch, cfg.seed, shaded=not resolved.unlit)
         run.log(f"PBR estimator {resolved.name}" + (f" ({resolved.why})" if resolved.why else ""))
-    surface = surface_set(sc.maps, sc.sizes, sc.valid, dev) if getattr(s.estimator, "takes_geometry", False) \
-        else None
+    surface = surface_set(sc.maps, sc.sizes, sc.valid, dev) \
+        if todo and getattr(s.estimator, "takes_geometry", False) else None
     if todo and not cfg.sampler.use_mvrs:             # no stage-2 rigs: the stage-1 views, all at once
         groups = [(todo, prepare(global_rig(scene, cfg.rigs, sc.res), sc.rast, sc.maps, sc.sizes, cfg.texture,
                                  [], paint_instances=set(todo)))]

@@ -118,3 +118,37 @@ def _export_glb(scene, path):
         ts.add_geometry(trimesh.Trimesh(inst.vertices, inst.faces, process=False), node_name=inst.name,
                         geom_name=inst.name)
     ts.export(path)
+
+
+def test_a_piece_with_an_exposed_underside_gets_a_view_from_below_where_asked():
+    """rigs.furniture.underside_views (beyond the paper; 0 by default): the fixture kitchen's table top (Cube.002,
+    half its area facing down, a metre above the floor) gets one more camera, below it, which sees its underside;
+    the paper's rig shows none of it. A piece standing on the floor (the sample room's wardrobe) gets none."""
+    from roompainter.cameras import underside_share
+    from roompainter.render import make_rasterizer
+
+    s = furnished_fixture_room()
+    floor = float(s.room_bounds[0][1])
+    k = next(i for i, inst in enumerate(s.instances) if inst.name == "Cube.002")
+    top = s.instances[k]
+    assert underside_share(top, floor, 0.1) > 0.4
+    cfg = RigsConfig()
+    paper = furniture_rig(s, top, cfg, 64)
+    cfg.furniture.underside_views = 1
+    rig = furniture_rig(s, top, cfg, 64)
+    assert len(paper) == 9 and len(rig) == 10 and rig.all_related
+    below = rig.cameras[-1]
+    assert below.eye[1] < top.center[1]
+    assert np.isclose(np.degrees(below.azimuth_elevation(top.center)[1]), cfg.furniture.underside_elevation_deg)
+    assert np.isclose(np.linalg.norm(below.eye - top.center), 0.95 * top.diagonal)
+    rast = make_rasterizer(s, "torch", "cpu")
+
+    def underside_pixels(r):
+        gb = rast.gbuffers(r.cameras, [k])
+        return int((gb.mask & (gb.normal[..., 1] < -0.5)).sum())
+
+    assert underside_pixels(paper) == 0 and underside_pixels(rig) > 200
+    room = sample_room()
+    wardrobe = next(i for i in room.furniture if i.name == "wardrobe")
+    assert underside_share(wardrobe, float(room.room_bounds[0][1]), 0.1) < 0.01
+    assert len(furniture_rig(room, wardrobe, cfg)) == 9

@@ -27,10 +27,13 @@ def test_demo_fast_is_the_demo_with_its_student_unet_and_profile():
     for a, b in zip(demo.text_encoders[1].parameters(), fast.text_encoders[1].parameters()):
         assert torch.equal(a, b)
     assert any(not torch.equal(a, b) for a, b in zip(demo.unet.parameters(), fast.unet.parameters()))
+    from roompainter.training.fast import PROFILE
+
     rec = model_profile("demo-fast", "cpu").recommends
     demo_rec = model_profile("demo", "cpu").recommends
-    assert {k: rec[k] for k in demo_rec if k not in ("sampler.guidance_start", "sampler.guidance_end")} == \
-        {k: v for k, v in demo_rec.items() if k not in ("sampler.guidance_start", "sampler.guidance_end")}
+    # the demo's profile, with the student's (the shipped one is what the training command writes) on top
+    assert {k: rec[k] for k in demo_rec if k not in PROFILE} == {k: v for k, v in demo_rec.items() if k not in PROFILE}
+    assert {k: rec[k] for k in PROFILE} == PROFILE
     assert rec["sampler.steps"] <= 8 and rec["sampler.guidance_start"] <= 1 and rec["sampler.guidance_end"] <= 1
 
 

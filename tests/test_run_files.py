@@ -45,3 +45,33 @@ def test_the_check_finds_a_pattern(tmp_path, monkeypatch):
     monkeypatch.setattr(__import__(__name__), "ROOT", fake)
     bad = offenders()
     assert len(bad) == 3 and "other.py:1" in bad[0] and "metrics.json" in bad[-1]
+
+
+def test_an_npz_of_the_run_reads_back_bit_for_bit_with_its_floats_stored(tmp_path):
+    """files.atomic_npz: what np.load gives back is the arrays as given (floats, bools, ints, text, scalars);
+    float arrays are stored (they deflate poorly and slowly), the rest deflated; a damaged one is a one-line
+    DamagedFileError."""
+    import zipfile
+
+    import numpy as np
+    import pytest
+
+    from roompainter.errors import DamagedFileError
+    from roompainter.files import atomic_npz, read_npz
+
+    g = np.random.default_rng(0)
+    arrays = {"texels": g.random((4096, 3), dtype=np.float32), "painted": g.random(4096) > 0.5,
+              "faces": np.arange(4096, dtype=np.int64), "prompts": np.array(["a", "bc"]), "time_s": np.float64(1.5)}
+    f = tmp_path / "x.npz"
+    atomic_npz(f, **arrays)
+    z = read_npz(f, tuple(arrays))
+    for k, v in arrays.items():
+        assert z[k].dtype == np.asarray(v).dtype and np.array_equal(z[k], v), k
+    with zipfile.ZipFile(f) as zf:
+        how = {i.filename: i.compress_type for i in zf.infolist()}
+    assert how["texels.npy"] == zipfile.ZIP_STORED and how["time_s.npy"] == zipfile.ZIP_STORED
+    assert how["painted.npy"] == how["faces.npy"] == how["prompts.npy"] == zipfile.ZIP_DEFLATED
+    assert not list(tmp_path.glob(".*"))                  # no temporary file left behind
+    f.write_bytes(f.read_bytes()[:1000])
+    with pytest.raises(DamagedFileError, match="x.npz"):
+        read_npz(f, tuple(arrays))

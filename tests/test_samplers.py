@@ -4,6 +4,7 @@ code with random values."""
 import json
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -130,6 +131,12 @@ def test_the_step_plan_integrates_every_step_after_the_first_on_few_steps():
     mvrs = step_plan(ts, cfg.sampler, cfg.texture, "mvrs")
     assert [st.integrate for st in mvrs] == [False, True, True, True]
     assert [st.repaint for st in mvrs] == [True, True, False, False]       # RePaint where t / T > 0.5, as the paper
+    # ... but never at the last step, even where the phases' boundary lies below every timestep (a small view's)
+    low = replace(cfg.sampler.mvrs, integrate_end=0.1, alternate_end=0.05)
+    late = step_plan(ts, cfg.sampler, cfg.texture, "mvrs", phases=low)
+    assert [st.repaint for st in late] == [True, True, True, False]
+    assert all(st.repaint for st in step_plan(timesteps_for("ddpm", 50), Config().sampler, cfg.texture, "mvrs",
+                                              phases=low)[:-6])
     cfg.sampler.few_steps = 0                                             # the phases' fractions as written
     assert [st.integrate for st in step_plan(ts, cfg.sampler, cfg.texture, "mvis")] == [False, True, True, False]
     # DDPM keeps the paper's phases at any step count (the behaviour test's 6 steps).

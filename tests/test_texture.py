@@ -269,3 +269,32 @@ def test_roundtrip_cli_contract():
     for k in ["mae", "painted_fraction", "hidden_painted", "views", "res", "texture_size"]:
         assert k in d
     assert d["hidden_painted"] == 0 and d["views"] == 6 and d["res"] == 128 and d["texture_size"] == 256
+
+
+def test_dilation_over_the_rings_alone_is_the_whole_atlas_pooling_bit_for_bit():
+    """padding.dilate computes each ring's texels only; the reference pools the whole atlas per ring (its former
+    code). Same bits, signed zeros included, on blocky and speckled masks, with negative values (positions)."""
+    import torch.nn.functional as F
+
+    from roompainter.texture.padding import dilate
+
+    def pooled(color, alpha, rings):
+        c = color.permute(2, 0, 1).unsqueeze(0)
+        a = (alpha > 0).to(c.dtype)[None, None]
+        for _ in range(rings):
+            sa = F.avg_pool2d(a, 3, stride=1, padding=1)
+            sc = F.avg_pool2d(c * a, 3, stride=1, padding=1)
+            new = (a == 0) & (sa > 0)
+            c = torch.where(new, sc / sa.clamp_min(1e-12), c)
+            a = torch.where(new, torch.ones_like(a), a)
+        return c[0].permute(1, 2, 0), a[0, 0]
+
+    g = torch.Generator().manual_seed(0)
+    for t, ch, block in ((96, 3, 8), (61, 6, 1), (64, 2, 32), (33, 5, 64)):
+        cells = (torch.rand(1, 1, t // block + 1, t // block + 1, generator=g) > 0.5).float()
+        alpha = F.interpolate(cells, size=(t, t), mode="nearest")[0, 0]
+        color = torch.randn(t, t, ch, generator=g)
+        for rings in (0, 1, 4):
+            got, want = dilate(color, alpha, rings), pooled(color, alpha, rings)
+            assert torch.equal(got[1], want[1]), (t, block, rings)
+            assert torch.equal(got[0].contiguous().view(torch.int32), want[0].contiguous().view(torch.int32))

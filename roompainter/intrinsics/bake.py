@@ -16,18 +16,20 @@ from ..config import Config
 from ..render.buffers import TexelMap
 from ..render.texturing import TextureSet
 from ..sampling.views import RigViews
-from ..texture.padding import pad_textures
+from ..texture.padding import DILATE_RINGS, pad_textures
 from .net import geometry_planes
 
 CHANNELS = 5            # albedo RGB (sRGB), roughness, metallic; all in [0, 1]
 
 
 def surface_set(texel_maps: list[TexelMap], sizes: list[int], valid: torch.Tensor, device,
-                reach: int | None = None) -> TextureSet:
+                reach: int | None = DILATE_RINGS) -> TextureSet:
     """The atlases' geometry as a 6-channel TextureSet: each texel's world position (metres) and normal, for
     rendering the views' geometry (estimate_views). Seam-padded from the `valid` (sum T^2,) texels, so that
     bilinear taps at a chart's border read the chart's own geometry, as the estimator's training views did
-    (`reach`: pad_textures')."""
+    (`reach`: pad_textures'). It is only ever rendered, and a render's taps lie within a texel of a chart, so the
+    default fills the dilation's rings alone: the same values there as a full padding (whose push-pull keeps
+    them), at a fraction of its cost; None pads it all."""
     geo = TextureSet(sizes, torch.cat([torch.cat([m.position.reshape(-1, 3), m.normal.reshape(-1, 3)], 1)
                                        for m in texel_maps]).float().to(device))
     return pad_textures(geo, valid.to(device), valid.to(device), radius=0, reach=reach)

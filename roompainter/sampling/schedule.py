@@ -104,7 +104,7 @@ def step_plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use
     continues (with projection) through the integration phase, as in the paper's Algorithm 2. A sampler other
     than the paper's DDPM on a grid of at most `cfg.few_steps` steps integrates at every step after the first
     (the phases' fractions of T fall between its few timesteps: at 4 trailing steps they would integrate at two
-    of the four), RePaint still following the phases. With the view
+    of the four), RePaint still following the phases but for the last step, which never RePaints. With the view
     size `res` (px) and the schedule's alphas_cumprod (T,), the boundaries move to that size
     (`phases_at`, `cfg.phase_reference_res`); without them they are the config's fractions as they stand.
     `phases`: the boundaries to use, already resolved (stage_phases).
@@ -123,6 +123,9 @@ def step_plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use
             alt += 1
         g = guidance_at(cfg, i, n)
         integrate = use_integration and (i > 0 if few else p == INTEGRATE)
-        repaint = stage == "mvrs" and t / T > phases.integrate_end
+        # On few steps the last never RePaints: the paper's MVRS ends with steps free of it, and at a small view
+        # size (phases_at) its boundary can fall below every timestep of the grid (256 px: 0.13 T), which would
+        # leave stage 1's colours where the rig may not change them at all.
+        repaint = stage == "mvrs" and t / T > phases.integrate_end and not (few and i >= n // 2)
         out.append(Step(i, t, g, merge_exponent(i, n, tex.exp_start, tex.exp_end), integrate, repaint))
     return out

@@ -46,18 +46,49 @@ def push_pull(color: torch.Tensor, alpha: torch.Tensor) -> torch.Tensor:
     return filled[0, :, :t, :t].permute(1, 2, 0).contiguous()
 
 
+_SHIFTS = [(dy, dx) for dy in range(3) for dx in range(3)]     # a 3x3 window, in avg_pool2d's order
+
+
+def _box_mean_at(x: torch.Tensor, r: torch.Tensor, q: torch.Tensor) -> torch.Tensor:
+    """(C, Q): the 3x3 box means of (C, H + 2, W + 2) `x` (zero-padded by one) at texels (r, q) of the unpadded
+    image, summed in avg_pool2d's order and divided by 9 as it does, so they are its values bit for bit."""
+    out = x[:, r, q].clone()
+    for dy, dx in _SHIFTS[1:]:
+        out.add_(x[:, r + dy, q + dx])
+    return out / 9
+
+
 def dilate(color: torch.Tensor, alpha: torch.Tensor, rings: int) -> tuple[torch.Tensor, torch.Tensor]:
-    """Grow the known region by `rings` texels: (T, T, C), (T, T) -> the same, alpha 1 on the new ring."""
-    c = color.permute(2, 0, 1).unsqueeze(0)
-    a = (alpha > 0).to(c.dtype)[None, None]
-    for _ in range(rings):
-        # 3x3 box means of colour x alpha and of alpha: their ratio is the mean of the known neighbours.
-        sa = F.avg_pool2d(a, 3, stride=1, padding=1)
-        sc = F.avg_pool2d(c * a, 3, stride=1, padding=1)
-        new = (a == 0) & (sa > 0)
-        c = torch.where(new, sc / sa.clamp_min(1e-12), c)
-        a = torch.where(new, torch.ones_like(a), a)
-    return c[0].permute(1, 2, 0), a[0, 0]
+    """Grow the known region by `rings` texels: (T, T, C), (T, T) -> the same, alpha 1 on the new ring.
+
+    Each new texel takes the mean of its known 3x3 neighbours (the ratio of the box means of colour x alpha and of
+    alpha). Only the ring's texels are computed (the neighbours of the last ring that are still unknown), not a
+    pooling of the whole atlas per ring: the same values, several times faster on an atlas of charts.
+    """
+    h, w, _ = color.shape
+    c = color.permute(2, 0, 1).contiguous()
+    known = alpha > 0
+    ap = F.pad(known.to(c.dtype)[None], (1, 1, 1, 1))            # (1, T + 2, T + 2) alpha, zero border
+    cp = F.pad(c * known.to(c.dtype), (1, 1, 1, 1))               # (C, T + 2, T + 2) colour x alpha
+    if rings > 0:
+        near = F.max_pool2d(ap[None], 3, stride=1, padding=1)[0, 0, 1:-1, 1:-1] > 0
+        r, q = (near & ~known).nonzero(as_tuple=True)
+    for ring in range(max(rings, 0)):
+        if r.numel() == 0:
+            break
+        val = _box_mean_at(cp, r, q) / _box_mean_at(ap, r, q)[0].clamp_min(1e-12)
+        c[:, r, q] = val
+        ap[0, r + 1, q + 1] = 1.0
+        cp[:, r + 1, q + 1] = val                                  # x alpha = 1, as a pooling would read it
+        if ring + 1 < rings:
+            rr = torch.cat([r + dy - 1 for dy, _ in _SHIFTS])
+            qq = torch.cat([q + dx - 1 for _, dx in _SHIFTS])
+            inside = (rr >= 0) & (rr < h) & (qq >= 0) & (qq < w)
+            flat = torch.unique(rr[inside] * w + qq[inside])
+            r, q = flat // w, flat % w
+            still = ap[0, r + 1, q + 1] == 0
+            r, q = r[still], q[still]
+    return c.permute(1, 2, 0), ap[0, 1:-1, 1:-1].clone()
 
 
 def pad_textures(textures: TextureSet, valid: torch.Tensor, painted: torch.Tensor, radius: int | None,

@@ -49,9 +49,11 @@ DEFAULTS = dict(bedrooms=6, kitchens=2, trajectories=320, teacher_batch=16, step
 FIXED = ("seed", "bedrooms", "kitchens", "trajectories", "base")
 # The student's profile: the base's, with the sampler it was distilled for: TCD's step (gamma 0.3, its recipe)
 # on the trailing 4-step grid, guidance 0 (distilled in), and the shared noise texture, which measured a little
-# better than view noise on the sample room (RESULTS.md "fast").
+# better than view noise on the sample room (RESULTS.md "fast"). Also measured there: the paper's one-band merge
+# (the demo's two-band merge sharpens detail the 4-step student does not draw, at 3x the merge's cost), and one
+# view from below for pieces with an exposed underside (a table top), which no rig of the paper sees.
 PROFILE = {"sampler.kind": "tcd", "sampler.steps": 4, "sampler.guidance_start": 0.0, "sampler.guidance_end": 0.0,
-           "sampler.noise": "texture"}
+           "sampler.noise": "texture", "texture.detail_exponent": 0.0, "rigs.furniture.underside_views": 1}
 
 
 def teacher_trajectories(out: Path, models, data: dict, p: dict, seed: int) -> dict:
