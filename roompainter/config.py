@@ -157,8 +157,8 @@ class SamplerConfig:
     # noise.
     noise: Literal["view", "texture"] = "view"
     # A grid of at most this many steps is too coarse for the phases: every step after the first integrates
-    # (MVRS keeps RePaint where the phases say, but for the last step), as Consistency² merges at every step of 4
-    # (schedule.step_plan).
+    # (MVRS keeps RePaint where the phases say in the first half of the steps, never in the second), as
+    # Consistency² merges at every step of 4 (schedule.step_plan).
     few_steps: int = 8
     train_timesteps: int = 1000
     # Classifier-free guidance, linear over the steps (the paper's 10 -> 7, for SDXL). A model's profile may

@@ -301,8 +301,9 @@ def test_a_folder_says_its_profile(tiny, tmp_path):
     assert prof.recommends == {"sampler.guidance_start": 4.0, "texture.border_feather_px": 2.0}
     assert prof.source == str(folder / "roompainter.json") and prof.native_res == tiny.native_res
     assert load_models(str(folder), device="cpu").extra["config"] == {"texture.border_feather_px": 2.0}
-    assert model_profile("demo", "cpu").recommends == model_profile("auto", "cpu").recommends == RECOMMENDED_CONFIG
-    assert model_profile("auto", "cpu").resolved == "demo"
+    assert model_profile("demo", "cpu").recommends == RECOMMENDED_CONFIG
+    assert model_profile("auto", "cpu").recommends == model_profile("demo-fast", "cpu").recommends
+    assert model_profile("auto", "cpu").resolved == "demo-fast"
     for name in ("tiny", "sdxl", "sdxl-small", "sd15", "sdxl-random"):
         assert model_profile(name, "cpu").recommends == {}, name
     for bad in ({"sampler": [4.0]}, {"native_res": "big"}, {"vae_norm_eps": {"x": "tiny"}}, {"config": 3}):

@@ -266,20 +266,24 @@ def test_dry_run_prints_the_plan_and_writes_nothing(tmp_path):
     assert r.returncode == 0 and "differs from the paper: nothing" in r.stdout and "NFE 8100" in r.stdout
 
 
-def test_auto_on_a_machine_without_sdxl_takes_the_demo_profile(monkeypatch):
-    """--model auto falls back to demo where SDXL cannot run (here: no CUDA), and the demo's profile comes with
-    it (the fallback on a CUDA machine without SDXL's weights goes the same way, through load_models)."""
+def test_auto_on_a_machine_without_sdxl_takes_the_fast_demo_and_its_profile(monkeypatch):
+    """--model auto falls back to the fast demo where SDXL cannot run (here: no CUDA), and its profile (the demo's
+    with the student's on top) comes with it (the fallback on a CUDA machine without SDXL's weights goes the same
+    way, through load_models). The paper's 50 steps are `--model demo`."""
     from roompainter.plan import RunOptions, plan
 
     from roompainter.diffusion import models
 
     p = plan(Config(), RunOptions(out="x"))
-    assert p.resolved_model == "demo" and p.cfg.sampler.guidance_start == 5.0 and p.guidance_from == "model"
-    assert np.isclose(p.cfg.texture.detail_exponent, 32.0)
-    # On CUDA without SDXL's weights (none cached here, no hub) auto is the demo model, profile included.
+    assert p.resolved_model == "demo-fast" and p.cfg.sampler.kind == "tcd" and p.cfg.sampler.steps == 4
+    assert p.cfg.sampler.guidance_start == 0.0 and p.guidance_from == "model" and p.nfe < 400
+    assert p.cfg.texture.border_feather_px == 8.0                  # the demo's profile, under the student's
+    demo = plan(Config().override(["model.name=demo"]), RunOptions(out="x"))
+    assert demo.resolved_model == "demo" and demo.nfe == 8100 and np.isclose(demo.cfg.texture.detail_exponent, 32.0)
+    # On CUDA without SDXL's weights (none cached here, no hub) auto is the fast demo, profile included.
     monkeypatch.setenv("HF_HUB_OFFLINE", "1")
     prof = models.model_profile("auto", torch.device("cuda"))
-    assert prof.resolved == "demo" and prof.recommends["sampler.guidance_start"] == 5.0
+    assert prof.resolved == "demo-fast" and prof.recommends["sampler.steps"] == 4
     monkeypatch.setattr(models, "weights_reachable", lambda name: True)
     prof = models.model_profile("auto", torch.device("cuda"))
     assert prof.resolved == "sdxl" and prof.recommends == {}

@@ -131,12 +131,16 @@ def test_the_step_plan_integrates_every_step_after_the_first_on_few_steps():
     mvrs = step_plan(ts, cfg.sampler, cfg.texture, "mvrs")
     assert [st.integrate for st in mvrs] == [False, True, True, True]
     assert [st.repaint for st in mvrs] == [True, True, False, False]       # RePaint where t / T > 0.5, as the paper
-    # ... but never at the last step, even where the phases' boundary lies below every timestep (a small view's)
+    # ... but never in the second half, even where the phases' boundary lies below every timestep (a small view's)
     low = replace(cfg.sampler.mvrs, integrate_end=0.1, alternate_end=0.05)
-    late = step_plan(ts, cfg.sampler, cfg.texture, "mvrs", phases=low)
-    assert [st.repaint for st in late] == [True, True, True, False]
-    assert all(st.repaint for st in step_plan(timesteps_for("ddpm", 50), Config().sampler, cfg.texture, "mvrs",
-                                              phases=low)[:-6])
+    assert [st.repaint for st in step_plan(ts, cfg.sampler, cfg.texture, "mvrs", phases=low)] == \
+        [True, True, False, False]
+    eight = timesteps_for("tcd", 8)
+    assert [st.repaint for st in step_plan(eight, cfg.sampler, cfg.texture, "mvrs", phases=low)] == [True] * 4 + \
+        [False] * 4
+    # DDPM follows the phases at any step count: RePaint down to 0.1 T
+    ddpm = step_plan(timesteps_for("ddpm", 50), Config().sampler, cfg.texture, "mvrs", phases=low)
+    assert [st.repaint for st in ddpm] == [st.t / 1000 > 0.1 for st in ddpm] and sum(st.repaint for st in ddpm) > 40
     cfg.sampler.few_steps = 0                                             # the phases' fractions as written
     assert [st.integrate for st in step_plan(ts, cfg.sampler, cfg.texture, "mvis")] == [False, True, True, False]
     # DDPM keeps the paper's phases at any step count (the behaviour test's 6 steps).

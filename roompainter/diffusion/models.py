@@ -96,9 +96,9 @@ FP16_FIX_VAE = "madebyollin/sdxl-vae-fp16-fix"
 DEMO_FOLDER = Path(__file__).resolve().parents[1] / "weights" / "demo"
 # The fast demo's student: its UNet and profile only; the rest is the demo model's.
 DEMO_FAST_FOLDER = Path(__file__).resolve().parents[1] / "weights" / "demo_fast"
-# What `auto` paints with where SDXL cannot run (a CPU): the demo model at the paper's 50 steps. (The fast
-# demo's measurement against it is benchmarks/RESULTS.md "fast".)
-CPU_AUTO = "demo"
+# What `auto` paints with where SDXL cannot run (a CPU): the fast demo, which met the acceptance of its issue
+# against the demo model at the paper's 50 steps (benchmarks/RESULTS.md "fast"); `--model demo` is that run.
+CPU_AUTO = "demo-fast"
 # Packaged models: name -> their folder.
 PACKAGED = {"demo": DEMO_FOLDER, "demo-fast": DEMO_FAST_FOLDER}
 NAMES = f"auto, {', '.join(MODELS)}, or a local diffusers folder"
@@ -556,7 +556,7 @@ class ModelProfile:
 
     Attributes:
         name: as given ("auto", "demo", "sdxl", a folder).
-        resolved: what `auto` becomes here ("sdxl" on CUDA, else "demo"); else `name`.
+        resolved: what `auto` becomes here ("sdxl" on CUDA, else CPU_AUTO: "demo-fast"); else `name`.
         native_res: the view size the model was trained at, pixels.
         recommends: {dotted config key: value}; {} for none.
         source: the roompainter.json the recommendation came from, or None.

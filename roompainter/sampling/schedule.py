@@ -104,7 +104,8 @@ def step_plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use
     continues (with projection) through the integration phase, as in the paper's Algorithm 2. A sampler other
     than the paper's DDPM on a grid of at most `cfg.few_steps` steps integrates at every step after the first
     (the phases' fractions of T fall between its few timesteps: at 4 trailing steps they would integrate at two
-    of the four), RePaint still following the phases but for the last step, which never RePaints. With the view
+    of the four), RePaint still following the phases in the first half of the steps, and never in the second. With
+    the view
     size `res` (px) and the schedule's alphas_cumprod (T,), the boundaries move to that size
     (`phases_at`, `cfg.phase_reference_res`); without them they are the config's fractions as they stand.
     `phases`: the boundaries to use, already resolved (stage_phases).
@@ -123,9 +124,11 @@ def step_plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use
             alt += 1
         g = guidance_at(cfg, i, n)
         integrate = use_integration and (i > 0 if few else p == INTEGRATE)
-        # On few steps the last never RePaints: the paper's MVRS ends with steps free of it, and at a small view
-        # size (phases_at) its boundary can fall below every timestep of the grid (256 px: 0.13 T), which would
-        # leave stage 1's colours where the rig may not change them at all.
+        # On few steps the second half never RePaints: the paper's MVRS ends with steps free of it (at 1024 px
+        # those of t < 0.5 T: the second half of a 4-step trailing grid), and at a small view size (phases_at)
+        # its boundary can fall below every timestep of the grid (256 px: 0.13 T), which would keep stage 1's
+        # colours wherever it painted: the fast demo painted 6 of the fixture kitchen's 12 parts in the wrong
+        # style so, 1 with the second half free (RESULTS.md "fast").
         repaint = stage == "mvrs" and t / T > phases.integrate_end and not (few and i >= n // 2)
         out.append(Step(i, t, g, merge_exponent(i, n, tex.exp_start, tex.exp_end), integrate, repaint))
     return out
