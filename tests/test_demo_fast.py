@@ -44,7 +44,7 @@ def test_demo_fast_paints_with_pbr_and_instance_prompts_then_edits_and_batches(t
     assert r.returncode == 0, r.stderr[-2000:]
     m = metrics(out)
     assert m["model"] == "demo-fast" and m["pbr"]["estimator"] == "demo"
-    views = 2 + 2 + 7 * 2
+    views = 2 + 2 + 7 * 2 + 2          # + the views from below of the desk and the lamp (the profile's)
     steps = json.loads((out / "config.json").read_text())["sampler"]["steps"]
     assert m["nfe"] == views * steps                    # no guidance pass
     assert (out / "textured.glb").is_file() and 0 < m["coverage_final"] <= 1
