@@ -108,7 +108,7 @@ def main() -> None:
     ap.add_argument("--rooms", default="sample,kitchen")
     ap.add_argument("--profile", action="store_true",
                     help="also demo-fast with its earlier profile (two-band merge, no views from below), full runs")
-    ap.add_argument("--reuse-no-mvis", default="", metavar="DIR",
+    ap.add_argument("--reuse-no-mvis", default="", metavar="SETTING,...@DIR",
                     help="take the w/o MVIS runs of these settings from an earlier benchmark folder "
                          "(SETTING,...@DIR), where they would come out the same: only their RMSE is reported")
     ap.add_argument("--out", default=str(ROOT / "runs" / "fast-bench"))

@@ -267,14 +267,12 @@ def piece_front(scene: Scene, inst: Instance) -> np.ndarray:
 def underside_share(inst: Instance, floor_y: float, clearance_m: float) -> float:
     """The share of a piece's surface area (by its faces' winding) that faces down (normal Y below -0.5) and
     lies more than `clearance_m` metres above `floor_y`: an underside a camera in the room can see."""
-    tri = inst.vertices[inst.faces].astype(np.float64)                  # (F, 3, 3) metres
-    cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-    area = 0.5 * np.linalg.norm(cross, axis=1)
+    area = inst.face_areas
     total = float(area.sum())
     if total <= 0:
         return 0.0
-    down = cross[:, 1] < -0.5 * np.linalg.norm(cross, axis=1)
-    above = tri[:, :, 1].mean(1) > floor_y + clearance_m
+    down = inst.face_normals[:, 1] < -0.5
+    above = inst.vertices[inst.faces][:, :, 1].mean(1) > floor_y + clearance_m
     return float(area[down & above].sum()) / total
 
 
