@@ -24,8 +24,30 @@ def eps_from_v(v: torch.Tensor, x_t: torch.Tensor, alpha_bar: float) -> torch.Te
     return alpha_bar ** 0.5 * v + (1 - alpha_bar) ** 0.5 * x_t
 
 
+class VPSchedule:
+    """What every sampler shares over `alphas_cumprod` (T,) float64, in the VP form
+    x_t = sqrt(abar_t) x0 + sqrt(1 - abar_t) eps; t = -1 is the clean end (abar 1)."""
+
+    alphas_cumprod: torch.Tensor
+
+    def alpha_bar(self, t: int) -> float:
+        return float(self.alphas_cumprod[t]) if t >= 0 else 1.0
+
+    def predict_x0(self, x_t: torch.Tensor, eps: torch.Tensor, t: int) -> torch.Tensor:
+        """x0 = (x_t - sqrt(1 - abar_t) eps) / sqrt(abar_t) (the paper's Eq. 4, with abar in the denominator)."""
+        a = self.alpha_bar(t)
+        return (x_t - (1 - a) ** 0.5 * eps) / a ** 0.5
+
+    def add_noise(self, x0: torch.Tensor, noise: torch.Tensor, t: int) -> torch.Tensor:
+        """q(x_t | x0) (Eq. 1): the RePaint side of MVRS noises painted latents to a step."""
+        if t < 0:
+            return x0
+        a = self.alpha_bar(t)
+        return a ** 0.5 * x0 + (1 - a) ** 0.5 * noise
+
+
 @dataclass
-class DDPMSchedule:
+class DDPMSchedule(VPSchedule):
     """alphas_cumprod (T,) float64 and the sampling timesteps (S,) int64, descending."""
 
     alphas_cumprod: torch.Tensor
@@ -47,14 +69,6 @@ class DDPMSchedule:
     def prev(self, t: int) -> int:
         return int(t) - self.train_timesteps // len(self.timesteps)
 
-    def alpha_bar(self, t: int) -> float:
-        return float(self.alphas_cumprod[t]) if t >= 0 else 1.0
-
-    def predict_x0(self, x_t: torch.Tensor, eps: torch.Tensor, t: int) -> torch.Tensor:
-        """x0 = (x_t - sqrt(1 - abar_t) eps) / sqrt(abar_t) (the paper's Eq. 4, with abar in the denominator)."""
-        a = self.alpha_bar(t)
-        return (x_t - (1 - a) ** 0.5 * eps) / a ** 0.5
-
     def step(self, x_t: torch.Tensor, x0: torch.Tensor, t: int, noise: torch.Tensor | None) -> torch.Tensor:
         """One posterior step x_t -> x_{t-1} given x0 (Eqs. 2-3): mean + sigma_t * noise (no noise at the end)."""
         prev = self.prev(t)
@@ -66,10 +80,3 @@ class DDPMSchedule:
             return mean
         var = max((1 - a_prev) / (1 - a_t) * beta_t, 1e-20)
         return mean + var ** 0.5 * noise
-
-    def add_noise(self, x0: torch.Tensor, noise: torch.Tensor, t: int) -> torch.Tensor:
-        """q(x_t | x0) (Eq. 1): the RePaint side of MVRS noises painted latents to a step."""
-        if t < 0:
-            return x0
-        a = self.alpha_bar(t)
-        return a ** 0.5 * x0 + (1 - a) ** 0.5 * noise

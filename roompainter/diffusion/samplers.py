@@ -27,12 +27,9 @@ import math
 import numpy as np
 import torch
 
-from .ddpm import DDPMSchedule, alphas_cumprod
+from .ddpm import DDPMSchedule, VPSchedule, alphas_cumprod
 
 KINDS = ("ddpm", "ddim", "dpmpp-2m", "tcd", "lcm", "euler-trailing")
-# The distilled models' samplers: their noise is drawn fresh at each step (lcm, tcd) or none is added
-# (euler-trailing), and their grids are trailing.
-DISTILLED = ("tcd", "lcm", "euler-trailing")
 
 
 def timesteps_for(kind: str, steps: int, train_timesteps: int = 1000, original_steps: int = 50) -> torch.Tensor:
@@ -53,7 +50,7 @@ def timesteps_for(kind: str, steps: int, train_timesteps: int = 1000, original_s
     raise ValueError(f"unknown sampler '{kind}' (expected {', '.join(KINDS)})")
 
 
-class GridSampler:
+class GridSampler(VPSchedule):
     """A sampler over an explicit timestep grid: DDIM (with eta), DPM-Solver++ 2M (data prediction), Euler with
     trailing timesteps (the deterministic Euler step of the probability-flow ODE, which in VP form is DDIM with
     eta 0), LCM's multistep sampling, and TCD's strategic stochastic sampling (gamma).
@@ -83,19 +80,6 @@ class GridSampler:
 
     def prev(self, t: int) -> int:
         return self._next[int(t)]
-
-    def alpha_bar(self, t: int) -> float:
-        return float(self.alphas_cumprod[t]) if t >= 0 else 1.0
-
-    def predict_x0(self, x_t: torch.Tensor, eps: torch.Tensor, t: int) -> torch.Tensor:
-        a = self.alpha_bar(t)
-        return (x_t - (1 - a) ** 0.5 * eps) / a ** 0.5
-
-    def add_noise(self, x0: torch.Tensor, noise: torch.Tensor, t: int) -> torch.Tensor:
-        if t < 0:
-            return x0
-        a = self.alpha_bar(t)
-        return a ** 0.5 * x0 + (1 - a) ** 0.5 * noise
 
     def _eps(self, x_t: torch.Tensor, x0: torch.Tensor, a_t: float) -> torch.Tensor:
         return (x_t - a_t ** 0.5 * x0) / max(1 - a_t, 1e-12) ** 0.5

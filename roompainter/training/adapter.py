@@ -34,7 +34,6 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from ..cli.common import positive_int
 from ..diffusion.adapters import (DEMO_ADAPTER_FILE, DEMO_ENCODER_FILE, DemoImageEncoder, cross_layers, detach,
                                   flat_state)
 from ..diffusion.denoiser import Denoiser
@@ -51,6 +50,7 @@ DEFAULTS = dict(bedrooms=6, kitchens=2, steps=1900, batch=16, lr=1e-3, warmup=50
 # of a run with other shares is not a step of this one).
 SAMPLING = ("free_share", "text_drop", "image_drop", "high_t_share", "high_t")       # DEFAULTS only: no flags
 FIXED = ("seed", "bedrooms", "kitchens", *SAMPLING, "base")
+COUNTS = ("bedrooms", "kitchens", "steps", "batch", "ckpt_every")     # the settings with flags
 # The adapter's profile: the config values it recommends for itself, written to its roompainter.json ("config")
 # and applied where the user gave nothing (diffusion/adapters.py adapter_profile). Tuned on the demo model, on a
 # validation room the benchmark does not paint (random room 920_001, references from room 920_101; RESULTS.md
@@ -210,11 +210,9 @@ def export(folder: Path, nets: AdapterNets, p: dict, rec: dict) -> Path:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = command_parser("adapter", __doc__, 30.0, "adapter")
+    ap = command_parser("adapter", __doc__, 30.0, "adapter", DEFAULTS, COUNTS)
     ap.add_argument("--base", default="demo", help="the model the adapter is for: demo (default) or a "
                                                    "demo-trained folder")
-    for k in ("bedrooms", "kitchens", "steps", "batch", "ckpt_every"):
-        ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
     return ap
 
 
@@ -223,8 +221,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
-    p = dict(DEFAULTS, bedrooms=a.bedrooms, kitchens=a.kitchens, steps=a.steps, batch=a.batch,
-             ckpt_every=a.ckpt_every)
+    p = dict(DEFAULTS, **{k: getattr(a, k) for k in COUNTS})
     out, t0, deadline = training_folder(a, {"seed": a.seed, "base": a.base, **{k: p[k] for k in FIXED[1:-1]}},
                                         FIXED, ("data", "adapter_ckpt.pt"), SAMPLING)
     models = load_models(a.base, "cpu", "fp32")

@@ -32,7 +32,6 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from ..cli.common import positive_int
 from ..diffusion.denoiser import Denoiser
 from ..diffusion.models import load_models
 from ..diffusion.samplers import GridSampler
@@ -47,6 +46,7 @@ TEACHER_STEPS = 20
 DEFAULTS = dict(bedrooms=6, kitchens=2, trajectories=320, teacher_batch=16, steps=900, batch=16, lr=1e-4,
                 warmup=50, ckpt_every=100, guidance_start=5.0, guidance_end=3.5)
 FIXED = ("seed", "bedrooms", "kitchens", "trajectories", "base")
+COUNTS = ("bedrooms", "kitchens", "trajectories", "steps", "batch", "ckpt_every")     # the settings with flags
 # The student's profile: the base's, with the sampler it was distilled for: TCD's step (gamma 0.3, its recipe)
 # on the trailing 4-step grid, guidance 0 (distilled in), and the shared noise texture, which measured a little
 # better than view noise on the sample room (RESULTS.md "fast"). Also measured there: the paper's one-band merge
@@ -155,10 +155,8 @@ def export(folder: Path, student, base: str, rec: dict) -> Path:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = command_parser("fast", __doc__, 30.0, "student")
+    ap = command_parser("fast", __doc__, 30.0, "student", DEFAULTS, COUNTS)
     ap.add_argument("--base", default="demo", help="the teacher: demo (default) or a demo-trained folder")
-    for k in ("bedrooms", "kitchens", "trajectories", "steps", "batch", "ckpt_every"):
-        ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
     return ap
 
 
@@ -167,8 +165,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
-    p = dict(DEFAULTS, bedrooms=a.bedrooms, kitchens=a.kitchens, trajectories=a.trajectories, steps=a.steps,
-             batch=a.batch, ckpt_every=a.ckpt_every)
+    p = dict(DEFAULTS, **{k: getattr(a, k) for k in COUNTS})
     out, t0, deadline = training_folder(a, {"seed": a.seed, "base": a.base, **{k: p[k] for k in FIXED[1:-1]}},
                                         FIXED, ("data", "trajectories.npz", "student_ckpt.pt"))
     models = load_models(a.base, "cpu", "fp32")

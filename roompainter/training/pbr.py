@@ -42,7 +42,7 @@ import torch
 import torch.nn.functional as F
 
 from ..atlas import unwrap_scene
-from ..cli.common import nonnegative_int, positive_int
+from ..cli.common import nonnegative_int
 from ..config import AtlasConfig, RigsConfig
 from ..errors import InputError
 from ..files import atomic_write
@@ -392,9 +392,7 @@ def _read_record(path: Path) -> dict:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = command_parser("pbr", __doc__, 30.0, "estimator")
-    for k in SETTINGS:
-        ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
+    ap = command_parser("pbr", __doc__, 30.0, "estimator", DEFAULTS, SETTINGS)
     ap.add_argument("--kitchens", type=nonnegative_int, default=DEFAULTS["kitchens"],
                     help="random kitchens to train on besides the --rooms bedrooms (their refrigerators, sinks "
                          "and ovens are the metal that bedrooms lack)")

@@ -86,9 +86,12 @@ def ema_step(ema: torch.nn.Module, net: torch.nn.Module, step: int, decay: float
         pe.mul_(d).add_(pm.detach(), alpha=1 - d)
 
 
-def command_parser(name: str, doc: str, minutes: float, what: str) -> argparse.ArgumentParser:
+def command_parser(name: str, doc: str, minutes: float, what: str, defaults: dict | None = None,
+                   counts: tuple[str, ...] = ()) -> argparse.ArgumentParser:
     """The parser of training command `name` ("" for the demo model's, "pbr", "words"; `doc` its module
-    docstring) with the options every one has: --out, --seed, --minutes, --threads and --model-dir."""
+    docstring) with the options every one has: --out, --seed, --minutes, --threads and --model-dir; and a
+    positive whole-number option for each setting in `counts` (`ckpt_every`: --ckpt-every), its default in
+    `defaults`."""
     ap = Parser(prog=f"python -m roompainter.training {name}".strip(), description=doc.splitlines()[0])
     ap.add_argument("--out", required=True, help="training folder (resumable)")
     ap.add_argument("--seed", type=int, default=0)
@@ -96,6 +99,8 @@ def command_parser(name: str, doc: str, minutes: float, what: str) -> argparse.A
     ap.add_argument("--threads", type=positive_int, default=2,
                     help="torch CPU threads (recorded; rounding depends on it)")
     ap.add_argument("--model-dir", default=None, help=f"where the {what} goes (default OUT/model)")
+    for k in counts:
+        ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=defaults[k])
     return ap
 
 

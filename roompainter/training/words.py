@@ -35,7 +35,6 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from ..cli.common import positive_int
 from ..diffusion.models import load_models
 from ..errors import InputError
 from ..files import atomic_write
@@ -48,6 +47,7 @@ from .train import (_log, _Nets, build_data, command_parser, cosine_lr, encode_a
 WORDS = ("sink", "refrigerator", "fridge", "oven", "counter", "cabinet", "lower", "upper", "shelf", "stool", "cube")
 DEFAULTS = dict(rooms=12, res=256, steps=800, batch=16, lr=2e-3, warmup=50, ckpt_every=100)
 FIXED = ("seed", "rooms", "res", "batch", "base", "words")
+COUNTS = ("rooms", "steps", "batch", "res", "ckpt_every")     # the settings with flags
 
 
 # -- the tokenizer -------------------------------------------------------------------------------------------
@@ -180,11 +180,9 @@ def export(base: Path, folder: Path, models, tok_dir: Path, rows: list[int], rec
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = command_parser("words", __doc__, 30.0, "model with the new words")
+    ap = command_parser("words", __doc__, 30.0, "model with the new words", DEFAULTS, COUNTS)
     ap.add_argument("--base", required=True,
                     help="the trained model folder to extend (the demo training command's model/)")
-    for k in ("rooms", "steps", "batch", "res", "ckpt_every"):
-        ap.add_argument("--" + k.replace("_", "-"), type=positive_int, default=DEFAULTS[k])
     return ap
 
 
@@ -206,7 +204,7 @@ def _train(a: argparse.Namespace, argv: list[str] | None) -> int:
                          f"the model the demo training command made")
     if a.res % 8 or a.res < 64:
         raise InputError(f"--res {a.res}: must be a multiple of 8 of at least 64")
-    p = dict(DEFAULTS, rooms=a.rooms, steps=a.steps, batch=a.batch, res=a.res, ckpt_every=a.ckpt_every)
+    p = dict(DEFAULTS, **{k: getattr(a, k) for k in COUNTS})
     out, t0, deadline = training_folder(a, {"seed": a.seed, "rooms": p["rooms"], "res": p["res"], "batch": p["batch"],
                                             "base": str(base), "words": list(WORDS)}, FIXED, ("data", "words_ckpt.pt"))
     models = load_models(str(base), "cpu", "fp32")
