@@ -4,15 +4,15 @@
     lev = LevelModel(net, 1 / 64, spread, tau=0.4)  # with a fitted spread net and its shrinkage (below)
     albedo = lev.correct(albedo, mask)              # (N, H, W, 3) sRGB estimate, (N, H, W) bool -> (N, H, W, 3)
 
-Why: a view alone cannot tell a dark material under bright light from a light one under dim light, and the
-network (net.py) settles it by keeping most of the view's own level: scaled by 0.6 to 1.5, a held-out view's
-estimate moves by 0.69 of that in log terms (RESULTS "pbr_training"). Lights are white, so the colour's hue and
+Why: a view alone cannot tell a dark material under bright light from a light one under dim light, and the network
+(net.py) settles it by keeping most of the view's own level: scaled by 0.6 to 1.5, a held-out view's estimate moves
+by 0.69 of that in log terms (benchmarks/notes/pbr_training.md). Lights are white, so the colour's hue and
 saturation survive the shading, and the demo world's materials come from one palette per style. The level model
-learns, from the training views, the albedo's log brightness that a pixel's chromaticity stands for, given the
-mix of chromaticities in its view (which tells the style: a grey is concrete in one style and a white ceiling
-in another). Where the estimate is darker or brighter than that, the difference, smoothed over the view's
-foreground (the pattern's own brightness averages out; the lighting's error is smooth), is a gain on the
-estimate in linear light. So detail stays the network's; only its level follows the colours.
+learns, from the training views, the albedo's log brightness that a pixel's chromaticity stands for, given the mix
+of chromaticities in its view (which tells the style: a grey is concrete in one style and a white ceiling in
+another). Where the estimate is darker or brighter than that, the difference, smoothed over the view's foreground
+(the pattern's own brightness averages out; the lighting's error is smooth), is a gain on the estimate in linear
+light. So detail stays the network's; only its level follows the colours.
 
 Some chromaticities say little about the level: a near-white is the paper of a shoji wall in one room and a
 lighter ceiling in the next, and what the colours stand for there is a spread of levels, not one. Where the level

@@ -13,13 +13,13 @@ loss takes metallic as a logit).
 
 `lit`, a fourth input plane, says whether the view has lighting in it (1: shaded, as SDXL paints; 0: unlit, as
 the demo model paints its albedo). Without it the network cannot tell a dark material from a dimly lit one, and
-trained on both kinds it learns to take out about a tenth of the shading (RESULTS "pbr_training"). A network made
-with `lit_input=False` (weights trained before the plane existed) takes three planes and ignores `lit`.
+trained on both kinds it learns to take out about a tenth of the shading (benchmarks/notes/pbr_training.md). A
+network made with `lit_input=False` (weights trained before the plane existed) takes three planes and ignores `lit`.
 
 `geo`, five more planes (`geometry_planes`), is what the renderer knows of each pixel: its normal in camera
 space, its normal's world-up component and its height in the room. Lighting follows the surface's orientation
 and the lights hang under the ceiling, so with them the network can tell a face turned from the light from a
-darker material, within a view as well as across views (RESULTS "pbr_training"). A network made with
+darker material, within a view as well as across views (benchmarks/notes/pbr_training.md). A network made with
 `geometry_input=False` (weights trained before) ignores `geo`.
 """
 from __future__ import annotations

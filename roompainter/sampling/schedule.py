@@ -128,7 +128,7 @@ def step_plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use
         # those of t < 0.5 T: the second half of a 4-step trailing grid), and at a small view size (phases_at)
         # its boundary can fall below every timestep of the grid (256 px: 0.13 T), which would keep stage 1's
         # colours wherever it painted: the fast demo painted 6 of the fixture kitchen's 12 parts in the wrong
-        # style so, 1 with the second half free (RESULTS.md "fast").
+        # style so (style accuracy 0.42), 0.92 with the second half free (RESULTS.md "fast"; CHANGELOG 0.4.0).
         repaint = stage == "mvrs" and t / T > phases.integrate_end and not (few and i >= n // 2)
         out.append(Step(i, t, g, merge_exponent(i, n, tex.exp_start, tex.exp_end), integrate, repaint))
     return out

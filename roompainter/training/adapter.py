@@ -53,8 +53,9 @@ FIXED = ("seed", "bedrooms", "kitchens", *SAMPLING, "base")
 COUNTS = ("bedrooms", "kitchens", "steps", "batch", "ckpt_every")     # the settings with flags
 # The adapter's profile: the config values it recommends for itself, written to its roompainter.json ("config")
 # and applied where the user gave nothing (diffusion/adapters.py adapter_profile). Tuned on the demo model, on a
-# validation room the benchmark does not paint (random room 920_001, references from room 920_101; RESULTS.md
-# "reference"): style accuracy 0.72 at scale 1, 0.84 at 2. And instance_stage1 "none", measured on the sample room
+# validation room the benchmark does not paint (random room 920_001, references from room 920_101): style
+# accuracy 0.72 at scale 1, 0.84 at 2; RESULTS.md "reference" measures scale 2 on held-out rooms. And
+# instance_stage1 "none", measured on the sample room
 # (RESULTS.md "reference"): the demo UNet keeps one style across a view, so a masked instance image in stage 1 moved
 # every other instance by 9-29 delta E (seed to seed: 2-7); kept to the instance's rig, it moves none of them.
 PROFILE: dict = {"reference.scale": 2.0, "reference.instance_stage1": "none"}

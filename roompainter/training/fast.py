@@ -49,7 +49,8 @@ FIXED = ("seed", "bedrooms", "kitchens", "trajectories", "base")
 COUNTS = ("bedrooms", "kitchens", "trajectories", "steps", "batch", "ckpt_every")     # the settings with flags
 # The student's profile: the base's, with the sampler it was distilled for: TCD's step (gamma 0.3, its recipe)
 # on the trailing 4-step grid, guidance 0 (distilled in), and the shared noise texture, which measured a little
-# better than view noise on the sample room (RESULTS.md "fast"). Also measured there: the paper's one-band merge
+# better than view noise on the sample room (benchmarks/notes/results-0.4.0.md, "Fast sampling"). RESULTS.md
+# "fast" measures the rest against the student with the demo's profile: the paper's one-band merge
 # (the demo's two-band merge sharpens detail the 4-step student does not draw, at 3x the merge's cost), and one
 # view from below for pieces with an exposed underside (a table top), which no rig of the paper sees.
 PROFILE = {"sampler.kind": "tcd", "sampler.steps": 4, "sampler.guidance_start": 0.0, "sampler.guidance_end": 0.0,

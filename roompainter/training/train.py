@@ -15,7 +15,8 @@ Stages, each resumable from the output folder (a rerun continues where the last 
      the zero embedding the sampler uses for an empty negative prompt, an EMA of the weights (the EMA is what
      is saved), batches drawn uniformly over all views. The target is v = sqrt(abar) eps - sqrt(1 - abar) x0,
      not SDXL's epsilon: an epsilon model this small never learned x0 at the noisiest steps, where the room's
-     colours are decided (its x0 error there was above that of predicting the data mean; RESULTS.md);
+     colours are decided (its x0 error there was above that of predicting the data mean;
+     benchmarks/notes/demo_model_training.md);
   4. model/: the components in diffusers' folder layout (safetensors) with roompainter.json, loadable by
      `load_models(folder)`; loss.csv (and decoder_loss.csv) hold the loss logs and training.json the record.
 
@@ -65,7 +66,8 @@ DEFAULTS = dict(rooms=24, res=256, vae_batch=8, vae_crop=128, decoder_steps=3000
 # One is not tuned but a fact: the model learnt unlit procedural albedo, so its views hold no lighting for the
 # demo PBR estimator to take out (pbr.shaded_input false). And its procedural world makes every piece, and each
 # of the room's floor, walls and ceiling, one material: one roughness and metallic per part (pbr.consensus,
-# measured in RESULTS "pbr_paint_*": parts missing a target 6 -> 4 of 44 held out, 23 -> 21 of 48 in the kitchen).
+# measured with benchmarks/pbr_bench.py, benchmarks/notes/changelog-0.4.0.md: parts missing a target 6 -> 4 of 44
+# held out, 23 -> 21 of 48 in the kitchen).
 RECOMMENDED_CONFIG = {"sampler.guidance_start": 5.0, "sampler.guidance_end": 3.5, "texture.detail_exponent": 32.0,
                       "texture.detail_sigma_px": 1.5, "texture.border_feather_px": 8.0,
                       "sampler.phase_reference_res": 1024, "pbr.shaded_input": False, "pbr.consensus": "part"}
