@@ -8,6 +8,7 @@ import sys
 
 import numpy as np
 import pytest
+import torch
 
 from roompainter.diffusion.models import DEMO_FOLDER
 from roompainter.training.materials import CLASSES, STYLES, category_class
@@ -248,10 +249,8 @@ def test_packaged_demo_weights_load_through_from_pretrained():
     m = load_models("demo", device="cpu")
     assert m.name == "demo" and m.real_weights is False and m.native_res == 256
     assert m.unet.config.block_out_channels == (32, 64, 96) or list(m.unet.config.block_out_channels) == [32, 64, 96]
-    import torch
-
     auto = load_models("auto", device="cpu")            # the fast demo: the demo with its student's UNet
-    assert auto.name == "demo-fast" and m.prediction_type == "v_prediction"
+    assert auto.name == "demo-fast" and m.prediction_type == auto.prediction_type == "v_prediction"
     assert all(torch.equal(a, b) for a, b in zip(auto.vae.parameters(), m.vae.parameters()))
     meta = json.loads((DEMO_FOLDER / "training.json").read_text())
     assert meta["steps_done"] >= 1000 and meta["command"].startswith("python -m roompainter.training")

@@ -104,9 +104,8 @@ def step_plan(timesteps, cfg: SamplerConfig, tex: TextureConfig, stage: str, use
     continues (with projection) through the integration phase, as in the paper's Algorithm 2. A sampler other
     than the paper's DDPM on a grid of at most `cfg.few_steps` steps integrates at every step after the first
     (the phases' fractions of T fall between its few timesteps: at 4 trailing steps they would integrate at two
-    of the four), RePaint still following the phases in the first half of the steps, and never in the second. With
-    the view
-    size `res` (px) and the schedule's alphas_cumprod (T,), the boundaries move to that size
+    of the four), RePaint still following the phases in the first half of the steps, and never in the second.
+    With the view size `res` (px) and the schedule's alphas_cumprod (T,), the boundaries move to that size
     (`phases_at`, `cfg.phase_reference_res`); without them they are the config's fractions as they stand.
     `phases`: the boundaries to use, already resolved (stage_phases).
     """

@@ -506,10 +506,9 @@ def check_settings(out: Path, want: dict, fixed: tuple[str, ...], markers: tuple
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = command_parser("", __doc__, 90.0, "model")
-    for k in ("rooms", "decoder_steps", "steps", "batch", "res", "ckpt_every"):
-        ap.add_argument("--" + k.replace("_", "-"), type=int if k in ("decoder_steps", "steps") else positive_int,
-                        default=DEFAULTS[k])
+    ap = command_parser("", __doc__, 90.0, "model", DEFAULTS, ("rooms", "batch", "res", "ckpt_every"))
+    for k in ("decoder_steps", "steps"):        # checked in _train, with one message for both
+        ap.add_argument("--" + k.replace("_", "-"), type=int, default=DEFAULTS[k])
     return ap
 
 
